@@ -1,0 +1,109 @@
+#include "launcher/process.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+namespace swarm::launcher {
+
+Children::~Children() {
+  if (!running_.empty()) stop_all(0.5);
+}
+
+pid_t Children::spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env,
+                      const std::string& log) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    // Child: die with the launcher, whatever kills it; keep Ctrl-C for the launcher to handle.
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(127);
+    setpgid(0, group_);
+    ::signal(SIGINT, SIG_IGN);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+      close(fd);
+    }
+    const int devnull = open("/dev/null", O_RDONLY);
+    if (devnull >= 0) {
+      dup2(devnull, STDIN_FILENO);
+      close(devnull);
+    }
+    for (const auto& e : env) putenv(const_cast<char*>(e.c_str()));
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  setpgid(pid, group_);
+  if (group_ == 0) group_ = pid;
+  running_[pid] = argv[0];
+  return pid;
+}
+
+std::vector<Exit> Children::reap() {
+  std::vector<Exit> out;
+  for (;;) {
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid <= 0) break;
+    if (!running_.erase(pid)) continue;
+    Exit e;
+    e.pid = pid;
+    if (WIFEXITED(status)) {
+      e.code = WEXITSTATUS(status);
+    } else if (WIFSIGNALED(status)) {
+      e.signaled = true;
+      e.signal = WTERMSIG(status);
+      e.code = 128 + e.signal;
+    }
+    out.push_back(e);
+  }
+  return out;
+}
+
+void Children::signal(pid_t pid, int sig) {
+  if (running_.count(pid)) kill(pid, sig);
+}
+
+void Children::signal_all(int sig) {
+  for (const auto& [pid, name] : running_) kill(pid, sig);
+}
+
+std::vector<Exit> Children::wait_for(const std::vector<pid_t>& pids, double timeout_s) {
+  std::vector<Exit> out;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  for (;;) {
+    for (const auto& e : reap()) out.push_back(e);
+    bool any = false;
+    for (pid_t p : pids) any = any || running(p);
+    if (!any || std::chrono::steady_clock::now() >= deadline) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return out;
+}
+
+std::vector<Exit> Children::stop_all(double grace_s) {
+  std::vector<pid_t> pids;
+  for (const auto& [pid, name] : running_) pids.push_back(pid);
+  signal_all(SIGTERM);
+  auto out = wait_for(pids, grace_s);
+  if (!running_.empty()) {
+    signal_all(SIGKILL);
+    for (const auto& e : wait_for(pids, 10.0)) out.push_back(e);
+  }
+  return out;
+}
+
+}  // namespace swarm::launcher

@@ -1,0 +1,45 @@
+// Child processes of the launcher. Every child dies with the launcher
+// (PR_SET_PDEATHSIG), lives in the launcher's own process group of children,
+// and writes its output to a log file in the run folder.
+#pragma once
+
+#include <sys/types.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace swarm::launcher {
+
+struct Exit {
+  pid_t pid = 0;
+  int code = 0;     ///< exit code, or 128 + signal
+  bool signaled = false;
+  int signal = 0;
+};
+
+class Children {
+ public:
+  ~Children();  ///< kills whatever is still running
+
+  /// Starts `argv` with extra environment `env` ("K=V"), output to `log`. Throws on failure.
+  pid_t spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env,
+              const std::string& log);
+  /// Reaps exited children without blocking.
+  std::vector<Exit> reap();
+  void signal(pid_t pid, int sig);
+  /// Sends `sig` to every running child.
+  void signal_all(int sig);
+  bool running(pid_t pid) const { return running_.count(pid) > 0; }
+  std::size_t count() const { return running_.size(); }
+  /// Waits until none of `pids` runs or `timeout_s` passes; returns their exits.
+  std::vector<Exit> wait_for(const std::vector<pid_t>& pids, double timeout_s);
+  /// SIGTERM, then SIGKILL after `grace_s`, for every child; waits for all.
+  std::vector<Exit> stop_all(double grace_s);
+
+ private:
+  std::map<pid_t, std::string> running_;
+  pid_t group_ = 0;
+};
+
+}  // namespace swarm::launcher

@@ -1,0 +1,267 @@
+#include "launcher/run.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "launcher/cyclone_config.hpp"
+#include "launcher/process.hpp"
+#include "scenario/scenario.hpp"
+
+namespace swarm::launcher {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::atomic<int> g_signal{0};
+void on_signal(int sig) { g_signal = sig; }
+
+std::string self_dir() {
+  std::error_code ec;
+  const auto p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(".") : p.parent_path().string();
+}
+
+std::string default_run_dir() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&t));
+  return "runs/" + std::string(buf) + "-" + std::to_string(getpid());
+}
+
+double epoch_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+  std::ofstream out(p);
+  if (!out) throw std::runtime_error("cannot write " + p.string());
+  out << text;
+}
+
+/// Reads the world's progress file: step, steps, alive.
+bool read_progress(const fs::path& p, long long& step, long long& steps, int& alive) {
+  std::ifstream in(p);
+  return static_cast<bool>(in >> step >> steps >> alive);
+}
+
+void append_event(const fs::path& dir, long long step, const std::string& kind, const std::string& detail) {
+  std::ofstream out(dir / "events.csv", std::ios::app);
+  out << step << ',' << kind << ",-1,\"" << detail << "\"\n";
+}
+
+void print_summary(const fs::path& dir, const nlohmann::json& j) {
+  auto num = [&](const char* k) { return j.contains(k) ? j[k].dump() : std::string("?"); };
+  std::cout << "run " << dir.string() << ": " << j.value("status", "?") << ", " << num("steps_done") << " of "
+            << num("steps") << " steps, " << num("robots") << " robots, " << j.value("algorithm", "?") << ", "
+            << j.value("mode", "?") << ", seed " << num("seed") << "\n";
+  if (j.contains("coherent")) {
+    std::cout << "  coherent: " << (j.value("coherent", false) ? "yes" : "no")
+              << "   successful: " << (j.value("successful", false) ? "yes" : "no");
+    if (!j["disconnected_at"].is_null()) std::cout << " (disconnected at step " << j["disconnected_at"] << ")";
+    std::cout << "\n";
+  }
+  if (j.contains("means")) {
+    const auto& m = j["means"];
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "  means over %d samples: edge connectivity %.2f, vertex connectivity %.2f, area %.0f, "
+                  "area per robot %.0f, largest component %.1f\n"
+                  "  odometry shares: forward %.3f, turn %.3f, reverse %.3f, stop %.3f\n",
+                  m.value("rows", 0), m.value("edge_connectivity", 0.0), m.value("vertex_connectivity", 0.0),
+                  m.value("area", 0.0), m.value("area_per_robot", 0.0), m.value("largest", 0.0),
+                  m.value("forward", 0.0), m.value("turn", 0.0), m.value("reverse", 0.0), m.value("stop", 0.0));
+    std::cout << buf;
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "  wall %.2f s (start-up %.2f s), dropped messages %s\n", j.value("wall_s", 0.0),
+                j.value("startup_s", 0.0), num("dropped_messages").c_str());
+  std::cout << buf;
+  if (j.contains("message")) std::cout << "  " << j["message"].get<std::string>() << "\n";
+}
+
+}  // namespace
+
+int run(const RunOptions& opt) {
+  const auto t_launch = Clock::now();
+  const double launch_epoch = epoch_now();
+  scenario::Scenario s;
+  try {
+    s = scenario::load(opt.scenario, opt.overrides);
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
+    return 2;
+  }
+
+  const fs::path dir = opt.out ? fs::path(*opt.out) : fs::path(default_run_dir());
+  std::error_code ec;
+  fs::create_directories(dir / "logs", ec);
+  fs::create_directories(dir / "dds", ec);
+  if (ec) {
+    std::cerr << "swarm: --out: key 'out': value '" << dir.string() << "': cannot create the folder\n";
+    return 2;
+  }
+  write_file(dir / "scenario.yaml", scenario::to_yaml(s));
+  fs::remove(dir / "summary.json", ec);
+  fs::remove(dir / "progress", ec);
+
+  DdsLayout layout;
+  layout.domain = pick_free_domain(static_cast<int>(getpid() % 200));
+  for (auto [role, name] : {std::pair{Role::kWorld, "world.xml"}, std::pair{Role::kMonitor, "monitor.xml"},
+                            std::pair{Role::kAgent, "agent.xml"}}) {
+    write_file(dir / "dds" / name, cyclone_xml(layout, role));
+  }
+  const std::string bin = self_dir();
+  const std::string scen = (dir / "scenario.yaml").string();
+  const std::string domain = std::to_string(layout.domain);
+  const std::string lease = std::to_string(opt.lease_s);
+  auto uri = [&](const char* name) { return "CYCLONEDDS_URI=file://" + fs::absolute(dir / "dds" / name).string(); };
+
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGHUP, &sa, nullptr);
+
+  Children kids;
+  pid_t monitor = 0, world = 0;
+  std::vector<pid_t> agents;
+  std::string status = "completed";
+  std::string message;
+  int code = 0;
+  try {
+    monitor = kids.spawn({bin + "/monitor", "--scenario", scen, "--run-dir", dir.string(), "--domain", domain,
+                          "--lease", lease},
+                         {uri("monitor.xml")}, (dir / "logs" / "monitor.log").string());
+    world = kids.spawn({bin + "/world_server", "--scenario", scen, "--run-dir", dir.string(), "--domain", domain,
+                        "--lease", lease, "--launch-epoch", std::to_string(launch_epoch), "--startup-timeout",
+                        std::to_string(60.0 + 0.1 * s.robots)},
+                       {uri("world.xml")}, (dir / "logs" / "world.log").string());
+    for (int i = 0; i < s.robots && g_signal == 0; ++i) {
+      agents.push_back(kids.spawn({bin + "/robot_agent", "--scenario", scen, "--id", std::to_string(i), "--domain",
+                                   domain, "--lease", lease},
+                                  {uri("agent.xml")}, (dir / "logs" / "agents.log").string()));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
+    kids.stop_all(2.0);
+    return 1;
+  }
+
+  const bool tty = isatty(STDERR_FILENO) && !opt.quiet;
+  bool world_done = false, monitor_done = false;
+  int agents_lost = 0;
+  auto last_print = Clock::now() - std::chrono::seconds(1);
+  bool interrupting = false;
+  while (!(world_done && monitor_done)) {
+    if (g_signal != 0 && !interrupting) {
+      interrupting = true;
+      status = "interrupted";
+      code = 130;
+      // The world ends the run and tells the monitor, which records it and exits.
+      if (!world_done) kids.signal(world, SIGTERM);
+      else kids.signal(monitor, SIGTERM);
+    }
+    for (const auto& e : kids.reap()) {
+      if (e.pid == world) {
+        world_done = true;
+        if (e.code != 0 && status != "interrupted") {
+          status = "failed";
+          message = "world_server exited with code " + std::to_string(e.code) + " (see " +
+                    (dir / "logs" / "world.log").string() + ")";
+          code = 1;
+        }
+        // Give the monitor time to record the final snapshot, then make it stop.
+        if (!monitor_done && e.code != 0) kids.signal(monitor, SIGTERM);
+      } else if (e.pid == monitor) {
+        monitor_done = true;
+        // Exit 0 means it recorded the final snapshot; the world may still be flushing.
+        if (!world_done && e.code != 0) {
+          status = "failed";
+          message = "monitor exited with code " + std::to_string(e.code) + " before the run ended (see " +
+                    (dir / "logs" / "monitor.log").string() + ")";
+          code = 1;
+          kids.signal(world, SIGTERM);
+        }
+      } else {
+        ++agents_lost;  // the world records the robot's loss; the run goes on
+      }
+    }
+    if (world_done && !monitor_done) {
+      // The monitor has the final snapshot in flight; do not wait forever.
+      static auto since = Clock::now();
+      if (Clock::now() - since > std::chrono::seconds(30)) kids.signal(monitor, SIGTERM);
+    }
+    if (tty && Clock::now() - last_print > std::chrono::milliseconds(200)) {
+      last_print = Clock::now();
+      long long step = 0, steps = s.steps;
+      int alive = s.robots;
+      const bool started = read_progress(dir / "progress", step, steps, alive);
+      const double el = std::chrono::duration<double>(Clock::now() - t_launch).count();
+      if (started) {
+        std::fprintf(stderr, "\r[swarm] step %lld/%lld (%.0f%%)  alive %d/%d  %.1f s   ", step, steps,
+                     100.0 * static_cast<double>(step) / static_cast<double>(steps), alive, s.robots, el);
+      } else {
+        std::fprintf(stderr, "\r[swarm] starting %d agents...  %.1f s   ", s.robots, el);
+      }
+      std::fflush(stderr);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  // Agents got their stop frames; whatever still runs is told to stop, then killed.
+  kids.stop_all(5.0);
+  const double wall_s = std::chrono::duration<double>(Clock::now() - t_launch).count();
+
+  nlohmann::json j;
+  {
+    std::ifstream in(dir / "summary.json");
+    if (in) {
+      try {
+        in >> j;
+      } catch (const std::exception&) {
+        j = nlohmann::json::object();
+      }
+    }
+  }
+  if (j.is_null() || !j.is_object()) {
+    j = nlohmann::json::object();
+    j["robots"] = s.robots;
+    j["steps"] = s.steps;
+    j["seed"] = s.seed;
+    j["mode"] = scenario::to_string(s.mode);
+    j["algorithm"] = scenario::to_string(s.algorithm);
+    j["successful"] = false;
+  }
+  if (status == "completed" && !j.value("completed", false)) {
+    status = "failed";
+    code = 1;
+    if (message.empty()) message = "the monitor did not record the final step";
+  }
+  j["status"] = status;
+  j["wall_s"] = wall_s;
+  j["run_dir"] = dir.string();
+  j["domain"] = layout.domain;
+  j["agent_processes"] = static_cast<int>(agents.size());
+  j["agents_exited_early"] = agents_lost;
+  if (!message.empty()) j["message"] = message;
+  write_file(dir / "summary.json", j.dump(2) + "\n");
+  if (status == "failed") append_event(dir, j.value("steps_done", 0LL), "run_failed", message);
+  print_summary(dir, j);
+  if (!message.empty()) std::cerr << "swarm: " << message << "\n";
+  return code;
+}
+
+}  // namespace swarm::launcher

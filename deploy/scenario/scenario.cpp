@@ -1,0 +1,400 @@
+#include "scenario/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace swarm::scenario {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string describe(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "null";
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+/// Reads one scenario tree into a Scenario, naming `origin` in every error.
+class Reader {
+ public:
+  explicit Reader(std::string origin) : origin_(std::move(origin)) {}
+
+  [[noreturn]] void fail(const std::string& key, const YAML::Node& value,
+                         const std::string& why) const {
+    throw ScenarioError(origin_ + ": key '" + key + "': value '" + describe(value) + "': " + why);
+  }
+
+  template <class T>
+  T scalar(const std::string& key, const YAML::Node& n, const char* type_name) const {
+    if (!n.IsScalar()) fail(key, n, std::string("expected ") + type_name);
+    try {
+      return n.as<T>();
+    } catch (const YAML::Exception&) {
+      fail(key, n, std::string("expected ") + type_name);
+    }
+  }
+
+  int64_t integer(const std::string& key, const YAML::Node& n, int64_t lo, int64_t hi) const {
+    auto v = scalar<int64_t>(key, n, "an integer");
+    if (v < lo || v > hi) {
+      fail(key, n, "out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
+    return v;
+  }
+
+  double real(const std::string& key, const YAML::Node& n, double lo, double hi) const {
+    auto v = scalar<double>(key, n, "a number");
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      std::ostringstream os;
+      os << "out of range [" << lo << ", " << hi << "]";
+      fail(key, n, os.str());
+    }
+    return v;
+  }
+
+  bool boolean(const std::string& key, const YAML::Node& n) const {
+    return scalar<bool>(key, n, "true or false");
+  }
+
+  void map_keys(const std::string& key, const YAML::Node& n, const std::set<std::string>& known) const {
+    if (!n.IsMap()) fail(key, n, "expected a map");
+    for (const auto& kv : n) {
+      const auto name = kv.first.as<std::string>();
+      if (!known.count(name)) fail(key.empty() ? name : key + "." + name, kv.second, "unknown key");
+    }
+  }
+
+  Scenario read(const YAML::Node& root) const;
+
+ private:
+  std::string origin_;
+};
+
+Scenario Reader::read(const YAML::Node& root) const {
+  Scenario s;
+  if (!root.IsDefined() || root.IsNull()) return s;
+  static const std::set<std::string> kTop = {
+      "robots", "steps", "seed", "mode", "step_ms", "time_scale", "algorithm", "alpha", "beta",
+      "cadence", "comm_range", "ir_range", "body_radius", "speed", "turn_rate", "reverse_steps",
+      "coherence_cadences", "sample_interval", "check_interval", "start_radius", "noise", "clock",
+      "initial_poses", "beacon", "obstacles", "faults", "wake_every_step"};
+  map_keys("", root, kTop);
+
+  auto get = [&](const char* k) { return root[k]; };
+  if (auto n = get("robots")) s.robots = static_cast<int>(integer("robots", n, 1, 5000));
+  if (auto n = get("steps")) s.steps = integer("steps", n, 1, int64_t{1} << 40);
+  if (auto n = get("seed")) s.seed = static_cast<uint64_t>(integer("seed", n, 0, int64_t{1} << 62));
+  if (auto n = get("mode")) {
+    auto v = scalar<std::string>("mode", n, "a string");
+    if (v == "lockstep") s.mode = Mode::kLockstep;
+    else if (v == "realtime") s.mode = Mode::kRealtime;
+    else fail("mode", n, "expected lockstep or realtime");
+  }
+  if (auto n = get("step_ms")) s.step_ms = real("step_ms", n, 0.01, 10000.0);
+  if (auto n = get("time_scale")) s.time_scale = real("time_scale", n, 0.001, 1000.0);
+  if (auto n = get("algorithm")) {
+    auto v = scalar<std::string>("algorithm", n, "a string");
+    if (v == "basic") s.algorithm = Algorithm::kBasic;
+    else if (v == "alpha") s.algorithm = Algorithm::kAlpha;
+    else if (v == "beta") s.algorithm = Algorithm::kBeta;
+    else if (v == "localisation" || v == "taxis" || v == "concentric" || v == "radial" ||
+             v == "axis" || v == "evolution")
+      fail("algorithm", n, "not implemented in this version (basic, alpha, beta are)");
+    else fail("algorithm", n, "expected basic, alpha or beta");
+  }
+  if (auto n = get("alpha")) s.alpha = static_cast<int>(integer("alpha", n, 0, 10000));
+  if (auto n = get("beta")) s.beta = static_cast<int>(integer("beta", n, 0, 10000));
+  if (auto n = get("cadence")) s.cadence = static_cast<int>(integer("cadence", n, 1, 1000000));
+  if (auto n = get("comm_range")) s.comm_range = real("comm_range", n, 1e-3, 1e6);
+  if (auto n = get("ir_range")) s.ir_range = real("ir_range", n, 0.0, 1e6);
+  if (auto n = get("body_radius")) s.body_radius = real("body_radius", n, 1e-3, 1e4);
+  if (auto n = get("speed")) s.speed = real("speed", n, 0.0, 1.0);
+  if (auto n = get("turn_rate")) s.turn_rate_deg = real("turn_rate", n, 1e-3, 90.0);
+  if (auto n = get("reverse_steps")) s.reverse_steps = static_cast<int>(integer("reverse_steps", n, 0, 1000000));
+  if (auto n = get("coherence_cadences")) s.coherence_cadences = static_cast<int>(integer("coherence_cadences", n, 1, 1000000));
+  if (auto n = get("sample_interval")) s.sample_interval = integer("sample_interval", n, 1, int64_t{1} << 40);
+  if (auto n = get("check_interval")) s.check_interval = integer("check_interval", n, 1, int64_t{1} << 40);
+  if (auto n = get("start_radius")) s.start_radius = real("start_radius", n, 0.0, 1e6);
+  if (auto n = get("wake_every_step")) s.wake_every_step = boolean("wake_every_step", n);
+
+  if (auto n = get("noise")) {
+    map_keys("noise", n, {"level", "message_loss", "ir", "light", "actuator"});
+    if (n["level"]) s.noise.level = real("noise.level", n["level"], 0.0, 1.0);
+    s.noise.message_loss = n["message_loss"] ? real("noise.message_loss", n["message_loss"], 0.0, 1.0) : s.noise.level;
+    s.noise.light = n["light"] ? real("noise.light", n["light"], 0.0, 1.0) : s.noise.level;
+    s.noise.actuator = n["actuator"] ? real("noise.actuator", n["actuator"], 0.0, 1.0) : s.noise.level;
+    // IR false readings stay off unless set (SPEC.md 2.3).
+    s.noise.ir = n["ir"] ? real("noise.ir", n["ir"], 0.0, 1.0) : 0.0;
+  }
+  if (auto n = get("clock")) {
+    map_keys("clock", n, {"probability", "max_steps"});
+    if (n["probability"]) s.clock.probability = real("clock.probability", n["probability"], 0.0, 1.0);
+    if (n["max_steps"]) s.clock.max_steps = static_cast<int>(integer("clock.max_steps", n["max_steps"], 0, 1000000));
+  }
+  if (auto n = get("beacon")) {
+    map_keys("beacon", n, {"enabled", "x", "y"});
+    if (n["enabled"]) s.beacon.enabled = boolean("beacon.enabled", n["enabled"]);
+    if (n["x"]) s.beacon.x = real("beacon.x", n["x"], -1e9, 1e9);
+    if (n["y"]) s.beacon.y = real("beacon.y", n["y"], -1e9, 1e9);
+  }
+  if (auto n = get("initial_poses")) {
+    if (!n.IsSequence()) fail("initial_poses", n, "expected a list of [x, y, theta_degrees]");
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const auto key = "initial_poses[" + std::to_string(i) + "]";
+      const auto p = n[i];
+      if (!p.IsSequence() || p.size() != 3) fail(key, p, "expected [x, y, theta_degrees]");
+      InitialPose pose;
+      pose.x = real(key, p[0], -1e9, 1e9);
+      pose.y = real(key, p[1], -1e9, 1e9);
+      pose.theta_rad = real(key, p[2], -1e6, 1e6) * kPi / 180.0;
+      s.initial_poses.push_back(pose);
+    }
+  }
+  if (auto n = get("obstacles")) {
+    if (n.IsScalar()) {
+      if (n.Scalar() != "thesis_gaps") fail("obstacles", n, "expected a list or the name thesis_gaps");
+      // Three discs of diameter 80, on the line 150 north, 80 apart edge to edge (SPEC.md 3).
+      for (double x : {-160.0, 0.0, 160.0}) {
+        Obstacle o;
+        o.kind = Obstacle::Kind::kDisc;
+        o.centre = {x, 150.0};
+        o.radius = 40.0;
+        s.obstacles.push_back(o);
+      }
+    } else if (n.IsSequence()) {
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        const auto key = "obstacles[" + std::to_string(i) + "]";
+        const auto o = n[i];
+        if (!o.IsMap()) fail(key, o, "expected {disc: [x, y, r]} or {polygon: [[x, y], ...]}");
+        Obstacle ob;
+        if (o["disc"] && o.size() == 1) {
+          const auto d = o["disc"];
+          if (!d.IsSequence() || d.size() != 3) fail(key + ".disc", d, "expected [x, y, radius]");
+          ob.kind = Obstacle::Kind::kDisc;
+          ob.centre = {real(key + ".disc", d[0], -1e9, 1e9), real(key + ".disc", d[1], -1e9, 1e9)};
+          ob.radius = real(key + ".disc", d[2], 1e-6, 1e9);
+        } else if (o["polygon"] && o.size() == 1) {
+          const auto p = o["polygon"];
+          if (!p.IsSequence() || p.size() < 3) fail(key + ".polygon", p, "expected at least 3 [x, y] vertices");
+          ob.kind = Obstacle::Kind::kPolygon;
+          for (const auto& v : p) {
+            if (!v.IsSequence() || v.size() != 2) fail(key + ".polygon", v, "expected [x, y]");
+            ob.vertices.emplace_back(real(key + ".polygon", v[0], -1e9, 1e9), real(key + ".polygon", v[1], -1e9, 1e9));
+          }
+          // Orientation: make it counter-clockwise; reject non-convex shapes.
+          double area2 = 0.0;
+          for (std::size_t k = 0; k < ob.vertices.size(); ++k) {
+            const auto& a = ob.vertices[k];
+            const auto& b = ob.vertices[(k + 1) % ob.vertices.size()];
+            area2 += a.x() * b.y() - b.x() * a.y();
+          }
+          if (std::abs(area2) < 1e-9) fail(key + ".polygon", p, "polygon has no area");
+          if (area2 < 0) std::reverse(ob.vertices.begin(), ob.vertices.end());
+          const auto m = ob.vertices.size();
+          for (std::size_t k = 0; k < m; ++k) {
+            const Eigen::Vector2d e1 = ob.vertices[(k + 1) % m] - ob.vertices[k];
+            const Eigen::Vector2d e2 = ob.vertices[(k + 2) % m] - ob.vertices[(k + 1) % m];
+            if (e1.x() * e2.y() - e1.y() * e2.x() < -1e-12) fail(key + ".polygon", p, "polygon must be convex");
+          }
+          if (m > 8) fail(key + ".polygon", p, "at most 8 vertices (Box2D)");
+          Eigen::Vector2d c{0, 0};
+          for (const auto& v : ob.vertices) c += v;
+          ob.centre = c / static_cast<double>(m);
+        } else {
+          fail(key, o, "expected {disc: [x, y, r]} or {polygon: [[x, y], ...]}");
+        }
+        s.obstacles.push_back(ob);
+      }
+    } else {
+      fail("obstacles", n, "expected a list or the name thesis_gaps");
+    }
+  }
+  if (auto n = get("faults")) {
+    if (!n.IsSequence()) fail("faults", n, "expected a list");
+    if (n.size() > 0) fail("faults", n, "the fault timeline is not implemented in this version");
+  }
+
+  // Cross-field checks.
+  if (!s.initial_poses.empty() && static_cast<int>(s.initial_poses.size()) != s.robots) {
+    fail("initial_poses", root["initial_poses"],
+         "has " + std::to_string(s.initial_poses.size()) + " poses for " + std::to_string(s.robots) + " robots");
+  }
+  if (s.ir_range < 2 * s.body_radius) {
+    fail("ir_range", root["ir_range"] ? root["ir_range"] : YAML::Node(s.ir_range),
+         "must be at least 2 x body_radius (sensors reach from the body's edge)");
+  }
+  if (s.comm_range <= 2 * s.body_radius) {
+    fail("comm_range", root["comm_range"] ? root["comm_range"] : YAML::Node(s.comm_range),
+         "must exceed 2 x body_radius");
+  }
+  if (s.clock.max_steps >= s.cadence) {
+    fail("clock.max_steps", YAML::Node(s.clock.max_steps), "must be below cadence");
+  }
+  return s;
+}
+
+/// Sets a dotted key in a YAML tree, the value read as YAML.
+void apply_override(YAML::Node& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ScenarioError("--set: key '" + assignment + "': value '': expected key=value");
+  }
+  const std::string key = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError("--set: key '" + key + "': value '" + text + "': not valid YAML");
+  }
+  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  std::function<void(YAML::Node, std::size_t)> set = [&](YAML::Node node, std::size_t i) {
+    if (parts[i].empty()) throw ScenarioError("--set: key '" + key + "': value '" + text + "': empty key part");
+    if (i + 1 == parts.size()) {
+      node[parts[i]] = value;
+      return;
+    }
+    YAML::Node child = node[parts[i]];
+    if (!child.IsDefined() || child.IsNull() || !child.IsMap()) {
+      if (child.IsDefined() && !child.IsNull() && !child.IsMap()) {
+        throw ScenarioError("--set: key '" + key + "': value '" + text + "': '" + parts[i] + "' is not a map");
+      }
+      node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      child = node[parts[i]];
+    }
+    set(child, i + 1);
+  };
+  set(root, 0);
+}
+
+Scenario parse(YAML::Node root, const std::string& origin, const std::vector<std::string>& overrides) {
+  for (const auto& o : overrides) apply_override(root, o);
+  return Reader(overrides.empty() ? origin : origin + " (with --set)").read(root);
+}
+
+}  // namespace
+
+std::uint64_t derive_seed(std::uint64_t run_seed, std::uint64_t purpose, std::uint64_t robot) {
+  auto splitmix = [](std::uint64_t x) {
+    x += 0x9e3779b97f4a7c15ULL;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+    return x ^ (x >> 31);
+  };
+  return splitmix(splitmix(splitmix(run_seed) ^ purpose) ^ (robot + 0x632be59bd9b4e019ULL));
+}
+
+double Scenario::turn_rate_rad() const { return turn_rate_deg * kPi / 180.0; }
+
+double Scenario::effective_start_radius() const {
+  if (start_radius > 0) return start_radius;
+  // Bodies cover at most ~30 % of the disc; at least R/2 so small swarms start close.
+  const double packing = 2.0 * body_radius * std::sqrt(robots / 0.3);
+  return std::max(comm_range / 2.0, packing);
+}
+
+Scenario load_text(const std::string& yaml_text, const std::string& origin,
+                   const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(origin + ": key '': value '': not valid YAML (line " + std::to_string(e.mark.line + 1) + ")");
+  }
+  return parse(root, origin, overrides);
+}
+
+Scenario load(const std::optional<std::string>& path, const std::vector<std::string>& overrides) {
+  if (!path) return load_text("", "(defaults)", overrides);
+  std::ifstream in(*path);
+  if (!in) throw ScenarioError(*path + ": key '': value '': cannot read the file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return load_text(buf.str(), *path, overrides);
+}
+
+const char* to_string(Mode m) { return m == Mode::kLockstep ? "lockstep" : "realtime"; }
+
+const char* to_string(Algorithm a) {
+  switch (a) {
+    case Algorithm::kBasic: return "basic";
+    case Algorithm::kAlpha: return "alpha";
+    case Algorithm::kBeta: return "beta";
+  }
+  return "?";
+}
+
+std::string to_yaml(const Scenario& s) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap;
+  e << YAML::Key << "robots" << YAML::Value << s.robots;
+  e << YAML::Key << "steps" << YAML::Value << s.steps;
+  e << YAML::Key << "seed" << YAML::Value << s.seed;
+  e << YAML::Key << "mode" << YAML::Value << to_string(s.mode);
+  e << YAML::Key << "step_ms" << YAML::Value << s.step_ms;
+  e << YAML::Key << "time_scale" << YAML::Value << s.time_scale;
+  e << YAML::Key << "algorithm" << YAML::Value << to_string(s.algorithm);
+  e << YAML::Key << "alpha" << YAML::Value << s.alpha;
+  e << YAML::Key << "beta" << YAML::Value << s.beta;
+  e << YAML::Key << "cadence" << YAML::Value << s.cadence;
+  e << YAML::Key << "comm_range" << YAML::Value << s.comm_range;
+  e << YAML::Key << "ir_range" << YAML::Value << s.ir_range;
+  e << YAML::Key << "body_radius" << YAML::Value << s.body_radius;
+  e << YAML::Key << "speed" << YAML::Value << s.speed;
+  e << YAML::Key << "turn_rate" << YAML::Value << s.turn_rate_deg;
+  e << YAML::Key << "reverse_steps" << YAML::Value << s.reverse_steps;
+  e << YAML::Key << "coherence_cadences" << YAML::Value << s.coherence_cadences;
+  e << YAML::Key << "sample_interval" << YAML::Value << s.sample_interval;
+  e << YAML::Key << "check_interval" << YAML::Value << s.check_interval;
+  e << YAML::Key << "start_radius" << YAML::Value << s.start_radius;
+  e << YAML::Key << "wake_every_step" << YAML::Value << s.wake_every_step;
+  e << YAML::Key << "noise" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "level" << YAML::Value << s.noise.level
+    << YAML::Key << "message_loss" << YAML::Value << s.noise.message_loss
+    << YAML::Key << "ir" << YAML::Value << s.noise.ir
+    << YAML::Key << "light" << YAML::Value << s.noise.light
+    << YAML::Key << "actuator" << YAML::Value << s.noise.actuator << YAML::EndMap;
+  e << YAML::Key << "clock" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "probability" << YAML::Value << s.clock.probability
+    << YAML::Key << "max_steps" << YAML::Value << s.clock.max_steps << YAML::EndMap;
+  e << YAML::Key << "initial_poses" << YAML::Value << YAML::BeginSeq;
+  for (const auto& p : s.initial_poses) {
+    e << YAML::Flow << YAML::BeginSeq << p.x << p.y << p.theta_rad * 180.0 / kPi << YAML::EndSeq;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "beacon" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "enabled" << YAML::Value << s.beacon.enabled
+    << YAML::Key << "x" << YAML::Value << s.beacon.x
+    << YAML::Key << "y" << YAML::Value << s.beacon.y << YAML::EndMap;
+  e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+  for (const auto& o : s.obstacles) {
+    e << YAML::BeginMap;
+    if (o.kind == Obstacle::Kind::kDisc) {
+      e << YAML::Key << "disc" << YAML::Value << YAML::Flow << YAML::BeginSeq << o.centre.x()
+        << o.centre.y() << o.radius << YAML::EndSeq;
+    } else {
+      e << YAML::Key << "polygon" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (const auto& v : o.vertices) e << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << YAML::EndSeq;
+      e << YAML::EndSeq;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "faults" << YAML::Value << YAML::Flow << YAML::BeginSeq << YAML::EndSeq;
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace swarm::scenario

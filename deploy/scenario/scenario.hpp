@@ -1,0 +1,121 @@
+// The scenario: every tunable value of a run (SPEC.md section 1), loaded and
+// validated once, then passed around as an immutable value.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace swarm::scenario {
+
+/// Thrown for bad user input. what() is one line naming the file, the key and the value.
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Mode { kLockstep, kRealtime };
+enum class Algorithm { kBasic, kAlpha, kBeta };
+
+/// A static obstacle. Discs use centre and radius; polygons use vertices
+/// (convex, counter-clockwise, in units).
+struct Obstacle {
+  enum class Kind { kDisc, kPolygon };
+  Kind kind = Kind::kDisc;
+  Eigen::Vector2d centre{0.0, 0.0};
+  double radius = 0.0;
+  std::vector<Eigen::Vector2d> vertices;
+};
+
+/// Hand-placed start pose: position in units, heading in degrees (scenario) /
+/// radians (here).
+struct InitialPose {
+  double x = 0.0;
+  double y = 0.0;
+  double theta_rad = 0.0;
+};
+
+/// Noise probabilities after resolution: each is the source's own value if set,
+/// else the level (IR defaults to 0, see SPEC.md 2.3).
+struct Noise {
+  double level = 0.02;
+  double message_loss = 0.02;
+  double ir = 0.0;
+  double light = 0.02;
+  double actuator = 0.02;
+};
+
+struct Beacon {
+  bool enabled = false;
+  double x = 0.0;
+  double y = 1000.0;
+};
+
+/// Clock perturbation [chosen]: at the end of each round, with this probability,
+/// the next round is lengthened or shortened by a uniform integer in
+/// [-max_steps, max_steps] (ch. 3.2.4: clocks "periodically randomly altered").
+struct ClockPerturbation {
+  double probability = 0.1;
+  int max_steps = 10;
+};
+
+struct Scenario {
+  int robots = 20;
+  int64_t steps = 100000;
+  uint64_t seed = 1;
+  Mode mode = Mode::kLockstep;
+  double step_ms = 10.0;      ///< realtime: wall milliseconds per step at time_scale 1
+  double time_scale = 1.0;    ///< realtime: >1 runs faster than the wall clock
+  Algorithm algorithm = Algorithm::kBeta;
+  int alpha = 6;
+  int beta = 2;
+  int cadence = 100;          ///< steps between two broadcasts of a robot
+  double comm_range = 40.0;   ///< units, centre to centre
+  double ir_range = 8.0;      ///< units, centre to centre
+  double body_radius = 2.0;   ///< units
+  double speed = 0.01;        ///< units per step
+  double turn_rate_deg = 1.0; ///< degrees per step, on the spot
+  int reverse_steps = 50;
+  int coherence_cadences = 10;
+  int64_t sample_interval = 1000;  ///< steps between two metrics rows
+  int64_t check_interval = 100;    ///< steps between two connectivity checks (ground truth)
+  double start_radius = 0.0;       ///< 0: chosen from the swarm size
+  Noise noise;
+  ClockPerturbation clock;
+  std::vector<InitialPose> initial_poses;
+  Beacon beacon;
+  std::vector<Obstacle> obstacles;
+  bool wake_every_step = false;    ///< lockstep debug: wake every agent at every step
+
+  /// The coherence constant in steps (coherence_cadences x cadence).
+  int64_t coherence_steps() const { return int64_t{coherence_cadences} * cadence; }
+  double turn_rate_rad() const;
+  /// Start disc radius actually used (start_radius, or a size-based default).
+  double effective_start_radius() const;
+};
+
+/// Loads a scenario file (may be empty: all defaults), then applies overrides
+/// "a.b=value" (value read as YAML), then validates. Throws ScenarioError.
+Scenario load(const std::optional<std::string>& path, const std::vector<std::string>& overrides);
+
+/// Same, from YAML text; `origin` names the source in error messages.
+Scenario load_text(const std::string& yaml_text, const std::string& origin,
+                   const std::vector<std::string>& overrides = {});
+
+/// The fully resolved scenario as YAML: loading it gives back an equal scenario.
+std::string to_yaml(const Scenario& s);
+
+/// Seed of a generator for one purpose (and robot), derived from the run seed,
+/// so that every random stream of a run is fixed by the seed alone.
+std::uint64_t derive_seed(std::uint64_t run_seed, std::uint64_t purpose, std::uint64_t robot = 0);
+
+/// Purposes of the derived generators.
+enum Purpose : std::uint64_t { kPlacement = 1, kRadio = 2, kActuator = 3, kSensor = 4, kController = 5 };
+
+const char* to_string(Mode m);
+const char* to_string(Algorithm a);
+
+}  // namespace swarm::scenario

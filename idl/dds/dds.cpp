@@ -1,0 +1,111 @@
+#include "dds/dds.hpp"
+
+#include <cmath>
+#include <memory>
+
+namespace swarm::wire {
+namespace {
+
+struct QosDeleter {
+  void operator()(dds_qos_t* q) const { dds_delete_qos(q); }
+};
+using Qos = std::unique_ptr<dds_qos_t, QosDeleter>;
+
+Qos new_qos() { return Qos(dds_create_qos()); }
+
+const char* topic_name(TopicKind k) {
+  switch (k) {
+    case TopicKind::kCommand: return "swarm_command";
+    case TopicKind::kFrame: return "swarm_frame";
+    case TopicKind::kSnapshot: return "swarm_snapshot";
+    case TopicKind::kHello: return "swarm_hello";
+    case TopicKind::kMetrics: return "swarm_metrics";
+  }
+  return "?";
+}
+
+const dds_topic_descriptor_t* descriptor(TopicKind k) {
+  switch (k) {
+    case TopicKind::kCommand: return &swarm_wire_MotionCommand_desc;
+    case TopicKind::kFrame: return &swarm_wire_SensorFrame_desc;
+    case TopicKind::kSnapshot: return &swarm_wire_WorldSnapshot_desc;
+    case TopicKind::kHello: return &swarm_wire_AgentHello_desc;
+    case TopicKind::kMetrics: return &swarm_wire_MetricsSample_desc;
+  }
+  return nullptr;
+}
+
+/// The QoS of each topic, for topic, reader and writer alike.
+Qos topic_qos(TopicKind k) {
+  auto q = new_qos();
+  dds_qset_reliability(q.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+  switch (k) {
+    case TopicKind::kCommand:
+    case TopicKind::kFrame:
+    case TopicKind::kSnapshot:
+      // Every command, frame and snapshot matters: none may be overwritten.
+      dds_qset_history(q.get(), DDS_HISTORY_KEEP_ALL, 0);
+      break;
+    case TopicKind::kHello:
+      // Late joiners (the world starting after an agent) still see every agent.
+      dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
+      dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+      break;
+    case TopicKind::kMetrics:
+      dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
+      dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+      break;
+  }
+  return q;
+}
+
+Qos partition_qos(const std::string& partition) {
+  auto q = new_qos();
+  if (!partition.empty()) dds_qset_partition1(q.get(), partition.c_str());
+  return q;
+}
+
+}  // namespace
+
+dds_return_t check(dds_return_t rc, const char* what) {
+  if (rc < 0) throw DdsError(std::string(what) + ": " + dds_strretcode(rc));
+  return rc;
+}
+
+Entity make_participant(dds_domainid_t domain, double lease_s) {
+  auto q = new_qos();
+  dds_qset_liveliness(q.get(), DDS_LIVELINESS_AUTOMATIC,
+                      static_cast<dds_duration_t>(std::llround(lease_s * 1e9)));
+  return Entity(dds_create_participant(domain, q.get(), nullptr), "dds_create_participant");
+}
+
+Entity make_topic(dds_entity_t pp, TopicKind kind) {
+  auto q = topic_qos(kind);
+  return Entity(dds_create_topic(pp, descriptor(kind), topic_name(kind), q.get(), nullptr),
+                "dds_create_topic");
+}
+
+Entity make_reader(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const std::string& partition) {
+  auto pq = partition_qos(partition);
+  const dds_entity_t sub = check(dds_create_subscriber(pp, pq.get(), nullptr), "dds_create_subscriber");
+  auto q = topic_qos(kind);
+  // The reader belongs to the subscriber, which belongs to the participant: one owner suffices.
+  return Entity(dds_create_reader(sub, topic, q.get(), nullptr), "dds_create_reader");
+}
+
+Entity make_writer(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const std::string& partition) {
+  auto pq = partition_qos(partition);
+  const dds_entity_t pub = check(dds_create_publisher(pp, pq.get(), nullptr), "dds_create_publisher");
+  auto q = topic_qos(kind);
+  return Entity(dds_create_writer(pub, topic, q.get(), nullptr), "dds_create_writer");
+}
+
+std::string robot_partition(int id) { return "r" + std::to_string(id); }
+
+uint32_t matched_readers(dds_entity_t writer) {
+  dds_publication_matched_status_t st;
+  check(dds_get_publication_matched_status(writer, &st), "dds_get_publication_matched_status");
+  return st.current_count;
+}
+
+}  // namespace swarm::wire

@@ -1,0 +1,5 @@
+add_subdirectory(core)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+  add_executable(monitor main.cpp dds/monitor_node.cpp)
+  target_link_libraries(monitor PRIVATE swarm_monitor_core swarm_dds swarm_scenario CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json swarm_warnings)
+endif()

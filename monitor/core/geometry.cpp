@@ -1,0 +1,432 @@
+// Pure geometry and graph measures of a swarm (SPEC.md section 4).
+#include "monitor/core/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
+
+// GCC 12 reports false-positive -Wmaybe-uninitialized inside these Boost 1.74
+// headers (boost::optional in adj_list_edge_iterator, min_degree_vertex) once
+// they are inlined; the warnings are attributed to the header lines, so
+// silencing them around the includes does not hide anything in this file.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+#include <boost/graph/edge_connectivity.hpp>
+#include <boost/property_map/property_map.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+namespace swarm::monitor {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// ---------------------------------------------------------------------------
+// Boost adaptors
+
+using UndirectedGraph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
+
+UndirectedGraph to_boost(const CommGraph& g) {
+  UndirectedGraph bg(static_cast<std::size_t>(g.size()));
+  for (int v = 0; v < g.size(); ++v) {
+    for (int w : g.neighbours(v)) {
+      if (v < w) {
+        boost::add_edge(static_cast<std::size_t>(v), static_cast<std::size_t>(w), bg);
+      }
+    }
+  }
+  return bg;
+}
+
+bool is_connected(const CommGraph& g) {
+  return connected_components(g).count == 1;
+}
+
+// Split-vertex flow network for local vertex connectivity: vertex v becomes
+// v_in = 2v and v_out = 2v+1 joined by an arc of capacity 1; an undirected
+// edge {u,w} becomes u_out -> w_in and w_out -> u_in of capacity n (effectively
+// unbounded). Every arc has an explicit reverse arc of capacity 0.
+using FlowTraits = boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
+using FlowEdge = FlowTraits::edge_descriptor;
+
+struct FlowArc {
+  long capacity = 0;
+  long residual = 0;
+  FlowEdge reverse;
+};
+
+using FlowGraph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property, FlowArc>;
+
+class SplitNetwork {
+ public:
+  explicit SplitNetwork(const CommGraph& g)
+      : net_(2 * static_cast<std::size_t>(g.size())),
+        predecessor_(num_vertices(net_)),
+        colour_(num_vertices(net_)),
+        distance_(num_vertices(net_)) {
+    const long big = static_cast<long>(g.size());
+    for (int v = 0; v < g.size(); ++v) {
+      add_arc(in(v), out(v), 1);
+      for (int w : g.neighbours(v)) add_arc(out(v), in(w), big);
+    }
+  }
+
+  /// Maximum number of internally vertex-disjoint s-t paths (s, t non-adjacent).
+  int local_connectivity(int s, int t) {
+    const auto index = get(boost::vertex_index, net_);
+    const long flow = boost::boykov_kolmogorov_max_flow(
+        net_, get(&FlowArc::capacity, net_), get(&FlowArc::residual, net_),
+        get(&FlowArc::reverse, net_),
+        boost::make_iterator_property_map(predecessor_.begin(), index),
+        boost::make_iterator_property_map(colour_.begin(), index),
+        boost::make_iterator_property_map(distance_.begin(), index), index, out(s), in(t));
+    return static_cast<int>(flow);
+  }
+
+ private:
+  static std::size_t in(int v) { return 2 * static_cast<std::size_t>(v); }
+  static std::size_t out(int v) { return 2 * static_cast<std::size_t>(v) + 1; }
+
+  void add_arc(std::size_t from, std::size_t to, long capacity) {
+    const FlowEdge forward = boost::add_edge(from, to, net_).first;
+    const FlowEdge backward = boost::add_edge(to, from, net_).first;
+    net_[forward].capacity = capacity;
+    net_[backward].capacity = 0;
+    net_[forward].reverse = backward;
+    net_[backward].reverse = forward;
+  }
+
+  FlowGraph net_;
+  std::vector<FlowEdge> predecessor_;
+  std::vector<boost::default_color_type> colour_;
+  std::vector<std::size_t> distance_;
+};
+
+// ---------------------------------------------------------------------------
+// Union area helpers
+
+/// Adds the Green's-theorem term 0.5 * \oint (x dy - y dx) of the arc [t1,t2]
+/// of the circle (c, r).
+double arc_term(const Point& c, double r, double t1, double t2) {
+  return 0.5 * (r * r * (t2 - t1) + c.x() * r * (std::sin(t2) - std::sin(t1)) -
+                c.y() * r * (std::cos(t2) - std::cos(t1)));
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// CommGraph
+
+CommGraph::CommGraph(std::span<const Point> points, double range)
+    : adjacency_(points.size()) {
+  const double range_sq = range * range;
+  const int n = static_cast<int>(points.size());
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      if ((points[a] - points[b]).squaredNorm() <= range_sq) {
+        adjacency_[a].push_back(b);
+        adjacency_[b].push_back(a);
+      }
+    }
+  }
+  // Neighbour lists are built in ascending order already.
+}
+
+CommGraph::CommGraph(int n, const std::vector<std::pair<int, int>>& edges)
+    : adjacency_(static_cast<std::size_t>(std::max(n, 0))) {
+  for (const auto& [a, b] : edges) {
+    if (a < 0 || b < 0 || a >= n || b >= n) {
+      throw std::invalid_argument("CommGraph: edge endpoint out of range");
+    }
+    if (a == b) continue;  // self-loops carry no connectivity information
+    adjacency_[a].push_back(b);
+    adjacency_[b].push_back(a);
+  }
+  for (auto& list : adjacency_) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+}
+
+int CommGraph::edge_count() const {
+  std::size_t sum = 0;
+  for (const auto& list : adjacency_) sum += list.size();
+  return static_cast<int>(sum / 2);
+}
+
+bool CommGraph::adjacent(int a, int b) const {
+  if (a < 0 || b < 0 || a >= size() || b >= size()) return false;
+  const auto& list = adjacency_[a];
+  return std::binary_search(list.begin(), list.end(), b);
+}
+
+// ---------------------------------------------------------------------------
+// Connectivity
+
+Components connected_components(const CommGraph& g) {
+  const int n = g.size();
+  Components result;
+  result.label.assign(static_cast<std::size_t>(n), -1);
+  std::vector<int> sizes;
+  std::vector<int> stack;
+  for (int start = 0; start < n; ++start) {
+    if (result.label[start] >= 0) continue;
+    const int label = result.count++;
+    int size = 0;
+    result.label[start] = label;
+    stack.push_back(start);
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      ++size;
+      for (int w : g.neighbours(v)) {
+        if (result.label[w] < 0) {
+          result.label[w] = label;
+          stack.push_back(w);
+        }
+      }
+    }
+    sizes.push_back(size);
+  }
+  if (result.count > 0) {
+    // max_element returns the first maximum, i.e. the lowest label on ties.
+    const int best = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+    result.largest.reserve(static_cast<std::size_t>(sizes[best]));
+    for (int v = 0; v < n; ++v) {
+      if (result.label[v] == best) result.largest.push_back(v);
+    }
+  }
+  return result;
+}
+
+int edge_connectivity(const CommGraph& g) {
+  if (g.size() < 2 || !is_connected(g)) return 0;
+  UndirectedGraph bg = to_boost(g);
+  std::vector<boost::graph_traits<UndirectedGraph>::edge_descriptor> cut;
+  const auto lambda = boost::edge_connectivity(bg, std::back_inserter(cut));
+  return static_cast<int>(lambda);
+}
+
+int vertex_connectivity(const CommGraph& g) {
+  const int n = g.size();
+  if (n < 2 || !is_connected(g)) return 0;
+  int best = n - 1;  // value for the complete graph
+  for (int v = 0; v < n; ++v) best = std::min(best, g.degree(v));  // kappa <= delta
+  if (g.edge_count() == n * (n - 1) / 2) return n - 1;
+
+  // Even's algorithm: some vertex among the first best+1 lies outside a minimum
+  // separator; the first such vertex is separated from a later vertex.
+  // The argument holds for any vertex order; taking high-degree vertices first
+  // leaves fewer non-adjacent pairs to evaluate.
+  std::vector<int> order(static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v) order[v] = v;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return g.degree(a) > g.degree(b); });
+  SplitNetwork network(g);
+  for (int i = 0; i <= best && i < n; ++i) {
+    const int s = order[i];
+    for (int j = i + 1; j < n; ++j) {
+      const int t = order[j];
+      if (g.adjacent(s, t)) continue;
+      best = std::min(best, network.local_connectivity(s, t));
+      if (best == 1) return 1;  // connected, so cannot go lower
+    }
+  }
+  return best;
+}
+
+// ---------------------------------------------------------------------------
+// Areas
+
+double union_area(std::span<const Point> centres, double radius) {
+  const std::size_t n = centres.size();
+  if (n == 0 || !(radius > 0.0)) return 0.0;
+
+  // Work relative to the mean to keep the c*r*(sin - sin) terms well
+  // conditioned (the area is translation invariant).
+  Point origin = Point::Zero();
+  for (const Point& c : centres) origin += c;
+  origin /= static_cast<double>(n);
+  std::vector<Point> c(n);
+  for (std::size_t i = 0; i < n; ++i) c[i] = centres[i] - origin;
+
+  // Skip exact duplicates (keep the first occurrence).
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::tie(c[a].x(), c[a].y(), a) < std::tie(c[b].x(), c[b].y(), b);
+  });
+  std::vector<Point> unique;
+  unique.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point& p = c[order[k]];
+    if (!unique.empty() && unique.back() == p) continue;
+    unique.push_back(p);
+  }
+
+  const double r = radius;
+  const double diameter = 2.0 * r;
+  const double diameter_sq = diameter * diameter;
+  double area = 0.0;
+  std::vector<std::pair<double, double>> covered;
+  for (std::size_t i = 0; i < unique.size(); ++i) {
+    const Point& ci = unique[i];
+    covered.clear();
+    for (std::size_t j = 0; j < unique.size(); ++j) {
+      if (j == i) continue;
+      const Point delta = unique[j] - ci;
+      const double d_sq = delta.squaredNorm();
+      // Externally tangent or disjoint: at most one shared point, measure zero.
+      if (d_sq >= diameter_sq) continue;
+      const double d = std::sqrt(d_sq);
+      const double half = std::acos(std::clamp(d / diameter, 0.0, 1.0));
+      if (!(half > 0.0)) continue;
+      const double phi = std::atan2(delta.y(), delta.x());  // (-pi, pi]
+      double lo = phi - half;                               // width 2*half <= pi
+      double hi = phi + half;
+      if (lo < 0.0) {
+        lo += kTwoPi;
+        hi += kTwoPi;
+      }
+      if (hi > kTwoPi) {
+        covered.emplace_back(lo, kTwoPi);
+        covered.emplace_back(0.0, hi - kTwoPi);
+      } else {
+        covered.emplace_back(lo, hi);
+      }
+    }
+    std::sort(covered.begin(), covered.end());
+    double cursor = 0.0;
+    for (const auto& [lo, hi] : covered) {
+      if (lo > cursor) area += arc_term(ci, r, cursor, lo);
+      cursor = std::max(cursor, hi);
+      if (cursor >= kTwoPi) break;
+    }
+    if (cursor < kTwoPi) area += arc_term(ci, r, cursor, kTwoPi);
+  }
+  return area;
+}
+
+double area_upper_contribution(int k, double range) {
+  if (k <= 0) return kPi * range * range;
+  const int n = k + 1;
+  const double longest_chord_factor =
+      2.0 * std::sin(kPi * static_cast<double>(n / 2) / static_cast<double>(n));
+  const double rho = range / longest_chord_factor;
+  std::vector<Point> points;
+  points.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double t = kTwoPi * static_cast<double>(i) / static_cast<double>(n);
+    points.emplace_back(rho * std::cos(t), rho * std::sin(t));
+  }
+  return union_area(points, range) / static_cast<double>(n);
+}
+
+// Numeric stand-in for the growth rule of thesis appendix B: k+1 points on a
+// triangular lattice (basis s*(1,0), s*(1/2, sqrt(3)/2)) grown compactly. Start
+// at the lattice origin; repeatedly add the free lattice point nearest to the
+// centroid of the points chosen so far. Distances are compared exactly in
+// integer lattice arithmetic; ties are broken by the smallest angle of the
+// point around the centroid in [0, 2*pi), then the smallest distance from the
+// origin, then the lattice coordinates.
+double area_lower_contribution(int k, double range, double spacing) {
+  if (k <= 0) return kPi * range * range;
+  const int n = k + 1;
+  // A window of lattice coordinates |a|,|b| <= m is wide enough: the grown
+  // cluster has a radius of about 0.53*s*sqrt(n), the window's inscribed disc
+  // 0.87*s*m.
+  const int m = 2 * static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n)))) + 4;
+  const int side = 2 * m + 1;
+  std::vector<char> taken(static_cast<std::size_t>(side * side), 0);
+  auto cell = [&](int a, int b) { return static_cast<std::size_t>((a + m) * side + (b + m)); };
+
+  const double half_sqrt3 = std::sqrt(3.0) / 2.0;
+  std::vector<Point> points;
+  points.reserve(static_cast<std::size_t>(n));
+  std::int64_t sum_a = 0;
+  std::int64_t sum_b = 0;
+  auto choose = [&](int a, int b) {
+    taken[cell(a, b)] = 1;
+    sum_a += a;
+    sum_b += b;
+    points.emplace_back(spacing * (a + 0.5 * b), spacing * half_sqrt3 * b);
+  };
+  choose(0, 0);
+
+  while (static_cast<int>(points.size()) < n) {
+    const auto count = static_cast<std::int64_t>(points.size());
+    // Key of a candidate; smaller is better.
+    struct Key {
+      std::int64_t dist_sq;  // count^2 * |p - centroid|^2 / s^2 (exact)
+      double angle;
+      std::int64_t origin_sq;
+      int a;
+      int b;
+    };
+    bool have = false;
+    Key best{};
+    for (int a = -m; a <= m; ++a) {
+      for (int b = -m; b <= m; ++b) {
+        if (taken[cell(a, b)]) continue;
+        const std::int64_t da = count * a - sum_a;
+        const std::int64_t db = count * b - sum_b;
+        const std::int64_t dist_sq = da * da + da * db + db * db;
+        if (have && dist_sq > best.dist_sq) continue;
+        double angle = std::atan2(half_sqrt3 * static_cast<double>(db),
+                                  static_cast<double>(da) + 0.5 * static_cast<double>(db));
+        if (angle < 0.0) angle += kTwoPi;
+        const std::int64_t origin_sq = std::int64_t{a} * a + std::int64_t{a} * b + std::int64_t{b} * b;
+        const Key key{dist_sq, angle, origin_sq, a, b};
+        if (!have || std::tie(key.dist_sq, key.angle, key.origin_sq, key.a, key.b) <
+                         std::tie(best.dist_sq, best.angle, best.origin_sq, best.a, best.b)) {
+          best = key;
+          have = true;
+        }
+      }
+    }
+    choose(best.a, best.b);
+  }
+  return union_area(points, range) / static_cast<double>(n);
+}
+
+// ---------------------------------------------------------------------------
+// Shape
+
+Point centroid(std::span<const Point> points) {
+  if (points.empty()) return Point::Zero();
+  Point sum = Point::Zero();
+  for (const Point& p : points) sum += p;
+  return sum / static_cast<double>(points.size());
+}
+
+double axial_ratio(std::span<const Point> points) {
+  const Point c = centroid(points);
+  double to_horizontal = 0.0;  // sum of (y - cy)^2
+  double to_vertical = 0.0;    // sum of (x - cx)^2
+  for (const Point& p : points) {
+    const double dx = p.x() - c.x();
+    const double dy = p.y() - c.y();
+    to_horizontal += dy * dy;
+    to_vertical += dx * dx;
+  }
+  if (to_vertical == 0.0) {
+    return to_horizontal == 0.0 ? 1.0 : std::numeric_limits<double>::infinity();
+  }
+  return to_horizontal / to_vertical;
+}
+
+}  // namespace swarm::monitor

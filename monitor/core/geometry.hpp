@@ -1,0 +1,76 @@
+// Pure geometry and graph measures of a swarm (SPEC.md section 4). No DDS.
+// Positions are in units; the communication graph has an edge between two
+// robots whose centres are within `range` (inclusive).
+#pragma once
+
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+namespace swarm::monitor {
+
+using Point = Eigen::Vector2d;
+
+/// Undirected communication graph over points; vertex i is points[i].
+class CommGraph {
+ public:
+  CommGraph(std::span<const Point> points, double range);
+  /// Builds from an explicit edge list (for tests); vertices 0..n-1.
+  CommGraph(int n, const std::vector<std::pair<int, int>>& edges);
+
+  int size() const { return static_cast<int>(adjacency_.size()); }
+  const std::vector<int>& neighbours(int v) const { return adjacency_[v]; }
+  int degree(int v) const { return static_cast<int>(adjacency_[v].size()); }
+  int edge_count() const;
+  bool adjacent(int a, int b) const;
+
+ private:
+  std::vector<std::vector<int>> adjacency_;  // sorted neighbour lists
+};
+
+struct Components {
+  std::vector<int> label;     ///< component label per vertex, 0..count-1
+  int count = 0;              ///< number of components (0 for an empty graph)
+  std::vector<int> largest;   ///< vertices of the largest component, ascending (ties: lowest label)
+};
+
+Components connected_components(const CommGraph& g);
+
+/// Minimum number of edges whose removal disconnects g. 0 if g is disconnected
+/// or has fewer than 2 vertices.
+int edge_connectivity(const CommGraph& g);
+
+/// Minimum number of vertices whose removal disconnects g (K_n: n-1).
+/// 0 if g is disconnected or has fewer than 2 vertices.
+/// Even's algorithm over Boost max flows on the split-vertex network; about
+/// 35 ms for 100 robots (R = 40 in a disc of radius 80) in a Release build.
+int vertex_connectivity(const CommGraph& g);
+
+/// Exact area of the union of discs of equal radius around `centres` (Green's
+/// theorem over the uncovered boundary arcs; exact duplicates count once;
+/// O(n^2 log n)). 0 for no centres or a non-positive radius.
+double union_area(std::span<const Point> centres, double radius);
+
+/// Upper-bound contribution a(k) of a robot with degree k (thesis appendix A):
+/// union area of k+1 discs of radius R whose centres lie evenly on the largest
+/// circle that keeps them all within R of each other, divided by k+1.
+double area_upper_contribution(int k, double range);
+
+/// Lower-bound contribution l(k) (thesis appendix B): union area of k+1 discs of
+/// radius R centred on a triangular grid of spacing `spacing` (the avoidance
+/// range), grown as compactly as possible, divided by k+1.
+/// Numeric stand-in for the appendix B growth rule: starting from one lattice
+/// point, the free lattice point nearest to the centroid of the points chosen
+/// so far is added (exact integer distances; ties: smallest angle around the
+/// centroid, then nearest the start point). Note l(k) <= a(k) only while the
+/// a(k) ring respects the spacing well enough (R = 40, spacing 8: k <= 27).
+double area_lower_contribution(int k, double range, double spacing);
+
+Point centroid(std::span<const Point> points);
+
+/// Sum of squared distances to the horizontal line through the centroid over the
+/// sum to the vertical line (> 1: elongated north-south). 1 when both are 0;
+/// +infinity when only the sum to the vertical line is 0 (points on a vertical line).
+double axial_ratio(std::span<const Point> points);
+
+}  // namespace swarm::monitor

@@ -1,0 +1,21 @@
+// The monitor's DDS edge: snapshots in, metrics out, the run folder written.
+#pragma once
+
+#include <atomic>
+#include <string>
+
+#include "scenario/scenario.hpp"
+
+namespace swarm::monitor {
+
+struct MonitorOptions {
+  std::string run_dir;
+  int domain = 0;
+  double lease_s = 1.0;
+  double world_timeout_s = 180.0;  ///< give up when no world appears for this long
+};
+
+/// Records one run until the world's final snapshot or `stop`. Returns the exit code.
+int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const std::atomic<bool>& stop);
+
+}  // namespace swarm::monitor

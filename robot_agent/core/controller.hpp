@@ -1,0 +1,154 @@
+// The robot's controller (SPEC.md 2.1, 2.2): a pure function of its observation
+// and its memory. It knows no DDS, no clock and no position; the same code runs
+// in the agent process and in unit tests.
+//
+// Time contract: the controller is called with the step number of each
+// observation. Its output holds unchanged until `Decision::hold_until` unless a
+// sensor named in `wake_mask` changes. Waking it at every step, or only at
+// those events, gives exactly the same behaviour: every internal transition is
+// scheduled at a step the controller announces in advance.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <random>
+#include <set>
+#include <vector>
+
+#include "scenario/scenario.hpp"
+
+namespace swarm::agent {
+
+enum class MotionKind : std::uint8_t { kForward = 0, kTurn = 1, kReverse = 2, kStop = 3 };
+
+/// What the robot is doing, for the record.
+enum class State : std::uint8_t {
+  kForward = 0,  ///< communication layer: going straight
+  kBack = 1,     ///< communication layer: U-turn
+  kRandom = 2,   ///< communication layer: turning to a random heading
+  kSpin = 3,     ///< avoidance: spinning away from a one-sided reading
+  kReverse = 4,  ///< avoidance: backing off (both front sensors)
+  kEscape = 5,   ///< avoidance: spinning to a random heading after reversing
+  kStop = 6,     ///< avoidance: all three sensors on
+};
+const char* to_string(State s);
+
+/// One radio message as heard (the sender's id, its round, flags, and the
+/// neighbour list of its last completed round).
+struct Message {
+  int sender = -1;
+  int round = 0;
+  std::uint32_t flags = 0;
+  std::vector<int> neighbours;
+  bool operator==(const Message&) const = default;
+};
+
+struct Observation {
+  std::int64_t step = 0;
+  bool ir_left = false;   ///< front-left sensor
+  bool ir_right = false;  ///< front-right sensor
+  bool ir_back = false;
+  bool lit = false;       ///< light sensor
+  std::vector<Message> heard;  ///< messages received since the previous call, in arrival order
+};
+
+/// Wheel speeds in units per step (differential drive, wheelbase 2 x body radius).
+struct Wheels {
+  double left = 0.0;
+  double right = 0.0;
+  MotionKind kind = MotionKind::kStop;
+  bool operator==(const Wheels&) const = default;
+};
+
+inline constexpr std::uint8_t kWakeIrLeft = 1u << 0;
+inline constexpr std::uint8_t kWakeIrRight = 1u << 1;
+inline constexpr std::uint8_t kWakeIrBack = 1u << 2;
+inline constexpr std::uint8_t kWakeLight = 1u << 3;
+
+struct Decision {
+  Wheels wheels;
+  std::int64_t hold_until = 0;  ///< the next step at which the controller must be called (> step)
+  std::uint8_t wake_mask = 0;   ///< sensors whose change must wake the controller earlier
+  std::optional<Message> broadcast;
+};
+
+struct Status {
+  State state = State::kForward;
+  int degree = 0;  ///< neighbours heard in the last completed round
+  bool red = false;
+  int group = 0;
+  bool insider = false;
+  bool outsider = false;
+};
+
+/// Parameters of one robot's controller, taken from the scenario.
+struct ControllerParams {
+  scenario::Algorithm algorithm = scenario::Algorithm::kBeta;
+  int alpha = 6;
+  int beta = 2;
+  int cadence = 100;
+  double speed = 0.01;            ///< units per step
+  double turn_rate_rad = 0.0174532925199432957;  ///< radians per step
+  int reverse_steps = 50;
+  double wheelbase = 4.0;         ///< units (2 x body radius)
+  scenario::ClockPerturbation clock;
+
+  static ControllerParams from(const scenario::Scenario& s);
+};
+
+/// The decision of the communication layer at the end of a round (pure; exposed for tests).
+enum class Reaction { kNone, kBack, kRandom };
+
+/// Applies the algorithm's rule. `current` is this round's Nlist (sender -> its message),
+/// `old_ids` the previous round's neighbour ids, `last_k` the previous degree.
+Reaction react(const ControllerParams& p, const std::map<int, Message>& current,
+               const std::set<int>& old_ids, int last_k);
+
+class Controller {
+ public:
+  Controller(int id, ControllerParams params, std::uint64_t seed);
+
+  /// One call per observation; steps must not decrease.
+  Decision step(const Observation& obs);
+
+  Status status() const;
+  int id() const { return id_; }
+
+ private:
+  enum class Sequence { kNone, kReverse, kEscape };
+
+  void start_turn(std::int64_t now, double angle_rad);
+  int steps_for(double angle_rad) const;
+  Wheels wheels_for(MotionKind kind, int dir) const;
+
+  int id_;
+  ControllerParams p_;
+  std::mt19937_64 rng_;
+  bool started_ = false;
+  std::int64_t last_step_ = 0;
+
+  // Round bookkeeping.
+  std::int64_t next_round_end_ = 0;
+  int round_ = 0;
+  std::map<int, Message> nlist_;  // this round's messages, by sender
+  std::set<int> old_ids_;
+  int k_ = 0;
+  int last_k_ = 0;
+
+  // Communication-layer manoeuvre (BACK or RANDOM): a turn of `turn_left_` steps
+  // counted from `turn_mark_` while running; paused while avoidance acts.
+  State comm_state_ = State::kForward;
+  int turn_dir_ = 1;
+  std::int64_t turn_left_ = 0;
+  std::int64_t turn_mark_ = 0;
+  bool turn_running_ = false;
+
+  // Avoidance layer.
+  Sequence seq_ = Sequence::kNone;
+  std::int64_t seq_end_ = 0;
+  int seq_dir_ = 1;
+  State avoid_state_ = State::kForward;  // kForward: inactive
+};
+
+}  // namespace swarm::agent

@@ -1,0 +1,175 @@
+#include "robot_agent/dds/agent_node.hpp"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "dds/dds.hpp"
+#include "robot_agent/core/controller.hpp"
+
+namespace swarm::agent {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using wire::Entity;
+using wire::TopicKind;
+
+Observation observation_from(const swarm_wire_SensorFrame& f) {
+  Observation o;
+  o.step = f.step;
+  o.ir_left = f.ir_left;
+  o.ir_right = f.ir_right;
+  o.ir_back = f.ir_back;
+  o.lit = f.lit;
+  for (uint32_t k = 0; k < f.deliveries._length; ++k) {
+    const auto& p = f.deliveries._buffer[k].payload;
+    Message m;
+    m.sender = p.sender;
+    m.round = p.round;
+    m.flags = p.flags;
+    m.neighbours = wire::copy_sequence<int>(p.neighbours);
+    o.heard.push_back(std::move(m));
+  }
+  return o;
+}
+
+void write_command(dds_entity_t writer, int id, std::int64_t step, const Decision& d, const Status& st) {
+  swarm_wire_MotionCommand m{};
+  m.robot = id;
+  m.step = step;
+  m.hold_until = d.hold_until;
+  m.left_speed = static_cast<float>(d.wheels.left);
+  m.right_speed = static_cast<float>(d.wheels.right);
+  m.motion = static_cast<uint8_t>(d.wheels.kind);
+  m.wake_mask = d.wake_mask;
+  m.state = static_cast<uint8_t>(st.state);
+  m.red = st.red;
+  m.group = st.group;
+  m.degree = static_cast<int16_t>(st.degree);
+  m.insider = st.insider;
+  m.outsider = st.outsider;
+  std::vector<int32_t> ids;
+  if (d.broadcast) {
+    m.has_broadcast = true;
+    m.broadcast.sender = d.broadcast->sender;
+    m.broadcast.round = d.broadcast->round;
+    m.broadcast.flags = d.broadcast->flags;
+    ids.assign(d.broadcast->neighbours.begin(), d.broadcast->neighbours.end());
+  }
+  wire::borrow(m.broadcast.neighbours, ids);
+  wire::write(writer, m);
+}
+
+}  // namespace
+
+int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::atomic<bool>& stop) {
+  Controller controller(opt.id, ControllerParams::from(s),
+                        scenario::derive_seed(s.seed, scenario::kController, static_cast<std::uint64_t>(opt.id)));
+
+  Entity pp = wire::make_participant(opt.domain, opt.lease_s);
+  Entity t_cmd = wire::make_topic(pp.get(), TopicKind::kCommand);
+  Entity t_frame = wire::make_topic(pp.get(), TopicKind::kFrame);
+  Entity t_hello = wire::make_topic(pp.get(), TopicKind::kHello);
+  Entity frames = wire::make_reader(pp.get(), t_frame.get(), TopicKind::kFrame, wire::robot_partition(opt.id));
+  Entity commands = wire::make_writer(pp.get(), t_cmd.get(), TopicKind::kCommand, "");
+  Entity hello = wire::make_writer(pp.get(), t_hello.get(), TopicKind::kHello, "");
+
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  swarm_wire_AgentHello h{};
+  h.robot = opt.id;
+  h.pid = static_cast<int32_t>(getpid());
+  h.host = host;
+  wire::write(hello.get(), h);
+
+  Entity waitset(dds_create_waitset(pp.get()), "dds_create_waitset");
+  const dds_entity_t cond = wire::check(dds_create_readcondition(frames.get(), DDS_ANY_STATE), "readcondition");
+  wire::check(dds_waitset_attach(waitset.get(), cond, 0), "dds_waitset_attach");
+
+  const bool lockstep = s.mode == scenario::Mode::kLockstep;
+  const double period_s = s.step_ms / 1000.0 / s.time_scale;
+  bool world_seen = false;
+  bool done = false;
+
+  // Realtime: the agent's own clock, anchored at each frame; it decides at its
+  // own hold_until or when a watched sensor changes.
+  Observation latest;
+  std::vector<Message> heard;
+  std::int64_t anchor_step = 0;
+  Clock::time_point anchor_time = Clock::now();
+  std::int64_t last_step = -1;
+  Decision decision;
+  decision.hold_until = 0;
+  bool have_anchor = false;
+  auto local_step = [&](Clock::time_point t) {
+    return anchor_step + static_cast<std::int64_t>(std::floor(std::chrono::duration<double>(t - anchor_time).count() / period_s));
+  };
+  auto decide = [&](std::int64_t step) {
+    Observation o = latest;
+    o.step = std::max(step, last_step + 1);
+    o.heard.swap(heard);
+    heard.clear();
+    decision = controller.step(o);
+    last_step = o.step;
+    write_command(commands.get(), opt.id, o.step, decision, controller.status());
+  };
+
+  while (!stop && !done) {
+    dds_duration_t timeout = DDS_SECS(1);
+    if (!lockstep && have_anchor) {
+      const auto due = anchor_time + std::chrono::duration_cast<Clock::duration>(
+                                         std::chrono::duration<double>(static_cast<double>(decision.hold_until - anchor_step) * period_s));
+      const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(due - Clock::now()).count();
+      timeout = std::max<dds_duration_t>(0, std::min<dds_duration_t>(left, DDS_SECS(1)));
+    }
+    dds_attach_t xs[1];
+    wire::check(dds_waitset_wait(waitset.get(), xs, 1, timeout), "dds_waitset_wait");
+    wire::take_each<swarm_wire_SensorFrame>(frames.get(), 16, [&](const swarm_wire_SensorFrame& f, const dds_sample_info_t& info) {
+      if (!info.valid_data || done) return;
+      world_seen = true;
+      if (f.robot != opt.id) return;  // not ours: partitions should make this impossible
+      if (f.stop) {
+        done = true;
+        return;
+      }
+      Observation o = observation_from(f);
+      if (lockstep) {
+        if (!f.answer) return;
+        decision = controller.step(o);
+        last_step = o.step;
+        write_command(commands.get(), opt.id, o.step, decision, controller.status());
+        return;
+      }
+      const bool changed = !have_anchor ||
+                           ((decision.wake_mask & kWakeIrLeft) && o.ir_left != latest.ir_left) ||
+                           ((decision.wake_mask & kWakeIrRight) && o.ir_right != latest.ir_right) ||
+                           ((decision.wake_mask & kWakeIrBack) && o.ir_back != latest.ir_back) ||
+                           ((decision.wake_mask & kWakeLight) && o.lit != latest.lit);
+      anchor_step = f.step;
+      anchor_time = Clock::now();
+      have_anchor = true;
+      for (auto& m : o.heard) heard.push_back(std::move(m));
+      o.heard.clear();
+      latest = std::move(o);
+      if (changed) decide(f.step);
+    });
+    if (!lockstep && have_anchor && !done) {
+      const auto now_step = local_step(Clock::now());
+      if (now_step >= decision.hold_until) decide(now_step);
+    }
+    if (world_seen && !done) {
+      dds_subscription_matched_status_t st;
+      wire::check(dds_get_subscription_matched_status(frames.get(), &st), "matched status");
+      if (st.current_count == 0) {
+        spdlog::warn("robot_agent {}: the world is gone; stopping", opt.id);
+        return 1;
+      }
+    }
+  }
+  return 0;
+}
+
+}  // namespace swarm::agent

@@ -1,0 +1,40 @@
+// robot_agent: one robot. Sees only its own sensors and the radio, over DDS.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+
+#include "robot_agent/dds/agent_node.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"swarm robot agent"};
+  std::string scenario_path;
+  swarm::agent::AgentOptions opt;
+  app.add_option("--scenario", scenario_path, "resolved scenario file")->required();
+  app.add_option("--id", opt.id, "robot id")->required();
+  app.add_option("--domain", opt.domain, "DDS domain id");
+  app.add_option("--lease", opt.lease_s, "participant lease, seconds");
+  CLI11_PARSE(app, argc, argv);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    const auto s = swarm::scenario::load(scenario_path, {});
+    if (opt.id < 0 || opt.id >= s.robots) {
+      spdlog::error("robot_agent: --id {} is outside the run's robots 0..{}", opt.id, s.robots - 1);
+      return 2;
+    }
+    return swarm::agent::run_agent(s, opt, g_stop);
+  } catch (const swarm::scenario::ScenarioError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("robot_agent {}: {}", opt.id, e.what());
+    return 1;
+  }
+}

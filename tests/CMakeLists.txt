@@ -1,0 +1,10 @@
+include(GoogleTest)
+# Each area has its own folder of unit tests.
+foreach(area monitor world agent scenario)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}/CMakeLists.txt)
+    add_subdirectory(unit/${area})
+  endif()
+endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
+  add_subdirectory(integration)
+endif()

@@ -1,0 +1,163 @@
+// The world's rules, free of DDS: time, bodies, sensors, the radio medium and
+// who must be woken when. The DDS edge (world_server/dds) only moves these
+// values on and off the wire.
+//
+// One step: at step s the world has sensor readings for s; the agents due at s
+// answer with commands (applied in robot id order, broadcasts delivered to the
+// in-range robots as they stand at s, readable from s + 1); then advance() moves
+// the bodies to s + 1 and reads the sensors again.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.hpp"
+#include "world_server/core/medium.hpp"
+#include "world_server/core/physics.hpp"
+
+namespace swarm::world {
+
+enum class Motion : std::uint8_t { kForward = 0, kTurn = 1, kReverse = 2, kStop = 3 };
+
+struct Payload {
+  int sender = -1;
+  int round = 0;
+  std::uint32_t flags = 0;
+  std::vector<int> neighbours;
+};
+
+struct Delivery {
+  std::int64_t step = 0;  ///< when it was broadcast
+  Payload payload;
+};
+
+/// The robot's status as it reports it (relayed to the monitor).
+struct RobotStatus {
+  std::uint8_t state = 0;
+  bool red = false;
+  int group = 0;
+  int degree = 0;
+  bool insider = false;
+  bool outsider = false;
+};
+
+struct Command {
+  int robot = -1;
+  std::int64_t step = 0;
+  double left = 0.0;   ///< units per step
+  double right = 0.0;
+  Motion motion = Motion::kStop;
+  std::int64_t hold_until = 0;
+  std::uint8_t wake_mask = 0x7;
+  RobotStatus status;
+  std::optional<Payload> broadcast;
+};
+
+struct Frame {
+  int robot = -1;
+  std::int64_t step = 0;
+  IrReading ir;
+  bool lit = false;
+  double odometry_left = 0.0;
+  double odometry_right = 0.0;
+  std::vector<Delivery> deliveries;
+};
+
+struct Event {
+  std::int64_t step = 0;
+  std::string kind;
+  int robot = -1;
+  std::string detail;
+};
+
+struct RobotTruth {
+  int robot = 0;
+  Pose pose;
+  bool alive = true;
+  Motion motion = Motion::kStop;
+  RobotStatus status;
+  std::uint64_t steps[4] = {0, 0, 0, 0};  ///< cumulative robot-steps per Motion
+};
+
+/// Draws start poses: uniform in a disc of `radius`, no two bodies overlapping,
+/// headings uniform; redrawn until the communication graph is connected.
+/// Throws std::runtime_error when no such placement is found.
+std::vector<Pose> random_start(const scenario::Scenario& s, std::mt19937_64& rng);
+
+class World {
+ public:
+  explicit World(const scenario::Scenario& s);
+
+  std::int64_t step() const { return step_; }
+  int size() const { return static_cast<int>(robots_.size()); }
+  bool alive(int i) const { return robots_[static_cast<std::size_t>(i)].alive; }
+  int alive_count() const;
+
+  /// Robots that must be woken at the current step: their hold ended, or a
+  /// sensor they watch changed since their last frame (or all, with wake_every_step).
+  std::vector<int> due() const;
+  /// Realtime: robot i needs a frame now (a watched sensor changed, deliveries
+  /// are waiting, or `heartbeat` steps passed since its last frame).
+  bool needs_frame(int i, std::int64_t heartbeat) const;
+  /// Robots with radio deliveries waiting.
+  bool has_pending(int i) const { return !robots_[static_cast<std::size_t>(i)].pending.empty(); }
+  /// The frame for robot i at the current step; hands over its pending deliveries.
+  Frame take_frame(int i);
+
+  /// Checks a command; returns an empty string when it is well-formed, else why not.
+  std::string validate(const Command& c) const;
+  /// Applies a validated command from an alive robot at the current step.
+  void apply(const Command& c);
+
+  /// The robot's process is gone: its body stops, it is never woken again.
+  void kill(int i, const std::string& why);
+
+  /// Moves every body one step and reads the sensors for the new step.
+  void advance();
+
+  std::vector<RobotTruth> truth() const;
+  /// Events since the previous call.
+  std::vector<Event> drain_events();
+  void add_event(Event e) { events_.push_back(std::move(e)); }
+  std::uint64_t wakes() const { return wakes_; }
+  void count_wake(std::uint64_t n) { wakes_ += n; }
+
+ private:
+  struct Robot {
+    bool alive = true;
+    Command command;           // the command in force
+    std::int64_t hold_until = 0;
+    std::uint8_t wake_mask = 0x7;
+    IrReading ir;              // readings at the current step (with noise)
+    bool lit = false;
+    IrReading sent_ir;         // readings in the last frame
+    bool sent_lit = false;
+    bool ever_sent = false;
+    std::int64_t sent_step = 0;
+    double odo_left = 0.0;
+    double odo_right = 0.0;
+    std::uint64_t steps[4] = {0, 0, 0, 0};
+    std::vector<Delivery> pending;
+    std::mt19937_64 actuator_rng;
+    std::mt19937_64 sensor_rng;
+  };
+
+  void read_sensors();
+  bool sensors_changed(const Robot& r) const;
+  std::vector<Point> positions() const;
+
+  scenario::Scenario s_;
+  std::unique_ptr<Physics> physics_;
+  std::vector<Robot> robots_;
+  std::vector<Pose> poses_;   // at the current step
+  std::int64_t step_ = 0;
+  std::mt19937_64 radio_rng_;
+  std::vector<Event> events_;
+  std::uint64_t wakes_ = 0;
+};
+
+}  // namespace swarm::world

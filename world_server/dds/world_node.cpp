@@ -1,0 +1,408 @@
+#include "world_server/dds/world_node.hpp"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <thread>
+
+#include "dds/dds.hpp"
+#include "world_server/core/world.hpp"
+
+namespace swarm::world {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using wire::Entity;
+using wire::TopicKind;
+
+double epoch_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+Payload payload_from_wire(const swarm_wire_RadioPayload& p) {
+  Payload out;
+  out.sender = p.sender;
+  out.round = p.round;
+  out.flags = p.flags;
+  out.neighbours = wire::copy_sequence<int>(p.neighbours);
+  return out;
+}
+
+Command command_from_wire(const swarm_wire_MotionCommand& m) {
+  Command c;
+  c.robot = m.robot;
+  c.step = m.step;
+  c.left = m.left_speed;
+  c.right = m.right_speed;
+  c.motion = static_cast<Motion>(m.motion);
+  c.hold_until = m.hold_until;
+  c.wake_mask = m.wake_mask;
+  c.status.state = m.state;
+  c.status.red = m.red;
+  c.status.group = m.group;
+  c.status.degree = m.degree;
+  c.status.insider = m.insider;
+  c.status.outsider = m.outsider;
+  if (m.has_broadcast) c.broadcast = payload_from_wire(m.broadcast);
+  return c;
+}
+
+/// Everything the world knows about the agent processes.
+class Agents {
+ public:
+  Agents(int n, dds_entity_t hello_reader, dds_entity_t command_reader)
+      : hello_reader_(hello_reader), command_reader_(command_reader), joined_(static_cast<std::size_t>(n)) {}
+
+  struct Joined {
+    bool present = false;
+    bool gone = false;
+    long pid = 0;
+    dds_instance_handle_t participant = 0;
+  };
+
+  /// Reads hello samples: joins and deaths. Calls lost(robot) for each death.
+  template <class Lost, class Drop>
+  void poll(World& world, Lost&& lost, Drop&& drop) {
+    wire::take_each<swarm_wire_AgentHello>(hello_reader_, 64, [&](const swarm_wire_AgentHello& h, const dds_sample_info_t& info) {
+      if (info.valid_data) {
+        if (h.robot < 0 || h.robot >= static_cast<int>(joined_.size())) {
+          drop("hello from robot id " + std::to_string(h.robot) + ", not in the run");
+          return;
+        }
+        auto& j = joined_[static_cast<std::size_t>(h.robot)];
+        const auto pp = participant_of(hello_reader_, info.publication_handle);
+        if (j.present && j.participant != pp) {
+          drop("second agent claims robot " + std::to_string(h.robot));
+          return;
+        }
+        if (!j.present) {
+          j.present = true;
+          j.pid = h.pid;
+          j.participant = pp;
+          instance_robot_[info.instance_handle] = h.robot;
+          world.add_event(Event{world.step(), "agent_joined", h.robot,
+                                "pid=" + std::to_string(h.pid) + " host=" + std::string(h.host ? h.host : "")});
+          ++present_;
+        }
+      } else if (info.instance_state != DDS_IST_ALIVE) {
+        auto it = instance_robot_.find(info.instance_handle);
+        if (it == instance_robot_.end()) return;
+        auto& j = joined_[static_cast<std::size_t>(it->second)];
+        if (!j.gone) {
+          j.gone = true;
+          lost(it->second);
+        }
+      }
+    });
+  }
+
+  /// True when the command's writer belongs to the process that said hello as `robot`.
+  bool owns(int robot, dds_instance_handle_t publication) {
+    if (robot < 0 || robot >= static_cast<int>(joined_.size())) return false;
+    const auto& j = joined_[static_cast<std::size_t>(robot)];
+    if (!j.present) return false;
+    auto it = command_participant_.find(publication);
+    if (it == command_participant_.end()) {
+      it = command_participant_.emplace(publication, participant_of(command_reader_, publication)).first;
+    }
+    return it->second == j.participant;
+  }
+
+  int present() const { return present_; }
+  bool gone(int robot) const { return joined_[static_cast<std::size_t>(robot)].gone; }
+
+ private:
+  static dds_instance_handle_t participant_of(dds_entity_t reader, dds_instance_handle_t publication) {
+    dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, publication);
+    if (!ep) return 0;
+    const dds_instance_handle_t h = ep->participant_instance_handle;
+    dds_builtintopic_free_endpoint(ep);
+    return h;
+  }
+
+  dds_entity_t hello_reader_;
+  dds_entity_t command_reader_;
+  std::vector<Joined> joined_;
+  std::map<dds_instance_handle_t, int> instance_robot_;
+  std::map<dds_instance_handle_t, dds_instance_handle_t> command_participant_;
+  int present_ = 0;
+};
+
+/// Owns the wire-side storage of one frame while it is written.
+void write_frame(dds_entity_t writer, const Frame& f, bool answer, bool stop) {
+  std::vector<swarm_wire_Delivery> ds(f.deliveries.size());
+  std::vector<std::vector<int32_t>> ids(f.deliveries.size());
+  for (std::size_t k = 0; k < f.deliveries.size(); ++k) {
+    const auto& d = f.deliveries[k];
+    ds[k].step = d.step;
+    ds[k].payload.sender = d.payload.sender;
+    ds[k].payload.round = d.payload.round;
+    ds[k].payload.flags = d.payload.flags;
+    ids[k].assign(d.payload.neighbours.begin(), d.payload.neighbours.end());
+    wire::borrow(ds[k].payload.neighbours, ids[k]);
+  }
+  swarm_wire_SensorFrame m{};
+  m.robot = f.robot;
+  m.step = f.step;
+  m.ir_left = f.ir.front_left;
+  m.ir_right = f.ir.front_right;
+  m.ir_back = f.ir.back;
+  m.lit = f.lit;
+  m.odometry_left = f.odometry_left;
+  m.odometry_right = f.odometry_right;
+  m.answer = answer;
+  m.stop = stop;
+  wire::borrow(m.deliveries, ds);
+  wire::write(writer, m);
+}
+
+void write_snapshot(dds_entity_t writer, const World& world, const std::vector<Event>& events, bool final,
+                    double startup_s, double wall_s, std::uint64_t dropped) {
+  const auto truth = world.truth();
+  std::vector<swarm_wire_RobotTruth> rs(truth.size());
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const auto& t = truth[i];
+    auto& r = rs[i];
+    r.robot = t.robot;
+    r.x = t.pose.position.x();
+    r.y = t.pose.position.y();
+    r.theta = t.pose.theta;
+    r.alive = t.alive;
+    r.motion = static_cast<uint8_t>(t.motion);
+    r.state = t.status.state;
+    r.red = t.status.red;
+    r.group = t.status.group;
+    r.degree = static_cast<int16_t>(t.status.degree);
+    r.insider = t.status.insider;
+    r.outsider = t.status.outsider;
+    r.steps_forward = t.steps[0];
+    r.steps_turn = t.steps[1];
+    r.steps_reverse = t.steps[2];
+    r.steps_stop = t.steps[3];
+  }
+  std::vector<swarm_wire_RunEvent> es(events.size());
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    es[k].step = events[k].step;
+    es[k].kind = const_cast<char*>(events[k].kind.c_str());
+    es[k].robot = events[k].robot;
+    es[k].detail = const_cast<char*>(events[k].detail.c_str());
+  }
+  swarm_wire_WorldSnapshot m{};
+  m.step = world.step();
+  m.final = final;
+  m.startup_s = startup_s;
+  m.wall_s = wall_s;
+  m.dropped_messages = dropped;
+  m.wakes = world.wakes();
+  wire::borrow(m.robots, rs);
+  wire::borrow(m.events, es);
+  wire::write(writer, m);
+}
+
+class Progress {
+ public:
+  explicit Progress(std::string dir) : path_(std::move(dir) + "/progress") {}
+  void maybe_write(std::int64_t step, std::int64_t steps, int alive, bool force = false) {
+    const auto now = Clock::now();
+    if (!force && now - last_ < std::chrono::milliseconds(250)) return;
+    last_ = now;
+    const std::string tmp = path_ + ".tmp";
+    {
+      std::ofstream out(tmp);
+      out << step << ' ' << steps << ' ' << alive << '\n';
+    }
+    std::rename(tmp.c_str(), path_.c_str());
+  }
+
+ private:
+  std::string path_;
+  Clock::time_point last_{};
+};
+
+}  // namespace
+
+int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::atomic<bool>& stop) {
+  World world(s);
+  const int n = world.size();
+
+  Entity pp = wire::make_participant(opt.domain, opt.lease_s);
+  Entity t_cmd = wire::make_topic(pp.get(), TopicKind::kCommand);
+  Entity t_frame = wire::make_topic(pp.get(), TopicKind::kFrame);
+  Entity t_snap = wire::make_topic(pp.get(), TopicKind::kSnapshot);
+  Entity t_hello = wire::make_topic(pp.get(), TopicKind::kHello);
+  Entity cmd_reader = wire::make_reader(pp.get(), t_cmd.get(), TopicKind::kCommand, "");
+  Entity hello_reader = wire::make_reader(pp.get(), t_hello.get(), TopicKind::kHello, "");
+  Entity snap_writer = wire::make_writer(pp.get(), t_snap.get(), TopicKind::kSnapshot, "");
+  // A partition per robot: a frame crosses the wire only to the one agent that reads it.
+  std::vector<Entity> frame_writers;
+  frame_writers.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    frame_writers.push_back(wire::make_writer(pp.get(), t_frame.get(), TopicKind::kFrame, wire::robot_partition(i)));
+  }
+
+  Entity waitset(dds_create_waitset(pp.get()), "dds_create_waitset");
+  const dds_entity_t cmd_cond = wire::check(dds_create_readcondition(cmd_reader.get(), DDS_ANY_STATE), "readcondition");
+  const dds_entity_t hello_cond = wire::check(dds_create_readcondition(hello_reader.get(), DDS_ANY_STATE), "readcondition");
+  wire::check(dds_waitset_attach(waitset.get(), cmd_cond, 0), "dds_waitset_attach");
+  wire::check(dds_waitset_attach(waitset.get(), hello_cond, 1), "dds_waitset_attach");
+  auto wait_for = [&](dds_duration_t timeout) {
+    dds_attach_t xs[2];
+    wire::check(dds_waitset_wait(waitset.get(), xs, 2, timeout), "dds_waitset_wait");
+  };
+
+  Agents agents(n, hello_reader.get(), cmd_reader.get());
+  std::uint64_t dropped = 0;
+  int drop_events = 0;
+  auto drop = [&](const std::string& why) {
+    ++dropped;
+    // The first few are worth a row each; past that the count tells the story.
+    if (drop_events < 20) {
+      world.add_event(Event{world.step(), "message_dropped", -1, why});
+      ++drop_events;
+    }
+  };
+  auto lost = [&](int robot) {
+    if (world.alive(robot)) world.kill(robot, "agent process lost");
+  };
+  Progress progress(opt.run_dir);
+
+  // --- Start-up: every agent has said hello and reads its frames; the monitor listens.
+  const auto t_start = Clock::now();
+  for (;;) {
+    agents.poll(world, lost, drop);
+    bool ready = agents.present() == n && wire::matched_readers(snap_writer.get()) > 0;
+    for (int i = 0; ready && i < n; ++i) ready = wire::matched_readers(frame_writers[static_cast<std::size_t>(i)].get()) > 0;
+    if (ready) break;
+    if (stop) return 0;
+    if (Clock::now() - t_start > std::chrono::duration<double>(opt.startup_timeout_s)) {
+      spdlog::error("world_server: start-up timed out after {} s: {} of {} agents joined, monitor {}",
+                    opt.startup_timeout_s, agents.present(), n,
+                    wire::matched_readers(snap_writer.get()) > 0 ? "present" : "absent");
+      return 3;
+    }
+    wait_for(DDS_MSECS(50));
+  }
+  const double startup_s = opt.launch_epoch_s > 0 ? epoch_now() - opt.launch_epoch_s : 0.0;
+  const auto t0 = Clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  world.add_event(Event{0, "run_started", -1, std::string("mode=") + scenario::to_string(s.mode) +
+                                                   " robots=" + std::to_string(n)});
+  spdlog::info("world_server: {} agents joined, start-up {:.2f} s", n, startup_s);
+
+  const bool lockstep = s.mode == scenario::Mode::kLockstep;
+  const double period_s = s.step_ms / 1000.0 / s.time_scale;
+  std::vector<std::optional<Command>> answered(static_cast<std::size_t>(n));
+  std::vector<char> waiting(static_cast<std::size_t>(n), 0);
+  bool interrupted = false;
+
+  auto take_commands = [&] {
+    wire::take_each<swarm_wire_MotionCommand>(cmd_reader.get(), 256, [&](const swarm_wire_MotionCommand& m, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      Command c = command_from_wire(m);
+      if (!agents.owns(c.robot, info.publication_handle)) {
+        drop("command claims robot " + std::to_string(c.robot) + " from another process or outside the run");
+        return;
+      }
+      if (auto why = world.validate(c); !why.empty()) {
+        drop("malformed command from robot " + std::to_string(c.robot) + ": " + why);
+        return;
+      }
+      if (!world.alive(c.robot)) return;
+      if (lockstep) {
+        const auto r = static_cast<std::size_t>(c.robot);
+        if (!waiting[r] || c.step != world.step() || c.hold_until <= c.step) {
+          drop("unexpected command from robot " + std::to_string(c.robot) + " for step " + std::to_string(c.step));
+          return;
+        }
+        answered[r] = std::move(c);
+        waiting[r] = 0;
+      } else {
+        world.apply(c);
+      }
+    });
+  };
+
+  const auto snapshot_due = [&](std::int64_t step) { return step % s.check_interval == 0 || step % s.sample_interval == 0; };
+  std::int64_t next_poll = 0;
+  auto tick = t0;
+  while (world.step() < s.steps) {
+    if (stop) {
+      interrupted = true;
+      break;
+    }
+    const std::int64_t step = world.step();
+    if (lockstep) {
+      const auto due = world.due();
+      if (step >= next_poll) {
+        agents.poll(world, lost, drop);
+        next_poll = step + 100;
+      }
+      std::size_t outstanding = 0;
+      for (int i : due) {
+        write_frame(frame_writers[static_cast<std::size_t>(i)].get(), world.take_frame(i), true, false);
+        waiting[static_cast<std::size_t>(i)] = 1;
+        ++outstanding;
+      }
+      world.count_wake(outstanding);
+      while (!stop) {
+        take_commands();
+        outstanding = 0;
+        for (int i : due) {
+          if (waiting[static_cast<std::size_t>(i)] && world.alive(i)) ++outstanding;
+        }
+        if (outstanding == 0) break;
+        wait_for(DDS_MSECS(100));
+        agents.poll(world, lost, drop);
+      }
+      // Commands take effect in robot id order, whatever order they arrived in.
+      for (int i : due) {
+        auto& a = answered[static_cast<std::size_t>(i)];
+        if (a && world.alive(i)) world.apply(*a);
+        a.reset();
+        waiting[static_cast<std::size_t>(i)] = 0;
+      }
+      if (stop) continue;
+    } else {
+      take_commands();
+      if (step >= next_poll) {
+        agents.poll(world, lost, drop);
+        next_poll = step + 10;
+      }
+      std::uint64_t woken = 0;
+      for (int i = 0; i < n; ++i) {
+        if (world.needs_frame(i, s.cadence)) {
+          write_frame(frame_writers[static_cast<std::size_t>(i)].get(), world.take_frame(i), false, false);
+          ++woken;
+        }
+      }
+      world.count_wake(woken);
+    }
+    if (snapshot_due(step)) write_snapshot(snap_writer.get(), world, world.drain_events(), false, startup_s, wall(), dropped);
+    progress.maybe_write(step, s.steps, world.alive_count());
+    world.advance();
+    if (!lockstep) {
+      tick += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s));
+      std::this_thread::sleep_until(tick);
+    }
+  }
+
+  world.add_event(Event{world.step(), interrupted ? "run_interrupted" : "run_completed", -1,
+                        "steps=" + std::to_string(world.step()) + " dropped_messages=" + std::to_string(dropped)});
+  write_snapshot(snap_writer.get(), world, world.drain_events(), true, startup_s, wall(), dropped);
+  progress.maybe_write(world.step(), s.steps, world.alive_count(), true);
+  for (int i = 0; i < n; ++i) {
+    if (world.alive(i)) write_frame(frame_writers[static_cast<std::size_t>(i)].get(), world.take_frame(i), false, true);
+  }
+  dds_wait_for_acks(snap_writer.get(), DDS_SECS(10));
+  spdlog::info("world_server: {} at step {} after {:.2f} s wall", interrupted ? "interrupted" : "completed",
+               world.step(), wall());
+  return 0;
+}
+
+}  // namespace swarm::world

@@ -1,0 +1,24 @@
+// The world's DDS edge: moves frames, commands and snapshots between the pure
+// World and the wire, and runs the lockstep or realtime loop.
+#pragma once
+
+#include <atomic>
+#include <string>
+
+#include "scenario/scenario.hpp"
+
+namespace swarm::world {
+
+struct NodeOptions {
+  std::string run_dir;         ///< where the progress file goes
+  int domain = 0;
+  double lease_s = 1.0;        ///< participant lease: a killed agent is noticed after about this
+  double startup_timeout_s = 120.0;
+  double launch_epoch_s = 0.0; ///< wall time (s since epoch) at which the launcher started
+};
+
+/// Runs one world until the last step, a stop request or a fatal error.
+/// Returns the process exit code (0: run completed or stopped cleanly).
+int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::atomic<bool>& stop);
+
+}  // namespace swarm::world

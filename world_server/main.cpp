@@ -1,0 +1,38 @@
+// world_server: owns time and physics and is the radio medium (DESIGN.md 1).
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+
+#include "world_server/dds/world_node.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"swarm world server"};
+  std::string scenario_path;
+  swarm::world::NodeOptions opt;
+  app.add_option("--scenario", scenario_path, "resolved scenario file")->required();
+  app.add_option("--run-dir", opt.run_dir, "run folder")->required();
+  app.add_option("--domain", opt.domain, "DDS domain id");
+  app.add_option("--lease", opt.lease_s, "participant lease, seconds");
+  app.add_option("--startup-timeout", opt.startup_timeout_s, "seconds to wait for every agent");
+  app.add_option("--launch-epoch", opt.launch_epoch_s, "launcher start, seconds since the epoch");
+  CLI11_PARSE(app, argc, argv);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    const auto s = swarm::scenario::load(scenario_path, {});
+    return swarm::world::run_world(s, opt, g_stop);
+  } catch (const swarm::scenario::ScenarioError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("world_server: {}", e.what());
+    return 1;
+  }
+}
