@@ -122,6 +122,7 @@ int run(const RunOptions& opt) {
                             std::pair{Role::kAgent, "agent.xml"}}) {
     write_file(dir / "dds" / name, cyclone_xml(layout, role));
   }
+  write_file(dir / "dds" / "domain", std::to_string(layout.domain) + "\n");
   const std::string bin = self_dir();
   const std::string scen = (dir / "scenario.yaml").string();
   const std::string domain = std::to_string(layout.domain);
@@ -196,7 +197,9 @@ int run(const RunOptions& opt) {
           kids.signal(world, SIGTERM);
         }
       } else {
-        ++agents_lost;  // the world records the robot's loss; the run goes on
+        // A clean exit is an agent told to stop; anything else is a robot failure,
+        // which the world records as the robot's loss while the run goes on.
+        if (e.code != 0) ++agents_lost;
       }
     }
     if (world_done && !monitor_done) {

@@ -318,7 +318,7 @@ Scenario load_text(const std::string& yaml_text, const std::string& origin,
 Scenario load(const std::optional<std::string>& path, const std::vector<std::string>& overrides) {
   if (!path) return load_text("", "(defaults)", overrides);
   std::ifstream in(*path);
-  if (!in) throw ScenarioError(*path + ": key '': value '': cannot read the file");
+  if (!in) throw ScenarioError(*path + ": key 'scenario': value '" + *path + "': cannot read the file");
   std::stringstream buf;
   buf << in.rdbuf();
   return load_text(buf.str(), *path, overrides);

@@ -104,6 +104,7 @@ MetricsRow MetricsTracker::row(std::int64_t step, const std::vector<RobotSample>
     }
   }
   const double total = d[0] + d[1] + d[2] + d[3];
+  last_row_has_odometry_ = total > 0;
   if (total > 0) {
     r.forward = d[0] / total;
     r.turn = d[1] / total;
@@ -113,7 +114,7 @@ MetricsRow MetricsTracker::row(std::int64_t step, const std::vector<RobotSample>
   return r;
 }
 
-void RunMeans::add(const MetricsRow& r) {
+void RunMeans::add(const MetricsRow& r, bool has_odometry) {
   ++rows;
   edge_connectivity += r.edge_connectivity;
   vertex_connectivity += r.vertex_connectivity;
@@ -123,10 +124,13 @@ void RunMeans::add(const MetricsRow& r) {
   area_lower += r.area_lower;
   largest += r.largest;
   components += r.components;
-  forward += r.forward;
-  turn += r.turn;
-  reverse += r.reverse;
-  stop += r.stop;
+  if (has_odometry) {
+    ++odometry_rows;
+    forward += r.forward;
+    turn += r.turn;
+    reverse += r.reverse;
+    stop += r.stop;
+  }
   axial_ratio += r.axial_ratio;
   beacon_distance += r.beacon_distance;
 }
@@ -135,9 +139,11 @@ void RunMeans::finish() {
   if (rows == 0) return;
   const double n = rows;
   for (double* v : {&edge_connectivity, &vertex_connectivity, &area, &area_per_robot, &area_upper,
-                    &area_lower, &largest, &components, &forward, &turn, &reverse, &stop,
-                    &axial_ratio, &beacon_distance}) {
+                    &area_lower, &largest, &components, &axial_ratio, &beacon_distance}) {
     *v /= n;
+  }
+  if (odometry_rows > 0) {
+    for (double* v : {&forward, &turn, &reverse, &stop}) *v /= odometry_rows;
   }
 }
 

@@ -69,6 +69,8 @@ class MetricsTracker {
 
   /// The full row at `step` (call after check() for the same snapshot).
   MetricsRow row(std::int64_t step, const std::vector<RobotSample>& robots);
+  /// Whether the last row had robot-steps to share out (the first row has none).
+  bool last_row_has_odometry() const { return last_row_has_odometry_; }
 
   bool coherent() const { return !declared_; }
   std::optional<std::int64_t> declared_at() const { return declared_at_; }
@@ -79,11 +81,13 @@ class MetricsTracker {
   std::optional<std::int64_t> declared_at_;
   std::optional<std::int64_t> disconnected_since_;
   std::vector<std::uint64_t> last_steps_;  // per robot x 4, at the previous row
+  bool last_row_has_odometry_ = false;
 };
 
 /// Run means of the rows that count (those before the run was declared disconnected).
 struct RunMeans {
   int rows = 0;
+  int odometry_rows = 0;  ///< rows with robot-steps since the previous row (not the first)
   double edge_connectivity = 0.0;
   double vertex_connectivity = 0.0;
   double area = 0.0;
@@ -98,7 +102,7 @@ struct RunMeans {
   double stop = 0.0;
   double axial_ratio = 0.0;
   double beacon_distance = 0.0;
-  void add(const MetricsRow& r);
+  void add(const MetricsRow& r, bool has_odometry);
   void finish();
 };
 

@@ -132,7 +132,7 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
           rec.metrics(row);
           rec.poses(m.step, robots);
           publish(metrics_writer.get(), row);
-          if (row.coherent) means.add(row);
+          if (row.coherent) means.add(row, tracker.last_row_has_odometry());
           ++samples;
           last_step = m.step;
         }

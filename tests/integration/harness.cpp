@@ -1,0 +1,142 @@
+#include "harness.hpp"
+
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace swarm::test {
+namespace fs = std::filesystem;
+
+std::string bin_dir() { return SWARM_BIN_DIR; }
+
+std::string fresh_dir(const std::string& name) {
+  const fs::path p = fs::path(SWARM_TEST_TMP) / (name + "-" + std::to_string(getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+pid_t start_swarm(const std::vector<std::string>& args, const std::string& dir) {
+  std::vector<std::string> argv{bin_dir() + "/swarm"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> cargs;
+  for (auto& a : argv) cargs.push_back(a.data());
+  cargs.push_back(nullptr);
+  const std::string out = dir + "/launcher.out", err = dir + "/launcher.err";
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(o, 1);
+    dup2(e, 2);
+    execv(cargs[0], cargs.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_swarm(pid_t pid, double timeout_s) {
+  int status = 0;
+  const bool done = eventually([&] { return waitpid(pid, &status, WNOHANG) == pid; }, timeout_s);
+  if (!done) return -1;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return -1;
+}
+
+Result run_swarm(const std::vector<std::string>& args, double timeout_s) {
+  const std::string dir = fresh_dir("launcher-io");
+  const pid_t pid = start_swarm(args, dir);
+  Result r;
+  r.code = wait_swarm(pid, timeout_s);
+  if (r.code == -1) {
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+  }
+  r.out = read_file(dir + "/launcher.out");
+  r.err = read_file(dir + "/launcher.err");
+  return r;
+}
+
+int Csv::column(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+namespace {
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+}  // namespace
+
+Csv read_csv(const std::string& path) {
+  Csv csv;
+  std::ifstream in(path);
+  std::string line;
+  if (std::getline(in, line)) csv.header = split_csv_line(line);
+  while (std::getline(in, line)) {
+    if (!line.empty()) csv.rows.push_back(split_csv_line(line));
+  }
+  return csv;
+}
+
+std::vector<pid_t> processes_with(const std::string& needle) {
+  std::vector<pid_t> out;
+  DIR* d = opendir("/proc");
+  if (!d) return out;
+  while (dirent* e = readdir(d)) {
+    const pid_t pid = static_cast<pid_t>(std::atoi(e->d_name));
+    if (pid <= 0 || pid == getpid()) continue;
+    std::string cmd = read_file("/proc/" + std::string(e->d_name) + "/cmdline");
+    for (auto& c : cmd) {
+      if (c == '\0') c = ' ';
+    }
+    // A zombie has an empty command line and is not running anything.
+    if (cmd.find(needle) != std::string::npos) out.push_back(pid);
+  }
+  closedir(d);
+  return out;
+}
+
+}  // namespace swarm::test

@@ -1,0 +1,63 @@
+// Helpers for integration tests: run the real launcher as a child process,
+// read what it wrote, and look for processes it may have left behind.
+#pragma once
+
+#include <sys/types.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace swarm::test {
+
+/// The folder holding swarm, world_server, robot_agent and monitor.
+std::string bin_dir();
+
+/// A fresh, empty folder under the build's temporary area.
+std::string fresh_dir(const std::string& name);
+
+struct Result {
+  int code = -1;       ///< exit code (128 + signal when killed)
+  std::string out;     ///< standard output
+  std::string err;     ///< standard error
+};
+
+/// Runs bin/swarm with `args` and waits (at most timeout_s, then kills it).
+Result run_swarm(const std::vector<std::string>& args, double timeout_s = 300.0);
+
+/// Starts bin/swarm with `args` in the background; its output goes to files in `dir`.
+pid_t start_swarm(const std::vector<std::string>& args, const std::string& dir);
+/// Waits for a started launcher; returns its exit code (128 + signal), or -1 on timeout.
+int wait_swarm(pid_t pid, double timeout_s);
+
+/// A CSV file: header and rows of fields.
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int column(const std::string& name) const;  ///< index, or -1
+};
+Csv read_csv(const std::string& path);
+
+std::string read_file(const std::string& path);
+
+/// PIDs of running processes whose command line contains `needle`.
+std::vector<pid_t> processes_with(const std::string& needle);
+
+/// Waits until `pred()` is true or timeout; returns pred().
+template <class P>
+bool eventually(P&& pred, double timeout_s);
+
+}  // namespace swarm::test
+
+#include <chrono>
+#include <thread>
+
+template <class P>
+bool swarm::test::eventually(P&& pred, double timeout_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < end) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return pred();
+}

@@ -1,0 +1,233 @@
+// Integration tests: the real launcher, real processes, real Cyclone DDS, real Box2D.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "harness.hpp"
+#include "scenario/scenario.hpp"
+
+namespace swarm::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kMetricsColumns = {
+    "step", "robots", "alive", "components", "largest", "connected", "coherent", "edge_connectivity",
+    "vertex_connectivity", "area", "area_per_robot", "area_upper", "area_lower", "centroid_x",
+    "centroid_y", "beacon_distance", "axial_ratio", "forward", "turn", "reverse", "stop"};
+const std::vector<std::string> kPoseColumns = {"step", "robot", "x", "y", "theta", "state", "red",
+                                               "group", "insider", "outsider", "degree"};
+
+nlohmann::json summary(const std::string& dir) { return nlohmann::json::parse(read_file(dir + "/summary.json")); }
+
+void expect_no_process_left(const std::string& dir) {
+  EXPECT_TRUE(eventually([&] { return processes_with(dir).empty(); }, 10.0))
+      << processes_with(dir).size() << " processes of " << dir << " still run";
+}
+
+/// Every output of a run, with the right columns; returns the agent PIDs.
+std::set<long> check_outputs(const std::string& dir, int robots, long long steps, long long sample) {
+  for (const char* f : {"scenario.yaml", "metrics.csv", "poses.csv", "events.csv", "summary.json"}) {
+    EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+  }
+  const auto metrics = read_csv(dir + "/metrics.csv");
+  for (const auto& c : kMetricsColumns) EXPECT_GE(metrics.column(c), 0) << "metrics.csv lacks " << c;
+  EXPECT_EQ(static_cast<long long>(metrics.rows.size()), steps / sample + 1);
+  for (const auto& row : metrics.rows) EXPECT_EQ(row.size(), metrics.header.size());
+  const auto poses = read_csv(dir + "/poses.csv");
+  for (const auto& c : kPoseColumns) EXPECT_GE(poses.column(c), 0) << "poses.csv lacks " << c;
+  EXPECT_EQ(poses.rows.size(), metrics.rows.size() * static_cast<std::size_t>(robots));
+  const auto events = read_csv(dir + "/events.csv");
+  EXPECT_EQ(events.header, (std::vector<std::string>{"step", "kind", "robot", "detail"}));
+  std::set<long> pids;
+  std::set<int> ids;
+  for (const auto& e : events.rows) {
+    if (e[1] != "agent_joined") continue;
+    ids.insert(std::stoi(e[2]));
+    pids.insert(std::stol(e[3].substr(e[3].find("pid=") + 4)));
+  }
+  EXPECT_EQ(static_cast<int>(ids.size()), robots);
+  const auto j = summary(dir);
+  for (const char* k : {"robots", "steps", "seed", "mode", "successful", "wall_s", "means", "status"}) {
+    EXPECT_TRUE(j.contains(k)) << "summary.json lacks " << k;
+  }
+  EXPECT_EQ(j["robots"], robots);
+  EXPECT_EQ(j["status"], "completed");
+  // The resolved scenario repeats the run.
+  const auto again = scenario::load(dir + "/scenario.yaml", {});
+  EXPECT_EQ(again.robots, robots);
+  EXPECT_EQ(again.steps, steps);
+  return pids;
+}
+
+TEST(EndToEnd, LockstepTwentyRobotsAsTwentyProcesses) {
+  const auto dir = fresh_dir("lockstep20");
+  const auto r = run_swarm({"run", "--robots", "20", "--steps", "3000", "--seed", "3", "--out", dir, "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const auto pids = check_outputs(dir, 20, 3000, 1000);
+  EXPECT_EQ(pids.size(), 20u) << "20 distinct agent PIDs";
+  EXPECT_FALSE(pids.count(static_cast<long>(getpid())));
+  EXPECT_NE(r.out.find("coherent"), std::string::npos) << "the launcher prints a summary";
+  expect_no_process_left(dir);
+}
+
+TEST(EndToEnd, RealtimeTwentyRobotsAsTwentyProcesses) {
+  const auto dir = fresh_dir("realtime20");
+  const auto r = run_swarm({"run", "--robots", "20", "--steps", "600", "--mode", "realtime", "--set", "time_scale=2",
+                            "--set", "sample_interval=200", "--out", dir, "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const auto pids = check_outputs(dir, 20, 600, 200);
+  EXPECT_EQ(pids.size(), 20u);
+  const auto j = summary(dir);
+  EXPECT_EQ(j["mode"], "realtime");
+  // 600 steps at 5 ms: about 3 s of world time.
+  EXPECT_GT(j["world_wall_s"].get<double>(), 2.5);
+  expect_no_process_left(dir);
+}
+
+TEST(Radio, RobotsBeyondRangeNeverCountEachOther) {
+  const auto dir = fresh_dir("beyond-range");
+  // Robots 0 and 1 start 20 apart, robot 2 is 200 away from both (R = 40).
+  const auto r = run_swarm({"run", "--robots", "3", "--steps", "600", "--set", "initial_poses=[[0,0,180],[20,0,0],[200,0,90]]",
+                            "--set", "noise.level=0", "--set", "sample_interval=100", "--out", dir, "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const auto poses = read_csv(dir + "/poses.csv");
+  const int robot = poses.column("robot"), degree = poses.column("degree");
+  int heard01 = 0;
+  for (const auto& row : poses.rows) {
+    if (row[static_cast<std::size_t>(robot)] == "2") EXPECT_EQ(row[static_cast<std::size_t>(degree)], "0");
+    if (row[static_cast<std::size_t>(robot)] != "2" && row[static_cast<std::size_t>(degree)] == "1") ++heard01;
+  }
+  EXPECT_GT(heard01, 0) << "robots in range do hear each other";
+  const auto metrics = read_csv(dir + "/metrics.csv");
+  for (const auto& row : metrics.rows) EXPECT_EQ(row[static_cast<std::size_t>(metrics.column("components"))], "2");
+}
+
+TEST(Launcher, SigintStopsEveryProcessAndTheRunFolderSaysSo) {
+  const auto dir = fresh_dir("sigint");
+  const pid_t pid = start_swarm({"run", "--robots", "10", "--steps", "100000000", "--out", dir + "/run"}, dir);
+  ASSERT_TRUE(eventually([&] { return fs::exists(dir + "/run/progress"); }, 60.0));
+  kill(pid, SIGINT);
+  EXPECT_EQ(wait_swarm(pid, 60.0), 130);
+  expect_no_process_left(dir + "/run");
+  const auto j = summary(dir + "/run");
+  EXPECT_EQ(j["status"], "interrupted");
+  EXPECT_NE(read_file(dir + "/run/events.csv").find("run_interrupted"), std::string::npos);
+}
+
+TEST(Launcher, SigkillOfTheLauncherLeavesNoOrphan) {
+  const auto dir = fresh_dir("sigkill");
+  const pid_t pid = start_swarm({"run", "--robots", "10", "--steps", "100000000", "--out", dir + "/run"}, dir);
+  ASSERT_TRUE(eventually([&] { return fs::exists(dir + "/run/progress"); }, 60.0));
+  kill(pid, SIGKILL);
+  EXPECT_EQ(wait_swarm(pid, 10.0), 128 + SIGKILL);
+  expect_no_process_left(dir + "/run");
+}
+
+TEST(Faults, AKilledAgentIsARobotFailureNotARunFailure) {
+  const auto dir = fresh_dir("agent-killed");
+  const pid_t pid = start_swarm({"run", "--robots", "8", "--steps", "300000", "--set", "sample_interval=10000",
+                                 "--out", dir + "/run", "--quiet"}, dir);
+  // Find robot 3's process from the world's record of who joined.
+  long victim = 0;
+  ASSERT_TRUE(eventually([&] {
+    const auto ev = read_csv(dir + "/run/events.csv");
+    for (const auto& e : ev.rows) {
+      if (e.size() == 4 && e[1] == "agent_joined" && e[2] == "3") victim = std::stol(e[3].substr(e[3].find("pid=") + 4));
+    }
+    return victim > 0;
+  }, 60.0));
+  ASSERT_EQ(kill(static_cast<pid_t>(victim), SIGKILL), 0);
+  ASSERT_EQ(wait_swarm(pid, 240.0), 0) << read_file(dir + "/launcher.err");
+  const auto events = read_csv(dir + "/run/events.csv");
+  bool lost = false;
+  for (const auto& e : events.rows) lost = lost || (e[1] == "robot_lost" && e[2] == "3");
+  EXPECT_TRUE(lost) << "events.csv records robot 3's loss";
+  const auto metrics = read_csv(dir + "/run/metrics.csv");
+  EXPECT_EQ(metrics.rows.back()[static_cast<std::size_t>(metrics.column("alive"))], "7");
+  EXPECT_EQ(summary(dir + "/run")["agents_exited_early"], 1);
+  expect_no_process_left(dir + "/run");
+}
+
+TEST(Faults, MalformedAndForeignMessagesAreDroppedAndCounted) {
+  const auto dir = fresh_dir("rogue");
+  const pid_t pid = start_swarm({"run", "--robots", "4", "--steps", "1000", "--mode", "realtime", "--set",
+                                 "time_scale=1", "--out", dir + "/run", "--quiet"}, dir);
+  ASSERT_TRUE(eventually([&] { return fs::exists(dir + "/run/progress"); }, 60.0));
+  const std::string domain = read_file(dir + "/run/dds/domain");
+  const std::string cmd = "CYCLONEDDS_URI=file://" + dir + "/run/dds/agent.xml " + bin_dir() + "/rogue_agent " +
+                          domain.substr(0, domain.find('\n')) + " 6";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  ASSERT_EQ(wait_swarm(pid, 120.0), 0) << read_file(dir + "/launcher.err");
+  const auto j = summary(dir + "/run");
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_GE(j["dropped_messages"].get<int>(), 7) << "6 commands and one hello claimed what is not theirs";
+  EXPECT_NE(read_file(dir + "/run/events.csv").find("message_dropped"), std::string::npos);
+}
+
+TEST(BadInput, UnknownKeyWrongTypeAbsurdValueMissingFile) {
+  const auto dir = fresh_dir("bad-input");
+  {
+    std::ofstream(dir + "/bad.yaml") << "robots: 5\nrobotz: 3\n";
+    const auto r = run_swarm({"run", dir + "/bad.yaml", "--out", dir + "/run1"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("bad.yaml"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("robotz"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("'3'"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+  }
+  for (const auto& [set, key, value] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"robots=abc", "robots", "abc"}, {"beta=-1", "beta", "-1"}, {"robots=1000000", "robots", "1000000"},
+           {"noise.message_loss=2", "noise.message_loss", "2"}, {"mode=sometimes", "mode", "sometimes"}}) {
+    const auto r = run_swarm({"run", "--set", set, "--out", dir + "/run2"});
+    EXPECT_EQ(r.code, 2) << set;
+    EXPECT_NE(r.err.find("'" + key + "'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("'" + value + "'"), std::string::npos) << r.err;
+  }
+  const auto r = run_swarm({"run", dir + "/missing.yaml"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("missing.yaml"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/run1/metrics.csv")) << "nothing was started";
+  expect_no_process_left(dir);
+}
+
+std::string file_hash(const std::string& path) { return std::to_string(std::hash<std::string>{}(read_file(path))); }
+
+TEST(Lockstep, WakingEveryAgentEveryStepChangesNothing) {
+  const auto a = fresh_dir("wake-events"), b = fresh_dir("wake-every-step");
+  const std::vector<std::string> common = {"run", "--robots", "10", "--steps", "4000", "--seed", "5", "--set",
+                                           "sample_interval=500", "--quiet"};
+  auto args_a = common, args_b = common;
+  args_a.insert(args_a.end(), {"--out", a});
+  args_b.insert(args_b.end(), {"--out", b, "--set", "wake_every_step=true"});
+  ASSERT_EQ(run_swarm(args_a).code, 0);
+  ASSERT_EQ(run_swarm(args_b).code, 0);
+  EXPECT_EQ(read_file(a + "/metrics.csv"), read_file(b + "/metrics.csv"));
+  EXPECT_EQ(read_file(a + "/poses.csv"), read_file(b + "/poses.csv"));
+  EXPECT_LT(summary(a)["agent_wakes"].get<double>() * 5, summary(b)["agent_wakes"].get<double>())
+      << "event-driven lockstep wakes agents far less often";
+}
+
+TEST(Determinism, SameSeedSameBytesOtherSeedOtherBytes) {
+  const auto a = fresh_dir("det-a"), b = fresh_dir("det-b"), c = fresh_dir("det-c");
+  auto args = [](const std::string& out, const std::string& seed) {
+    return std::vector<std::string>{"run", "--robots", "12", "--steps", "5000", "--seed", seed, "--set",
+                                    "sample_interval=500", "--out", out, "--quiet"};
+  };
+  ASSERT_EQ(run_swarm(args(a, "11")).code, 0);
+  ASSERT_EQ(run_swarm(args(b, "11")).code, 0);
+  ASSERT_EQ(run_swarm(args(c, "12")).code, 0);
+  for (const char* f : {"metrics.csv", "poses.csv", "events.csv"}) {
+    if (std::string(f) == "events.csv") continue;  // agent_joined rows carry PIDs
+    EXPECT_EQ(file_hash(a + "/" + f), file_hash(b + "/" + f)) << f;
+  }
+  EXPECT_NE(file_hash(a + "/poses.csv"), file_hash(c + "/poses.csv"));
+}
+
+}  // namespace
+}  // namespace swarm::test

@@ -1,0 +1,3 @@
+add_executable(monitor_core_test graph_test.cpp area_test.cpp shape_test.cpp)
+target_link_libraries(monitor_core_test PRIVATE swarm_monitor_core GTest::gtest_main swarm_warnings)
+gtest_discover_tests(monitor_core_test)
