@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstdlib>
 
 #include "world_server/dds/world_node.hpp"
 
@@ -27,7 +28,13 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, on_signal);
   try {
     const auto s = swarm::scenario::load(scenario_path, {});
-    return swarm::world::run_world(s, opt, g_stop);
+    const int rc = swarm::world::run_world(s, opt, g_stop);
+    if (rc != 0) {
+      // A failed start may leave DDS busy with hundreds of peers; do not wait on its teardown.
+      spdlog::shutdown();
+      std::_Exit(rc);
+    }
+    return rc;
   } catch (const swarm::scenario::ScenarioError& e) {
     spdlog::error("{}", e.what());
     return 2;

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -25,7 +26,11 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 std::atomic<int> g_signal{0};
-void on_signal(int sig) { g_signal = sig; }
+std::atomic<int> g_signals{0};
+void on_signal(int sig) {
+  g_signal = sig;
+  ++g_signals;
+}
 
 std::string self_dir() {
   std::error_code ec;
@@ -143,11 +148,12 @@ int run(const RunOptions& opt) {
   std::string message;
   int code = 0;
   try {
-    monitor = kids.spawn({bin + "/monitor", "--scenario", scen, "--run-dir", dir.string(), "--domain", domain,
-                          "--lease", lease},
+    // The world's and the monitor's own leases stay at their longer defaults: only
+    // the agents' lease decides how soon a dead robot is noticed.
+    monitor = kids.spawn({bin + "/monitor", "--scenario", scen, "--run-dir", dir.string(), "--domain", domain},
                          {uri("monitor.xml")}, (dir / "logs" / "monitor.log").string());
     world = kids.spawn({bin + "/world_server", "--scenario", scen, "--run-dir", dir.string(), "--domain", domain,
-                        "--lease", lease, "--launch-epoch", std::to_string(launch_epoch), "--startup-timeout",
+                        "--launch-epoch", std::to_string(launch_epoch), "--startup-timeout",
                         std::to_string(60.0 + 0.1 * s.robots)},
                        {uri("world.xml")}, (dir / "logs" / "world.log").string());
     for (int i = 0; i < s.robots && g_signal == 0; ++i) {
@@ -166,26 +172,38 @@ int run(const RunOptions& opt) {
   int agents_lost = 0;
   auto last_print = Clock::now() - std::chrono::seconds(1);
   bool interrupting = false;
+  // A process asked to stop gets this long before it is killed.
+  constexpr auto kGrace = std::chrono::seconds(20);
+  std::optional<Clock::time_point> world_asked, monitor_asked, world_ended;
+  auto ask = [&](pid_t pid, std::optional<Clock::time_point>& when) {
+    kids.signal(pid, SIGTERM);
+    if (!when) when = Clock::now();
+  };
   while (!(world_done && monitor_done)) {
+    const auto now = Clock::now();
     if (g_signal != 0 && !interrupting) {
       interrupting = true;
       status = "interrupted";
       code = 130;
       // The world ends the run and tells the monitor, which records it and exits.
-      if (!world_done) kids.signal(world, SIGTERM);
-      else kids.signal(monitor, SIGTERM);
+      if (!world_done) ask(world, world_asked);
+      else ask(monitor, monitor_asked);
+    }
+    if (g_signals >= 2) {
+      // A second Ctrl-C: no more waiting.
+      kids.signal_all(SIGKILL);
     }
     for (const auto& e : kids.reap()) {
       if (e.pid == world) {
         world_done = true;
+        world_ended = now;
         if (e.code != 0 && status != "interrupted") {
           status = "failed";
           message = "world_server exited with code " + std::to_string(e.code) + " (see " +
                     (dir / "logs" / "world.log").string() + ")";
           code = 1;
         }
-        // Give the monitor time to record the final snapshot, then make it stop.
-        if (!monitor_done && e.code != 0) kids.signal(monitor, SIGTERM);
+        if (!monitor_done && e.code != 0) ask(monitor, monitor_asked);
       } else if (e.pid == monitor) {
         monitor_done = true;
         // Exit 0 means it recorded the final snapshot; the world may still be flushing.
@@ -194,7 +212,7 @@ int run(const RunOptions& opt) {
           message = "monitor exited with code " + std::to_string(e.code) + " before the run ended (see " +
                     (dir / "logs" / "monitor.log").string() + ")";
           code = 1;
-          kids.signal(world, SIGTERM);
+          ask(world, world_asked);
         }
       } else {
         // A clean exit is an agent told to stop; anything else is a robot failure,
@@ -202,17 +220,16 @@ int run(const RunOptions& opt) {
         if (e.code != 0) ++agents_lost;
       }
     }
-    if (world_done && !monitor_done) {
-      // The monitor has the final snapshot in flight; do not wait forever.
-      static auto since = Clock::now();
-      if (Clock::now() - since > std::chrono::seconds(30)) kids.signal(monitor, SIGTERM);
-    }
-    if (tty && Clock::now() - last_print > std::chrono::milliseconds(200)) {
-      last_print = Clock::now();
+    // The monitor has the final snapshot in flight; do not wait forever for it.
+    if (world_done && !monitor_done && now - *world_ended > std::chrono::seconds(30)) ask(monitor, monitor_asked);
+    if (world_asked && !world_done && now - *world_asked > kGrace) kids.signal(world, SIGKILL);
+    if (monitor_asked && !monitor_done && now - *monitor_asked > kGrace) kids.signal(monitor, SIGKILL);
+    if (tty && now - last_print > std::chrono::milliseconds(200)) {
+      last_print = now;
       long long step = 0, steps = s.steps;
       int alive = s.robots;
       const bool started = read_progress(dir / "progress", step, steps, alive);
-      const double el = std::chrono::duration<double>(Clock::now() - t_launch).count();
+      const double el = std::chrono::duration<double>(now - t_launch).count();
       if (started) {
         std::fprintf(stderr, "\r[swarm] step %lld/%lld (%.0f%%)  alive %d/%d  %.1f s   ", step, steps,
                      100.0 * static_cast<double>(step) / static_cast<double>(steps), alive, s.robots, el);

@@ -14,12 +14,27 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+/// The value as one line of text (newlines and control characters escaped).
 std::string describe(const YAML::Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return "null";
-  if (n.IsScalar()) return n.Scalar();
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  return e.c_str();
+  std::string raw;
+  if (!n.IsDefined() || n.IsNull()) {
+    raw = "null";
+  } else if (n.IsScalar()) {
+    raw = n.Scalar();
+  } else {
+    YAML::Emitter e;
+    e << YAML::Flow << n;
+    raw = e.c_str();
+  }
+  std::string out;
+  for (char c : raw) {
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (static_cast<unsigned char>(c) < 0x20) out += '?';
+    else out += c;
+  }
+  return out;
 }
 
 /// Reads one scenario tree into a Scenario, naming `origin` in every error.

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <optional>
 
 #include "dds/dds.hpp"
 #include "monitor/core/metrics.hpp"
@@ -110,6 +111,7 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
   std::uint64_t wakes = 0;
   int samples = 0;
   const auto t_begin = Clock::now();
+  std::optional<Clock::time_point> unmatched_since;
 
   while (!stop && !final_seen) {
     dds_attach_t xs[1];
@@ -150,7 +152,11 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
     if (world_seen && !final_seen) {
       dds_subscription_matched_status_t st;
       wire::check(dds_get_subscription_matched_status(snaps.get(), &st), "matched status");
-      if (st.current_count == 0) {
+      // A starved host can let a lease lapse for a moment: the world is lost only
+      // when it stays away for world_grace_s.
+      if (st.current_count > 0) unmatched_since.reset();
+      else if (!unmatched_since) unmatched_since = Clock::now();
+      if (unmatched_since && Clock::now() - *unmatched_since > std::chrono::duration<double>(opt.world_grace_s)) {
         world_lost = true;
         rec.event(EventRow{last_step, "world_lost", -1, "the world server disappeared"});
         break;

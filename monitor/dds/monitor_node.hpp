@@ -11,8 +11,9 @@ namespace swarm::monitor {
 struct MonitorOptions {
   std::string run_dir;
   int domain = 0;
-  double lease_s = 1.0;
-  double world_timeout_s = 180.0;  ///< give up when no world appears for this long
+  double lease_s = 5.0;  ///< the monitor's own participant lease
+  double world_timeout_s = 180.0;
+  double world_grace_s = 10.0;     ///< the world is lost after this long unmatched  ///< give up when no world appears for this long
 };
 
 /// Records one run until the world's final snapshot or `stop`. Returns the exit code.

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "dds/dds.hpp"
@@ -104,6 +105,7 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
   Decision decision;
   decision.hold_until = 0;
   bool have_anchor = false;
+  std::optional<Clock::time_point> unmatched_since;
   auto local_step = [&](Clock::time_point t) {
     return anchor_step + static_cast<std::int64_t>(std::floor(std::chrono::duration<double>(t - anchor_time).count() / period_s));
   };
@@ -163,7 +165,10 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
     if (world_seen && !done) {
       dds_subscription_matched_status_t st;
       wire::check(dds_get_subscription_matched_status(frames.get(), &st), "matched status");
-      if (st.current_count == 0) {
+      // Gone for good only after a grace period: a lease can lapse on a starved host.
+      if (st.current_count > 0) unmatched_since.reset();
+      else if (!unmatched_since) unmatched_since = Clock::now();
+      if (unmatched_since && Clock::now() - *unmatched_since > std::chrono::seconds(10)) {
         spdlog::warn("robot_agent {}: the world is gone; stopping", opt.id);
         return 1;
       }

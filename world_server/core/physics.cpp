@@ -9,24 +9,51 @@ namespace swarm::world {
 struct Physics::Impl {
   b2World world{b2Vec2(0.0f, 0.0f)};
   std::vector<b2Body*> bodies;  // owned by `world`
+  // Box2D stores positions as floats: an increment of 0.01 at 600 units loses
+  // 0.3 %. The world origin therefore follows the swarm (b2World::ShiftOrigin),
+  // and `origin` (double) is added back on the way out.
+  Eigen::Vector2d origin{0.0, 0.0};
+  std::int64_t steps = 0;
+
+  b2Vec2 local(const Eigen::Vector2d& p) const {
+    return b2Vec2(static_cast<float>(p.x() - origin.x()), static_cast<float>(p.y() - origin.y()));
+  }
+  void recentre() {
+    if (bodies.empty()) return;
+    double x = 0.0, y = 0.0;
+    for (const b2Body* b : bodies) {
+      x += b->GetPosition().x;
+      y += b->GetPosition().y;
+    }
+    const double n = static_cast<double>(bodies.size());
+    const b2Vec2 c(static_cast<float>(x / n), static_cast<float>(y / n));
+    if (c.Length() < 16.0f) return;
+    world.ShiftOrigin(c);
+    origin += Eigen::Vector2d(c.x, c.y);
+  }
 };
 
 Physics::Physics(const PhysicsParams& params, std::span<const Pose> initial,
                  std::span<const scenario::Obstacle> obstacles)
     : impl_(std::make_unique<Impl>()) {
   impl_->world.SetAllowSleeping(false);
+  if (!initial.empty()) {
+    Eigen::Vector2d c{0.0, 0.0};
+    for (const auto& pose : initial) c += pose.position;
+    impl_->origin = c / static_cast<double>(initial.size());
+  }
   for (const auto& o : obstacles) {
     b2BodyDef def;
     def.type = b2_staticBody;
     b2Body* body = impl_->world.CreateBody(&def);
     if (o.kind == scenario::Obstacle::Kind::kDisc) {
       b2CircleShape c;
-      c.m_p.Set(static_cast<float>(o.centre.x()), static_cast<float>(o.centre.y()));
+      c.m_p = impl_->local(o.centre);
       c.m_radius = static_cast<float>(o.radius);
       body->CreateFixture(&c, 0.0f);
     } else {
       std::vector<b2Vec2> pts;
-      for (const auto& v : o.vertices) pts.emplace_back(static_cast<float>(v.x()), static_cast<float>(v.y()));
+      for (const auto& v : o.vertices) pts.push_back(impl_->local(v));
       b2PolygonShape p;
       p.Set(pts.data(), static_cast<int32>(pts.size()));
       body->CreateFixture(&p, 0.0f);
@@ -35,7 +62,7 @@ Physics::Physics(const PhysicsParams& params, std::span<const Pose> initial,
   for (const auto& pose : initial) {
     b2BodyDef def;
     def.type = b2_dynamicBody;
-    def.position.Set(static_cast<float>(pose.position.x()), static_cast<float>(pose.position.y()));
+    def.position = impl_->local(pose.position);
     def.angle = static_cast<float>(pose.theta);
     def.allowSleep = false;
     def.bullet = false;
@@ -62,12 +89,15 @@ void Physics::drive(int i, double v, double omega) {
   b->SetAngularVelocity(static_cast<float>(omega));
 }
 
-void Physics::step() { impl_->world.Step(1.0f, 8, 3); }
+void Physics::step() {
+  impl_->world.Step(1.0f, 8, 3);
+  if (++impl_->steps % 64 == 0) impl_->recentre();
+}
 
 Pose Physics::pose(int i) const {
   const b2Body* b = impl_->bodies[static_cast<std::size_t>(i)];
   Pose p;
-  p.position = {b->GetPosition().x, b->GetPosition().y};
+  p.position = Eigen::Vector2d(b->GetPosition().x, b->GetPosition().y) + impl_->origin;
   p.theta = b->GetAngle();
   return p;
 }

@@ -153,24 +153,43 @@ void World::apply(const Command& c) {
   r.hold_until = c.hold_until;
   r.wake_mask = c.wake_mask;
   if (c.broadcast) {
-    const auto pos = positions();
-    const SpatialGrid grid(pos, s_.comm_range);
-    std::vector<std::uint8_t> alive(robots_.size());
-    for (std::size_t i = 0; i < robots_.size(); ++i) alive[i] = robots_[i].alive ? 1 : 0;
-    const auto receivers = radio_receivers(grid, pos, alive, c.robot, s_.comm_range, s_.noise.message_loss, radio_rng_);
+    const SpatialGrid& grid = comm_grid();
+    const auto receivers = radio_receivers(grid, comm_points_, comm_alive_, c.robot, s_.comm_range,
+                                           s_.noise.message_loss, radio_rng_);
     for (int j : receivers) robots_[static_cast<std::size_t>(j)].pending.push_back(Delivery{step_, *c.broadcast});
   }
   r.command.broadcast.reset();
 }
 
+const SpatialGrid& World::comm_grid() {
+  if (!comm_grid_) {
+    comm_points_ = positions();
+    comm_alive_.resize(robots_.size());
+    for (std::size_t i = 0; i < robots_.size(); ++i) comm_alive_[i] = robots_[i].alive ? 1 : 0;
+    comm_grid_.emplace(comm_points_, s_.comm_range);
+  }
+  return *comm_grid_;
+}
+
 void World::kill(int i, const std::string& why) {
   Robot& r = robots_[static_cast<std::size_t>(i)];
   if (!r.alive) return;
+  comm_grid_.reset();
   r.alive = false;
   r.command = Command{};
   r.command.robot = i;
   r.pending.clear();
   events_.push_back(Event{step_, "robot_lost", i, why});
+}
+
+void World::revive(int i, const std::string& why) {
+  Robot& r = robots_[static_cast<std::size_t>(i)];
+  if (r.alive) return;
+  comm_grid_.reset();
+  r.alive = true;
+  r.ever_sent = false;  // due at once
+  r.pending.clear();
+  events_.push_back(Event{step_, "robot_back", i, why});
 }
 
 void World::advance() {
@@ -193,6 +212,7 @@ void World::advance() {
     if (r.alive) ++r.steps[static_cast<int>(r.command.motion)];
   }
   physics_->step();
+  comm_grid_.reset();
   ++step_;
   for (std::size_t i = 0; i < robots_.size(); ++i) poses_[i] = physics_->pose(static_cast<int>(i));
   read_sensors();

@@ -116,6 +116,10 @@ class World {
   /// The robot's process is gone: its body stops, it is never woken again.
   void kill(int i, const std::string& why);
 
+  /// The robot's process is back (same process after a lost lease, or a restart):
+  /// it is woken at the next step with a fresh frame.
+  void revive(int i, const std::string& why);
+
   /// Moves every body one step and reads the sensors for the new step.
   void advance();
 
@@ -147,6 +151,8 @@ class World {
   };
 
   void read_sensors();
+  /// The radio's spatial index over the current positions, built once per step.
+  const SpatialGrid& comm_grid();
   bool sensors_changed(const Robot& r) const;
   std::vector<Point> positions() const;
 
@@ -154,6 +160,9 @@ class World {
   std::unique_ptr<Physics> physics_;
   std::vector<Robot> robots_;
   std::vector<Pose> poses_;   // at the current step
+  std::vector<Point> comm_points_;            // positions the radio grid indexes
+  std::vector<std::uint8_t> comm_alive_;
+  std::optional<SpatialGrid> comm_grid_;      // reset whenever bodies move or die
   std::int64_t step_ = 0;
   std::mt19937_64 radio_rng_;
   std::vector<Event> events_;

@@ -3,7 +3,9 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -53,6 +55,9 @@ Command command_from_wire(const swarm_wire_MotionCommand& m) {
   return c;
 }
 
+/// A participant's network-wide identity.
+using Guid = std::array<unsigned char, 16>;
+
 /// Everything the world knows about the agent processes.
 class Agents {
  public:
@@ -63,12 +68,13 @@ class Agents {
     bool present = false;
     bool gone = false;
     long pid = 0;
-    dds_instance_handle_t participant = 0;
+    Guid participant{};
   };
 
-  /// Reads hello samples: joins and deaths. Calls lost(robot) for each death.
-  template <class Lost, class Drop>
-  void poll(World& world, Lost&& lost, Drop&& drop) {
+  /// Reads hello samples: joins, deaths and returns. Calls lost(robot) for each
+  /// death and back(robot, detail) when a lost robot's process reappears.
+  template <class Lost, class Back, class Drop>
+  void poll(World& world, Lost&& lost, Back&& back, Drop&& drop) {
     wire::take_each<swarm_wire_AgentHello>(hello_reader_, 64, [&](const swarm_wire_AgentHello& h, const dds_sample_info_t& info) {
       if (info.valid_data) {
         if (h.robot < 0 || h.robot >= static_cast<int>(joined_.size())) {
@@ -77,24 +83,26 @@ class Agents {
         }
         auto& j = joined_[static_cast<std::size_t>(h.robot)];
         const auto pp = participant_of(hello_reader_, info.publication_handle);
-        if (j.present && j.participant != pp) {
-          drop("second agent claims robot " + std::to_string(h.robot));
-          return;
-        }
+        instance_robot_[info.instance_handle] = h.robot;
         if (!j.present) {
           j.present = true;
           j.pid = h.pid;
           j.participant = pp;
-          instance_robot_[info.instance_handle] = h.robot;
           world.add_event(Event{world.step(), "agent_joined", h.robot,
                                 "pid=" + std::to_string(h.pid) + " host=" + std::string(h.host ? h.host : "")});
           ++present_;
+        } else if (j.gone && j.participant == pp) {
+          // The same process again: its lease had expired (a starved host), now it is back.
+          j.gone = false;
+          back(h.robot, "same process (pid " + std::to_string(h.pid) + ") after its lease expired");
+        } else if (j.participant != pp) {
+          drop("second agent claims robot " + std::to_string(h.robot));
         }
       } else if (info.instance_state != DDS_IST_ALIVE) {
         auto it = instance_robot_.find(info.instance_handle);
         if (it == instance_robot_.end()) return;
         auto& j = joined_[static_cast<std::size_t>(it->second)];
-        if (!j.gone) {
+        if (j.present && !j.gone) {
           j.gone = true;
           lost(it->second);
         }
@@ -115,22 +123,28 @@ class Agents {
   }
 
   int present() const { return present_; }
-  bool gone(int robot) const { return joined_[static_cast<std::size_t>(robot)].gone; }
+  /// Robots present and not gone.
+  int live() const {
+    int n = 0;
+    for (const auto& j : joined_) n += (j.present && !j.gone) ? 1 : 0;
+    return n;
+  }
 
  private:
-  static dds_instance_handle_t participant_of(dds_entity_t reader, dds_instance_handle_t publication) {
+  static Guid participant_of(dds_entity_t reader, dds_instance_handle_t publication) {
+    Guid g{};
     dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, publication);
-    if (!ep) return 0;
-    const dds_instance_handle_t h = ep->participant_instance_handle;
+    if (!ep) return g;
+    std::memcpy(g.data(), ep->participant_key.v, g.size());
     dds_builtintopic_free_endpoint(ep);
-    return h;
+    return g;
   }
 
   dds_entity_t hello_reader_;
   dds_entity_t command_reader_;
   std::vector<Joined> joined_;
   std::map<dds_instance_handle_t, int> instance_robot_;
-  std::map<dds_instance_handle_t, dds_instance_handle_t> command_participant_;
+  std::map<dds_instance_handle_t, Guid> command_participant_;
   int present_ = 0;
 };
 
@@ -267,16 +281,21 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       ++drop_events;
     }
   };
+  bool started = false;
   auto lost = [&](int robot) {
-    if (world.alive(robot)) world.kill(robot, "agent process lost");
+    // Before the first step a lost lease only means "not ready yet".
+    if (started && world.alive(robot)) world.kill(robot, "agent process lost");
+  };
+  auto back = [&](int robot, const std::string& detail) {
+    if (started && !world.alive(robot)) world.revive(robot, detail);
   };
   Progress progress(opt.run_dir);
 
   // --- Start-up: every agent has said hello and reads its frames; the monitor listens.
   const auto t_start = Clock::now();
   for (;;) {
-    agents.poll(world, lost, drop);
-    bool ready = agents.present() == n && wire::matched_readers(snap_writer.get()) > 0;
+    agents.poll(world, lost, back, drop);
+    bool ready = agents.live() == n && wire::matched_readers(snap_writer.get()) > 0;
     for (int i = 0; ready && i < n; ++i) ready = wire::matched_readers(frame_writers[static_cast<std::size_t>(i)].get()) > 0;
     if (ready) break;
     if (stop) return 0;
@@ -288,6 +307,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     }
     wait_for(DDS_MSECS(50));
   }
+  started = true;
   const double startup_s = opt.launch_epoch_s > 0 ? epoch_now() - opt.launch_epoch_s : 0.0;
   const auto t0 = Clock::now();
   auto wall = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
@@ -340,7 +360,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     if (lockstep) {
       const auto due = world.due();
       if (step >= next_poll) {
-        agents.poll(world, lost, drop);
+        agents.poll(world, lost, back, drop);
         next_poll = step + 100;
       }
       std::size_t outstanding = 0;
@@ -358,7 +378,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         }
         if (outstanding == 0) break;
         wait_for(DDS_MSECS(100));
-        agents.poll(world, lost, drop);
+        agents.poll(world, lost, back, drop);
       }
       // Commands take effect in robot id order, whatever order they arrived in.
       for (int i : due) {
@@ -371,7 +391,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     } else {
       take_commands();
       if (step >= next_poll) {
-        agents.poll(world, lost, drop);
+        agents.poll(world, lost, back, drop);
         next_poll = step + 10;
       }
       std::uint64_t woken = 0;

@@ -12,7 +12,7 @@ namespace swarm::world {
 struct NodeOptions {
   std::string run_dir;         ///< where the progress file goes
   int domain = 0;
-  double lease_s = 1.0;        ///< participant lease: a killed agent is noticed after about this
+  double lease_s = 5.0;        ///< the world's own participant lease (agents notice its death after this)
   double startup_timeout_s = 120.0;
   double launch_epoch_s = 0.0; ///< wall time (s since epoch) at which the launcher started
 };

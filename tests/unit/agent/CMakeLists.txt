@@ -1,0 +1,3 @@
+add_executable(agent_controller_test controller_test.cpp)
+target_link_libraries(agent_controller_test PRIVATE swarm_agent_core GTest::gtest_main swarm_warnings)
+gtest_discover_tests(agent_controller_test)

@@ -1,0 +1,3 @@
+add_executable(scenario_test scenario_test.cpp)
+target_link_libraries(scenario_test PRIVATE swarm_scenario GTest::gtest_main swarm_warnings)
+gtest_discover_tests(scenario_test)
