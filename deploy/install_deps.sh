@@ -8,7 +8,8 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   libbox2d-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev
   libgtest-dev libboost-graph-dev libsqlite3-dev nlohmann-json3-dev
-  iproute2 procps
+  python3 python3-matplotlib python3-yaml
+  iproute2 procps nftables
 )
 
 missing=()

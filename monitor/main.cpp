@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   app.add_option("--domain", opt.domain, "DDS domain id");
   app.add_option("--lease", opt.lease_s, "participant lease, seconds");
   app.add_option("--world-timeout", opt.world_timeout_s, "seconds to wait for the world");
+  app.add_flag("--resume", opt.resume,
+               "carry on the record of --run-dir after a crash: cut it back to the last recorded snapshot, "
+               "restore the measures' memory and skip the snapshots already recorded");
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

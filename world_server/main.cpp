@@ -21,9 +21,14 @@ int main(int argc, char** argv) {
   app.add_option("--run-dir", opt.run_dir, "run folder")->required();
   app.add_option("--domain", opt.domain, "DDS domain id");
   app.add_option("--lease", opt.lease_s, "participant lease, seconds");
+  app.add_option("--shard-size", opt.shard_size, "agents per DDS domain (shard k on domain + k)");
+  std::string delivery = "at-decision";
+  app.add_option("--realtime-delivery", delivery, "realtime radio deliveries: immediate or at-decision")
+      ->check(CLI::IsMember({"immediate", "at-decision"}));
   app.add_option("--startup-timeout", opt.startup_timeout_s, "seconds to wait for every agent");
   app.add_option("--launch-epoch", opt.launch_epoch_s, "launcher start, seconds since the epoch");
   CLI11_PARSE(app, argc, argv);
+  opt.defer_deliveries = delivery == "at-decision";
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {

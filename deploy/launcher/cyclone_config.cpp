@@ -29,29 +29,16 @@ bool udp_port_free(int port) {
 
 int discovery_port(int domain, int index) { return 7400 + 250 * domain + 10 + 2 * index; }
 
-std::string cyclone_xml(const DdsLayout& l, Role role) {
-  std::string index = "none";
-  std::string peers;
-  auto peer = [](const std::string& host, int port) {
-    return "        <Peer address=\"" + host + ":" + std::to_string(port) + "\"/>\n";
-  };
-  switch (role) {
-    case Role::kWorld:
-      index = std::to_string(kWorldIndex);
-      peers = peer(l.monitor_host, discovery_port(l.domain, kMonitorIndex));
-      break;
-    case Role::kMonitor:
-      index = std::to_string(kMonitorIndex);
-      peers = peer(l.world_host, discovery_port(l.domain, kWorldIndex));
-      break;
-    case Role::kAgent:
-      peers = peer(l.world_host, discovery_port(l.domain, kWorldIndex)) +
-              peer(l.monitor_host, discovery_port(l.domain, kMonitorIndex));
-      break;
-  }
+namespace {
+
+std::string peer(const std::string& host, int port) {
+  return "        <Peer address=\"" + host + ":" + std::to_string(port) + "\"/>\n";
+}
+
+std::string domain_xml(const DdsLayout& l, const std::string& id, const std::string& index,
+                       const std::string& peers, bool small) {
   std::string xml =
-      "<CycloneDDS xmlns=\"https://cdds.io/config\">\n"
-      "  <Domain id=\"any\">\n"
+      "  <Domain id=\"" + id + "\">\n"
       "    <General>\n"
       "      <Interfaces><NetworkInterface address=\"" + l.host + "\"/></Interfaces>\n"
       "      <AllowMulticast>false</AllowMulticast>\n"
@@ -61,8 +48,8 @@ std::string cyclone_xml(const DdsLayout& l, Role role) {
       "      <Peers>\n" + peers +
       "      </Peers>\n"
       "    </Discovery>\n";
-  if (role == Role::kAgent) {
-    // Agents are many: keep their threads few and their stacks small.
+  if (small) {
+    // Agents are many: few threads, small stacks.
     xml +=
         "    <Internal>\n"
         "      <MultipleReceiveThreads>false</MultipleReceiveThreads>\n"
@@ -75,20 +62,50 @@ std::string cyclone_xml(const DdsLayout& l, Role role) {
         "      <Thread name=\"dq.user\"><StackSize>256 KiB</StackSize></Thread>\n"
         "    </Threads>\n";
   }
-  xml +=
-      "    <Tracing><Verbosity>warning</Verbosity><OutputFile>stderr</OutputFile></Tracing>\n"
-      "  </Domain>\n"
-      "</CycloneDDS>\n";
+  xml += "    <Tracing><Verbosity>warning</Verbosity><OutputFile>stderr</OutputFile></Tracing>\n  </Domain>\n";
   return xml;
 }
 
-int pick_free_domain(int hint) {
+}  // namespace
+
+std::string cyclone_xml(const DdsLayout& l, Role role, int shard) {
+  const int world_port = discovery_port(l.domain, kWorldIndex);
+  const int monitor_port = discovery_port(l.domain, kMonitorIndex);
+  std::string body;
+  switch (role) {
+    case Role::kWorld:
+      // One domain per shard: the world is index 0 on each; on the first it peers with the monitor.
+      for (int k = 0; k < l.shards; ++k) {
+        body += domain_xml(l, std::to_string(l.domain + k), std::to_string(kWorldIndex),
+                           k == 0 ? peer(l.monitor_host, monitor_port) : std::string(), false);
+      }
+      break;
+    case Role::kMonitor:
+      body = domain_xml(l, "any", std::to_string(kMonitorIndex), peer(l.world_host, world_port), false);
+      break;
+    case Role::kAgent:
+      // An agent knows only the world: agents never discover each other, nor the monitor.
+      body = domain_xml(l, "any", "none", peer(l.world_host, discovery_port(l.domain + shard, kWorldIndex)), true);
+      break;
+    case Role::kWatcher:
+      body = domain_xml(l, "any", "none", peer(l.world_host, world_port) + peer(l.monitor_host, monitor_port), true);
+      break;
+  }
+  return "<CycloneDDS xmlns=\"https://cdds.io/config\">\n" + body + "</CycloneDDS>\n";
+}
+
+int pick_free_domain(int hint, int count) {
   for (int k = 0; k < kMaxDomain; ++k) {
     const int d = 1 + (hint + k) % kMaxDomain;
+    if (d + count - 1 > kMaxDomain) continue;
     bool free = true;
     for (int idx : {kWorldIndex, kMonitorIndex}) {
       const int p = discovery_port(d, idx);
       free = free && udp_port_free(p) && udp_port_free(p + 1);
+    }
+    for (int j = 1; free && j < count; ++j) {
+      const int p = discovery_port(d + j, kWorldIndex);
+      free = udp_port_free(p) && udp_port_free(p + 1);
     }
     if (free) return d;
   }

@@ -8,10 +8,11 @@
 
 namespace swarm::launcher {
 
-enum class Role { kWorld, kMonitor, kAgent };
+enum class Role { kWorld, kMonitor, kAgent, kWatcher };
 
 struct DdsLayout {
-  int domain = 0;
+  int domain = 0;                  ///< the world's and the monitor's domain; agent shard k uses domain + k
+  int shards = 1;
   std::string host = "127.0.0.1";  ///< interface address of this host
   std::string world_host = "127.0.0.1";
   std::string monitor_host = "127.0.0.1";
@@ -21,12 +22,14 @@ struct DdsLayout {
 /// (DDSI port mapping: 7400 + 250 domain + 10 + 2 index).
 int discovery_port(int domain, int index);
 
-/// The XML for one role.
-std::string cyclone_xml(const DdsLayout& layout, Role role);
+/// The XML for one role; `shard` picks the agents' domain (domain + shard).
+/// The world's configuration covers every shard's domain. The watcher is a
+/// plain participant on the world's domain that peers with the world and the monitor.
+std::string cyclone_xml(const DdsLayout& layout, Role role, int shard = 0);
 
-/// A domain id whose world and monitor ports are free on this host, so that
-/// concurrent runs never hear each other. Starts the search at `hint`.
-/// Throws std::runtime_error when none is free.
-int pick_free_domain(int hint);
+/// The first of `count` consecutive domain ids whose world ports (and the
+/// monitor's on the first) are free on this host, so that concurrent runs
+/// never hear each other. Starts the search at `hint`. Throws std::runtime_error.
+int pick_free_domain(int hint, int count = 1);
 
 }  // namespace swarm::launcher

@@ -2,6 +2,8 @@
 // one agent process per robot, and stops them all.
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <iostream>
 
 #include "launcher/run.hpp"
@@ -24,13 +26,40 @@ int main(int argc, char** argv) {
   run->add_option("--mode", mode, "lockstep or realtime");
   run->add_option("--set", opt.overrides, "set a scenario key: key=value (value read as YAML); repeatable");
   run->add_option("--out", out, "run folder (default runs/<time>-<pid>)");
-  run->add_option("--lease", opt.lease_s, "participant lease in seconds (how soon a dead agent is noticed)");
+  run->add_option("--lease", opt.lease_s,
+                  "agents' participant lease in seconds: how soon a dead agent is noticed (default 1, or robots/200 above 200)");
+  run->add_option("--shard-size", opt.shard_size, "agents per DDS domain (discovery cost grows with its square)");
+  run->add_option("--realtime-delivery", opt.realtime_delivery,
+                  "realtime radio: at-decision (deliveries handed over just before the receiver decides) or immediate")
+      ->check(CLI::IsMember({"immediate", "at-decision"}));
+  run->add_option("--agent-nice", opt.agent_nice, "scheduling niceness of agents relative to the world");
+  run->add_option("--monitor-nice", opt.monitor_nice, "scheduling niceness of the monitor relative to the world");
   run->add_flag("--quiet", opt.quiet, "no progress line");
+  // Tools that live beside the launcher: it hands the command line over to them.
+  auto* watch = app.add_subcommand("watch", "follow a running run: its latest measures on one refreshing line");
+  watch->allow_extras();
+  watch->prefix_command();
+  auto* report = app.add_subcommand("report", "plots, snapshots and index.html for one or several run folders");
+  report->allow_extras();
+  report->prefix_command();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
+  }
+  if (*watch || *report) {
+    const std::string dir = swarm::launcher::tool_dir();
+    std::vector<std::string> args;
+    if (*watch) args = {dir + "/swarm_watch"};
+    else args = {"/usr/bin/python3", dir + "/swarm_report.py"};
+    for (const auto& a : (*watch ? watch : report)->remaining()) args.push_back(a);
+    std::vector<char*> cargs;
+    for (auto& a : args) cargs.push_back(a.data());
+    cargs.push_back(nullptr);
+    execv(cargs[0], cargs.data());
+    std::cerr << "swarm: cannot run " << args[0] << "\n";
+    return 1;
   }
   if (!scenario.empty()) opt.scenario = scenario;
   // The named options are --set shorthands, applied before the explicit ones.

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,7 +19,7 @@ Children::~Children() {
 }
 
 pid_t Children::spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env,
-                      const std::string& log) {
+                      const std::string& log, int nice) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -31,6 +32,7 @@ pid_t Children::spawn(const std::vector<std::string>& argv, const std::vector<st
     if (getppid() != parent) _exit(127);
     setpgid(0, group_);
     ::signal(SIGINT, SIG_IGN);
+    if (nice != 0) setpriority(PRIO_PROCESS, 0, getpriority(PRIO_PROCESS, 0) + nice);
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (fd >= 0) {
       dup2(fd, STDOUT_FILENO);
@@ -56,11 +58,15 @@ std::vector<Exit> Children::reap() {
   std::vector<Exit> out;
   for (;;) {
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    rusage ru{};
+    const pid_t pid = wait4(-1, &status, WNOHANG, &ru);
     if (pid <= 0) break;
     if (!running_.erase(pid)) continue;
     Exit e;
     e.pid = pid;
+    e.cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+              static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
+    e.max_rss_kb = ru.ru_maxrss;
     if (WIFEXITED(status)) {
       e.code = WEXITSTATUS(status);
     } else if (WIFSIGNALED(status)) {

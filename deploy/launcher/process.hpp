@@ -16,15 +16,18 @@ struct Exit {
   int code = 0;     ///< exit code, or 128 + signal
   bool signaled = false;
   int signal = 0;
+  double cpu_s = 0.0;  ///< user + system CPU time the process used
+  long max_rss_kb = 0;
 };
 
 class Children {
  public:
   ~Children();  ///< kills whatever is still running
 
-  /// Starts `argv` with extra environment `env` ("K=V"), output to `log`. Throws on failure.
+  /// Starts `argv` with extra environment `env` ("K=V"), output to `log`, at
+  /// scheduling priority `nice` (added to the launcher's). Throws on failure.
   pid_t spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env,
-              const std::string& log);
+              const std::string& log, int nice = 0);
   /// Reaps exited children without blocking.
   std::vector<Exit> reap();
   void signal(pid_t pid, int sig);

@@ -98,6 +98,8 @@ void print_summary(const fs::path& dir, const nlohmann::json& j) {
 
 }  // namespace
 
+std::string tool_dir() { return self_dir(); }
+
 int run(const RunOptions& opt) {
   const auto t_launch = Clock::now();
   const double launch_epoch = epoch_now();
@@ -122,17 +124,25 @@ int run(const RunOptions& opt) {
   fs::remove(dir / "progress", ec);
 
   DdsLayout layout;
-  layout.domain = pick_free_domain(static_cast<int>(getpid() % 200));
-  for (auto [role, name] : {std::pair{Role::kWorld, "world.xml"}, std::pair{Role::kMonitor, "monitor.xml"},
-                            std::pair{Role::kAgent, "agent.xml"}}) {
-    write_file(dir / "dds" / name, cyclone_xml(layout, role));
+  const int shard_size = std::max(1, opt.shard_size);
+  layout.shards = (s.robots + shard_size - 1) / shard_size;
+  layout.domain = pick_free_domain(static_cast<int>(getpid() % 200), layout.shards);
+  write_file(dir / "dds" / "world.xml", cyclone_xml(layout, Role::kWorld));
+  write_file(dir / "dds" / "monitor.xml", cyclone_xml(layout, Role::kMonitor));
+  write_file(dir / "dds" / "watch.xml", cyclone_xml(layout, Role::kWatcher));
+  write_file(dir / "dds" / "agent.xml", cyclone_xml(layout, Role::kAgent, 0));
+  for (int k = 1; k < layout.shards; ++k) {
+    write_file(dir / "dds" / ("agent-" + std::to_string(k) + ".xml"), cyclone_xml(layout, Role::kAgent, k));
   }
   write_file(dir / "dds" / "domain", std::to_string(layout.domain) + "\n");
   const std::string bin = self_dir();
   const std::string scen = (dir / "scenario.yaml").string();
   const std::string domain = std::to_string(layout.domain);
-  const std::string lease = std::to_string(opt.lease_s);
-  auto uri = [&](const char* name) { return "CYCLONEDDS_URI=file://" + fs::absolute(dir / "dds" / name).string(); };
+  // A lease must outlast the CPU starvation of a crowded start-up: 1 s up to 200
+  // agents on a host, then 1 s per 200 agents (a dead robot is noticed later).
+  const double lease_s = opt.lease_s > 0 ? opt.lease_s : std::max(1.0, s.robots / 200.0);
+  const std::string lease = std::to_string(lease_s);
+  auto uri = [&](const std::string& name) { return "CYCLONEDDS_URI=file://" + fs::absolute(dir / "dds" / name).string(); };
 
   struct sigaction sa {};
   sa.sa_handler = on_signal;
@@ -143,6 +153,9 @@ int run(const RunOptions& opt) {
 
   Children kids;
   pid_t monitor = 0, world = 0;
+  const std::vector<std::string> monitor_argv = {bin + "/monitor", "--scenario", scen, "--run-dir", dir.string(),
+                                                 "--domain", domain};
+  int monitor_restarts = 0;
   std::vector<pid_t> agents;
   std::string status = "completed";
   std::string message;
@@ -150,16 +163,17 @@ int run(const RunOptions& opt) {
   try {
     // The world's and the monitor's own leases stay at their longer defaults: only
     // the agents' lease decides how soon a dead robot is noticed.
-    monitor = kids.spawn({bin + "/monitor", "--scenario", scen, "--run-dir", dir.string(), "--domain", domain},
-                         {uri("monitor.xml")}, (dir / "logs" / "monitor.log").string());
+    monitor = kids.spawn(monitor_argv, {uri("monitor.xml")}, (dir / "logs" / "monitor.log").string(), opt.monitor_nice);
     world = kids.spawn({bin + "/world_server", "--scenario", scen, "--run-dir", dir.string(), "--domain", domain,
-                        "--launch-epoch", std::to_string(launch_epoch), "--startup-timeout",
+                        "--shard-size", std::to_string(shard_size), "--realtime-delivery", opt.realtime_delivery, "--launch-epoch", std::to_string(launch_epoch), "--startup-timeout",
                         std::to_string(60.0 + 0.1 * s.robots)},
                        {uri("world.xml")}, (dir / "logs" / "world.log").string());
     for (int i = 0; i < s.robots && g_signal == 0; ++i) {
+      const int k = i / shard_size;
       agents.push_back(kids.spawn({bin + "/robot_agent", "--scenario", scen, "--id", std::to_string(i), "--domain",
-                                   domain, "--lease", lease},
-                                  {uri("agent.xml")}, (dir / "logs" / "agents.log").string()));
+                                   std::to_string(layout.domain + k), "--lease", lease},
+                                  {uri(k == 0 ? "agent.xml" : "agent-" + std::to_string(k) + ".xml")},
+                                  (dir / "logs" / "agents.log").string(), opt.agent_nice));
     }
   } catch (const std::exception& e) {
     std::cerr << "swarm: " << e.what() << "\n";
@@ -175,6 +189,9 @@ int run(const RunOptions& opt) {
   // A process asked to stop gets this long before it is killed.
   constexpr auto kGrace = std::chrono::seconds(20);
   std::optional<Clock::time_point> world_asked, monitor_asked, world_ended;
+  std::uintmax_t monitor_record_size = 0;
+  double world_cpu_s = 0.0, monitor_cpu_s = 0.0, agents_cpu_s = 0.0;
+  auto monitor_progress = Clock::now();
   auto ask = [&](pid_t pid, std::optional<Clock::time_point>& when) {
     kids.signal(pid, SIGTERM);
     if (!when) when = Clock::now();
@@ -194,6 +211,9 @@ int run(const RunOptions& opt) {
       kids.signal_all(SIGKILL);
     }
     for (const auto& e : kids.reap()) {
+      if (e.pid == world) world_cpu_s = e.cpu_s;
+      else if (e.pid == monitor) monitor_cpu_s = e.cpu_s;
+      else agents_cpu_s += e.cpu_s;
       if (e.pid == world) {
         world_done = true;
         world_ended = now;
@@ -204,6 +224,21 @@ int run(const RunOptions& opt) {
           code = 1;
         }
         if (!monitor_done && e.code != 0) ask(monitor, monitor_asked);
+      } else if (e.pid == monitor && !world_done && e.code != 0 && !monitor_asked && monitor_restarts < 3) {
+        // The monitor died mid-run: a replacement resumes the same run folder at once,
+        // while the world still holds the snapshots the dead one had not acknowledged.
+        ++monitor_restarts;
+        auto argv = monitor_argv;
+        argv.push_back("--resume");
+        try {
+          monitor = kids.spawn(argv, {uri("monitor.xml")}, (dir / "logs" / "monitor.log").string(), opt.monitor_nice);
+        } catch (const std::exception& ex) {
+          monitor_done = true;
+          status = "failed";
+          message = std::string("could not restart the monitor: ") + ex.what();
+          code = 1;
+          ask(world, world_asked);
+        }
       } else if (e.pid == monitor) {
         monitor_done = true;
         // Exit 0 means it recorded the final snapshot; the world may still be flushing.
@@ -220,8 +255,18 @@ int run(const RunOptions& opt) {
         if (e.code != 0) ++agents_lost;
       }
     }
-    // The monitor has the final snapshot in flight; do not wait forever for it.
-    if (world_done && !monitor_done && now - *world_ended > std::chrono::seconds(30)) ask(monitor, monitor_asked);
+    // The monitor may still be working through its queue of snapshots: wait for
+    // it while its record grows, but not forever.
+    if (world_done && !monitor_done) {
+      std::error_code size_ec;
+      const auto size = fs::file_size(dir / "metrics.csv", size_ec);
+      if (!size_ec && size != monitor_record_size) {
+        monitor_record_size = size;
+        monitor_progress = now;
+      }
+      const auto since = std::max(*world_ended, monitor_progress);
+      if (now - since > std::chrono::seconds(30)) ask(monitor, monitor_asked);
+    }
     if (world_asked && !world_done && now - *world_asked > kGrace) kids.signal(world, SIGKILL);
     if (monitor_asked && !monitor_done && now - *monitor_asked > kGrace) kids.signal(monitor, SIGKILL);
     if (tty && now - last_print > std::chrono::milliseconds(200)) {
@@ -242,7 +287,7 @@ int run(const RunOptions& opt) {
   }
   if (tty) std::fprintf(stderr, "\n");
   // Agents got their stop frames; whatever still runs is told to stop, then killed.
-  kids.stop_all(5.0);
+  for (const auto& e : kids.stop_all(5.0)) agents_cpu_s += e.cpu_s;
   const double wall_s = std::chrono::duration<double>(Clock::now() - t_launch).count();
 
   nlohmann::json j;
@@ -276,6 +321,20 @@ int run(const RunOptions& opt) {
   j["domain"] = layout.domain;
   j["agent_processes"] = static_cast<int>(agents.size());
   j["agents_exited_early"] = agents_lost;
+  j["monitor_restarts_by_launcher"] = monitor_restarts;
+  // CPU seconds each part used over the whole run (start-up and shut-down included).
+  j["cpu_s"] = {{"world", world_cpu_s}, {"monitor", monitor_cpu_s}, {"agents", agents_cpu_s}};
+  {
+    std::ifstream in(dir / "world_stats.json");
+    if (in) {
+      try {
+        nlohmann::json w;
+        in >> w;
+        j["world_cpu_share"] = w.value("cpu_share", 0.0);
+      } catch (const std::exception&) {
+      }
+    }
+  }
   if (!message.empty()) j["message"] = message;
   write_file(dir / "summary.json", j.dump(2) + "\n");
   if (status == "failed") append_event(dir, j.value("steps_done", 0LL), "run_failed", message);

@@ -11,9 +11,16 @@ struct RunOptions {
   std::optional<std::string> scenario;  ///< scenario file; defaults when absent
   std::vector<std::string> overrides;   ///< "key=value", in order
   std::optional<std::string> out;       ///< run folder
-  double lease_s = 1.0;
+  double lease_s = 0.0;                 ///< agents' participant lease (how soon a dead robot is noticed); 0: by size
+  int shard_size = 128;                 ///< agents per DDS domain
+  int agent_nice = 0;                   ///< > 0: agents yield to the world, which keeps time
+  int monitor_nice = 10;                ///< the monitor has a queue; it may lag
+  std::string realtime_delivery = "at-decision";  ///< or "immediate"
   bool quiet = false;                   ///< no progress line
 };
+
+/// The folder of the launcher's executable (where its sibling tools are).
+std::string tool_dir();
 
 /// Runs to completion, interruption or failure. Returns the exit code:
 /// 0 completed, 1 failed, 2 bad input, 130 interrupted.

@@ -90,6 +90,9 @@ class Reader {
   Scenario read(const YAML::Node& root) const;
 
  private:
+  /// group_betas, radial_*, beta_matrix, speed_ratio, evolution.* (SPEC.md 2.2).
+  void read_algorithm_keys(const YAML::Node& root, Scenario& s) const;
+
   std::string origin_;
 };
 
@@ -100,7 +103,8 @@ Scenario Reader::read(const YAML::Node& root) const {
       "robots", "steps", "seed", "mode", "step_ms", "time_scale", "algorithm", "alpha", "beta",
       "cadence", "comm_range", "ir_range", "body_radius", "speed", "turn_rate", "reverse_steps",
       "coherence_cadences", "sample_interval", "check_interval", "start_radius", "noise", "clock",
-      "initial_poses", "beacon", "obstacles", "faults", "wake_every_step"};
+      "initial_poses", "beacon", "obstacles", "faults", "wake_every_step", "group_betas", "radial_preset",
+      "radial_betas", "beta_matrix", "speed_ratio", "evolution"};
   map_keys("", root, kTop);
 
   auto get = [&](const char* k) { return root[k]; };
@@ -120,10 +124,13 @@ Scenario Reader::read(const YAML::Node& root) const {
     if (v == "basic") s.algorithm = Algorithm::kBasic;
     else if (v == "alpha") s.algorithm = Algorithm::kAlpha;
     else if (v == "beta") s.algorithm = Algorithm::kBeta;
-    else if (v == "localisation" || v == "taxis" || v == "concentric" || v == "radial" ||
-             v == "axis" || v == "evolution")
-      fail("algorithm", n, "not implemented in this version (basic, alpha, beta are)");
-    else fail("algorithm", n, "expected basic, alpha or beta");
+    else if (v == "localisation") s.algorithm = Algorithm::kLocalisation;
+    else if (v == "taxis") s.algorithm = Algorithm::kTaxis;
+    else if (v == "concentric") s.algorithm = Algorithm::kConcentric;
+    else if (v == "radial") s.algorithm = Algorithm::kRadial;
+    else if (v == "axis") s.algorithm = Algorithm::kAxis;
+    else if (v == "evolution") s.algorithm = Algorithm::kEvolution;
+    else fail("algorithm", n, "expected basic, alpha, beta, localisation, taxis, concentric, radial, axis or evolution");
   }
   if (auto n = get("alpha")) s.alpha = static_cast<int>(integer("alpha", n, 0, 10000));
   if (auto n = get("beta")) s.beta = static_cast<int>(integer("beta", n, 0, 10000));
@@ -232,6 +239,7 @@ Scenario Reader::read(const YAML::Node& root) const {
       fail("obstacles", n, "expected a list or the name thesis_gaps");
     }
   }
+  read_algorithm_keys(root, s);
   if (auto n = get("faults")) {
     if (!n.IsSequence()) fail("faults", n, "expected a list");
     if (n.size() > 0) fail("faults", n, "the fault timeline is not implemented in this version");
@@ -254,6 +262,105 @@ Scenario Reader::read(const YAML::Node& root) const {
     fail("clock.max_steps", YAML::Node(s.clock.max_steps), "must be below cadence");
   }
   return s;
+}
+
+void Reader::read_algorithm_keys(const YAML::Node& root, Scenario& s) const {
+  constexpr int64_t kMaxBeta = 10000;
+  if (auto n = root["group_betas"]) {
+    if (!n.IsSequence() || n.size() < 1 || n.size() > 3) {
+      fail("group_betas", n, "expected a list of 1 to 3 betas, e.g. [7, 3, 1] or [7, 1]");
+    }
+    s.group_betas.clear();
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      s.group_betas.push_back(static_cast<int>(integer("group_betas[" + std::to_string(i) + "]", n[i], 0, kMaxBeta)));
+    }
+  }
+  if (auto n = root["radial_betas"]) {
+    if (!n.IsSequence() || n.size() != 3) fail("radial_betas", n, "expected [own, preferred, other], e.g. [7, 3, 1]");
+    for (std::size_t i = 0; i < 3; ++i) {
+      s.radial_betas[i] = static_cast<int>(integer("radial_betas[" + std::to_string(i) + "]", n[i], 0, kMaxBeta));
+    }
+  }
+  const YAML::Node preset = root["radial_preset"];
+  const YAML::Node matrix = root["beta_matrix"];
+  if (preset) {
+    const auto v = scalar<std::string>("radial_preset", preset, "a string");
+    if (v == "topology_a") s.radial_preset = RadialPreset::kTopologyA;
+    else if (v == "topology_b") s.radial_preset = RadialPreset::kTopologyB;
+    else if (v == "custom") s.radial_preset = RadialPreset::kCustom;
+    else fail("radial_preset", preset, "expected topology_a, topology_b or custom");
+  } else if (matrix) {
+    s.radial_preset = RadialPreset::kCustom;  // a matrix alone means a custom one
+  }
+  if (matrix) {
+    if (s.radial_preset != RadialPreset::kCustom) {
+      fail("beta_matrix", matrix, std::string("conflicts with radial_preset ") + to_string(s.radial_preset) +
+                                      " (set radial_preset: custom, or drop beta_matrix)");
+    }
+    if (!matrix.IsSequence() || matrix.size() != 3) {
+      fail("beta_matrix", matrix, "expected 3 rows [[b00, b01, b02], [b10, b11, b12], [b20, b21, b22]]");
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto row = matrix[i];
+      const auto key = "beta_matrix[" + std::to_string(i) + "]";
+      if (!row.IsSequence() || row.size() != 3) fail(key, row, "expected a row of 3 betas");
+      for (std::size_t j = 0; j < 3; ++j) {
+        s.beta_matrix[i][j] = static_cast<int>(integer(key + "[" + std::to_string(j) + "]", row[j], 0, kMaxBeta));
+      }
+    }
+  } else if (s.radial_preset == RadialPreset::kCustom) {
+    fail("radial_preset", preset, "custom needs a beta_matrix");
+  }
+  if (s.radial_preset != RadialPreset::kCustom) s.beta_matrix = Scenario::radial_matrix(s.radial_preset, s.radial_betas);
+  if (auto n = root["speed_ratio"]) {
+    s.speed_ratio = real("speed_ratio", n, -1e6, 1e6);
+    if (s.speed_ratio != 0.0 && std::abs(s.speed_ratio) < 1.0) {
+      fail("speed_ratio", n, "expected 0 or |s| >= 1 (the faster robots move at the nominal speed)");
+    }
+  }
+  if (auto n = root["evolution"]) {
+    map_keys("evolution", n,
+             {"genome", "tf_count", "promoter_threshold", "max_genes", "expression_rate", "decay",
+              "diffusion_threshold", "diffusion_fraction", "switch_threshold", "speed_step", "speed_min",
+              "speed_max", "beta_step", "beta_min", "beta_max"});
+    Evolution& e = s.evolution;
+    if (auto g = n["genome"]) {
+      if (!g.IsSequence()) fail("evolution.genome", g, "expected a list of integers 0..100");
+      if (g.size() > 100000) fail("evolution.genome", g, "longer than 100000 bases");
+      e.genome.clear();
+      for (std::size_t i = 0; i < g.size(); ++i) {
+        e.genome.push_back(static_cast<int>(integer("evolution.genome[" + std::to_string(i) + "]", g[i], 0, 100)));
+      }
+    }
+    auto ireal = [&](const char* k, double& v, double lo, double hi) {
+      if (auto x = n[k]) v = real(std::string("evolution.") + k, x, lo, hi);
+    };
+    auto iint = [&](const char* k, int& v, int64_t lo, int64_t hi) {
+      if (auto x = n[k]) v = static_cast<int>(integer(std::string("evolution.") + k, x, lo, hi));
+    };
+    iint("tf_count", e.tf_count, 6, 100);
+    iint("promoter_threshold", e.promoter_threshold, 0, 101);
+    iint("max_genes", e.max_genes, 0, 100000);
+    ireal("expression_rate", e.expression_rate, 0.0, 1e3);
+    ireal("decay", e.decay, 0.0, 1.0);
+    ireal("diffusion_threshold", e.diffusion_threshold, 0.0, 1.0);
+    ireal("diffusion_fraction", e.diffusion_fraction, 0.0, 1.0);
+    ireal("switch_threshold", e.switch_threshold, 0.0, 1.0);
+    ireal("speed_step", e.speed_step, 0.0, 1e3);
+    ireal("speed_min", e.speed_min, 0.0, 1e3);
+    ireal("speed_max", e.speed_max, 0.0, 1e3);
+    ireal("beta_step", e.beta_step, 0.0, 1e4);
+    ireal("beta_min", e.beta_min, 0.0, 1e4);
+    ireal("beta_max", e.beta_max, 0.0, 1e4);
+    if (e.speed_min > e.speed_max) fail("evolution.speed_min", n["speed_min"] ? n["speed_min"] : YAML::Node(e.speed_min), "must not exceed evolution.speed_max");
+    if (e.beta_min > e.beta_max) fail("evolution.beta_min", n["beta_min"] ? n["beta_min"] : YAML::Node(e.beta_min), "must not exceed evolution.beta_max");
+  }
+  if (s.algorithm == Algorithm::kEvolution) {
+    // The wheels must stay below the world's 1 unit per step.
+    if (s.speed * s.evolution.speed_max > 1.0) {
+      fail("evolution.speed_max", YAML::Node(s.evolution.speed_max), "speed x speed_max exceeds 1 unit per step");
+    }
+  }
 }
 
 /// Sets a dotted key in a YAML tree, the value read as YAML.
@@ -346,8 +453,37 @@ const char* to_string(Algorithm a) {
     case Algorithm::kBasic: return "basic";
     case Algorithm::kAlpha: return "alpha";
     case Algorithm::kBeta: return "beta";
+    case Algorithm::kLocalisation: return "localisation";
+    case Algorithm::kTaxis: return "taxis";
+    case Algorithm::kConcentric: return "concentric";
+    case Algorithm::kRadial: return "radial";
+    case Algorithm::kAxis: return "axis";
+    case Algorithm::kEvolution: return "evolution";
   }
   return "?";
+}
+
+const char* to_string(RadialPreset p) {
+  switch (p) {
+    case RadialPreset::kTopologyA: return "topology_a";
+    case RadialPreset::kTopologyB: return "topology_b";
+    case RadialPreset::kCustom: return "custom";
+  }
+  return "?";
+}
+
+BetaMatrix Scenario::radial_matrix(RadialPreset preset, const std::array<int, 3>& betas) {
+  const int own = betas[0], pref = betas[1], other = betas[2];
+  switch (preset) {
+    case RadialPreset::kTopologyB:
+      // Chain 0 - 1 - 2: groups 0 and 2 prefer 1; 1 prefers both its chain neighbours [chosen].
+      return BetaMatrix{{{own, pref, other}, {pref, own, pref}, {other, pref, own}}};
+    case RadialPreset::kTopologyA:
+    case RadialPreset::kCustom:
+      break;
+  }
+  // Topology A: each group prefers the next one, cyclically (0 -> 1 -> 2 -> 0).
+  return BetaMatrix{{{own, pref, other}, {other, own, pref}, {pref, other, own}}};
 }
 
 std::string to_yaml(const Scenario& s) {
@@ -408,6 +544,33 @@ std::string to_yaml(const Scenario& s) {
   }
   e << YAML::EndSeq;
   e << YAML::Key << "faults" << YAML::Value << YAML::Flow << YAML::BeginSeq << YAML::EndSeq;
+  e << YAML::Key << "group_betas" << YAML::Value << YAML::Flow << s.group_betas;
+  e << YAML::Key << "radial_preset" << YAML::Value << to_string(s.radial_preset);
+  e << YAML::Key << "radial_betas" << YAML::Value << YAML::Flow << YAML::BeginSeq << s.radial_betas[0]
+    << s.radial_betas[1] << s.radial_betas[2] << YAML::EndSeq;
+  if (s.radial_preset == RadialPreset::kCustom) {
+    e << YAML::Key << "beta_matrix" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const auto& row : s.beta_matrix) e << YAML::Flow << YAML::BeginSeq << row[0] << row[1] << row[2] << YAML::EndSeq;
+    e << YAML::EndSeq;
+  }
+  e << YAML::Key << "speed_ratio" << YAML::Value << s.speed_ratio;
+  const Evolution& ev = s.evolution;
+  e << YAML::Key << "evolution" << YAML::Value << YAML::BeginMap
+    << YAML::Key << "genome" << YAML::Value << YAML::Flow << ev.genome
+    << YAML::Key << "tf_count" << YAML::Value << ev.tf_count
+    << YAML::Key << "promoter_threshold" << YAML::Value << ev.promoter_threshold
+    << YAML::Key << "max_genes" << YAML::Value << ev.max_genes
+    << YAML::Key << "expression_rate" << YAML::Value << ev.expression_rate
+    << YAML::Key << "decay" << YAML::Value << ev.decay
+    << YAML::Key << "diffusion_threshold" << YAML::Value << ev.diffusion_threshold
+    << YAML::Key << "diffusion_fraction" << YAML::Value << ev.diffusion_fraction
+    << YAML::Key << "switch_threshold" << YAML::Value << ev.switch_threshold
+    << YAML::Key << "speed_step" << YAML::Value << ev.speed_step
+    << YAML::Key << "speed_min" << YAML::Value << ev.speed_min
+    << YAML::Key << "speed_max" << YAML::Value << ev.speed_max
+    << YAML::Key << "beta_step" << YAML::Value << ev.beta_step
+    << YAML::Key << "beta_min" << YAML::Value << ev.beta_min
+    << YAML::Key << "beta_max" << YAML::Value << ev.beta_max << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }

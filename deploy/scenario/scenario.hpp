@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -18,7 +19,35 @@ class ScenarioError : public std::runtime_error {
 };
 
 enum class Mode { kLockstep, kRealtime };
-enum class Algorithm { kBasic, kAlpha, kBeta };
+/// The algorithm family (SPEC.md 2.2).
+enum class Algorithm { kBasic, kAlpha, kBeta, kLocalisation, kTaxis, kConcentric, kRadial, kAxis, kEvolution };
+
+/// radial: where the 3x3 preference matrix comes from (SPEC.md 2.2, thesis ch. 6.1).
+enum class RadialPreset { kTopologyA, kTopologyB, kCustom };
+
+/// beta_matrix[own group][lost robot's group].
+using BetaMatrix = std::array<std::array<int, 3>, 3>;
+
+/// The evolution-beta-algorithm's genotype-phenotype mechanism (SPEC.md 2.2,
+/// thesis ch. 6.3). The thesis gives the mechanism, not its constants: every
+/// value below is [chosen] unless noted.
+struct Evolution {
+  std::vector<int> genome;            ///< integers 0..100, the same in every robot
+  int tf_count = 10;                  ///< transcription factors; the first six are structural
+  int promoter_threshold = 10;        ///< a base below this starts a gene
+  int max_genes = 100;                ///< upper limit of genes read (thesis: 100)
+  double expression_rate = 0.1;       ///< a gene adds base#10 / 100 x this to its TF
+  double decay = 0.01;                ///< subtracted from every TF per round (clamped at 0)
+  double diffusion_threshold = 0.1;   ///< TFs above it diffuse (thesis: theta)
+  double diffusion_fraction = 0.2;    ///< share of such a TF given away per round (thesis: gamma)
+  double switch_threshold = 0.05;     ///< pair difference that switches a phenotype (thesis: lambda)
+  double speed_step = 0.1;            ///< speed factor change per round (thesis: delta)
+  double speed_min = 0.1;             ///< speed factor bounds (x speed)
+  double speed_max = 1.0;
+  double beta_step = 1.0;             ///< beta change per round
+  double beta_min = 1.0;              ///< beta bounds; a robot starts at the scenario's beta
+  double beta_max = 10.0;
+};
 
 /// A static obstacle. Discs use centre and radius; polygons use vertices
 /// (convex, counter-clockwise, in units).
@@ -90,6 +119,26 @@ struct Scenario {
   std::vector<Obstacle> obstacles;
   bool wake_every_step = false;    ///< lockstep debug: wake every agent at every step
 
+  // Algorithm-specific keys (SPEC.md 2.2).
+  /// concentric: beta per group. Three values: group = id mod 3. Two: group 0
+  /// (id mod 3 = 0, one third) takes the first, the rest (two thirds) the second.
+  /// One: every robot.
+  std::vector<int> group_betas = {7, 3, 1};
+  /// radial: a preset built from radial_betas, or a custom beta_matrix.
+  RadialPreset radial_preset = RadialPreset::kTopologyA;
+  /// radial presets: {own group, preferred group, other group} (thesis ch. 6.1: 7, 2-5, 1).
+  std::array<int, 3> radial_betas = {7, 3, 1};
+  /// radial: beta_matrix[own group][lost robot's group]; resolved from the preset
+  /// unless radial_preset is custom.
+  BetaMatrix beta_matrix = radial_matrix(RadialPreset::kTopologyA, {7, 3, 1});
+  /// axis: s > 0 red robots move at speed / s; s < 0 the others at speed / |s|; 0 none.
+  double speed_ratio = 10.0;
+  Evolution evolution;
+
+  /// The matrix of a preset: A each group prefers the next, cyclically; B a
+  /// chain 0-1-2, group 1 preferred by both others and preferring both [chosen].
+  static BetaMatrix radial_matrix(RadialPreset preset, const std::array<int, 3>& betas);
+
   /// The coherence constant in steps (coherence_cadences x cadence).
   int64_t coherence_steps() const { return int64_t{coherence_cadences} * cadence; }
   double turn_rate_rad() const;
@@ -117,5 +166,6 @@ enum Purpose : std::uint64_t { kPlacement = 1, kRadio = 2, kActuator = 3, kSenso
 
 const char* to_string(Mode m);
 const char* to_string(Algorithm a);
+const char* to_string(RadialPreset p);
 
 }  // namespace swarm::scenario

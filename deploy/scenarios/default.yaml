@@ -6,7 +6,8 @@ seed: 1
 mode: lockstep          # lockstep | realtime
 step_ms: 10             # realtime: wall milliseconds per step at time_scale 1
 time_scale: 1.0         # realtime: 2 runs twice as fast as the wall clock
-algorithm: beta         # basic | alpha | beta
+algorithm: beta         # basic | alpha | beta | localisation | taxis | concentric
+                        # | radial | axis | evolution (SPEC.md 2.2)
 alpha: 6
 beta: 2
 cadence: 100            # steps between two broadcasts of a robot
@@ -31,3 +32,28 @@ beacon: {enabled: false, x: 0, y: 1000}
 obstacles: []           # [{disc: [x, y, r]}, {polygon: [[x, y], ...]}] or thesis_gaps
 faults: []              # the fault timeline (not implemented in this version)
 wake_every_step: false  # lockstep debug: wake every agent at every step
+# Algorithm-specific keys (SPEC.md 2.2; [chosen] where the thesis is silent).
+group_betas: [7, 3, 1]  # concentric: beta per group, group = id mod 3; [7, 1]:
+                        # group 0 (a third) at 7, the other two thirds at 1
+radial_preset: topology_a  # radial: topology_a (each group prefers the next,
+                        # cyclically) | topology_b (chain 0-1-2, group 1
+                        # preferred by both) | custom (give beta_matrix)
+radial_betas: [7, 3, 1] # radial presets: own group, preferred group, other group
+# beta_matrix: [[7, 3, 1], [1, 7, 3], [3, 1, 7]]  # radial, custom: [own group][lost robot's group]
+speed_ratio: 10         # axis: > 0 red robots at speed / s; < 0 the others at speed / |s|; 0 none
+evolution:              # evolution: the genotype-phenotype mechanism (robot_agent/core/evolution.hpp)
+  genome: []            # integers 0..100, the same in every robot
+  tf_count: 10          # transcription factors; TF1..TF6 are structural
+  promoter_threshold: 10  # a base below this starts a gene of 10 bases
+  max_genes: 100
+  expression_rate: 0.1  # an active gene adds base#10 / 100 x this to its TF
+  decay: 0.01           # subtracted from every TF each round (clamped at 0)
+  diffusion_threshold: 0.1  # TFs above it diffuse ...
+  diffusion_fraction: 0.2   # ... giving this fraction, shared among the neighbours
+  switch_threshold: 0.05    # TF1-TF2 speed, TF3-TF4 beta, TF5-TF6 red: pair difference to switch
+  speed_step: 0.1       # speed factor change per round, within [speed_min, speed_max] x speed
+  speed_min: 0.1
+  speed_max: 1.0
+  beta_step: 1          # beta change per round, within [beta_min, beta_max]; starts at beta
+  beta_min: 1
+  beta_max: 10

@@ -20,6 +20,8 @@ const char* topic_name(TopicKind k) {
     case TopicKind::kSnapshot: return "swarm_snapshot";
     case TopicKind::kHello: return "swarm_hello";
     case TopicKind::kMetrics: return "swarm_metrics";
+    case TopicKind::kRunInfo: return "swarm_run";
+    case TopicKind::kMeasures: return "swarm_measures";
   }
   return "?";
 }
@@ -31,6 +33,8 @@ const dds_topic_descriptor_t* descriptor(TopicKind k) {
     case TopicKind::kSnapshot: return &swarm_wire_WorldSnapshot_desc;
     case TopicKind::kHello: return &swarm_wire_AgentHello_desc;
     case TopicKind::kMetrics: return &swarm_wire_MetricsSample_desc;
+    case TopicKind::kRunInfo: return &swarm_wire_RunInfo_desc;
+    case TopicKind::kMeasures: return &swarm_wire_MeasuresSample_desc;
   }
   return nullptr;
 }
@@ -42,9 +46,19 @@ Qos topic_qos(TopicKind k) {
   switch (k) {
     case TopicKind::kCommand:
     case TopicKind::kFrame:
-    case TopicKind::kSnapshot:
-      // Every command, frame and snapshot matters: none may be overwritten.
+      // Every command and frame matters: none may be overwritten.
       dds_qset_history(q.get(), DDS_HISTORY_KEEP_ALL, 0);
+      break;
+    case TopicKind::kSnapshot:
+      // Every snapshot matters (KEEP_ALL: the writer holds each one until every
+      // live reader has it). Durable for a bounded replay: a monitor restarted
+      // after a crash joins late and gets the snapshots it missed, from the
+      // world's history of the last kSnapshotReplay (the durability service's
+      // history bounds what is kept for late joiners, not what live readers get).
+      dds_qset_history(q.get(), DDS_HISTORY_KEEP_ALL, 0);
+      dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_durability_service(q.get(), 0, DDS_HISTORY_KEEP_LAST, kSnapshotReplay, DDS_LENGTH_UNLIMITED,
+                                  DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
       break;
     case TopicKind::kHello:
       // Late joiners (the world starting after an agent) still see every agent.
@@ -52,6 +66,9 @@ Qos topic_qos(TopicKind k) {
       dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
       break;
     case TopicKind::kMetrics:
+    case TopicKind::kRunInfo:
+    case TopicKind::kMeasures:
+      // A watcher that joins late gets the run's description and its latest row.
       dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
       dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
       break;
@@ -100,7 +117,12 @@ Entity make_writer(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const st
   return Entity(dds_create_writer(pub, topic, q.get(), nullptr), "dds_create_writer");
 }
 
-std::string robot_partition(int id) { return "r" + std::to_string(id); }
+std::string robot_partition(int id) {
+  // Appended, not "r" + to_string(id): GCC 12 warns falsely (-Wrestrict) about the latter.
+  std::string p = "r";
+  p += std::to_string(id);
+  return p;
+}
 
 uint32_t matched_readers(dds_entity_t writer) {
   dds_publication_matched_status_t st;

@@ -53,7 +53,12 @@ class Entity {
 };
 
 /// The topics of a run and their QoS.
-enum class TopicKind { kCommand, kFrame, kSnapshot, kHello, kMetrics };
+enum class TopicKind { kCommand, kFrame, kSnapshot, kHello, kMetrics, kRunInfo, kMeasures };
+
+/// Snapshots a late-joining reader (a restarted monitor) still gets: the
+/// writer keeps every snapshot a live reader has not acknowledged (KEEP_ALL),
+/// and the last kSnapshotReplay ones for readers that join later.
+inline constexpr int kSnapshotReplay = 200;
 
 /// A participant on the domain of CYCLONEDDS_URI (or `domain`), with a
 /// liveliness lease so that a killed process is noticed within about `lease_s`.

@@ -429,4 +429,31 @@ double axial_ratio(std::span<const Point> points) {
   return to_horizontal / to_vertical;
 }
 
+DistanceSpread distance_spread(std::span<const Point> points, const Point& centre) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  if (points.empty()) return {kNaN, kNaN};
+  double sum = 0.0;
+  for (const Point& p : points) sum += (p - centre).norm();
+  const double n = static_cast<double>(points.size());
+  const double mean = sum / n;
+  // Second pass: the variance of values that are all near the mean stays exact.
+  double squares = 0.0;
+  for (const Point& p : points) {
+    const double d = (p - centre).norm() - mean;
+    squares += d * d;
+  }
+  return {mean, std::sqrt(squares / n)};
+}
+
+double mean_min_distance(std::span<const Point> from, std::span<const Point> to) {
+  if (from.empty() || to.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0.0;
+  for (const Point& a : from) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Point& b : to) best = std::min(best, (a - b).squaredNorm());
+    sum += std::sqrt(best);
+  }
+  return sum / static_cast<double>(from.size());
+}
+
 }  // namespace swarm::monitor

@@ -62,11 +62,29 @@ double area_upper_contribution(int k, double range);
 /// Numeric stand-in for the appendix B growth rule: starting from one lattice
 /// point, the free lattice point nearest to the centroid of the points chosen
 /// so far is added (exact integer distances; ties: smallest angle around the
-/// centroid, then nearest the start point). Note l(k) <= a(k) only while the
-/// a(k) ring respects the spacing well enough (R = 40, spacing 8: k <= 27).
+/// centroid, then nearest the start point). Checked against the appendix
+/// (area_test.cpp): it grows the thesis's triangle (3) and its hexagons of
+/// alternating sides 1:1, 2:1, 3:2, 4:3 (7, 12, 27, 48 robots) exactly; at the
+/// sizes between (6, 18, 36, 60) it finds a cluster slightly more compact than
+/// the thesis's, so l(k) is lower by less than 1 %, still a lower bound.
+/// Note l(k) <= a(k) only while the a(k) ring respects the spacing well enough
+/// (R = 40, spacing 8: k <= 27).
 double area_lower_contribution(int k, double range, double spacing);
 
 Point centroid(std::span<const Point> points);
+
+/// Mean and population standard deviation (divided by n) of the distances from
+/// `points` to `centre`, in units; both NaN when there are no points.
+struct DistanceSpread {
+  double mean;
+  double sd;
+};
+DistanceSpread distance_spread(std::span<const Point> points, const Point& centre);
+
+/// Mean over the points of `from` of the distance to the nearest point of `to`
+/// (thesis ch. 6.1.2, d_min from group G to group G'), in units. A point present
+/// in both sets counts its own distance 0. NaN when either set is empty.
+double mean_min_distance(std::span<const Point> from, std::span<const Point> to);
 
 /// Sum of squared distances to the horizontal line through the centroid over the
 /// sum to the vertical line (> 1: elongated north-south). 1 when both are 0;

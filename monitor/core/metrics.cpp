@@ -12,9 +12,40 @@ std::string fmt_double(double v) {
   return buf;
 }
 
+/// NaN-aware equality (two missing values are equal).
+bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+
+bool same(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!same(a[i], b[i])) return false;
+  }
+  return true;
+}
+
+std::vector<Point> alive_positions(const std::vector<RobotSample>& robots) {
+  std::vector<Point> pts;
+  for (const auto& r : robots) {
+    if (r.alive) pts.push_back(r.position);
+  }
+  return pts;
+}
+
+constexpr std::size_t kBaseColumns = 21;
+
 }  // namespace
 
-const std::vector<std::string>& metrics_columns() {
+MeasureSet measures_for(const scenario::Scenario& s) {
+  // By name, so that this stays right whatever the enum's order.
+  const std::string a = scenario::to_string(s.algorithm);
+  MeasureSet m;
+  m.taxis = s.beacon.enabled || a == "taxis" || a == "axis";
+  m.groups = (a == "concentric" || a == "radial") ? kGroupCount : 0;
+  m.localisation = a == "localisation";
+  return m;
+}
+
+const std::vector<std::string>& base_metrics_columns() {
   static const std::vector<std::string> cols = {
       "step", "robots", "alive", "components", "largest", "connected", "coherent",
       "edge_connectivity", "vertex_connectivity", "area", "area_per_robot", "area_upper",
@@ -23,42 +54,126 @@ const std::vector<std::string>& metrics_columns() {
   return cols;
 }
 
-std::vector<std::string> metrics_values(const MetricsRow& r) {
-  return {std::to_string(r.step), std::to_string(r.robots), std::to_string(r.alive),
-          std::to_string(r.components), std::to_string(r.largest), r.connected ? "1" : "0",
-          r.coherent ? "1" : "0", std::to_string(r.edge_connectivity),
-          std::to_string(r.vertex_connectivity), fmt_double(r.area), fmt_double(r.area_per_robot),
-          fmt_double(r.area_upper), fmt_double(r.area_lower), fmt_double(r.centroid_x),
-          fmt_double(r.centroid_y), fmt_double(r.beacon_distance), fmt_double(r.axial_ratio),
-          fmt_double(r.forward), fmt_double(r.turn), fmt_double(r.reverse), fmt_double(r.stop)};
-}
-
-MetricsTracker::MetricsTracker(const scenario::Scenario& s) : s_(s) {}
-
-namespace {
-std::vector<Point> alive_positions(const std::vector<RobotSample>& robots) {
-  std::vector<Point> pts;
-  for (const auto& r : robots) {
-    if (r.alive) pts.push_back(r.position);
+std::vector<Column> metrics_columns(const MeasureSet& m) {
+  std::vector<Column> cols;
+  const auto& base = base_metrics_columns();
+  for (std::size_t i = 0; i < base.size(); ++i) cols.push_back({base[i], i <= 8});  // step .. vertex_connectivity
+  if (m.taxis) cols.push_back({"progress"});
+  if (m.swarm_spread()) {
+    cols.push_back({"swarm_distance"});
+    cols.push_back({"swarm_distance_sd"});
   }
-  return pts;
+  for (int g = 0; g < m.groups; ++g) {
+    cols.push_back({"group" + std::to_string(g) + "_distance"});
+    cols.push_back({"group" + std::to_string(g) + "_distance_sd"});
+  }
+  for (int g = 0; g < m.groups; ++g) {
+    for (int h = 0; h < m.groups; ++h) {
+      if (g == h) continue;
+      const std::string pair = std::to_string(g) + "_" + std::to_string(h);
+      cols.push_back({"mindist_" + pair});
+      cols.push_back({"mindist_" + pair + "_baseline"});
+    }
+  }
+  if (m.localisation) {
+    for (const char* c : {"insider_share", "outsider_share", "insider_distance", "insider_distance_sd",
+                          "outsider_distance", "outsider_distance_sd"}) {
+      cols.push_back({c});
+    }
+  }
+  return cols;
 }
-}  // namespace
+
+std::vector<double> metrics_numbers(const MetricsRow& r, const MeasureSet& m) {
+  std::vector<double> v = {static_cast<double>(r.step),
+                           static_cast<double>(r.robots),
+                           static_cast<double>(r.alive),
+                           static_cast<double>(r.components),
+                           static_cast<double>(r.largest),
+                           r.connected ? 1.0 : 0.0,
+                           r.coherent ? 1.0 : 0.0,
+                           static_cast<double>(r.edge_connectivity),
+                           static_cast<double>(r.vertex_connectivity),
+                           r.area,
+                           r.area_per_robot,
+                           r.area_upper,
+                           r.area_lower,
+                           r.centroid_x,
+                           r.centroid_y,
+                           r.beacon_distance,
+                           r.axial_ratio,
+                           r.forward,
+                           r.turn,
+                           r.reverse,
+                           r.stop};
+  auto at = [](const std::vector<double>& xs, std::size_t i) { return i < xs.size() ? xs[i] : kNoValue; };
+  if (m.taxis) v.push_back(r.progress);
+  if (m.swarm_spread()) {
+    v.push_back(r.swarm_distance);
+    v.push_back(r.swarm_distance_sd);
+  }
+  const auto groups = static_cast<std::size_t>(m.groups);
+  for (std::size_t g = 0; g < groups; ++g) {
+    v.push_back(at(r.group_distance, g));
+    v.push_back(at(r.group_distance_sd, g));
+  }
+  for (std::size_t g = 0; g < groups; ++g) {
+    for (std::size_t h = 0; h < groups; ++h) {
+      if (g == h) continue;
+      v.push_back(at(r.mindist, g * groups + h));
+      v.push_back(at(r.mindist_baseline, g * groups + h));
+    }
+  }
+  if (m.localisation) {
+    for (double x : {r.insider_share, r.outsider_share, r.insider_distance, r.insider_distance_sd,
+                     r.outsider_distance, r.outsider_distance_sd}) {
+      v.push_back(x);
+    }
+  }
+  return v;
+}
+
+std::string format_metric(double v, bool integer) {
+  if (std::isnan(v)) return "";
+  if (integer) return std::to_string(std::llround(v));
+  return fmt_double(v);
+}
+
+std::vector<std::string> metrics_values(const MetricsRow& r, const MeasureSet& m) {
+  const auto cols = metrics_columns(m);
+  const auto nums = metrics_numbers(r, m);
+  std::vector<std::string> out;
+  out.reserve(nums.size());
+  for (std::size_t i = 0; i < nums.size(); ++i) out.push_back(format_metric(nums[i], cols[i].integer));
+  return out;
+}
+
+bool TrackerState::operator==(const TrackerState& o) const {
+  return declared == o.declared && declared_at == o.declared_at && disconnected_since == o.disconnected_since &&
+         last_steps == o.last_steps && last_row_has_odometry == o.last_row_has_odometry &&
+         same(start_centroid_y, o.start_centroid_y) && same(mindist_baseline, o.mindist_baseline);
+}
+
+MetricsTracker::MetricsTracker(const scenario::Scenario& s, TrackerState restored)
+    : s_(s), m_(measures_for(s)), st_(std::move(restored)) {
+  const auto pairs = static_cast<std::size_t>(m_.groups * m_.groups);
+  if (st_.mindist_baseline.size() != pairs) st_.mindist_baseline.assign(pairs, kNoValue);
+}
 
 std::optional<std::int64_t> MetricsTracker::check(std::int64_t step, const std::vector<RobotSample>& robots) {
-  if (declared_) return std::nullopt;
+  if (st_.declared) return std::nullopt;
   const auto pts = alive_positions(robots);
   const CommGraph g(pts, s_.comm_range);
   const bool connected = connected_components(g).count <= 1;
   if (connected) {
-    disconnected_since_.reset();
+    st_.disconnected_since.reset();
     return std::nullopt;
   }
-  if (!disconnected_since_) disconnected_since_ = step;
+  if (!st_.disconnected_since) st_.disconnected_since = step;
   // Disconnected for longer than the coherence constant: the swarm has split for good.
-  if (step - *disconnected_since_ > s_.coherence_steps()) {
-    declared_ = true;
-    declared_at_ = step;
+  if (step - *st_.disconnected_since > s_.coherence_steps()) {
+    st_.declared = true;
+    st_.declared_at = step;
     return step;
   }
   return std::nullopt;
@@ -75,7 +190,7 @@ MetricsRow MetricsTracker::row(std::int64_t step, const std::vector<RobotSample>
   r.components = comps.count;
   r.largest = static_cast<int>(comps.largest.size());
   r.connected = comps.count == 1;
-  r.coherent = !declared_;
+  r.coherent = !st_.declared;
   r.edge_connectivity = edge_connectivity(g);
   r.vertex_connectivity = vertex_connectivity(g);
   std::vector<Point> largest;
@@ -93,28 +208,83 @@ MetricsRow MetricsTracker::row(std::int64_t step, const std::vector<RobotSample>
   r.axial_ratio = axial_ratio(pts);
 
   // Odometry shares over the robot-steps since the previous row.
-  if (last_steps_.size() != robots.size() * 4) last_steps_.assign(robots.size() * 4, 0);
+  auto& last = st_.last_steps;
+  if (last.size() != robots.size() * 4) last.assign(robots.size() * 4, 0);
   double d[4] = {0, 0, 0, 0};
   for (std::size_t i = 0; i < robots.size(); ++i) {
     for (int k = 0; k < 4; ++k) {
       const auto now = robots[i].steps[k];
-      auto& prev = last_steps_[i * 4 + static_cast<std::size_t>(k)];
+      auto& prev = last[i * 4 + static_cast<std::size_t>(k)];
       d[k] += static_cast<double>(now - prev);
       prev = now;
     }
   }
   const double total = d[0] + d[1] + d[2] + d[3];
-  last_row_has_odometry_ = total > 0;
+  st_.last_row_has_odometry = total > 0;
   if (total > 0) {
     r.forward = d[0] / total;
     r.turn = d[1] / total;
     r.reverse = d[2] / total;
     r.stop = d[3] / total;
   }
+  optional_measures(r, robots, c);
   return r;
 }
 
-void RunMeans::add(const MetricsRow& r, bool has_odometry) {
+void MetricsTracker::optional_measures(MetricsRow& r, const std::vector<RobotSample>& robots, const Point& c) {
+  if (m_.taxis && r.alive > 0) {
+    if (std::isnan(st_.start_centroid_y)) st_.start_centroid_y = c.y();
+    r.progress = c.y() - st_.start_centroid_y;
+  }
+  if (m_.swarm_spread()) {
+    const auto pts = alive_positions(robots);
+    const auto spread = distance_spread(pts, c);
+    r.swarm_distance = spread.mean;
+    r.swarm_distance_sd = spread.sd;
+  }
+  if (m_.groups > 0) {
+    const auto groups = static_cast<std::size_t>(m_.groups);
+    std::vector<std::vector<Point>> members(groups);
+    for (const auto& s : robots) {
+      if (s.alive && s.group >= 0 && s.group < m_.groups) members[static_cast<std::size_t>(s.group)].push_back(s.position);
+    }
+    r.group_distance.assign(groups, kNoValue);
+    r.group_distance_sd.assign(groups, kNoValue);
+    r.mindist.assign(groups * groups, kNoValue);
+    for (std::size_t g = 0; g < groups; ++g) {
+      const auto spread = distance_spread(members[g], c);
+      r.group_distance[g] = spread.mean;
+      r.group_distance_sd[g] = spread.sd;
+      for (std::size_t h = 0; h < groups; ++h) {
+        if (g == h) continue;
+        const double d = mean_min_distance(members[g], members[h]);
+        r.mindist[g * groups + h] = d;
+        // The baseline is the value while the groups are still mixed: the first one there is.
+        if (std::isnan(st_.mindist_baseline[g * groups + h])) st_.mindist_baseline[g * groups + h] = d;
+      }
+    }
+    r.mindist_baseline = st_.mindist_baseline;
+  }
+  if (m_.localisation && r.alive > 0) {
+    std::vector<Point> insiders, outsiders;
+    for (const auto& s : robots) {
+      if (!s.alive) continue;
+      if (s.insider) insiders.push_back(s.position);
+      if (s.outsider) outsiders.push_back(s.position);
+    }
+    const double n = static_cast<double>(r.alive);
+    r.insider_share = static_cast<double>(insiders.size()) / n;
+    r.outsider_share = static_cast<double>(outsiders.size()) / n;
+    const auto in = distance_spread(insiders, c);
+    const auto out = distance_spread(outsiders, c);
+    r.insider_distance = in.mean;
+    r.insider_distance_sd = in.sd;
+    r.outsider_distance = out.mean;
+    r.outsider_distance_sd = out.sd;
+  }
+}
+
+void RunMeans::add(const MetricsRow& r, bool has_odometry, const MeasureSet& m) {
   ++rows;
   edge_connectivity += r.edge_connectivity;
   vertex_connectivity += r.vertex_connectivity;
@@ -133,9 +303,28 @@ void RunMeans::add(const MetricsRow& r, bool has_odometry) {
   }
   axial_ratio += r.axial_ratio;
   beacon_distance += r.beacon_distance;
+
+  const auto cols = metrics_columns(m);
+  const auto nums = metrics_numbers(r, m);
+  const std::size_t extra = cols.size() - kBaseColumns;
+  if (extra_names.size() != extra) {
+    extra_names.clear();
+    for (std::size_t i = kBaseColumns; i < cols.size(); ++i) extra_names.push_back(cols[i].name);
+    extra_sum.assign(extra, 0.0);
+    extra_count.assign(extra, 0);
+  }
+  for (std::size_t i = 0; i < extra; ++i) {
+    const double v = nums[kBaseColumns + i];
+    if (std::isnan(v)) continue;
+    extra_sum[i] += v;
+    ++extra_count[i];
+  }
 }
 
 void RunMeans::finish() {
+  for (std::size_t i = 0; i < extra_sum.size(); ++i) {
+    extra_sum[i] = extra_count[i] > 0 ? extra_sum[i] / extra_count[i] : kNoValue;
+  }
   if (rows == 0) return;
   const double n = rows;
   for (double* v : {&edge_connectivity, &vertex_connectivity, &area, &area_per_robot, &area_upper,

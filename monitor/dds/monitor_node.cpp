@@ -1,15 +1,20 @@
 #include "monitor/dds/monitor_node.hpp"
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 
 #include "dds/dds.hpp"
 #include "monitor/core/metrics.hpp"
 #include "monitor/core/recorder.hpp"
+#include "monitor/core/run_state.hpp"
 
 namespace swarm::monitor {
 namespace {
@@ -34,6 +39,7 @@ std::vector<RobotSample> samples_from(const swarm_wire_WorldSnapshot& m) {
     r.degree = t.degree;
     r.insider = t.insider;
     r.outsider = t.outsider;
+    r.beta = t.beta;
     r.steps[0] = t.steps_forward;
     r.steps[1] = t.steps_turn;
     r.steps[2] = t.steps_reverse;
@@ -68,57 +74,156 @@ void publish(dds_entity_t writer, const MetricsRow& r) {
   wire::write(writer, m);
 }
 
+void publish_measures(dds_entity_t writer, std::int64_t step, std::vector<double> values) {
+  swarm_wire_MeasuresSample m{};
+  m.step = step;
+  wire::borrow(m.values, values);
+  wire::write(writer, m);
+}
+
+void publish_run_info(dds_entity_t writer, const std::string& run_id, const std::string& yaml,
+                      const std::vector<Column>& columns, const std::string& status, const scenario::Scenario& s) {
+  std::vector<char*> names;
+  for (const auto& c : columns) names.push_back(const_cast<char*>(c.name.c_str()));
+  swarm_wire_RunInfo m{};
+  m.run_id = const_cast<char*>(run_id.c_str());
+  m.scenario_yaml = const_cast<char*>(yaml.c_str());
+  wire::borrow(m.columns, names);
+  m.status = const_cast<char*>(status.c_str());
+  m.steps = s.steps;
+  m.sample_interval = s.sample_interval;
+  wire::write(writer, m);
+}
+
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
 nlohmann::json means_json(const RunMeans& m) {
-  return {{"rows", m.rows},
-          {"edge_connectivity", m.edge_connectivity},
-          {"vertex_connectivity", m.vertex_connectivity},
-          {"area", m.area},
-          {"area_per_robot", m.area_per_robot},
-          {"area_upper", m.area_upper},
-          {"area_lower", m.area_lower},
-          {"largest", m.largest},
-          {"components", m.components},
-          {"forward", m.forward},
-          {"turn", m.turn},
-          {"reverse", m.reverse},
-          {"stop", m.stop},
-          {"axial_ratio", m.axial_ratio},
-          {"beacon_distance", m.beacon_distance}};
+  nlohmann::json j = {{"rows", m.rows},
+                      {"edge_connectivity", m.edge_connectivity},
+                      {"vertex_connectivity", m.vertex_connectivity},
+                      {"area", m.area},
+                      {"area_per_robot", m.area_per_robot},
+                      {"area_upper", m.area_upper},
+                      {"area_lower", m.area_lower},
+                      {"largest", m.largest},
+                      {"components", m.components},
+                      {"forward", m.forward},
+                      {"turn", m.turn},
+                      {"reverse", m.reverse},
+                      {"stop", m.stop},
+                      {"axial_ratio", number(m.axial_ratio)},
+                      {"beacon_distance", m.beacon_distance}};
+  for (std::size_t i = 0; i < m.extra_names.size(); ++i) j[m.extra_names[i]] = number(m.extra_sum[i]);
+  return j;
+}
+
+/// The step of the next snapshot the world publishes after `step` (world_node:
+/// every check_interval and every sample_interval steps, and a final one).
+std::int64_t next_snapshot_after(const scenario::Scenario& s, std::int64_t step) {
+  if (step < 0) return 0;
+  auto next_multiple = [&](std::int64_t k) { return (step / k + 1) * k; };
+  return std::min({next_multiple(s.check_interval), next_multiple(s.sample_interval), s.steps});
+}
+
+std::string run_id_of(const std::string& dir) {
+  std::error_code ec;
+  const auto p = std::filesystem::canonical(dir, ec);
+  return ec ? dir : p.string();
 }
 
 }  // namespace
 
 int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const std::atomic<bool>& stop) {
+  const MeasureSet measures = measures_for(s);
+  const auto columns = metrics_columns(measures);
+  const std::string yaml = scenario::to_yaml(s);
+  const std::string run_id = run_id_of(opt.run_dir);
+  std::string column_list;
+  for (const auto& c : columns) column_list += (column_list.empty() ? "" : ",") + c.name;
+  Recorder rec({opt.run_dir, measures,
+                {{"yaml", yaml},
+                 {"run_id", run_id},
+                 {"robots", std::to_string(s.robots)},
+                 {"steps", std::to_string(s.steps)},
+                 {"seed", std::to_string(s.seed)},
+                 {"mode", scenario::to_string(s.mode)},
+                 {"algorithm", scenario::to_string(s.algorithm)},
+                 {"sample_interval", std::to_string(s.sample_interval)},
+                 {"check_interval", std::to_string(s.check_interval)},
+                 {"comm_range", std::to_string(s.comm_range)},
+                 {"columns", column_list}},
+                opt.resume});
+
+  MonitorState st;
+  st.run_id = run_id;
+  const bool resumed = rec.restored().has_value();
+  if (resumed && rec.restored()->final_seen) {
+    // Nothing to carry on; summary.json already has the launcher's last word.
+    spdlog::info("monitor: {} is already recorded to its end", opt.run_dir);
+    return 0;
+  }
+  if (resumed) {
+    st = *rec.restored();
+    ++st.resumes;
+    spdlog::info("monitor: resuming {} after step {} ({} samples recorded)", opt.run_dir, st.snapshot_step,
+                 st.samples);
+    rec.event(EventRow{std::max<std::int64_t>(st.snapshot_step, 0), "monitor_restarted", -1,
+                       "resumed after step " + std::to_string(st.snapshot_step) + " pid=" + std::to_string(getpid())});
+    rec.commit(st);
+  } else if (opt.resume) {
+    spdlog::warn("monitor: --resume: {} has no monitor state, recording from the start", opt.run_dir);
+  }
+  MetricsTracker tracker(s, st.tracker);
+
   Entity pp = wire::make_participant(opt.domain, opt.lease_s);
   Entity t_snap = wire::make_topic(pp.get(), TopicKind::kSnapshot);
   Entity t_metrics = wire::make_topic(pp.get(), TopicKind::kMetrics);
+  Entity t_info = wire::make_topic(pp.get(), TopicKind::kRunInfo);
+  Entity t_measures = wire::make_topic(pp.get(), TopicKind::kMeasures);
   Entity snaps = wire::make_reader(pp.get(), t_snap.get(), TopicKind::kSnapshot, "");
   Entity metrics_writer = wire::make_writer(pp.get(), t_metrics.get(), TopicKind::kMetrics, "");
+  Entity info_writer = wire::make_writer(pp.get(), t_info.get(), TopicKind::kRunInfo, "");
+  Entity measures_writer = wire::make_writer(pp.get(), t_measures.get(), TopicKind::kMeasures, "");
   Entity waitset(dds_create_waitset(pp.get()), "dds_create_waitset");
   const dds_entity_t cond = wire::check(dds_create_readcondition(snaps.get(), DDS_ANY_STATE), "readcondition");
   wire::check(dds_waitset_attach(waitset.get(), cond, 0), "dds_waitset_attach");
-
-  Recorder rec(opt.run_dir);
-  MetricsTracker tracker(s);
-  RunMeans means;
-  bool final_seen = false;
   bool world_seen = false;
   bool world_lost = false;
-  std::int64_t last_step = -1;
-  double startup_s = 0.0;
-  double wall_s = 0.0;
-  std::uint64_t dropped = 0;
-  std::uint64_t wakes = 0;
-  int samples = 0;
-  const auto t_begin = Clock::now();
-  std::optional<Clock::time_point> unmatched_since;
+  auto status = [&]() -> const char* {
+    if (st.final_seen) return st.last_row_step == s.steps ? "completed" : "interrupted";
+    if (world_lost) return "world_lost";
+    if (!world_seen && !stop) return "no_world";
+    return "stopped";
+  };
+  publish_run_info(info_writer.get(), run_id, yaml, columns, "running", s);
 
-  while (!stop && !final_seen) {
+  // A resumed monitor checks that its first snapshot is the one it missed first.
+  std::optional<std::int64_t> expect_first;
+  if (resumed) expect_first = next_snapshot_after(s, st.snapshot_step);
+  const auto t_begin = Clock::now();
+  // When the world's snapshot writer was last seen matched (a plain time, not an
+  // optional: GCC 12 misreads the optional's state after inlining).
+  auto last_matched = Clock::now();
+
+  while (!stop && !st.final_seen) {
     dds_attach_t xs[1];
     wire::check(dds_waitset_wait(waitset.get(), xs, 1, DDS_MSECS(500)), "dds_waitset_wait");
     wire::take_each<swarm_wire_WorldSnapshot>(snaps.get(), 8, [&](const swarm_wire_WorldSnapshot& m, const dds_sample_info_t& info) {
-      if (!info.valid_data || final_seen) return;
+      if (!info.valid_data || st.final_seen) return;
+      if (!world_seen) last_matched = Clock::now();
       world_seen = true;
+      // Already recorded (a resumed monitor is replayed the world's recent
+      // snapshots); a final snapshot at the last recorded step still ends the run.
+      if (m.step < st.snapshot_step || (m.step == st.snapshot_step && !m.final)) return;
+      if (expect_first) {
+        if (m.step > *expect_first) {
+          rec.event(EventRow{m.step, "monitor_gap", -1,
+                             "snapshots after step " + std::to_string(st.snapshot_step) + " before step " +
+                                 std::to_string(m.step) + " were not received"});
+          spdlog::warn("monitor: snapshots from step {} to {} were missed", *expect_first, m.step);
+        }
+        expect_first.reset();
+      }
       const auto robots = samples_from(m);
       for (uint32_t k = 0; k < m.events._length; ++k) {
         const auto& e = m.events._buffer[k];
@@ -128,73 +233,87 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
         rec.event(EventRow{*declared, "disconnection_declared", -1,
                            "disconnected for more than " + std::to_string(s.coherence_steps()) + " steps"});
       }
-      if (m.step % s.sample_interval == 0 || m.final) {
-        if (m.step != last_step) {
-          const auto row = tracker.row(m.step, robots);
-          rec.metrics(row);
-          rec.poses(m.step, robots);
-          publish(metrics_writer.get(), row);
-          if (row.coherent) means.add(row, tracker.last_row_has_odometry());
-          ++samples;
-          last_step = m.step;
-        }
+      std::optional<MetricsRow> row;
+      if ((m.step % s.sample_interval == 0 || m.final) && m.step != st.last_row_step) {
+        row = tracker.row(m.step, robots);
+        rec.sample(*row, robots);
+        if (row->coherent) st.means.add(*row, tracker.last_row_has_odometry(), measures);
+        ++st.samples;
+        st.last_row_step = m.step;
       }
-      startup_s = m.startup_s;
-      wall_s = m.wall_s;
-      dropped = m.dropped_messages;
-      wakes = m.wakes;
-      if (m.final) final_seen = true;
+      st.snapshot_step = m.step;
+      st.startup_s = m.startup_s;
+      st.wall_s = m.wall_s;
+      st.dropped_messages = m.dropped_messages;
+      st.wakes = m.wakes;
+      st.final_seen = m.final;
+      st.tracker = tracker.state();
+      rec.commit(st);
+      // Published once recorded: what a watcher sees is on disk.
+      if (row) {
+        publish(metrics_writer.get(), *row);
+        publish_measures(measures_writer.get(), row->step, metrics_numbers(*row, measures));
+      }
     });
     if (!world_seen && Clock::now() - t_begin > std::chrono::duration<double>(opt.world_timeout_s)) {
       spdlog::error("monitor: no world appeared within {} s", opt.world_timeout_s);
       break;
     }
-    if (world_seen && !final_seen) {
-      dds_subscription_matched_status_t st;
-      wire::check(dds_get_subscription_matched_status(snaps.get(), &st), "matched status");
+    if (world_seen && !st.final_seen) {
+      dds_subscription_matched_status_t ms;
+      wire::check(dds_get_subscription_matched_status(snaps.get(), &ms), "matched status");
       // A starved host can let a lease lapse for a moment: the world is lost only
       // when it stays away for world_grace_s.
-      if (st.current_count > 0) unmatched_since.reset();
-      else if (!unmatched_since) unmatched_since = Clock::now();
-      if (unmatched_since && Clock::now() - *unmatched_since > std::chrono::duration<double>(opt.world_grace_s)) {
+      const auto now = Clock::now();
+      if (ms.current_count > 0) last_matched = now;
+      if (now - last_matched > std::chrono::duration<double>(opt.world_grace_s)) {
         world_lost = true;
-        rec.event(EventRow{last_step, "world_lost", -1, "the world server disappeared"});
+        rec.event(EventRow{st.last_row_step, "world_lost", -1, "the world server disappeared"});
+        rec.commit(st);
         break;
       }
     }
   }
 
+  RunMeans means = st.means;
   means.finish();
+  const std::int64_t done = st.last_row_step < 0 ? 0 : st.last_row_step;
+  const bool completed = st.final_seen && st.last_row_step == s.steps;
   nlohmann::json j;
   j["robots"] = s.robots;
   j["steps"] = s.steps;
-  j["steps_done"] = last_step < 0 ? 0 : last_step;
+  j["steps_done"] = done;
   j["seed"] = s.seed;
   j["mode"] = scenario::to_string(s.mode);
   j["algorithm"] = scenario::to_string(s.algorithm);
-  j["completed"] = final_seen && last_step == s.steps;
+  j["completed"] = completed;
   j["coherent"] = tracker.coherent();
-  j["successful"] = final_seen && last_step == s.steps && tracker.coherent();
+  j["successful"] = completed && tracker.coherent();
   j["disconnected_at"] = tracker.declared_at() ? nlohmann::json(*tracker.declared_at()) : nlohmann::json(nullptr);
-  j["samples"] = samples;
-  j["startup_s"] = startup_s;
-  j["world_wall_s"] = wall_s;
-  j["dropped_messages"] = dropped;
-  j["agent_wakes"] = wakes;
-  if (s.mode == scenario::Mode::kRealtime && wall_s > 0 && last_step > 0) {
+  j["samples"] = st.samples;
+  j["startup_s"] = st.startup_s;
+  j["world_wall_s"] = st.wall_s;
+  j["dropped_messages"] = st.dropped_messages;
+  j["agent_wakes"] = st.wakes;
+  if (s.mode == scenario::Mode::kRealtime && st.wall_s > 0 && done > 0) {
     const double rate = 1000.0 / s.step_ms * s.time_scale;
-    j["real_time_factor"] = static_cast<double>(last_step) / wall_s / rate;
+    j["real_time_factor"] = static_cast<double>(done) / st.wall_s / rate;
   }
   j["world_lost"] = world_lost;
+  j["monitor_restarts"] = st.resumes;
+  j["metrics_columns"] = column_list;
   j["means"] = means_json(means);
   {
     std::ofstream out(opt.run_dir + "/summary.json.tmp");
     out << j.dump(2) << '\n';
   }
   std::rename((opt.run_dir + "/summary.json.tmp").c_str(), (opt.run_dir + "/summary.json").c_str());
+
+  publish_run_info(info_writer.get(), run_id, yaml, columns, status(), s);
   dds_wait_for_acks(metrics_writer.get(), DDS_SECS(1));
+  dds_wait_for_acks(info_writer.get(), DDS_SECS(1));
   if (world_lost) return 4;
-  return final_seen || stop ? 0 : 3;
+  return st.final_seen || stop ? 0 : 3;
 }
 
 }  // namespace swarm::monitor

@@ -16,6 +16,7 @@
 #include <set>
 #include <vector>
 
+#include "robot_agent/core/evolution.hpp"
 #include "scenario/scenario.hpp"
 
 namespace swarm::agent {
@@ -34,13 +35,18 @@ enum class State : std::uint8_t {
 };
 const char* to_string(State s);
 
-/// One radio message as heard (the sender's id, its round, flags, and the
-/// neighbour list of its last completed round).
+/// Broadcast flags: bit 0, the sender is red (taxis, axis, evolution).
+inline constexpr std::uint32_t kFlagRed = 1u << 0;
+
+/// One radio message as heard (the sender's id, its round, flags, the
+/// neighbour list of its last completed round and, with evolution, its
+/// transcription-factor concentrations).
 struct Message {
   int sender = -1;
   int round = 0;
   std::uint32_t flags = 0;
   std::vector<int> neighbours;
+  std::vector<float> tfs;
   bool operator==(const Message&) const = default;
 };
 
@@ -77,9 +83,10 @@ struct Status {
   State state = State::kForward;
   int degree = 0;  ///< neighbours heard in the last completed round
   bool red = false;
-  int group = 0;
-  bool insider = false;
-  bool outsider = false;
+  int group = 0;   ///< concentric: index into group_betas; radial: id mod 3; else 0
+  bool insider = false;   ///< localisation: degree >= every neighbour's (last round)
+  bool outsider = false;  ///< localisation: degree <= every neighbour's
+  double beta = 0.0;      ///< the beta in force (radial: toward its own group; basic, alpha: 0)
 };
 
 /// Parameters of one robot's controller, taken from the scenario.
@@ -93,17 +100,47 @@ struct ControllerParams {
   int reverse_steps = 50;
   double wheelbase = 4.0;         ///< units (2 x body radius)
   scenario::ClockPerturbation clock;
+  std::vector<int> group_betas = {7, 3, 1};   ///< concentric
+  scenario::BetaMatrix beta_matrix = scenario::Scenario::radial_matrix(scenario::RadialPreset::kTopologyA, {7, 3, 1});
+  double speed_ratio = 10.0;                  ///< axis
+  scenario::Evolution evolution;
 
   static ControllerParams from(const scenario::Scenario& s);
 };
 
+/// The robot's group: concentric, an index into group_betas (3 values: id mod 3;
+/// 2 values: 0 when id mod 3 = 0, else 1; 1 value: 0); radial, id mod 3; else 0.
+int group_of(const ControllerParams& p, int id);
+
+/// True for the algorithms whose robots turn red and put it in their flags.
+bool uses_red(scenario::Algorithm a);
+
 /// The decision of the communication layer at the end of a round (pure; exposed for tests).
 enum class Reaction { kNone, kBack, kRandom };
+
+/// What the rule needs beyond the two lists (algorithms after beta).
+struct RoundContext {
+  int self = 0;                 ///< the robot's id (its group, concentric and radial)
+  std::set<int> red;            ///< previous-round neighbours whose last message said red
+  std::optional<double> beta;   ///< evolution: the robot's current beta (default: p.beta)
+};
 
 /// Applies the algorithm's rule. `current` is this round's Nlist (sender -> its message),
 /// `old_ids` the previous round's neighbour ids, `last_k` the previous degree.
 Reaction react(const ControllerParams& p, const std::map<int, Message>& current,
-               const std::set<int>& old_ids, int last_k);
+               const std::set<int>& old_ids, int last_k, const RoundContext& ctx = {});
+
+/// The beta threshold applied to a lost robot (SPEC.md 2.2: concentric by own
+/// group, radial by the matrix [own group][lost robot's group]).
+double beta_for(const ControllerParams& p, const RoundContext& ctx, int lost);
+
+/// Localisation labels from this round's messages (a neighbour's degree is the
+/// length of its list); nobody heard: neither.
+struct Labels {
+  bool insider = false;
+  bool outsider = false;
+};
+Labels localise(int own_degree, const std::map<int, Message>& current);
 
 class Controller {
  public:
@@ -114,6 +151,10 @@ class Controller {
 
   Status status() const;
   int id() const { return id_; }
+  /// evolution: the TF concentrations (on the simplex); empty otherwise.
+  const std::vector<double>& tfs() const { return tf_; }
+  /// evolution: the speed factor, beta and red of the phenotype.
+  const evo::Phenotype& phenotype() const { return phenotype_; }
 
  private:
   enum class Sequence { kNone, kReverse, kEscape };
@@ -121,6 +162,8 @@ class Controller {
   void start_turn(std::int64_t now, double angle_rad);
   int steps_for(double angle_rad) const;
   Wheels wheels_for(MotionKind kind, int dir) const;
+  double forward_speed() const;
+  double own_beta() const;
 
   int id_;
   ControllerParams p_;
@@ -133,8 +176,18 @@ class Controller {
   int round_ = 0;
   std::map<int, Message> nlist_;  // this round's messages, by sender
   std::set<int> old_ids_;
+  std::set<int> old_red_;  // previous-round neighbours that said red
   int k_ = 0;
   int last_k_ = 0;
+
+  // Algorithm state.
+  int group_ = 0;
+  bool red_ = false;
+  bool insider_ = false;
+  bool outsider_ = false;
+  std::vector<evo::Gene> genes_;
+  std::vector<double> tf_;
+  evo::Phenotype phenotype_;
 
   // Communication-layer manoeuvre (BACK or RANDOM): a turn of `turn_left_` steps
   // counted from `turn_mark_` while running; paused while avoidance acts.

@@ -32,6 +32,7 @@ Observation observation_from(const swarm_wire_SensorFrame& f) {
     m.round = p.round;
     m.flags = p.flags;
     m.neighbours = wire::copy_sequence<int>(p.neighbours);
+    m.tfs = wire::copy_sequence<float>(p.tfs);
     o.heard.push_back(std::move(m));
   }
   return o;
@@ -52,15 +53,19 @@ void write_command(dds_entity_t writer, int id, std::int64_t step, const Decisio
   m.degree = static_cast<int16_t>(st.degree);
   m.insider = st.insider;
   m.outsider = st.outsider;
+  m.beta = static_cast<float>(st.beta);
   std::vector<int32_t> ids;
+  std::vector<float> tfs;
   if (d.broadcast) {
     m.has_broadcast = true;
     m.broadcast.sender = d.broadcast->sender;
     m.broadcast.round = d.broadcast->round;
     m.broadcast.flags = d.broadcast->flags;
     ids.assign(d.broadcast->neighbours.begin(), d.broadcast->neighbours.end());
+    tfs = d.broadcast->tfs;
   }
   wire::borrow(m.broadcast.neighbours, ids);
+  wire::borrow(m.broadcast.tfs, tfs);
   wire::write(writer, m);
 }
 

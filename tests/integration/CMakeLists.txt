@@ -10,3 +10,39 @@ target_compile_definitions(integration_test PRIVATE
 add_dependencies(integration_test swarm world_server robot_agent monitor rogue_agent)
 # Real processes over real DDS: one test at a time, so runs do not starve each other.
 gtest_discover_tests(integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+
+# The monitor over real processes: resumption after SIGKILL, run.sqlite, swarm_watch.
+find_package(SQLite3 REQUIRED)
+add_executable(monitor_test harness.cpp monitor_test.cpp)
+target_link_libraries(monitor_test PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3 GTest::gtest_main swarm_warnings)
+target_compile_definitions(monitor_test PRIVATE
+  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
+add_dependencies(monitor_test swarm world_server robot_agent monitor swarm_watch)
+gtest_discover_tests(monitor_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 400)
+
+# swarm_report.py on real run folders; skipped (exit 77) without python3-matplotlib.
+find_program(SWARM_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(SWARM_SYSTEM_PYTHON3 python3)
+if(SWARM_SYSTEM_PYTHON3)
+  add_test(NAME report_test
+           COMMAND ${SWARM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py
+                   --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   --report ${PROJECT_SOURCE_DIR}/deploy/report/swarm_report.py
+                   --tmp ${CMAKE_BINARY_DIR}/test-runs/report)
+  set_tests_properties(report_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
+
+# The algorithm family over real processes (taxis, localisation, axis).
+add_executable(algorithms_integration_test harness.cpp algorithms_test.cpp)
+target_link_libraries(algorithms_integration_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
+target_compile_definitions(algorithms_integration_test PRIVATE
+  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs"
+  SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
+add_dependencies(algorithms_integration_test swarm world_server robot_agent monitor)
+gtest_discover_tests(algorithms_integration_test TEST_FILTER "-*Long*"
+  PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+# Thesis-length runs (minutes): ctest -L long.
+gtest_discover_tests(algorithms_integration_test TEST_FILTER "*Long*"
+  PROPERTIES LABELS long RUN_SERIAL TRUE TIMEOUT 900)

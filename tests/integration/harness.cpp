@@ -2,6 +2,7 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -30,7 +31,7 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
-pid_t start_swarm(const std::vector<std::string>& args, const std::string& dir) {
+pid_t start_swarm(const std::vector<std::string>& args, const std::string& dir, bool one_core) {
   std::vector<std::string> argv{bin_dir() + "/swarm"};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> cargs;
@@ -44,6 +45,12 @@ pid_t start_swarm(const std::vector<std::string>& args, const std::string& dir) 
     const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(o, 1);
     dup2(e, 2);
+    if (one_core) {
+      cpu_set_t set;
+      CPU_ZERO(&set);
+      CPU_SET(0, &set);
+      sched_setaffinity(0, sizeof set, &set);
+    }
     execv(cargs[0], cargs.data());
     _exit(127);
   }
@@ -59,9 +66,25 @@ int wait_swarm(pid_t pid, double timeout_s) {
   return -1;
 }
 
-Result run_swarm(const std::vector<std::string>& args, double timeout_s) {
+CpuLoad::CpuLoad(int processes) {
+  for (int i = 0; i < processes; ++i) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      volatile unsigned long x = 0;
+      for (;;) x = x + 1;
+    }
+    if (pid > 0) pids_.push_back(pid);
+  }
+}
+
+CpuLoad::~CpuLoad() {
+  for (pid_t p : pids_) kill(p, SIGKILL);
+  for (pid_t p : pids_) waitpid(p, nullptr, 0);
+}
+
+Result run_swarm(const std::vector<std::string>& args, double timeout_s, bool one_core) {
   const std::string dir = fresh_dir("launcher-io");
-  const pid_t pid = start_swarm(args, dir);
+  const pid_t pid = start_swarm(args, dir, one_core);
   Result r;
   r.code = wait_swarm(pid, timeout_s);
   if (r.code == -1) {

@@ -23,10 +23,23 @@ struct Result {
 };
 
 /// Runs bin/swarm with `args` and waits (at most timeout_s, then kills it).
-Result run_swarm(const std::vector<std::string>& args, double timeout_s = 300.0);
+/// With `one_core`, the launcher and everything it starts run on CPU 0 only.
+Result run_swarm(const std::vector<std::string>& args, double timeout_s = 300.0, bool one_core = false);
+
+/// Busy processes that load every core until destroyed.
+class CpuLoad {
+ public:
+  explicit CpuLoad(int processes);
+  ~CpuLoad();
+  CpuLoad(const CpuLoad&) = delete;
+  CpuLoad& operator=(const CpuLoad&) = delete;
+
+ private:
+  std::vector<pid_t> pids_;
+};
 
 /// Starts bin/swarm with `args` in the background; its output goes to files in `dir`.
-pid_t start_swarm(const std::vector<std::string>& args, const std::string& dir);
+pid_t start_swarm(const std::vector<std::string>& args, const std::string& dir, bool one_core = false);
 /// Waits for a started launcher; returns its exit code (128 + signal), or -1 on timeout.
 int wait_swarm(pid_t pid, double timeout_s);
 

@@ -213,14 +213,21 @@ TEST(Lockstep, WakingEveryAgentEveryStepChangesNothing) {
       << "event-driven lockstep wakes agents far less often";
 }
 
-TEST(Determinism, SameSeedSameBytesOtherSeedOtherBytes) {
+TEST(Determinism, SameSeedSameBytesUnderOtherLoadCoresAndSharding) {
   const auto a = fresh_dir("det-a"), b = fresh_dir("det-b"), c = fresh_dir("det-c");
   auto args = [](const std::string& out, const std::string& seed) {
     return std::vector<std::string>{"run", "--robots", "12", "--steps", "5000", "--seed", seed, "--set",
                                     "sample_interval=500", "--out", out, "--quiet"};
   };
   ASSERT_EQ(run_swarm(args(a, "11")).code, 0);
-  ASSERT_EQ(run_swarm(args(b, "11")).code, 0);
+  {
+    // The same run squeezed onto one core beside two busy processes, its agents
+    // spread over three DDS domains.
+    CpuLoad load(2);
+    auto b_args = args(b, "11");
+    b_args.insert(b_args.end(), {"--shard-size", "5"});
+    ASSERT_EQ(run_swarm(b_args, 300.0, true).code, 0);
+  }
   ASSERT_EQ(run_swarm(args(c, "12")).code, 0);
   for (const char* f : {"metrics.csv", "poses.csv", "events.csv"}) {
     if (std::string(f) == "events.csv") continue;  // agent_joined rows carry PIDs

@@ -107,10 +107,12 @@ bool World::sensors_changed(const Robot& r) const {
          ((m & 4) && r.ir.back != r.sent_ir.back) || ((m & 8) && r.lit != r.sent_lit);
 }
 
-bool World::needs_frame(int i, std::int64_t heartbeat) const {
+bool World::needs_frame(int i, std::int64_t heartbeat, bool defer, std::int64_t margin) const {
   const Robot& r = robots_[static_cast<std::size_t>(i)];
   if (!r.alive) return false;
-  return !r.ever_sent || !r.pending.empty() || sensors_changed(r) || step_ - r.sent_step >= heartbeat;
+  if (!r.ever_sent || sensors_changed(r) || step_ - r.sent_step >= heartbeat) return true;
+  if (r.pending.empty()) return false;
+  return !defer || step_ >= r.hold_until - margin;
 }
 
 Frame World::take_frame(int i) {
@@ -141,6 +143,10 @@ std::string World::validate(const Command& c) const {
     if (static_cast<int>(c.broadcast->neighbours.size()) > size()) return "neighbour list longer than the swarm";
     for (int n : c.broadcast->neighbours) {
       if (n < 0 || n >= size()) return "neighbour id " + std::to_string(n) + " is not in the run";
+    }
+    if (c.broadcast->tfs.size() > 1000) return "transcription-factor vector longer than 1000";
+    for (float v : c.broadcast->tfs) {
+      if (!std::isfinite(v)) return "transcription factor is not finite";
     }
   }
   return {};

@@ -28,6 +28,7 @@ struct Payload {
   int round = 0;
   std::uint32_t flags = 0;
   std::vector<int> neighbours;
+  std::vector<float> tfs;  ///< evolution: transcription factors (else empty)
 };
 
 struct Delivery {
@@ -43,6 +44,7 @@ struct RobotStatus {
   int degree = 0;
   bool insider = false;
   bool outsider = false;
+  double beta = 0.0;
 };
 
 struct Command {
@@ -100,9 +102,12 @@ class World {
   /// Robots that must be woken at the current step: their hold ended, or a
   /// sensor they watch changed since their last frame (or all, with wake_every_step).
   std::vector<int> due() const;
-  /// Realtime: robot i needs a frame now (a watched sensor changed, deliveries
-  /// are waiting, or `heartbeat` steps passed since its last frame).
-  bool needs_frame(int i, std::int64_t heartbeat) const;
+  /// Realtime: robot i needs a frame now: a watched sensor changed, `heartbeat`
+  /// steps passed since its last frame, or deliveries are waiting and either
+  /// `defer` is false or the robot's next decision (its hold_until) is at most
+  /// `margin` steps away. Deferring changes no decision: the controller reads
+  /// what it heard only when it decides.
+  bool needs_frame(int i, std::int64_t heartbeat, bool defer = false, std::int64_t margin = 2) const;
   /// Robots with radio deliveries waiting.
   bool has_pending(int i) const { return !robots_[static_cast<std::size_t>(i)].pending.empty(); }
   /// The frame for robot i at the current step; hands over its pending deliveries.

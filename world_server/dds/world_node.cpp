@@ -5,9 +5,11 @@
 
 #include <array>
 #include <chrono>
+#include <ctime>
 #include <cstring>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -23,6 +25,12 @@ using Clock = std::chrono::steady_clock;
 using wire::Entity;
 using wire::TopicKind;
 
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) / 1e9;
+}
+
 double epoch_now() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
@@ -33,6 +41,7 @@ Payload payload_from_wire(const swarm_wire_RadioPayload& p) {
   out.round = p.round;
   out.flags = p.flags;
   out.neighbours = wire::copy_sequence<int>(p.neighbours);
+  out.tfs = wire::copy_sequence<float>(p.tfs);
   return out;
 }
 
@@ -51,6 +60,7 @@ Command command_from_wire(const swarm_wire_MotionCommand& m) {
   c.status.degree = m.degree;
   c.status.insider = m.insider;
   c.status.outsider = m.outsider;
+  c.status.beta = m.beta;
   if (m.has_broadcast) c.broadcast = payload_from_wire(m.broadcast);
   return c;
 }
@@ -61,8 +71,16 @@ using Guid = std::array<unsigned char, 16>;
 /// Everything the world knows about the agent processes.
 class Agents {
  public:
-  Agents(int n, dds_entity_t hello_reader, dds_entity_t command_reader)
-      : hello_reader_(hello_reader), command_reader_(command_reader), joined_(static_cast<std::size_t>(n)) {}
+  /// `hello_readers[k]` and `command_readers[k]` serve shard k: robots
+  /// k * shard_size .. (k + 1) * shard_size - 1, on their own DDS domain.
+  Agents(int n, int shard_size, std::vector<dds_entity_t> hello_readers, std::vector<dds_entity_t> command_readers)
+      : shard_size_(shard_size),
+        hello_readers_(std::move(hello_readers)),
+        command_readers_(std::move(command_readers)),
+        joined_(static_cast<std::size_t>(n)) {}
+
+  std::size_t shards() const { return hello_readers_.size(); }
+  dds_entity_t command_reader(std::size_t k) const { return command_readers_[k]; }
 
   struct Joined {
     bool present = false;
@@ -75,15 +93,22 @@ class Agents {
   /// death and back(robot, detail) when a lost robot's process reappears.
   template <class Lost, class Back, class Drop>
   void poll(World& world, Lost&& lost, Back&& back, Drop&& drop) {
-    wire::take_each<swarm_wire_AgentHello>(hello_reader_, 64, [&](const swarm_wire_AgentHello& h, const dds_sample_info_t& info) {
+    for (std::size_t k = 0; k < shards(); ++k) poll_shard(k, world, lost, back, drop);
+  }
+
+  template <class Lost, class Back, class Drop>
+  void poll_shard(std::size_t k, World& world, Lost&& lost, Back&& back, Drop&& drop) {
+    const dds_entity_t reader = hello_readers_[k];
+    auto& instances = instance_robot_[k];
+    wire::take_each<swarm_wire_AgentHello>(reader, 64, [&](const swarm_wire_AgentHello& h, const dds_sample_info_t& info) {
       if (info.valid_data) {
-        if (h.robot < 0 || h.robot >= static_cast<int>(joined_.size())) {
-          drop("hello from robot id " + std::to_string(h.robot) + ", not in the run");
+        if (!in_shard(h.robot, k)) {
+          drop("hello from robot id " + std::to_string(h.robot) + ", not in the run or not in this shard");
           return;
         }
         auto& j = joined_[static_cast<std::size_t>(h.robot)];
-        const auto pp = participant_of(hello_reader_, info.publication_handle);
-        instance_robot_[info.instance_handle] = h.robot;
+        const auto pp = participant_of(reader, info.publication_handle);
+        instances[info.instance_handle] = h.robot;
         if (!j.present) {
           j.present = true;
           j.pid = h.pid;
@@ -99,8 +124,8 @@ class Agents {
           drop("second agent claims robot " + std::to_string(h.robot));
         }
       } else if (info.instance_state != DDS_IST_ALIVE) {
-        auto it = instance_robot_.find(info.instance_handle);
-        if (it == instance_robot_.end()) return;
+        auto it = instances.find(info.instance_handle);
+        if (it == instances.end()) return;
         auto& j = joined_[static_cast<std::size_t>(it->second)];
         if (j.present && !j.gone) {
           j.gone = true;
@@ -110,15 +135,15 @@ class Agents {
     });
   }
 
-  /// True when the command's writer belongs to the process that said hello as `robot`.
-  bool owns(int robot, dds_instance_handle_t publication) {
-    if (robot < 0 || robot >= static_cast<int>(joined_.size())) return false;
+  /// True when a command read in shard k for `robot` comes from the process
+  /// that said hello as that robot.
+  bool owns(std::size_t k, int robot, dds_instance_handle_t publication) {
+    if (!in_shard(robot, k)) return false;
     const auto& j = joined_[static_cast<std::size_t>(robot)];
     if (!j.present) return false;
-    auto it = command_participant_.find(publication);
-    if (it == command_participant_.end()) {
-      it = command_participant_.emplace(publication, participant_of(command_reader_, publication)).first;
-    }
+    auto& cache = command_participant_[k];
+    auto it = cache.find(publication);
+    if (it == cache.end()) it = cache.emplace(publication, participant_of(command_readers_[k], publication)).first;
     return it->second == j.participant;
   }
 
@@ -140,11 +165,16 @@ class Agents {
     return g;
   }
 
-  dds_entity_t hello_reader_;
-  dds_entity_t command_reader_;
+  bool in_shard(int robot, std::size_t k) const {
+    return robot >= 0 && robot < static_cast<int>(joined_.size()) && static_cast<std::size_t>(robot / shard_size_) == k;
+  }
+
+  int shard_size_;
+  std::vector<dds_entity_t> hello_readers_;
+  std::vector<dds_entity_t> command_readers_;
   std::vector<Joined> joined_;
-  std::map<dds_instance_handle_t, int> instance_robot_;
-  std::map<dds_instance_handle_t, Guid> command_participant_;
+  std::map<std::size_t, std::map<dds_instance_handle_t, int>> instance_robot_;
+  std::map<std::size_t, std::map<dds_instance_handle_t, Guid>> command_participant_;
   int present_ = 0;
 };
 
@@ -152,6 +182,7 @@ class Agents {
 void write_frame(dds_entity_t writer, const Frame& f, bool answer, bool stop) {
   std::vector<swarm_wire_Delivery> ds(f.deliveries.size());
   std::vector<std::vector<int32_t>> ids(f.deliveries.size());
+  std::vector<std::vector<float>> tfs(f.deliveries.size());
   for (std::size_t k = 0; k < f.deliveries.size(); ++k) {
     const auto& d = f.deliveries[k];
     ds[k].step = d.step;
@@ -160,6 +191,8 @@ void write_frame(dds_entity_t writer, const Frame& f, bool answer, bool stop) {
     ds[k].payload.flags = d.payload.flags;
     ids[k].assign(d.payload.neighbours.begin(), d.payload.neighbours.end());
     wire::borrow(ds[k].payload.neighbours, ids[k]);
+    tfs[k] = d.payload.tfs;
+    wire::borrow(ds[k].payload.tfs, tfs[k]);
   }
   swarm_wire_SensorFrame m{};
   m.robot = f.robot;
@@ -195,6 +228,7 @@ void write_snapshot(dds_entity_t writer, const World& world, const std::vector<E
     r.degree = static_cast<int16_t>(t.status.degree);
     r.insider = t.status.insider;
     r.outsider = t.status.outsider;
+    r.beta = static_cast<float>(t.status.beta);
     r.steps_forward = t.steps[0];
     r.steps_turn = t.steps[1];
     r.steps_reverse = t.steps[2];
@@ -245,32 +279,56 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   World world(s);
   const int n = world.size();
 
-  Entity pp = wire::make_participant(opt.domain, opt.lease_s);
-  Entity t_cmd = wire::make_topic(pp.get(), TopicKind::kCommand);
-  Entity t_frame = wire::make_topic(pp.get(), TopicKind::kFrame);
-  Entity t_snap = wire::make_topic(pp.get(), TopicKind::kSnapshot);
-  Entity t_hello = wire::make_topic(pp.get(), TopicKind::kHello);
-  Entity cmd_reader = wire::make_reader(pp.get(), t_cmd.get(), TopicKind::kCommand, "");
-  Entity hello_reader = wire::make_reader(pp.get(), t_hello.get(), TopicKind::kHello, "");
-  Entity snap_writer = wire::make_writer(pp.get(), t_snap.get(), TopicKind::kSnapshot, "");
+  // Shard k of the agents (robots k*S .. (k+1)*S-1) lives on DDS domain
+  // domain + k: discovery is quadratic within a domain (every agent learns of
+  // every frame writer), so shards keep it to S^2 per shard. Shard 0 shares the
+  // world's own domain with the monitor.
+  const int shard_size = std::max(1, opt.shard_size);
+  const int shards = (n + shard_size - 1) / shard_size;
+  struct Shard {
+    Entity pp;
+    Entity t_cmd, t_frame, t_hello;
+    Entity cmd_reader, hello_reader;
+  };
+  std::vector<Shard> shard(static_cast<std::size_t>(std::max(1, shards)));
+  for (std::size_t k = 0; k < shard.size(); ++k) {
+    auto& sh = shard[k];
+    sh.pp = wire::make_participant(static_cast<dds_domainid_t>(opt.domain + static_cast<int>(k)), opt.lease_s);
+    sh.t_cmd = wire::make_topic(sh.pp.get(), TopicKind::kCommand);
+    sh.t_frame = wire::make_topic(sh.pp.get(), TopicKind::kFrame);
+    sh.t_hello = wire::make_topic(sh.pp.get(), TopicKind::kHello);
+    sh.cmd_reader = wire::make_reader(sh.pp.get(), sh.t_cmd.get(), TopicKind::kCommand, "");
+    sh.hello_reader = wire::make_reader(sh.pp.get(), sh.t_hello.get(), TopicKind::kHello, "");
+  }
+  const dds_entity_t pp0 = shard[0].pp.get();
+  Entity t_snap = wire::make_topic(pp0, TopicKind::kSnapshot);
+  Entity snap_writer = wire::make_writer(pp0, t_snap.get(), TopicKind::kSnapshot, "");
   // A partition per robot: a frame crosses the wire only to the one agent that reads it.
   std::vector<Entity> frame_writers;
   frame_writers.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    frame_writers.push_back(wire::make_writer(pp.get(), t_frame.get(), TopicKind::kFrame, wire::robot_partition(i)));
+    const auto& sh = shard[static_cast<std::size_t>(i / shard_size)];
+    frame_writers.push_back(wire::make_writer(sh.pp.get(), sh.t_frame.get(), TopicKind::kFrame, wire::robot_partition(i)));
   }
 
-  Entity waitset(dds_create_waitset(pp.get()), "dds_create_waitset");
-  const dds_entity_t cmd_cond = wire::check(dds_create_readcondition(cmd_reader.get(), DDS_ANY_STATE), "readcondition");
-  const dds_entity_t hello_cond = wire::check(dds_create_readcondition(hello_reader.get(), DDS_ANY_STATE), "readcondition");
-  wire::check(dds_waitset_attach(waitset.get(), cmd_cond, 0), "dds_waitset_attach");
-  wire::check(dds_waitset_attach(waitset.get(), hello_cond, 1), "dds_waitset_attach");
+  // One waitset over every shard's readers (a waitset owned by the library may
+  // hold conditions of several domains).
+  Entity waitset(dds_create_waitset(DDS_CYCLONEDDS_HANDLE), "dds_create_waitset");
+  std::vector<dds_entity_t> hello_readers, cmd_readers;
+  for (auto& sh : shard) {
+    hello_readers.push_back(sh.hello_reader.get());
+    cmd_readers.push_back(sh.cmd_reader.get());
+    for (dds_entity_t r : {sh.cmd_reader.get(), sh.hello_reader.get()}) {
+      const dds_entity_t cond = wire::check(dds_create_readcondition(r, DDS_ANY_STATE), "readcondition");
+      wire::check(dds_waitset_attach(waitset.get(), cond, 0), "dds_waitset_attach");
+    }
+  }
   auto wait_for = [&](dds_duration_t timeout) {
-    dds_attach_t xs[2];
-    wire::check(dds_waitset_wait(waitset.get(), xs, 2, timeout), "dds_waitset_wait");
+    dds_attach_t xs[1];
+    wire::check(dds_waitset_wait(waitset.get(), xs, 1, timeout), "dds_waitset_wait");
   };
 
-  Agents agents(n, hello_reader.get(), cmd_reader.get());
+  Agents agents(n, shard_size, hello_readers, cmd_readers);
   std::uint64_t dropped = 0;
   int drop_events = 0;
   auto drop = [&](const std::string& why) {
@@ -308,6 +366,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     wait_for(DDS_MSECS(50));
   }
   started = true;
+  const double cpu_at_start = process_cpu_s();
   const double startup_s = opt.launch_epoch_s > 0 ? epoch_now() - opt.launch_epoch_s : 0.0;
   const auto t0 = Clock::now();
   auto wall = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
@@ -320,12 +379,18 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   std::vector<std::optional<Command>> answered(static_cast<std::size_t>(n));
   std::vector<char> waiting(static_cast<std::size_t>(n), 0);
   bool interrupted = false;
+  std::function<void(std::size_t)> take_shard_commands;
+  // Realtime: a frame at least this often keeps each agent's clock anchored.
+  const std::int64_t heartbeat = opt.defer_deliveries ? 5 * s.cadence : s.cadence;
 
   auto take_commands = [&] {
-    wire::take_each<swarm_wire_MotionCommand>(cmd_reader.get(), 256, [&](const swarm_wire_MotionCommand& m, const dds_sample_info_t& info) {
+    for (std::size_t k = 0; k < agents.shards(); ++k) take_shard_commands(k);
+  };
+  take_shard_commands = [&](std::size_t k) {
+    wire::take_each<swarm_wire_MotionCommand>(agents.command_reader(k), 256, [&](const swarm_wire_MotionCommand& m, const dds_sample_info_t& info) {
       if (!info.valid_data) return;
       Command c = command_from_wire(m);
-      if (!agents.owns(c.robot, info.publication_handle)) {
+      if (!agents.owns(k, c.robot, info.publication_handle)) {
         drop("command claims robot " + std::to_string(c.robot) + " from another process or outside the run");
         return;
       }
@@ -396,7 +461,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       }
       std::uint64_t woken = 0;
       for (int i = 0; i < n; ++i) {
-        if (world.needs_frame(i, s.cadence)) {
+        if (world.needs_frame(i, heartbeat, opt.defer_deliveries)) {
           write_frame(frame_writers[static_cast<std::size_t>(i)].get(), world.take_frame(i), false, false);
           ++woken;
         }
@@ -418,6 +483,14 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   progress.maybe_write(world.step(), s.steps, world.alive_count(), true);
   for (int i = 0; i < n; ++i) {
     if (world.alive(i)) write_frame(frame_writers[static_cast<std::size_t>(i)].get(), world.take_frame(i), false, true);
+  }
+  {
+    // The world's own account of the stepping phase, for the launcher's summary.
+    const double w = wall();
+    const double cpu = process_cpu_s() - cpu_at_start;
+    std::ofstream out(opt.run_dir + "/world_stats.json");
+    out << "{\"steps\": " << world.step() << ", \"stepping_wall_s\": " << w << ", \"stepping_cpu_s\": " << cpu
+        << ", \"cpu_share\": " << (w > 0 ? cpu / w : 0.0) << ", \"agent_wakes\": " << world.wakes() << "}\n";
   }
   dds_wait_for_acks(snap_writer.get(), DDS_SECS(10));
   spdlog::info("world_server: {} at step {} after {:.2f} s wall", interrupted ? "interrupted" : "completed",

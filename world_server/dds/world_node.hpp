@@ -11,7 +11,9 @@ namespace swarm::world {
 
 struct NodeOptions {
   std::string run_dir;         ///< where the progress file goes
-  int domain = 0;
+  int domain = 0;              ///< the world's domain; agent shard k uses domain + k
+  int shard_size = 128;        ///< agents per DDS domain
+  bool defer_deliveries = true;  ///< realtime: hand deliveries over just before the receiver decides
   double lease_s = 5.0;        ///< the world's own participant lease (agents notice its death after this)
   double startup_timeout_s = 120.0;
   double launch_epoch_s = 0.0; ///< wall time (s since epoch) at which the launcher started

@@ -1,3 +1,7 @@
 add_executable(agent_controller_test controller_test.cpp)
 target_link_libraries(agent_controller_test PRIVATE swarm_agent_core GTest::gtest_main swarm_warnings)
 gtest_discover_tests(agent_controller_test)
+
+add_executable(agent_algorithms_test algorithms_test.cpp)
+target_link_libraries(agent_algorithms_test PRIVATE swarm_agent_core GTest::gtest_main swarm_warnings)
+gtest_discover_tests(agent_algorithms_test)

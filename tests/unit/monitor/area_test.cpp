@@ -274,5 +274,66 @@ TEST(AreaContribution, LowerAboveUpperBeyondFeasibleRing) {
   }
 }
 
+// Appendix B grows its clusters on the triangular grid through hexagons whose
+// sides alternate a and b lattice steps (fig. 8.15, 8.17: 3, 6, 9, 12 = 2:1,
+// 18 = 1:3, 27 = 3:2, 36 = 2:4, 48 = 4:3, 60 = 3:5 robots). The numeric growth
+// (nearest free lattice point to the centroid) reproduces the hexagons 1:1,
+// 2:1, 3:2 and 4:3 exactly; at the other sizes it finds a slightly more compact
+// cluster than the thesis's hexagon (a triangle at 6), so its l(k) is lower,
+// by less than 1 %, and still a lower bound.
+std::vector<Point> lattice_hexagon(int a, int b, double s) {
+  // An up-pointing triangle of side a + 2b with its three corners of side b - 1 cut.
+  std::vector<Point> pts;
+  const int side = a + 2 * b;
+  for (int i = 0; i <= side; ++i) {
+    for (int j = 0; i + j <= side; ++j) {
+      const int k = side - i - j;
+      if (j + k < b || i + k < b || i + j < b) continue;
+      pts.emplace_back(s * (i + 0.5 * j), s * std::sqrt(3.0) / 2.0 * j);
+    }
+  }
+  return pts;
+}
+
+TEST(AreaContribution, LowerFollowsTheThesisHexagons) {
+  const double R = 40.0;
+  const double s = 8.0;
+  struct Shape {
+    int a, b, robots;
+    bool exact;
+  };
+  for (const Shape& h : {Shape{1, 0, 3, true}, Shape{2, 0, 6, false}, Shape{1, 1, 7, true}, Shape{2, 1, 12, true},
+                         Shape{3, 1, 18, false}, Shape{3, 2, 27, true}, Shape{4, 2, 36, false}, Shape{4, 3, 48, true},
+                         Shape{5, 3, 60, false}}) {
+    const auto pts = lattice_hexagon(h.a, h.b, s);
+    ASSERT_EQ(static_cast<int>(pts.size()), h.robots) << h.a << ":" << h.b;
+    const double thesis = union_area(pts, R) / h.robots;
+    const double ours = area_lower_contribution(h.robots - 1, R, s);
+    if (h.exact) {
+      EXPECT_NEAR(ours, thesis, 1e-9 * thesis) << h.a << ":" << h.b;
+    } else {
+      EXPECT_LT(ours, thesis) << h.a << ":" << h.b;
+      EXPECT_GT(ours, 0.99 * thesis) << h.a << ":" << h.b;
+    }
+  }
+}
+
+// Appendix A places the k + 1 discs on the largest circle that keeps them all
+// within R of each other: radius R/2 for an even count, R / (2 cos(pi/2n)) for
+// an odd count n; the farthest pair is then exactly R apart.
+TEST(AreaContribution, UpperRingRadiusOfTheThesis) {
+  const double R = 40.0;
+  for (int n = 2; n <= 12; ++n) {
+    const double rho = n % 2 == 0 ? R / 2.0 : R / (2.0 * std::cos(kPi / (2.0 * n)));
+    std::vector<Point> ring;
+    for (int i = 0; i < n; ++i) ring.emplace_back(rho * std::cos(2.0 * kPi * i / n), rho * std::sin(2.0 * kPi * i / n));
+    double farthest = 0.0;
+    for (const auto& p : ring)
+      for (const auto& q : ring) farthest = std::max(farthest, (p - q).norm());
+    EXPECT_NEAR(farthest, R, 1e-9) << n;
+    EXPECT_NEAR(area_upper_contribution(n - 1, R), union_area(ring, R) / n, 1e-9 * R * R) << n;
+  }
+}
+
 }  // namespace
 }  // namespace swarm::monitor

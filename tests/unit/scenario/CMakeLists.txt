@@ -1,3 +1,8 @@
 add_executable(scenario_test scenario_test.cpp)
 target_link_libraries(scenario_test PRIVATE swarm_scenario GTest::gtest_main swarm_warnings)
 gtest_discover_tests(scenario_test)
+
+add_executable(scenario_algorithms_test algorithm_keys_test.cpp)
+target_link_libraries(scenario_algorithms_test PRIVATE swarm_scenario GTest::gtest_main swarm_warnings)
+gtest_discover_tests(scenario_algorithms_test)
+target_compile_definitions(scenario_algorithms_test PRIVATE SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")

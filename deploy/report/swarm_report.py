@@ -1,0 +1,502 @@
+#!/usr/bin/python3
+"""swarm_report.py: pictures of one run, or of several runs of one experiment.
+
+    swarm_report.py RUN_DIR [RUN_DIR...] [--out DIR] [--steps S1,S2,...]
+
+Writes into DIR (default: RUN_DIR/report for one run folder, ./report for
+several):
+  - one PNG per family of measures of metrics.csv over time (every column is
+    in one of them); with several run folders, each run as a faint line and
+    the mean across runs with a band of one standard deviation;
+  - one SVG snapshot of the swarm per run folder and chosen step, drawn as the
+    thesis draws its swarms: a circle per robot with its id and heading, a
+    line per pair within the radio range, red robots in red, groups in
+    colours, insiders and outsiders marked, the beacon and the obstacles of
+    scenario.yaml;
+  - index.html, which shows them together with each run's summary.
+
+--steps picks the snapshot steps (the nearest recorded sample is drawn);
+by default the first, middle and last samples. Needs Debian's
+python3-matplotlib and python3-yaml. Exit codes: 0 done, 2 bad input.
+"""
+
+import argparse
+import csv
+import html
+import json
+import math
+import os
+import sys
+
+try:
+    import yaml
+except ImportError:  # pragma: no cover - reported as an error in main()
+    yaml = None
+
+# --------------------------------------------------------------------------
+# Reading a run folder
+
+
+class BadInput(Exception):
+    """A problem with the user's input: one line, exit code 2."""
+
+
+def _number(text):
+    """A metrics.csv field as a float; an empty field is NaN."""
+    if text == "":
+        return math.nan
+    try:
+        return float(text)
+    except ValueError:
+        return math.nan
+
+
+class Run:
+    """One run folder: its scenario, its metrics by column, its summary."""
+
+    def __init__(self, path):
+        self.path = os.path.abspath(path)
+        self.name = os.path.basename(self.path.rstrip("/")) or self.path
+        metrics = os.path.join(self.path, "metrics.csv")
+        if not os.path.isfile(metrics):
+            raise BadInput(f"{path}: not a run folder (no metrics.csv)")
+        with open(metrics, newline="") as f:
+            rows = list(csv.reader(f))
+        if not rows:
+            raise BadInput(f"{metrics}: empty")
+        self.columns = rows[0]
+        self.data = {c: [] for c in self.columns}
+        for row in rows[1:]:
+            if len(row) != len(self.columns):
+                continue  # a row being written right now
+            for c, v in zip(self.columns, row):
+                self.data[c].append(_number(v))
+        self.steps = [int(s) for s in self.data.get("step", [])]
+        self.scenario = {}
+        scenario = os.path.join(self.path, "scenario.yaml")
+        if os.path.isfile(scenario):
+            with open(scenario) as f:
+                self.scenario = yaml.safe_load(f) or {}
+        self.summary = {}
+        summary = os.path.join(self.path, "summary.json")
+        if os.path.isfile(summary):
+            try:
+                with open(summary) as f:
+                    self.summary = json.load(f)
+            except ValueError:
+                self.summary = {}
+
+    def poses_at(self, wanted):
+        """{step: [pose dict, ...]} for the steps in `wanted` (one pass over poses.csv)."""
+        out = {s: [] for s in wanted}
+        path = os.path.join(self.path, "poses.csv")
+        if not os.path.isfile(path):
+            return out
+        with open(path, newline="") as f:
+            reader = csv.reader(f)
+            header = next(reader, [])
+            index = {c: i for i, c in enumerate(header)}
+            for row in reader:
+                if len(row) != len(header):
+                    continue
+                step = int(row[index["step"]])
+                if step not in out:
+                    continue
+                pose = {c: row[i] for c, i in index.items()}
+                out[step].append(pose)
+        return out
+
+
+# --------------------------------------------------------------------------
+# Plots of the measures over time
+
+# Families of measures, one figure each: (file name, title, y label, columns).
+# Columns absent from a run are skipped; a column in no family gets its own.
+FAMILIES = [
+    ("connectivity", "Connectivity", "edges / vertices", ["edge_connectivity", "vertex_connectivity"]),
+    ("components", "Robots and components", "robots / components", ["robots", "alive", "largest", "components"]),
+    ("coherence", "Coherence", "0 / 1", ["connected", "coherent"]),
+    ("area", "Area covered and its estimators", "units^2", ["area", "area_upper", "area_lower"]),
+    ("area_per_robot", "Area per robot", "units^2", ["area_per_robot"]),
+    ("centroid", "Centroid", "units", ["centroid_x", "centroid_y"]),
+    ("taxis", "Taxis", "units", ["progress", "beacon_distance"]),
+    ("axial_ratio", "Axial ratio (> 1: elongated north-south)", "ratio", ["axial_ratio"]),
+    ("odometry", "Odometry shares", "share of robot-steps", ["forward", "turn", "reverse", "stop"]),
+    ("group_distance", "Distance of each group to the swarm's centroid", "units",
+     ["swarm_distance"] + [f"group{g}_distance" for g in range(10)]),
+    ("mindist", "Mean minimum distance between groups (dashed: start baseline)", "units",
+     [f"mindist_{g}_{h}" for g in range(10) for h in range(10) if g != h]),
+    ("localisation_share", "Insiders and outsiders", "share of alive robots", ["insider_share", "outsider_share"]),
+    ("localisation_distance", "Distance to the swarm's centroid", "units",
+     ["swarm_distance", "insider_distance", "outsider_distance"]),
+]
+
+# Columns drawn in a family only beside the family's own measures.
+REFERENCES = {"swarm_distance"}
+
+
+def _companion_of(column):
+    """Columns that are drawn inside another column's curve (a band or a baseline)."""
+    if column.endswith("_sd"):
+        return column[: -len("_sd")]
+    if column.endswith("_baseline"):
+        return column[: -len("_baseline")]
+    return None
+
+
+def _mean_sd(series):
+    """Mean and population standard deviation of the finite values, per index."""
+    n = max(len(s) for s in series)
+    mean, sd = [], []
+    for i in range(n):
+        xs = [s[i] for s in series if i < len(s) and math.isfinite(s[i])]
+        if not xs:
+            mean.append(math.nan)
+            sd.append(math.nan)
+            continue
+        m = sum(xs) / len(xs)
+        mean.append(m)
+        sd.append(math.sqrt(sum((x - m) ** 2 for x in xs) / len(xs)))
+    return mean, sd
+
+
+def _aligned(runs, column):
+    """Steps (union over runs) and, per run, the column's values on those steps (NaN where absent)."""
+    steps = sorted({s for r in runs for s in r.steps})
+    series = []
+    for r in runs:
+        by_step = dict(zip(r.steps, r.data.get(column, [])))
+        series.append([by_step.get(s, math.nan) for s in steps])
+    return steps, series
+
+
+def plot_measures(runs, out_dir, plt):
+    """Writes one PNG per family of measures; returns [(file, title)]."""
+    present = [c for c in runs[0].columns if c != "step"]
+    for r in runs[1:]:
+        present += [c for c in r.columns if c != "step" and c not in present]
+    families = []
+    for f, t, y, cols in FAMILIES:
+        have = [c for c in cols if c in present]
+        # The whole swarm's distance is the reference of the group and the
+        # localisation figures, not a reason to draw them.
+        if any(c not in REFERENCES for c in have):
+            families.append((f, t, y, have))
+    covered = {c for _, _, _, cols in families for c in cols}
+    for c in present:
+        if c not in covered and (_companion_of(c) not in present):
+            families.append((c, c, c, [c]))
+    written = []
+    several = len(runs) > 1
+    for fname, title, ylabel, cols in families:
+        if not cols:
+            continue
+        fig, ax = plt.subplots(figsize=(8, 4.2), dpi=110)
+        colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+        for k, c in enumerate(cols):
+            colour = colours[k % len(colours)]
+            steps, series = _aligned(runs, c)
+            mean, sd = _mean_sd(series)
+            if several:
+                for s in series:
+                    ax.plot(steps, s, color=colour, alpha=0.25, linewidth=0.8)
+                lo = [m - d for m, d in zip(mean, sd)]
+                hi = [m + d for m, d in zip(mean, sd)]
+                ax.fill_between(steps, lo, hi, color=colour, alpha=0.15, linewidth=0)
+                ax.plot(steps, mean, color=colour, linewidth=1.8, label=f"{c} (mean of {len(runs)})")
+            else:
+                sd_col = c + "_sd"
+                ax.plot(steps, mean, color=colour, linewidth=1.4,
+                        label=c + (" (band: one sd over the robots)" if sd_col in present else ""))
+                if sd_col in present:
+                    _, sds = _aligned(runs, sd_col)
+                    lo = [m - d for m, d in zip(mean, sds[0])]
+                    hi = [m + d for m, d in zip(mean, sds[0])]
+                    ax.fill_between(steps, lo, hi, color=colour, alpha=0.15, linewidth=0)
+            base_col = c + "_baseline"
+            if base_col in present:
+                steps_b, base = _aligned(runs, base_col)
+                base_mean, _ = _mean_sd(base)
+                ax.plot(steps_b, base_mean, color=colour, linewidth=1.0, linestyle="--")
+        ax.set_title(title)
+        ax.set_xlabel("step")
+        ax.set_ylabel(ylabel)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="small", loc="best")
+        fig.tight_layout()
+        path = os.path.join(out_dir, fname + ".png")
+        fig.savefig(path)
+        plt.close(fig)
+        written.append((os.path.basename(path), title))
+    return written
+
+
+# --------------------------------------------------------------------------
+# Snapshots of the swarm (SVG, our own drawing)
+
+GROUP_COLOURS = ["#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf"]
+RED = "#d62728"
+
+
+def _obstacles(scenario):
+    """Obstacles of a scenario as ('disc', x, y, r) and ('polygon', [(x, y), ...])."""
+    obs = scenario.get("obstacles") or []
+    if obs == "thesis_gaps":
+        return [("disc", x, 150.0, 40.0) for x in (-160.0, 0.0, 160.0)]
+    out = []
+    for o in obs:
+        if isinstance(o, dict) and "disc" in o:
+            x, y, r = (float(v) for v in o["disc"])
+            out.append(("disc", x, y, r))
+        elif isinstance(o, dict) and "polygon" in o:
+            out.append(("polygon", [(float(p[0]), float(p[1])) for p in o["polygon"]]))
+    return out
+
+
+def snapshot_svg(run, step, poses, row):
+    """The SVG text of the swarm of `run` at `step`; `row` is its metrics row (dict)."""
+    s = run.scenario
+    comm = float(s.get("comm_range", 40))
+    body = float(s.get("body_radius", 2))
+    algorithm = str(s.get("algorithm", ""))
+    uses_groups = algorithm in ("concentric", "radial")
+    robots = []
+    for p in poses:
+        robots.append({
+            "id": int(p["robot"]), "x": float(p["x"]), "y": float(p["y"]), "theta": float(p["theta"]),
+            "red": p.get("red") == "1", "group": int(p.get("group", "0") or 0),
+            "insider": p.get("insider") == "1", "outsider": p.get("outsider") == "1",
+            "alive": p.get("alive", "1") == "1",
+        })
+    obstacles = _obstacles(s)
+    beacon = s.get("beacon") or {}
+    beacon_on = bool(beacon.get("enabled", False))
+    bx, by = float(beacon.get("x", 0)), float(beacon.get("y", 1000))
+
+    # The view: the robots with half a radio range around them, and the obstacles near them.
+    xs = [r["x"] for r in robots] or [0.0]
+    ys = [r["y"] for r in robots] or [0.0]
+    x0, x1 = min(xs) - comm / 2, max(xs) + comm / 2
+    y0, y1 = min(ys) - comm / 2, max(ys) + comm / 2
+    reach = 3 * max(x1 - x0, y1 - y0, 4 * comm)
+    cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+    for o in obstacles:
+        pts = [(o[1] - o[3], o[2] - o[3]), (o[1] + o[3], o[2] + o[3])] if o[0] == "disc" else o[1]
+        if all(abs(px - cx) < reach and abs(py - cy) < reach for px, py in pts):
+            x0, x1 = min([x0] + [p[0] for p in pts]), max([x1] + [p[0] for p in pts])
+            y0, y1 = min([y0] + [p[1] for p in pts]), max([y1] + [p[1] for p in pts])
+    beacon_inside = beacon_on and abs(bx - cx) < reach and abs(by - cy) < reach
+    if beacon_inside:
+        x0, x1, y0, y1 = min(x0, bx - 10), max(x1, bx + 10), min(y0, by - 10), max(y1, by + 10)
+    width_u, height_u = x1 - x0, y1 - y0
+    scale = 760.0 / max(width_u, height_u)
+    W, H = width_u * scale + 40, height_u * scale + 90
+    r_draw = max(body * scale, 5.0)  # a body too small to see is drawn at 5 px
+    font = max(7.0, min(11.0, r_draw * 1.3))
+
+    def X(x):
+        return 20 + (x - x0) * scale
+
+    def Y(y):
+        return 60 + (y1 - y) * scale  # north up
+
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W:.0f}" height="{H:.0f}" '
+           f'viewBox="0 0 {W:.1f} {H:.1f}" font-family="sans-serif">',
+           f'<rect width="100%" height="100%" fill="white"/>']
+    title = f"{html.escape(run.name)}: step {step}"
+    if row:
+        title += (f" - {int(row.get('alive', len(robots)))} alive, {int(row.get('components', 0))} component(s), "
+                  f"edge connectivity {int(row.get('edge_connectivity', 0))}")
+    out.append(f'<text x="20" y="22" font-size="14">{title}</text>')
+    legend = [("robot", "#444"), ("red (sees the beacon)", RED)]
+    if uses_groups:
+        legend += [(f"group {g}", GROUP_COLOURS[g]) for g in range(3)]
+    lx = 20
+    for label, colour in legend:
+        out.append(f'<circle cx="{lx + 5}" cy="40" r="5" fill="{colour}"/>'
+                   f'<text x="{lx + 14}" y="44" font-size="11">{html.escape(label)}</text>')
+        lx += 24 + 6.5 * len(label)
+    if algorithm == "localisation":
+        out.append(f'<text x="{lx}" y="44" font-size="11">thick ring: insider, dotted ring: outsider</text>')
+
+    # Obstacles, then links, then robots on top.
+    for o in obstacles:
+        if o[0] == "disc":
+            out.append(f'<circle class="obstacle" cx="{X(o[1]):.1f}" cy="{Y(o[2]):.1f}" r="{o[3] * scale:.1f}" '
+                       f'fill="#bbb" stroke="#777"/>')
+        else:
+            pts = " ".join(f"{X(px):.1f},{Y(py):.1f}" for px, py in o[1])
+            out.append(f'<polygon class="obstacle" points="{pts}" fill="#bbb" stroke="#777"/>')
+    if beacon_on:
+        if beacon_inside:
+            out.append(f'<circle class="beacon" cx="{X(bx):.1f}" cy="{Y(by):.1f}" r="9" fill="#ffd700" '
+                       f'stroke="#b8860b"/><text x="{X(bx) + 12:.1f}" y="{Y(by) + 4:.1f}" font-size="11">beacon</text>')
+        else:
+            # An arrow at the edge of the view, toward the beacon.
+            dx, dy = bx - cx, by - cy
+            d = math.hypot(dx, dy)
+            ux, uy = dx / d, dy / d
+            half_w, half_h = width_u / 2, height_u / 2
+            t = min(half_w / abs(ux) if ux else math.inf, half_h / abs(uy) if uy else math.inf) * 0.92
+            ex, ey = cx + ux * t, cy + uy * t
+            sx, sy = cx + ux * (t - 0.12 * min(half_w, half_h)), cy + uy * (t - 0.12 * min(half_w, half_h))
+            out.append(f'<g class="beacon"><line x1="{X(sx):.1f}" y1="{Y(sy):.1f}" x2="{X(ex):.1f}" y2="{Y(ey):.1f}" '
+                       f'stroke="#b8860b" stroke-width="3"/><circle cx="{X(ex):.1f}" cy="{Y(ey):.1f}" r="6" '
+                       f'fill="#ffd700" stroke="#b8860b"/><text x="{X(ex) - 150:.1f}" y="{Y(ey) + 18:.1f}" '
+                       f'font-size="11">beacon ({bx:g}, {by:g}), {d:.0f} away</text></g>')
+    alive = [r for r in robots if r["alive"]]
+    for i, a in enumerate(alive):
+        for b in alive[i + 1:]:
+            if math.hypot(a["x"] - b["x"], a["y"] - b["y"]) <= comm:
+                out.append(f'<line class="link" x1="{X(a["x"]):.1f}" y1="{Y(a["y"]):.1f}" x2="{X(b["x"]):.1f}" '
+                           f'y2="{Y(b["y"]):.1f}" stroke="#999" stroke-width="0.8"/>')
+    for r in robots:
+        x, y = X(r["x"]), Y(r["y"])
+        if not r["alive"]:
+            fill, stroke = "none", "#aaa"
+        elif r["red"]:
+            fill, stroke = RED, "#7a1010"
+        elif uses_groups:
+            fill, stroke = GROUP_COLOURS[r["group"] % len(GROUP_COLOURS)], "#222"
+        else:
+            fill, stroke = "#444", "#111"
+        width, dash = 1.0, ""
+        if r["insider"]:
+            width = 3.0
+        elif r["outsider"]:
+            width, dash = 2.0, ' stroke-dasharray="2,2"'
+        if not r["alive"]:
+            dash = ' stroke-dasharray="3,2"'
+        hx, hy = x + 1.8 * r_draw * math.cos(r["theta"]), y - 1.8 * r_draw * math.sin(r["theta"])
+        out.append(f'<g class="robot-group"><circle class="robot" cx="{x:.1f}" cy="{y:.1f}" r="{r_draw:.1f}" '
+                   f'fill="{fill}" stroke="{stroke}" stroke-width="{width}"{dash}/>'
+                   f'<line class="heading" x1="{x:.1f}" y1="{y:.1f}" x2="{hx:.1f}" y2="{hy:.1f}" stroke="{stroke}" '
+                   f'stroke-width="1.5"/><text x="{x + r_draw + 1:.1f}" y="{y - r_draw:.1f}" '
+                   f'font-size="{font:.1f}">{r["id"]}</text></g>')
+    # A scale bar of one radio range.
+    bar = comm * scale
+    out.append(f'<line x1="20" y1="{H - 14:.1f}" x2="{20 + bar:.1f}" y2="{H - 14:.1f}" stroke="black" '
+               f'stroke-width="2"/><text x="{24 + bar:.1f}" y="{H - 10:.1f}" font-size="11">'
+               f'radio range R = {comm:g} units</text>')
+    out.append("</svg>")
+    return "\n".join(out) + "\n"
+
+
+def _nearest(steps, wanted):
+    return min(steps, key=lambda s: (abs(s - wanted), s))
+
+
+def write_snapshots(runs, out_dir, wanted_steps):
+    """SVG files per run and step; returns {run index: [(file, step)]}."""
+    written = {}
+    for k, run in enumerate(runs):
+        if not run.steps:
+            written[k] = []
+            continue
+        if wanted_steps:
+            steps = sorted({_nearest(run.steps, w) for w in wanted_steps})
+        else:
+            steps = sorted({run.steps[0], run.steps[len(run.steps) // 2], run.steps[-1]})
+        poses = run.poses_at(steps)
+        files = []
+        for step in steps:
+            i = run.steps.index(step)
+            row = {c: run.data[c][i] for c in run.columns}
+            name = f"snapshot-{k}-{step}.svg" if len(runs) > 1 else f"snapshot-{step}.svg"
+            with open(os.path.join(out_dir, name), "w") as f:
+                f.write(snapshot_svg(run, step, poses[step], row))
+            files.append((name, step))
+        written[k] = files
+    return written
+
+
+# --------------------------------------------------------------------------
+# index.html
+
+def write_index(runs, out_dir, plots, snapshots):
+    parts = ["<!DOCTYPE html>", "<html><head><meta charset='utf-8'><title>swarm report</title>",
+             "<style>body{font-family:sans-serif;margin:1.5em} img{max-width:100%} "
+             ".grid{display:flex;flex-wrap:wrap;gap:1em} .grid figure{margin:0;flex:1 1 560px} "
+             "table{border-collapse:collapse} td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}"
+             "</style></head><body>"]
+    parts.append(f"<h1>swarm report: {len(runs)} run{'s' if len(runs) > 1 else ''}</h1>")
+    parts.append("<table><tr><th>#</th><th>run folder</th><th>algorithm</th><th>robots</th><th>steps</th>"
+                 "<th>seed</th><th>status</th><th>successful</th><th>samples</th></tr>")
+    for k, r in enumerate(runs):
+        s, j = r.scenario, r.summary
+        parts.append("<tr>" + "".join(f"<td>{html.escape(str(v))}</td>" for v in [
+            k, r.path, s.get("algorithm", "?"), s.get("robots", "?"), s.get("steps", "?"), s.get("seed", "?"),
+            j.get("status", "?"), j.get("successful", "?"), len(r.steps)]) + "</tr>")
+    parts.append("</table>")
+    means = [r.summary.get("means", {}) for r in runs]
+    keys = [k for k in (means[0] if means else {}) if k != "rows"]
+    if keys:
+        parts.append("<h2>Run means</h2><table><tr><th>measure</th>" +
+                     "".join(f"<th>run {k}</th>" for k in range(len(runs))) + "</tr>")
+        for key in keys:
+            cells = []
+            for m in means:
+                v = m.get(key)
+                cells.append(f"<td>{v:.4g}</td>" if isinstance(v, (int, float)) else "<td>-</td>")
+            parts.append(f"<tr><th>{html.escape(key)}</th>{''.join(cells)}</tr>")
+        parts.append("</table>")
+    parts.append("<h2>Measures over time</h2>")
+    if len(runs) > 1:
+        parts.append("<p>Faint lines: each run; thick line and band: mean and one standard deviation across runs.</p>")
+    parts.append("<div class='grid'>")
+    for f, title in plots:
+        parts.append(f"<figure><img src='{html.escape(f)}' alt='{html.escape(title)}'></figure>")
+    parts.append("</div><h2>The swarm</h2>")
+    for k, files in snapshots.items():
+        if len(runs) > 1:
+            parts.append(f"<h3>run {k}: {html.escape(runs[k].name)}</h3>")
+        parts.append("<div class='grid'>")
+        for f, step in files:
+            parts.append(f"<figure><img src='{html.escape(f)}' alt='step {step}'><figcaption>step {step}"
+                         "</figcaption></figure>")
+        parts.append("</div>")
+    parts.append("</body></html>")
+    path = os.path.join(out_dir, "index.html")
+    with open(path, "w") as f:
+        f.write("\n".join(parts) + "\n")
+    return path
+
+
+# --------------------------------------------------------------------------
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description="Pictures of swarm runs: measures over time, snapshots, index.html.")
+    parser.add_argument("runs", nargs="+", metavar="RUN_DIR", help="run folders (swarm run --out DIR)")
+    parser.add_argument("--out", help="output folder (default: RUN_DIR/report, or ./report for several runs)")
+    parser.add_argument("--steps", help="snapshot steps, comma separated (default: first, middle and last sample)")
+    args = parser.parse_args(argv)
+    try:
+        if yaml is None:
+            raise BadInput("needs python3-yaml (apt-get install python3-yaml)")
+        try:
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+        except ImportError:
+            raise BadInput("needs python3-matplotlib (apt-get install python3-matplotlib)")
+        wanted = None
+        if args.steps:
+            try:
+                wanted = [int(s) for s in args.steps.split(",") if s.strip()]
+            except ValueError:
+                raise BadInput(f"--steps: '{args.steps}': expected steps like 0,5000,10000")
+        runs = [Run(p) for p in args.runs]
+        out_dir = args.out or (os.path.join(runs[0].path, "report") if len(runs) == 1 else "report")
+        os.makedirs(out_dir, exist_ok=True)
+        plots = plot_measures(runs, out_dir, plt)
+        snapshots = write_snapshots(runs, out_dir, wanted)
+        index = write_index(runs, out_dir, plots, snapshots)
+    except BadInput as e:
+        print(f"swarm_report: {e}", file=sys.stderr)
+        return 2
+    print(index)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

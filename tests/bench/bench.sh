@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Benchmarks of the emulator (issue: fast lockstep, a thousand agents). Not part
+# of ctest. Prints one line per figure: "bench <name> <figure> <value> <unit>".
+#
+#   tests/bench/bench.sh [all|lockstep|realtime|latency] [BUILD_DIR]
+#
+# Medians over REPEAT runs (default 3) for lockstep; realtime sizes from SIZES
+# (default "100 300 1000"). This machine is shared and noisy: read ratios.
+set -euo pipefail
+what=${1:-all}
+build=${2:-build}
+bin="$build/bin"
+repeat=${REPEAT:-3}
+sizes=${SIZES:-"100 300 1000"}
+out=$(mktemp -d /tmp/swarm-bench.XXXXXX)
+trap 'rm -rf "$out"' EXIT
+
+json() { python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print(eval(sys.argv[2], {}, {'j': j}))" "$1" "$2"; }
+median() { sort -g | awk '{a[NR]=$1} END{print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
+
+lockstep() {  # robots steps
+  local n=$1 steps=$2 walls=()
+  for r in $(seq "$repeat"); do
+    "$bin/swarm" run --robots "$n" --steps "$steps" --seed "$r" --out "$out/ls-$n-$r" --quiet >/dev/null
+    walls+=("$(json "$out/ls-$n-$r/summary.json" "j['world_wall_s']")")
+  done
+  local med; med=$(printf '%s\n' "${walls[@]}" | median)
+  echo "bench lockstep_${n}x${steps} world_wall_s_median $med s (runs: ${walls[*]})"
+  echo "bench lockstep_${n}x${steps} steps_per_s $(python3 -c "print(round($steps/$med))") steps/s"
+  echo "bench lockstep_${n}x${steps} launcher_wall_s $(json "$out/ls-$n-1/summary.json" "round(j['wall_s'],2)") s (run 1, start-up and shut-down included)"
+}
+
+realtime() {  # robots
+  local n=$1 dir="$out/rt-$n" steps=${RT_STEPS:-3000}
+  "$bin/swarm" run --robots "$n" --steps "$steps" --mode realtime --set step_ms=10 --out "$dir" --quiet >/dev/null 2>&1 &
+  local pid=$!
+  # Sample memory half way through the stepping phase.
+  while [ ! -f "$dir/progress" ] && kill -0 $pid 2>/dev/null; do sleep 0.2; done
+  local half=$((steps / 2)) step=0
+  while kill -0 $pid 2>/dev/null; do
+    step=$(cut -d' ' -f1 "$dir/progress" 2>/dev/null || echo 0)
+    [ "$step" -ge "$half" ] && break
+    sleep 0.2
+  done
+  local pss=0 count=0
+  for p in $(pgrep -x robot_agent); do
+    if tr '\0' ' ' < /proc/$p/cmdline 2>/dev/null | grep -q "$dir/"; then
+      v=$(awk '/^Pss:/{print $2}' /proc/$p/smaps_rollup 2>/dev/null || echo)
+      [ -n "$v" ] && { pss=$((pss + v)); count=$((count + 1)); }
+    fi
+  done
+  wait $pid || true
+  local s="$dir/summary.json"
+  echo "bench realtime_$n startup_s $(json "$s" "round(j['startup_s'],2)") s"
+  echo "bench realtime_$n real_time_factor $(json "$s" "round(j.get('real_time_factor',0),3)")"
+  echo "bench realtime_$n world_cpu_share $(json "$s" "round(j.get('world_cpu_share',0),3)") of one core"
+  echo "bench realtime_$n agents_cpu_s $(json "$s" "round(j['cpu_s']['agents'],1)") s (all agents, whole run)"
+  [ "$count" -gt 0 ] && echo "bench realtime_$n pss_per_agent $((pss / count)) kB (mean of $count agents)"
+  echo "bench realtime_$n status $(json "$s" "j['status']")"
+}
+
+latency() {
+  local dir="$out/lat"
+  "$bin/swarm" run --robots 200 --steps "${LAT_STEPS:-3000}" --mode realtime --realtime-delivery immediate \
+    --set step_ms=10 --out "$dir" --quiet >/dev/null 2>&1
+  python3 - "$dir/logs/agents.log" <<'PY'
+import re, sys
+us = []
+for line in open(sys.argv[1], errors="replace"):
+    m = re.search(r"radio_latency_us (\S+)", line)
+    if m:
+        us += [float(x) for x in m.group(1).split(",") if x]
+us.sort()
+if not us:
+    print("bench radio_latency_200 samples 0 (no latency lines in agents.log)")
+else:
+    q = lambda f: us[min(len(us) - 1, int(f * len(us)))]
+    print(f"bench radio_latency_200 p50 {q(0.5):.0f} us")
+    print(f"bench radio_latency_200 p99 {q(0.99):.0f} us")
+    print(f"bench radio_latency_200 samples {len(us)}")
+PY
+}
+
+case "$what" in
+  lockstep) lockstep 20 100000; lockstep 100 100000 ;;
+  realtime) for n in $sizes; do realtime "$n"; done ;;
+  latency) latency ;;
+  all) lockstep 20 100000; lockstep 100 100000; for n in $sizes; do realtime "$n"; done; latency ;;
+  *) echo "usage: $0 [all|lockstep|realtime|latency] [BUILD_DIR]" >&2; exit 2 ;;
+esac
