@@ -110,7 +110,8 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
   Decision decision;
   decision.hold_until = 0;
   bool have_anchor = false;
-  std::optional<Clock::time_point> unmatched_since;
+  bool unmatched = false;
+  Clock::time_point unmatched_since{};
   auto local_step = [&](Clock::time_point t) {
     return anchor_step + static_cast<std::int64_t>(std::floor(std::chrono::duration<double>(t - anchor_time).count() / period_s));
   };
@@ -145,6 +146,11 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
       Observation o = observation_from(f);
       if (lockstep) {
         if (!f.answer) return;
+        if (f.step == last_step) {
+          // The world asks again (its copy of our answer was lost): answer the same, do not step twice.
+          write_command(commands.get(), opt.id, last_step, decision, controller.status());
+          return;
+        }
         decision = controller.step(o);
         last_step = o.step;
         write_command(commands.get(), opt.id, o.step, decision, controller.status());
@@ -171,9 +177,13 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
       dds_subscription_matched_status_t st;
       wire::check(dds_get_subscription_matched_status(frames.get(), &st), "matched status");
       // Gone for good only after a grace period: a lease can lapse on a starved host.
-      if (st.current_count > 0) unmatched_since.reset();
-      else if (!unmatched_since) unmatched_since = Clock::now();
-      if (unmatched_since && Clock::now() - *unmatched_since > std::chrono::seconds(10)) {
+      if (st.current_count > 0) {
+        unmatched = false;
+      } else if (!unmatched) {
+        unmatched = true;
+        unmatched_since = Clock::now();
+      }
+      if (unmatched && Clock::now() - unmatched_since > std::chrono::seconds(10)) {
         spdlog::warn("robot_agent {}: the world is gone; stopping", opt.id);
         return 1;
       }

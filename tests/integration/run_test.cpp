@@ -238,3 +238,39 @@ TEST(Determinism, SameSeedSameBytesUnderOtherLoadCoresAndSharding) {
 
 }  // namespace
 }  // namespace swarm::test
+
+namespace swarm::test {
+namespace {
+
+TEST(Lockstep, AFrozenAgentIsWaitedForAndChangesNothing) {
+  // SIGSTOP lets the agent's 1 s lease lapse while its process lives: lockstep
+  // must wait for it (no robot_lost), and the record must equal an undisturbed run's.
+  const auto dir = fresh_dir("frozen");
+  const std::vector<std::string> common = {"run", "--robots", "6", "--steps", "60000", "--seed", "9",
+                                           "--set", "sample_interval=5000", "--quiet"};
+  auto a_args = common, b_args = common;
+  a_args.insert(a_args.end(), {"--out", dir + "/a"});
+  b_args.insert(b_args.end(), {"--out", dir + "/b"});
+  const pid_t launcher = start_swarm(a_args, dir);
+  long victim = 0;
+  ASSERT_TRUE(eventually([&] {
+    for (const auto& e : read_csv(dir + "/a/events.csv").rows) {
+      if (e.size() == 4 && e[1] == "agent_joined" && e[2] == "2") victim = std::stol(e[3].substr(e[3].find("pid=") + 4));
+    }
+    return victim > 0;
+  }, 60.0));
+  // The fault: frozen for three leases. (The world, waiting for it, publishes
+  // nothing meanwhile, so the record shows the lapse only afterwards.)
+  ASSERT_EQ(kill(static_cast<pid_t>(victim), SIGSTOP), 0);
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  kill(static_cast<pid_t>(victim), SIGCONT);
+  ASSERT_EQ(wait_swarm(launcher, 240.0), 0) << read_file(dir + "/launcher.err");
+  EXPECT_NE(read_file(dir + "/a/events.csv").find("lease_lapsed"), std::string::npos) << "the world noticed the lapse";
+  EXPECT_EQ(read_file(dir + "/a/events.csv").find("robot_lost"), std::string::npos);
+  ASSERT_EQ(run_swarm(b_args).code, 0);
+  EXPECT_EQ(read_file(dir + "/a/metrics.csv"), read_file(dir + "/b/metrics.csv"));
+  EXPECT_EQ(read_file(dir + "/a/poses.csv"), read_file(dir + "/b/poses.csv"));
+}
+
+}  // namespace
+}  // namespace swarm::test

@@ -4,6 +4,9 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
+#include <csignal>
+#include <set>
 #include <chrono>
 #include <ctime>
 #include <cstring>
@@ -86,8 +89,26 @@ class Agents {
     bool present = false;
     bool gone = false;
     long pid = 0;
+    std::string host;
     Guid participant{};
   };
+
+  /// True when robot's process runs on this host and still exists: a lapsed
+  /// lease is then a starved process, not a dead one.
+  bool local_process_alive(int robot) const {
+    const auto& j = joined_[static_cast<std::size_t>(robot)];
+    if (j.pid <= 0 || j.host != this_host()) return false;
+    return ::kill(static_cast<pid_t>(j.pid), 0) == 0 || errno == EPERM;
+  }
+
+  static const std::string& this_host() {
+    static const std::string h = [] {
+      char buf[256] = {0};
+      gethostname(buf, sizeof buf - 1);
+      return std::string(buf);
+    }();
+    return h;
+  }
 
   /// Reads hello samples: joins, deaths and returns. Calls lost(robot) for each
   /// death and back(robot, detail) when a lost robot's process reappears.
@@ -112,6 +133,7 @@ class Agents {
         if (!j.present) {
           j.present = true;
           j.pid = h.pid;
+          j.host = h.host ? h.host : "";
           j.participant = pp;
           world.add_event(Event{world.step(), "agent_joined", h.robot,
                                 "pid=" + std::to_string(h.pid) + " host=" + std::string(h.host ? h.host : "")});
@@ -340,12 +362,42 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     }
   };
   bool started = false;
+  // Robots whose lease lapsed while their process (on this host) still runs.
+  std::set<int> lapsed;
+  // Lockstep: the frame each waiting robot was sent, to send again after a lapse.
+  std::vector<std::optional<Frame>> last_frame(static_cast<std::size_t>(n));
   auto lost = [&](int robot) {
     // Before the first step a lost lease only means "not ready yet".
-    if (started && world.alive(robot)) world.kill(robot, "agent process lost");
+    if (!started || !world.alive(robot)) return;
+    if (agents.local_process_alive(robot)) {
+      // A starved host let the lease lapse: wait for the process, do not kill the robot.
+      if (lapsed.insert(robot).second) world.add_event(Event{world.step(), "lease_lapsed", robot, "process still runs"});
+      return;
+    }
+    world.kill(robot, "agent process lost");
   };
   auto back = [&](int robot, const std::string& detail) {
-    if (started && !world.alive(robot)) world.revive(robot, detail);
+    if (!started) return;
+    if (lapsed.erase(robot)) {
+      // Anything written while it was unmatched is lost: send its frame again.
+      const auto& f = last_frame[static_cast<std::size_t>(robot)];
+      if (s.mode == scenario::Mode::kLockstep && f && world.alive(robot)) {
+        write_frame(frame_writers[static_cast<std::size_t>(robot)].get(), *f, true, false);
+      }
+      return;
+    }
+    if (!world.alive(robot)) world.revive(robot, detail);
+  };
+  // A lapsed robot whose process is gone after all is dead.
+  auto check_lapsed = [&] {
+    for (auto it = lapsed.begin(); it != lapsed.end();) {
+      if (agents.local_process_alive(*it)) {
+        ++it;
+        continue;
+      }
+      world.kill(*it, "agent process lost");
+      it = lapsed.erase(it);
+    }
   };
   Progress progress(opt.run_dir);
 
@@ -427,10 +479,13 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       if (step >= next_poll) {
         agents.poll(world, lost, back, drop);
         next_poll = step + 100;
+        check_lapsed();
       }
       std::size_t outstanding = 0;
       for (int i : due) {
-        write_frame(frame_writers[static_cast<std::size_t>(i)].get(), world.take_frame(i), true, false);
+        auto& f = last_frame[static_cast<std::size_t>(i)];
+        f = world.take_frame(i);
+        write_frame(frame_writers[static_cast<std::size_t>(i)].get(), *f, true, false);
         waiting[static_cast<std::size_t>(i)] = 1;
         ++outstanding;
       }
@@ -444,6 +499,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         if (outstanding == 0) break;
         wait_for(DDS_MSECS(100));
         agents.poll(world, lost, back, drop);
+        check_lapsed();
       }
       // Commands take effect in robot id order, whatever order they arrived in.
       for (int i : due) {
@@ -458,6 +514,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       if (step >= next_poll) {
         agents.poll(world, lost, back, drop);
         next_poll = step + 10;
+        check_lapsed();
       }
       std::uint64_t woken = 0;
       for (int i = 0; i < n; ++i) {
