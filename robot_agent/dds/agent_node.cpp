@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
+#include <cstdio>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -18,6 +20,18 @@ using Clock = std::chrono::steady_clock;
 using wire::Entity;
 using wire::TopicKind;
 
+std::int64_t monotonic_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+/// Realtime radio latency (broadcast to reception here), microseconds; printed at exit.
+std::vector<float>& latencies_us() {
+  static std::vector<float> v;
+  return v;
+}
+
 Observation observation_from(const swarm_wire_SensorFrame& f) {
   Observation o;
   o.step = f.step;
@@ -27,6 +41,9 @@ Observation observation_from(const swarm_wire_SensorFrame& f) {
   o.lit = f.lit;
   for (uint32_t k = 0; k < f.deliveries._length; ++k) {
     const auto& p = f.deliveries._buffer[k].payload;
+    if (p.sent_ns > 0 && latencies_us().size() < 100000) {
+      latencies_us().push_back(static_cast<float>(static_cast<double>(monotonic_ns() - p.sent_ns) / 1e3));
+    }
     Message m;
     m.sender = p.sender;
     m.round = p.round;
@@ -61,6 +78,7 @@ void write_command(dds_entity_t writer, int id, std::int64_t step, const Decisio
     m.broadcast.sender = d.broadcast->sender;
     m.broadcast.round = d.broadcast->round;
     m.broadcast.flags = d.broadcast->flags;
+    m.broadcast.sent_ns = monotonic_ns();
     ids.assign(d.broadcast->neighbours.begin(), d.broadcast->neighbours.end());
     tfs = d.broadcast->tfs;
   }
@@ -188,6 +206,16 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
         return 1;
       }
     }
+  }
+  if (!lockstep && !latencies_us().empty()) {
+    // One line for the latency benchmark (tests/bench/bench.sh latency).
+    std::string line = "radio_latency_us ";
+    char buf[32];
+    for (float v : latencies_us()) {
+      std::snprintf(buf, sizeof buf, "%.0f,", static_cast<double>(v));
+      line += buf;
+    }
+    std::fprintf(stderr, "robot_agent %d: %s\n", opt.id, line.c_str());
   }
   return 0;
 }

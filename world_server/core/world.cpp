@@ -152,9 +152,10 @@ std::string World::validate(const Command& c) const {
   return {};
 }
 
-void World::apply(const Command& c) {
+std::vector<int> World::apply(const Command& c) {
   Robot& r = robots_[static_cast<std::size_t>(c.robot)];
-  if (!r.alive) return;
+  if (!r.alive) return {};
+  std::vector<int> reached;
   r.command = c;
   r.hold_until = c.hold_until;
   r.wake_mask = c.wake_mask;
@@ -163,8 +164,10 @@ void World::apply(const Command& c) {
     const auto receivers = radio_receivers(grid, comm_points_, comm_alive_, c.robot, s_.comm_range,
                                            s_.noise.message_loss, radio_rng_);
     for (int j : receivers) robots_[static_cast<std::size_t>(j)].pending.push_back(Delivery{step_, *c.broadcast});
+    reached = receivers;
   }
   r.command.broadcast.reset();
+  return reached;
 }
 
 const SpatialGrid& World::comm_grid() {

@@ -29,6 +29,7 @@ struct Payload {
   std::uint32_t flags = 0;
   std::vector<int> neighbours;
   std::vector<float> tfs;  ///< evolution: transcription factors (else empty)
+  std::int64_t sent_ns = 0;  ///< the sender's monotonic clock at sending (for latency figures)
 };
 
 struct Delivery {
@@ -116,7 +117,8 @@ class World {
   /// Checks a command; returns an empty string when it is well-formed, else why not.
   std::string validate(const Command& c) const;
   /// Applies a validated command from an alive robot at the current step.
-  void apply(const Command& c);
+  /// Returns the robots that a broadcast in it reached (ascending; empty without one).
+  std::vector<int> apply(const Command& c);
 
   /// The robot's process is gone: its body stops, it is never woken again.
   void kill(int i, const std::string& why);

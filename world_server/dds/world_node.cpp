@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <csignal>
@@ -43,6 +44,7 @@ Payload payload_from_wire(const swarm_wire_RadioPayload& p) {
   out.sender = p.sender;
   out.round = p.round;
   out.flags = p.flags;
+  out.sent_ns = p.sent_ns;
   out.neighbours = wire::copy_sequence<int>(p.neighbours);
   out.tfs = wire::copy_sequence<float>(p.tfs);
   return out;
@@ -211,6 +213,7 @@ void write_frame(dds_entity_t writer, const Frame& f, bool answer, bool stop) {
     ds[k].payload.sender = d.payload.sender;
     ds[k].payload.round = d.payload.round;
     ds[k].payload.flags = d.payload.flags;
+    ds[k].payload.sent_ns = d.payload.sent_ns;
     ids[k].assign(d.payload.neighbours.begin(), d.payload.neighbours.end());
     wire::borrow(ds[k].payload.neighbours, ids[k]);
     tfs[k] = d.payload.tfs;
@@ -432,6 +435,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   std::vector<char> waiting(static_cast<std::size_t>(n), 0);
   bool interrupted = false;
   std::function<void(std::size_t)> take_shard_commands;
+  std::vector<int> reached;  // realtime: receivers of broadcasts not yet handed over
   // Realtime: a frame at least this often keeps each agent's clock anchored.
   const std::int64_t heartbeat = opt.defer_deliveries ? 5 * s.cadence : s.cadence;
 
@@ -460,9 +464,23 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         answered[r] = std::move(c);
         waiting[r] = 0;
       } else {
-        world.apply(c);
+        for (int j : world.apply(c)) reached.push_back(j);
       }
     });
+  };
+  // Realtime, between two ticks: hand deliveries over as soon as the medium has them.
+  auto deliver_now = [&] {
+    std::sort(reached.begin(), reached.end());
+    reached.erase(std::unique(reached.begin(), reached.end()), reached.end());
+    std::uint64_t woken = 0;
+    for (int j : reached) {
+      if (world.has_pending(j) && world.needs_frame(j, heartbeat, opt.defer_deliveries)) {
+        write_frame(frame_writers[static_cast<std::size_t>(j)].get(), world.take_frame(j), false, false);
+        ++woken;
+      }
+    }
+    world.count_wake(woken);
+    reached.clear();
   };
 
   const auto snapshot_due = [&](std::int64_t step) { return step % s.check_interval == 0 || step % s.sample_interval == 0; };
@@ -529,8 +547,16 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     progress.maybe_write(step, s.steps, world.alive_count());
     world.advance();
     if (!lockstep) {
+      reached.clear();  // this step's frames went out above
       tick += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s));
-      std::this_thread::sleep_until(tick);
+      // Until the next tick, serve commands as they come.
+      for (;;) {
+        const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(tick - Clock::now()).count();
+        if (left <= 0 || stop) break;
+        wait_for(static_cast<dds_duration_t>(left));
+        take_commands();
+        deliver_now();
+      }
     }
   }
 
