@@ -6,6 +6,7 @@
 
 #include <iostream>
 
+#include "launcher/evolve.hpp"
 #include "launcher/run.hpp"
 
 int main(int argc, char** argv) {
@@ -35,6 +36,12 @@ int main(int argc, char** argv) {
   run->add_option("--agent-nice", opt.agent_nice, "scheduling niceness of agents relative to the world");
   run->add_option("--monitor-nice", opt.monitor_nice, "scheduling niceness of the monitor relative to the world");
   run->add_flag("--quiet", opt.quiet, "no progress line");
+  auto* evolve = app.add_subcommand("evolve", "the genetic algorithm of evolution-beta: swarm runs per genome, generations.csv");
+  swarm::launcher::evolve::Options evo;
+  evolve->add_option("config", evo.config, "EVOLVE.yaml")->required();
+  evolve->add_option("--out", evo.out, "evolution folder (default runs/evolve-<time>-<pid>)");
+  evolve->add_option("--jobs", evo.jobs, "swarm runs at once (overrides the file's jobs)");
+  evolve->add_flag("--resume", evo.resume, "continue after the folder's last complete generation");
   // Tools that live beside the launcher: it hands the command line over to them.
   auto* watch = app.add_subcommand("watch", "follow a running run: its latest measures on one refreshing line");
   watch->allow_extras();
@@ -60,6 +67,10 @@ int main(int argc, char** argv) {
     execv(cargs[0], cargs.data());
     std::cerr << "swarm: cannot run " << args[0] << "\n";
     return 1;
+  }
+  if (*evolve) {
+    evo.swarm_exe = swarm::launcher::tool_dir() + "/swarm";
+    return swarm::launcher::evolve::evolve(evo);
   }
   if (!scenario.empty()) opt.scenario = scenario;
   // The named options are --set shorthands, applied before the explicit ones.

@@ -228,22 +228,29 @@ int vertex_connectivity(const CommGraph& g) {
   for (int v = 0; v < n; ++v) best = std::min(best, g.degree(v));  // kappa <= delta
   if (g.edge_count() == n * (n - 1) / 2) return n - 1;
 
-  // Even's algorithm: some vertex among the first best+1 lies outside a minimum
-  // separator; the first such vertex is separated from a later vertex.
-  // The argument holds for any vertex order; taking high-degree vertices first
-  // leaves fewer non-adjacent pairs to evaluate.
-  std::vector<int> order(static_cast<std::size_t>(n));
-  for (int v = 0; v < n; ++v) order[v] = v;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return g.degree(a) > g.degree(b); });
+  // Esfahanian-Hakimi: take a vertex v of minimum degree. If some minimum
+  // separator S misses v, S separates v from a vertex not adjacent to it; if
+  // every one holds v, S (being minimal) leaves neighbours of v in two of its
+  // components, and those two are not adjacent. So the local connectivities
+  // from v to its non-neighbours and between non-adjacent pairs of its
+  // neighbours include kappa: about n + delta^2 / 2 max flows instead of Even's
+  // (kappa + 1) n.
+  int v = 0;
+  for (int u = 1; u < n; ++u) {
+    if (g.degree(u) < g.degree(v)) v = u;
+  }
   SplitNetwork network(g);
-  for (int i = 0; i <= best && i < n; ++i) {
-    const int s = order[i];
-    for (int j = i + 1; j < n; ++j) {
-      const int t = order[j];
-      if (g.adjacent(s, t)) continue;
-      best = std::min(best, network.local_connectivity(s, t));
-      if (best == 1) return 1;  // connected, so cannot go lower
+  for (int t = 0; t < n; ++t) {
+    if (t == v || g.adjacent(v, t)) continue;
+    best = std::min(best, network.local_connectivity(v, t));
+    if (best == 1) return 1;  // connected, so cannot go lower
+  }
+  const auto& nb = g.neighbours(v);
+  for (std::size_t a = 0; a < nb.size(); ++a) {
+    for (std::size_t b = a + 1; b < nb.size(); ++b) {
+      if (g.adjacent(nb[a], nb[b])) continue;
+      best = std::min(best, network.local_connectivity(nb[a], nb[b]));
+      if (best == 1) return 1;
     }
   }
   return best;

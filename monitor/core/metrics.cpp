@@ -198,8 +198,16 @@ MetricsRow MetricsTracker::row(std::int64_t step, const std::vector<RobotSample>
   r.area = union_area(largest, s_.comm_range);
   r.area_per_robot = largest.empty() ? 0.0 : r.area / static_cast<double>(largest.size());
   for (int v = 0; v < g.size(); ++v) {
-    r.area_upper += area_upper_contribution(g.degree(v), s_.comm_range);
-    r.area_lower += area_lower_contribution(g.degree(v), s_.comm_range, s_.ir_range);
+    // a(k) and l(k) depend on the degree alone: compute each once per run.
+    const int k = g.degree(v);
+    if (static_cast<int>(bound_cache_.size()) <= k) bound_cache_.resize(static_cast<std::size_t>(k) + 1, {-1.0, -1.0});
+    auto& [up, lo] = bound_cache_[static_cast<std::size_t>(k)];
+    if (up < 0) {
+      up = area_upper_contribution(k, s_.comm_range);
+      lo = area_lower_contribution(k, s_.comm_range, s_.ir_range);
+    }
+    r.area_upper += up;
+    r.area_lower += lo;
   }
   const Point c = centroid(pts);
   r.centroid_x = c.x();

@@ -157,6 +157,7 @@ class MetricsTracker {
   const TrackerState& state() const { return st_; }
 
  private:
+  std::vector<std::pair<double, double>> bound_cache_;  // a(k), l(k) by degree k
   void optional_measures(MetricsRow& r, const std::vector<RobotSample>& robots, const Point& c);
 
   const scenario::Scenario s_;

@@ -46,3 +46,13 @@ gtest_discover_tests(algorithms_integration_test TEST_FILTER "-*Long*"
 # Thesis-length runs (minutes): ctest -L long.
 gtest_discover_tests(algorithms_integration_test TEST_FILTER "*Long*"
   PROPERTIES LABELS long RUN_SERIAL TRUE TIMEOUT 900)
+
+# swarm evolve over real swarm runs: a tiny GA, and its resumption.
+add_executable(evolve_integration_test harness.cpp evolve_test.cpp)
+target_link_libraries(evolve_integration_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
+target_compile_definitions(evolve_integration_test PRIVATE
+  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs"
+  SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
+add_dependencies(evolve_integration_test swarm world_server robot_agent monitor)
+gtest_discover_tests(evolve_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)

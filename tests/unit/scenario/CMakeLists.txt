@@ -6,3 +6,8 @@ add_executable(scenario_algorithms_test algorithm_keys_test.cpp)
 target_link_libraries(scenario_algorithms_test PRIVATE swarm_scenario GTest::gtest_main swarm_warnings)
 gtest_discover_tests(scenario_algorithms_test)
 target_compile_definitions(scenario_algorithms_test PRIVATE SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
+
+# swarm evolve's GA core: configuration, fitness, selection, crossover, mutation, records.
+add_executable(evolve_test evolve_test.cpp)
+target_link_libraries(evolve_test PRIVATE swarm_evolve_core GTest::gtest_main swarm_warnings)
+gtest_discover_tests(evolve_test)
