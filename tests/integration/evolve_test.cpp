@@ -90,6 +90,15 @@ TEST(Evolve, TinyGaCompletesAndResumesToTheSameResult) {
   r = run_swarm({"evolve", write_config(b, 2), "--out", b + "/ga", "--resume"}, 30.0);
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_EQ(read_csv(b + "/ga/generations.csv").rows.size(), 2u);
+  // Generation 2 as if interrupted after its last run: it is redone from its
+  // start, reusing the completed run folders (no run again), to the same result.
+  const auto last_run = b + "/ga/gen-2/genome-3/run-0/summary.json";
+  const auto last_before = fs::last_write_time(last_run);
+  fs::remove(b + "/ga/population-2.json");
+  r = run_swarm({"evolve", write_config(b, 2), "--out", b + "/ga", "--resume"}, 200.0);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_EQ(fs::last_write_time(last_run), last_before) << "a completed run is reused";
+  EXPECT_EQ(read_file(b + "/ga/generations.csv"), read_file(a + "/ga/generations.csv"));
   expect_no_process_left(b);
   std::cout << "[evolve] " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
             << " s\n";

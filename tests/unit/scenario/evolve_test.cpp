@@ -88,7 +88,7 @@ TEST(EvolveConfig, ErrorsNameFileKeyAndValue) {
             "E.yaml: key 'offspring': value 'best': expected roulette or uniform");
   EXPECT_EQ(error_of("base: nowhere.yaml\n"),
             "E.yaml: key 'base': value 'nowhere.yaml': no such scenario file (beside the file or in the working folder)");
-  EXPECT_EQ(error_of("base: base.yaml\nset: [evolution.genome=[1]]\n"),
+  EXPECT_EQ(error_of("base: base.yaml\nset: ['evolution.genome=[1]']\n"),
             "E.yaml: key 'set[0]': value 'evolution.genome=[1]': set by the GA itself (use its own key)");
   EXPECT_EQ(error_of("base: base.yaml\njobs: 0\n"), "E.yaml: key 'jobs': value '0': out of range [1, 256]");
   for (const auto& msg : {error_of("base: base.yaml\nrobots: [1]\n"), error_of("- 1\n")}) {
