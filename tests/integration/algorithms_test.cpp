@@ -345,6 +345,179 @@ TEST(AxisRunLong, ThesisSettingGivesAVerticalAndAHorizontalAxis) {
   EXPECT_LT(r.horizontal, 1.0);
 }
 
+// ---------------------------------------------------------------- concentric and radial
+
+/// Mean of a metrics.csv column over the rows from `from_step` on, skipping
+/// empty fields (a value that does not exist, e.g. an empty group); `n` is the
+/// number of rows with a value.
+struct ColumnMean {
+  double mean = std::nan("");
+  int n = 0;
+};
+
+ColumnMean column_mean(const std::string& dir, const std::string& column, std::int64_t from_step) {
+  const Csv m = read_csv(dir + "/metrics.csv");
+  const int c = m.column(column), s = m.column("step");
+  ColumnMean out;
+  if (c < 0 || s < 0) {
+    ADD_FAILURE() << "metrics.csv of " << dir << " lacks " << column;
+    return out;
+  }
+  double sum = 0.0;
+  for (const auto& row : m.rows) {
+    if (std::stoll(row[static_cast<std::size_t>(s)]) < from_step) continue;
+    const std::string& f = row[static_cast<std::size_t>(c)];
+    if (f.empty()) continue;
+    sum += std::stod(f);
+    ++out.n;
+  }
+  if (out.n > 0) out.mean = sum / out.n;
+  return out;
+}
+
+/// concentric.yaml with group_betas [7, 1]: robots with id mod 3 == 0 are
+/// group 0 (beta 7), the others group 1 (beta 1); group 2 is empty. Returns
+/// the monitor's group distances, mean over the second half of the run.
+struct GroupDistances {
+  ColumnMean g0, g1, g2;
+};
+
+GroupDistances run_concentric_7_1(const std::string& name, std::int64_t steps, int seed, std::int64_t interval) {
+  GroupDistances out;
+  const auto dir = fresh_dir(name);
+  run_ok({"run", scenario_file("concentric.yaml"), "--set", "group_betas=[7, 1]", "--steps", std::to_string(steps),
+          "--seed", std::to_string(seed), "--set", "sample_interval=" + std::to_string(interval)},
+         dir);
+  if (testing::Test::HasFatalFailure()) return out;
+  out.g0 = column_mean(dir, "group0_distance", steps / 2);
+  out.g1 = column_mean(dir, "group1_distance", steps / 2);
+  out.g2 = column_mean(dir, "group2_distance", 0);
+  return out;
+}
+
+void expect_beta7_group_nearer(const GroupDistances& d) {
+  EXPECT_GT(d.g0.n, 0) << "no group0_distance values";
+  EXPECT_GT(d.g1.n, 0) << "no group1_distance values";
+  EXPECT_LT(d.g0.mean, d.g1.mean) << "the beta-7 group should end nearer the centroid";
+  // Two betas give two labels: the monitor keeps group 2's columns, empty.
+  EXPECT_EQ(d.g2.n, 0) << "group 2 should be empty with two betas";
+}
+
+TEST(ConcentricRun, TheHigherBetaGroupEndsNearerTheCentroid) {
+  // Table 6.7's 20 robots, betas (7, 1), cadence 100, 2 % noise; 20,000 steps
+  // sampled every 1,000, the mean over the second half. Measured (group 0 at
+  // beta 7 vs group 1 at beta 1), seeds 1-8: 10k steps 22.8/36.0, 23.7/36.0,
+  // 23.4/32.4, 17.9/39.6, 19.9/37.0, 24.0/34.7, 28.8/34.4, 28.8/35.0; 20k
+  // steps 26.1/40.2, 26.2/46.6, 24.3/43.8, 18.1/45.6, 19.2/49.2, 29.4/43.5,
+  // 29.6/45.7, 26.1/44.8; 100k steps 28.3/62.4, 23.8/53.8, 23.9/71.0,
+  // 36.1/97.7, 22.3/66.0, 26.7/66.6, 46.4/62.4, 39.1/109.9 (beyond ~50k a
+  // few beta-1 robots lose the swarm and inflate group 1's mean).
+  for (int seed : {1, 2, 3}) {
+    SCOPED_TRACE(seed);
+    const auto d = run_concentric_7_1("concentric71-" + std::to_string(seed), 20000, seed, 1000);
+    if (HasFatalFailure()) return;
+    std::printf("concentric [7, 1] 20 robots, 20k steps, seed %d: mean distance to the centroid over the second "
+                "half, group 0 (beta 7) %.1f, group 1 (beta 1) %.1f; group 2 values %d\n",
+                seed, d.g0.mean, d.g1.mean, d.g2.n);
+    expect_beta7_group_nearer(d);
+  }
+}
+
+TEST(ConcentricRunLong, ThesisSettingTheHigherBetaGroupEndsNearerTheCentroid) {
+  // Table 6.7: 20 robots, betas (7, 1), 500,000 steps sampled every 5,000,
+  // the mean over the second half. Measured, seeds 1, 2, 3: group 0 464.7,
+  // 81.8, 275.2 vs group 1 1200.8, 422.0, 893.2. By then the beta-1 robots
+  // have broken the swarm up (largest component down to 7-12 of 20 robots),
+  // so these all-robot means are dominated by robots that lost the swarm.
+  for (int seed : {1, 2, 3}) {
+    SCOPED_TRACE(seed);
+    const auto d = run_concentric_7_1("concentric71-long-" + std::to_string(seed), 500000, seed, 5000);
+    if (HasFatalFailure()) return;
+    std::printf("concentric [7, 1] 20 robots, 500k steps, seed %d: mean distance to the centroid over the second "
+                "half, group 0 (beta 7) %.1f, group 1 (beta 1) %.1f; group 2 values %d\n",
+                seed, d.g0.mean, d.g1.mean, d.g2.n);
+    expect_beta7_group_nearer(d);
+  }
+}
+
+/// radial_b.yaml (topology B, chain 0 - 1 - 2): the monitor's mindist_0_1,
+/// mindist_0_2, mindist_1_2, each the mean over the second half of one run.
+struct PairDistances {
+  double d01 = 0.0, d02 = 0.0, d12 = 0.0;
+};
+
+PairDistances run_radial_b(const std::string& name, std::int64_t steps, int seed, std::int64_t interval) {
+  PairDistances out;
+  const auto dir = fresh_dir(name);
+  run_ok({"run", scenario_file("radial_b.yaml"), "--steps", std::to_string(steps), "--seed", std::to_string(seed),
+          "--set", "sample_interval=" + std::to_string(interval)},
+         dir);
+  if (testing::Test::HasFatalFailure()) return out;
+  const auto a = column_mean(dir, "mindist_0_1", steps / 2), b = column_mean(dir, "mindist_0_2", steps / 2),
+             c = column_mean(dir, "mindist_1_2", steps / 2);
+  EXPECT_GT(std::min({a.n, b.n, c.n}), 0) << "mindist columns without values";
+  out.d01 = a.mean;
+  out.d02 = b.mean;
+  out.d12 = c.mean;
+  return out;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  if (n == 0) return std::nan("");
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2.0;
+}
+
+/// Runs radial topology B for each seed; expects mindist_0_2's median over the
+/// seeds above those of mindist_0_1 and mindist_1_2 (the thesis's fig. 6.18
+/// shows means over runs; a median, because a run in which a robot loses the
+/// swarm sends one pair's mean into the hundreds), and 0-2 the farthest pair
+/// in at least `min_runs` of the runs.
+void expect_radial_b(const std::string& name, std::int64_t steps, const std::vector<int>& seeds,
+                     std::int64_t interval, int min_runs) {
+  std::vector<double> d01, d02, d12;
+  int farthest = 0;
+  for (int seed : seeds) {
+    const auto d = run_radial_b(name + std::to_string(seed), steps, seed, interval);
+    if (testing::Test::HasFatalFailure()) return;
+    std::printf("radial B 20 robots, %lldk steps, seed %d: mean over the second half mindist_0_1 %.1f, "
+                "mindist_0_2 %.1f, mindist_1_2 %.1f\n",
+                static_cast<long long>(steps / 1000), seed, d.d01, d.d02, d.d12);
+    d01.push_back(d.d01);
+    d02.push_back(d.d02);
+    d12.push_back(d.d12);
+    farthest += d.d02 > d.d01 && d.d02 > d.d12;
+  }
+  const double m01 = median(d01), m02 = median(d02), m12 = median(d12);
+  std::printf("radial B, %zu seeds: median mindist_0_1 %.1f, mindist_0_2 %.1f, mindist_1_2 %.1f; 0-2 the farthest "
+              "pair in %d runs\n",
+              seeds.size(), m01, m02, m12, farthest);
+  EXPECT_GT(m02, m01) << "groups 0 and 2 should end farther apart than 0 and 1";
+  EXPECT_GT(m02, m12) << "groups 0 and 2 should end farther apart than 1 and 2";
+  EXPECT_GE(farthest, min_runs);
+}
+
+TEST(RadialRun, TopologyBTheEndsOfTheChainEndFarthestApart) {
+  // Topology B, betas own 7 / preferred 3 / other 1, 20 robots; 100,000 steps
+  // sampled every 1,000, the mean over the second half. One run does not
+  // decide it: measured at 100k, seeds 1-16, (0-1, 0-2, 1-2): 42.7 21.9 28.5
+  // (no), 24.3 42.8 32.9, 22.0 31.4 26.2, 21.8 31.7 27.0, 22.6 29.2 23.4,
+  // 38.3 20.0 25.5 (no), 19.6 30.8 24.8, 132.7 136.8 21.3 (lost robots),
+  // 25.8 24.6 24.3 (no), 23.0 29.4 19.5, 29.6 37.1 25.9, 23.9 32.2 20.4,
+  // 22.2 37.6 28.8, 18.2 28.5 22.2, 19.5 33.7 28.8, 21.3 37.1 42.6 (no):
+  // 0-2 the farthest pair in 12 of 16; medians 22.8, 31.6, 25.7.
+  expect_radial_b("radialB-", 100000, {1, 2, 3, 4}, 1000, 3);
+}
+
+TEST(RadialRunLong, ThesisSettingTopologyBTheEndsOfTheChainEndFarthestApart) {
+  // The thesis's 500,000 steps sampled every 5,000, seeds 1-4. Measured
+  // (0-1, 0-2, 1-2): seed 1 25.6 60.4 33.5, seed 2 34.6 58.1 27.6, seed 3
+  // 37.2 35.0 22.6 (no: 0-1 slightly farther), seed 4 32.9 44.3 20.9;
+  // medians 33.8, 51.2, 25.1. Seed 6 (not used) gave 31.2 28.2 27.3 (no).
+  expect_radial_b("radialB-long-", 500000, {1, 2, 3, 4}, 5000, 3);
+}
+
 // ---------------------------------------------------------------- evolution
 
 TEST(EvolutionRun, TranscriptionFactorsTravelTheRadioAndDifferentiateTheRobots) {
