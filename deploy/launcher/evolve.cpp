@@ -1,4 +1,5 @@
 #include "launcher/evolve.hpp"
+#include "scenario/yaml_text.hpp"
 
 #include <signal.h>
 #include <yaml-cpp/yaml.h>
@@ -32,19 +33,9 @@ using scenario::ScenarioError;
 constexpr std::size_t kMaxGenome = 100000;  // the scenario's limit on evolution.genome
 constexpr uint64_t kInitialPurpose = 100, kBreedPurpose = 101, kRunPurpose = 102;
 
+/// The scenario's one-line form of a value, cut short: genomes are long.
 std::string describe(const YAML::Node& n) {
-  std::string raw;
-  if (!n.IsDefined() || n.IsNull()) {
-    raw = "null";
-  } else if (n.IsScalar()) {
-    raw = n.Scalar();
-  } else {
-    YAML::Emitter e;
-    e << YAML::Flow << n;
-    raw = e.c_str();
-  }
-  std::string out;
-  for (char ch : raw) out += (ch == '\n' || ch == '\r' || ch == '\t') ? ' ' : ch;
+  std::string out = scenario::describe(n);
   if (out.size() > 80) out = out.substr(0, 77) + "...";
   return out;
 }

@@ -1,4 +1,5 @@
 #include "scenario/scenario.hpp"
+#include "scenario/yaml_text.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -13,29 +14,6 @@ namespace swarm::scenario {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-/// The value as one line of text (newlines and control characters escaped).
-std::string describe(const YAML::Node& n) {
-  std::string raw;
-  if (!n.IsDefined() || n.IsNull()) {
-    raw = "null";
-  } else if (n.IsScalar()) {
-    raw = n.Scalar();
-  } else {
-    YAML::Emitter e;
-    e << YAML::Flow << n;
-    raw = e.c_str();
-  }
-  std::string out;
-  for (char c : raw) {
-    if (c == '\n') out += "\\n";
-    else if (c == '\r') out += "\\r";
-    else if (c == '\t') out += "\\t";
-    else if (static_cast<unsigned char>(c) < 0x20) out += '?';
-    else out += c;
-  }
-  return out;
-}
 
 /// Reads one scenario tree into a Scenario, naming `origin` in every error.
 class Reader {
@@ -415,6 +393,28 @@ std::uint64_t derive_seed(std::uint64_t run_seed, std::uint64_t purpose, std::ui
     return x ^ (x >> 31);
   };
   return splitmix(splitmix(splitmix(run_seed) ^ purpose) ^ (robot + 0x632be59bd9b4e019ULL));
+}
+
+std::string describe(const YAML::Node& n) {
+  std::string raw;
+  if (!n.IsDefined() || n.IsNull()) {
+    raw = "null";
+  } else if (n.IsScalar()) {
+    raw = n.Scalar();
+  } else {
+    YAML::Emitter e;
+    e << YAML::Flow << n;
+    raw = e.c_str();
+  }
+  std::string out;
+  for (char c : raw) {
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (static_cast<unsigned char>(c) < 0x20) out += '?';
+    else out += c;
+  }
+  return out;
 }
 
 double Scenario::turn_rate_rad() const { return turn_rate_deg * kPi / 180.0; }
