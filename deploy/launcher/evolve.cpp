@@ -687,12 +687,7 @@ int evolve(const Options& opt) {
     return 1;
   }
 
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  sigaction(SIGHUP, &sa, nullptr);
+  on_stop_signals(on_signal);
 
   if (last >= c.generations) {
     std::cout << "evolve " << dir.string() << ": " << last << " generations already done\n";

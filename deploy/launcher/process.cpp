@@ -14,6 +14,13 @@
 
 namespace swarm::launcher {
 
+void on_stop_signals(void (*handler)(int)) {
+  struct sigaction sa {};
+  sa.sa_handler = handler;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
+}
+
 Children::~Children() {
   if (!running_.empty()) stop_all(0.5);
 }

@@ -11,6 +11,9 @@
 
 namespace swarm::launcher {
 
+/// Calls `handler` on SIGINT, SIGTERM and SIGHUP (Ctrl-C, kill, a closed terminal).
+void on_stop_signals(void (*handler)(int));
+
 struct Exit {
   pid_t pid = 0;
   int code = 0;     ///< exit code, or 128 + signal

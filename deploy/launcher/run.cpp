@@ -144,12 +144,7 @@ int run(const RunOptions& opt) {
   const std::string lease = std::to_string(lease_s);
   auto uri = [&](const std::string& name) { return "CYCLONEDDS_URI=file://" + fs::absolute(dir / "dds" / name).string(); };
 
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  sigaction(SIGHUP, &sa, nullptr);
+  on_stop_signals(on_signal);
 
   Children kids;
   pid_t monitor = 0, world = 0;
