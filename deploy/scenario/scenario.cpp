@@ -1,4 +1,5 @@
 #include "scenario/scenario.hpp"
+#include "scenario/yaml_read.hpp"
 #include "scenario/yaml_text.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -16,62 +17,15 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 /// Reads one scenario tree into a Scenario, naming `origin` in every error.
-class Reader {
+class Reader : public FieldReader {
  public:
-  explicit Reader(std::string origin) : origin_(std::move(origin)) {}
-
-  [[noreturn]] void fail(const std::string& key, const YAML::Node& value,
-                         const std::string& why) const {
-    throw ScenarioError(origin_ + ": key '" + key + "': value '" + describe(value) + "': " + why);
-  }
-
-  template <class T>
-  T scalar(const std::string& key, const YAML::Node& n, const char* type_name) const {
-    if (!n.IsScalar()) fail(key, n, std::string("expected ") + type_name);
-    try {
-      return n.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(key, n, std::string("expected ") + type_name);
-    }
-  }
-
-  int64_t integer(const std::string& key, const YAML::Node& n, int64_t lo, int64_t hi) const {
-    auto v = scalar<int64_t>(key, n, "an integer");
-    if (v < lo || v > hi) {
-      fail(key, n, "out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-    return v;
-  }
-
-  double real(const std::string& key, const YAML::Node& n, double lo, double hi) const {
-    auto v = scalar<double>(key, n, "a number");
-    if (!std::isfinite(v) || v < lo || v > hi) {
-      std::ostringstream os;
-      os << "out of range [" << lo << ", " << hi << "]";
-      fail(key, n, os.str());
-    }
-    return v;
-  }
-
-  bool boolean(const std::string& key, const YAML::Node& n) const {
-    return scalar<bool>(key, n, "true or false");
-  }
-
-  void map_keys(const std::string& key, const YAML::Node& n, const std::set<std::string>& known) const {
-    if (!n.IsMap()) fail(key, n, "expected a map");
-    for (const auto& kv : n) {
-      const auto name = kv.first.as<std::string>();
-      if (!known.count(name)) fail(key.empty() ? name : key + "." + name, kv.second, "unknown key");
-    }
-  }
+  using FieldReader::FieldReader;
 
   Scenario read(const YAML::Node& root) const;
 
  private:
   /// group_betas, radial_*, beta_matrix, speed_ratio, evolution.* (SPEC.md 2.2).
   void read_algorithm_keys(const YAML::Node& root, Scenario& s) const;
-
-  std::string origin_;
 };
 
 Scenario Reader::read(const YAML::Node& root) const {
@@ -219,8 +173,14 @@ Scenario Reader::read(const YAML::Node& root) const {
   }
   read_algorithm_keys(root, s);
   if (auto n = get("faults")) {
-    if (!n.IsSequence()) fail("faults", n, "expected a list");
-    if (n.size() > 0) fail("faults", n, "the fault timeline is not implemented in this version");
+    if (!n.IsSequence()) fail("faults", n, "expected a list of entries such as {at: 2000, kind: loss, p: 0.5}");
+    std::set<std::string> ids;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string key = "faults[" + std::to_string(i) + "]";
+      Fault f = parse_fault(n[i], origin_, key, s.robots, static_cast<int>(i), false);
+      if (!ids.insert(f.id).second) fail(key + ".id", YAML::Node(f.id), "two entries have this id");
+      s.faults.push_back(std::move(f));
+    }
   }
 
   // Cross-field checks.
@@ -543,7 +503,9 @@ std::string to_yaml(const Scenario& s) {
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;
-  e << YAML::Key << "faults" << YAML::Value << YAML::Flow << YAML::BeginSeq << YAML::EndSeq;
+  e << YAML::Key << "faults" << YAML::Value << YAML::BeginSeq;
+  for (const auto& f : s.faults) e << YAML::Load(f.yaml);
+  e << YAML::EndSeq;
   e << YAML::Key << "group_betas" << YAML::Value << YAML::Flow << s.group_betas;
   e << YAML::Key << "radial_preset" << YAML::Value << to_string(s.radial_preset);
   e << YAML::Key << "radial_betas" << YAML::Value << YAML::Flow << YAML::BeginSeq << s.radial_betas[0]

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "scenario/faults.hpp"
+
 namespace swarm::scenario {
 
 /// Thrown for bad user input. what() is one line naming the file, the key and the value.
@@ -118,6 +120,8 @@ struct Scenario {
   Beacon beacon;
   std::vector<Obstacle> obstacles;
   bool wake_every_step = false;    ///< lockstep debug: wake every agent at every step
+  /// The fault timeline (scenario/faults.hpp), in the order given.
+  std::vector<Fault> faults;
 
   // Algorithm-specific keys (SPEC.md 2.2).
   /// concentric: beta per group. Three values: group = id mod 3. Two: group 0

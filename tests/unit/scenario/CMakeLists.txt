@@ -11,3 +11,8 @@ target_compile_definitions(scenario_algorithms_test PRIVATE SWARM_SCENARIOS_DIR=
 add_executable(evolve_test evolve_test.cpp)
 target_link_libraries(evolve_test PRIVATE swarm_evolve_core GTest::gtest_main swarm_warnings)
 gtest_discover_tests(evolve_test)
+
+# The fault timeline's parser.
+add_executable(scenario_faults_test faults_test.cpp)
+target_link_libraries(scenario_faults_test PRIVATE swarm_scenario GTest::gtest_main swarm_warnings)
+gtest_discover_tests(scenario_faults_test)
