@@ -15,6 +15,9 @@ using scenario::kActuator;
 using scenario::kPlacement;
 using scenario::kRadio;
 using scenario::kSensor;
+using scenario::Fault;
+using scenario::FaultKind;
+using Action = ProcessOrder::Action;
 
 bool connected(const std::vector<Pose>& poses, double range) {
   const std::size_t n = poses.size();
@@ -83,6 +86,8 @@ World::World(const scenario::Scenario& s)
     robots_[i].actuator_rng.seed(derive_seed(s_.seed, kActuator, i));
     robots_[i].sensor_rng.seed(derive_seed(s_.seed, kSensor, i));
   }
+  faults_ = FaultEngine(size(), s_.seed, s_.comm_range);
+  for (const auto& f : s_.faults) schedule(f);
   read_sensors();
 }
 
@@ -94,7 +99,7 @@ std::vector<int> World::due() const {
   std::vector<int> out;
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     const Robot& r = robots_[i];
-    if (!r.alive) continue;
+    if (!r.alive || faults_.frozen(static_cast<int>(i))) continue;
     if (s_.wake_every_step || !r.ever_sent || step_ >= r.hold_until || sensors_changed(r)) out.push_back(static_cast<int>(i));
   }
   return out;
@@ -109,7 +114,7 @@ bool World::sensors_changed(const Robot& r) const {
 
 bool World::needs_frame(int i, std::int64_t heartbeat, bool defer, std::int64_t margin) const {
   const Robot& r = robots_[static_cast<std::size_t>(i)];
-  if (!r.alive) return false;
+  if (!r.alive || faults_.frozen(i)) return false;
   if (!r.ever_sent || sensors_changed(r) || step_ - r.sent_step >= heartbeat) return true;
   if (r.pending.empty()) return false;
   return !defer || step_ >= r.hold_until - margin;
@@ -125,6 +130,10 @@ Frame World::take_frame(int i) {
   f.odometry_left = r.odo_left;
   f.odometry_right = r.odo_right;
   f.deliveries.swap(r.pending);
+  if (f.deliveries.size() > 1 && faults_.radio()) {
+    FaultEntry* e = faults_.delay_for(i);
+    if (e != nullptr && e->f.reorder) std::shuffle(f.deliveries.begin(), f.deliveries.end(), e->rng);
+  }
   r.sent_ir = r.ir;
   r.sent_lit = r.lit;
   r.ever_sent = true;
@@ -159,7 +168,9 @@ std::vector<int> World::apply(const Command& c) {
   r.command = c;
   r.hold_until = c.hold_until;
   r.wake_mask = c.wake_mask;
-  if (c.broadcast) {
+  if (c.broadcast && faults_.radio()) {
+    reached = broadcast_with_faults(c);
+  } else if (c.broadcast) {
     const SpatialGrid& grid = comm_grid();
     const auto receivers = radio_receivers(grid, comm_points_, comm_alive_, c.robot, s_.comm_range,
                                            s_.noise.message_loss, radio_rng_);
@@ -188,11 +199,16 @@ void World::kill(int i, const std::string& why) {
   r.command = Command{};
   r.command.robot = i;
   r.pending.clear();
+  if (!delayed_.empty()) std::erase_if(delayed_, [i](const Delayed& d) { return d.robot == i; });
   events_.push_back(Event{step_, "robot_lost", i, why});
 }
 
 void World::revive(int i, const std::string& why) {
   Robot& r = robots_[static_cast<std::size_t>(i)];
+  if (faults_.awaiting(i)) {
+    faults_.set_awaiting(i, false);
+    faults_.set_frozen(i, FaultEngine::kNone);  // a fresh process
+  }
   if (r.alive) return;
   comm_grid_.reset();
   r.alive = true;
@@ -206,8 +222,11 @@ void World::advance() {
   const double p = s_.noise.actuator;
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = robots_[i];
-    double v = (r.command.left + r.command.right) / 2.0;
-    double w = (r.command.right - r.command.left) / wheelbase;
+    double left = r.command.left;
+    double right = r.command.right;
+    if (faults_.wheels() && r.alive) faults_.wheel(static_cast<int>(i), left, right);
+    double v = (left + right) / 2.0;
+    double w = (right - left) / wheelbase;
     if (!r.alive) v = w = 0.0;
     if (p > 0.0 && r.alive) {
       // Relative error on the distance and on the angle travelled (SPEC.md 2.3).
@@ -224,6 +243,7 @@ void World::advance() {
   comm_grid_.reset();
   ++step_;
   for (std::size_t i = 0; i < robots_.size(); ++i) poses_[i] = physics_->pose(static_cast<int>(i));
+  release_delayed();
   read_sensors();
 }
 
@@ -253,6 +273,9 @@ void World::read_sensors() {
         r.lit = !r.lit;
       }
     }
+    r.raw_ir = r.ir;
+    r.raw_lit = r.lit;
+    if (faults_.sensors()) faults_.sense(static_cast<int>(i), r.ir, r.lit);
   }
 }
 
@@ -276,6 +299,218 @@ std::vector<Event> World::drain_events() {
   std::vector<Event> out;
   out.swap(events_);
   return out;
+}
+
+// ---------------------------------------------------------------- faults
+
+void World::schedule(Fault f) { faults_.schedule(std::move(f), step_); }
+
+std::vector<World::ProcessOrder> World::begin_step() {
+  std::vector<ProcessOrder> orders;
+  if (faults_.active().empty() && !faults_.has_due(step_)) return orders;
+  const bool sensed = faults_.sensors();
+  bool changed = false;
+  for (int k = faults_.expired(step_); k >= 0; k = faults_.expired(step_)) {
+    end_fault(static_cast<std::size_t>(k), orders);
+    changed = true;
+  }
+  while (faults_.has_due(step_)) {
+    auto [f, seq] = faults_.pop_due();
+    start_fault(std::move(f), seq, orders);
+    changed = true;
+  }
+  for (int k = faults_.expired(step_); k >= 0; k = faults_.expired(step_)) {  // duration 0
+    end_fault(static_cast<std::size_t>(k), orders);
+  }
+  if (changed && (sensed || faults_.sensors())) {
+    // The readings of this step were taken before the change: force them again.
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      Robot& r = robots_[i];
+      if (!r.alive) continue;
+      r.ir = r.raw_ir;
+      r.lit = r.raw_lit;
+      faults_.sense(static_cast<int>(i), r.ir, r.lit);
+    }
+  }
+  return orders;
+}
+
+Event World::fault_event(const char* kind, const Fault& f) const {
+  auto single = [](const scenario::RobotSet& s) { return !s.all && s.ids.size() == 1 ? s.ids[0] : -1; };
+  int robot = -1;
+  switch (f.kind) {
+    case FaultKind::kLoss:
+      if (f.receivers.all) robot = single(f.senders);
+      else if (f.senders.all) robot = single(f.receivers);
+      break;
+    case FaultKind::kPartition:
+    case FaultKind::kHeal:
+    case FaultKind::kClear:
+      break;
+    default:
+      robot = single(f.robots);
+  }
+  return Event{step_, kind, robot, "id=" + f.id + " " + f.yaml};
+}
+
+void World::start_fault(Fault f, std::uint64_t seq, std::vector<ProcessOrder>& orders) {
+  events_.push_back(fault_event("fault_started", f));
+  std::vector<std::uint8_t> alive(robots_.size());
+  for (std::size_t i = 0; i < robots_.size(); ++i) alive[i] = robots_[i].alive ? 1 : 0;
+  auto end_where = [&](auto pred) {
+    for (std::size_t k = 0; k < faults_.active().size();) {
+      if (pred(faults_.active()[k])) {
+        end_fault(k, orders);
+      } else {
+        ++k;
+      }
+    }
+  };
+  switch (f.kind) {
+    case FaultKind::kLoss:
+    case FaultKind::kPartition:
+    case FaultKind::kRange:
+    case FaultKind::kDelay:
+    case FaultKind::kIr:
+    case FaultKind::kLight:
+    case FaultKind::kWheel:
+      faults_.activate(std::move(f), seq, step_, poses_, alive);
+      break;
+    case FaultKind::kKill: {
+      std::vector<int> hit;
+      for (int i = 0; i < size(); ++i) {
+        if (!in_set(f.robots, i) || !robots_[static_cast<std::size_t>(i)].alive) continue;
+        kill(i, "fault kill");
+        orders.push_back(ProcessOrder{i, Action::kKill});
+        hit.push_back(i);
+      }
+      if (f.duration) faults_.activate(std::move(f), seq, step_, poses_, alive).affected = std::move(hit);
+      break;
+    }
+    case FaultKind::kRestart:
+      for (int i = 0; i < size(); ++i) {
+        if (in_set(f.robots, i) && !faults_.awaiting(i)) restart(i, "fault restart", orders);
+      }
+      break;
+    case FaultKind::kFreeze: {
+      std::vector<int> hit;
+      for (int i = 0; i < size(); ++i) {
+        if (!in_set(f.robots, i) || !robots_[static_cast<std::size_t>(i)].alive || faults_.frozen(i)) continue;
+        faults_.set_frozen(i, seq);
+        orders.push_back(ProcessOrder{i, Action::kStop});
+        events_.push_back(Event{step_, "robot_frozen", i, "id=" + f.id});
+        hit.push_back(i);
+      }
+      faults_.activate(std::move(f), seq, step_, poses_, alive).affected = std::move(hit);
+      break;
+    }
+    case FaultKind::kThaw:
+      for (int i = 0; i < size(); ++i) {
+        if (in_set(f.robots, i) && faults_.frozen(i)) thaw(i, orders);
+      }
+      // A freeze entry none of whose robots is still frozen by it is over.
+      end_where([&](const FaultEntry& e) {
+        if (e.f.kind != FaultKind::kFreeze) return false;
+        return std::none_of(e.affected.begin(), e.affected.end(), [&](int i) { return faults_.frozen_by(i) == e.seq; });
+      });
+      break;
+    case FaultKind::kHeal:
+      end_where([&](const FaultEntry& e) {
+        return e.f.kind == FaultKind::kPartition && (f.target.empty() || e.f.id == f.target);
+      });
+      break;
+    case FaultKind::kClear:
+      end_where([&](const FaultEntry& e) { return e.f.id == f.target || fault_kind_name(e.f.kind) == f.target; });
+      break;
+  }
+}
+
+void World::end_fault(std::size_t k, std::vector<ProcessOrder>& orders) {
+  FaultEntry e = faults_.remove(k);
+  events_.push_back(fault_event("fault_ended", e.f));
+  if (e.f.kind == FaultKind::kKill) {
+    for (int i : e.affected) {
+      if (!robots_[static_cast<std::size_t>(i)].alive && !faults_.awaiting(i)) restart(i, "fault kill ended", orders);
+    }
+  } else if (e.f.kind == FaultKind::kFreeze) {
+    for (int i : e.affected) {
+      if (faults_.frozen_by(i) == e.seq) thaw(i, orders);
+    }
+  }
+}
+
+void World::thaw(int i, std::vector<ProcessOrder>& orders) {
+  faults_.set_frozen(i, FaultEngine::kNone);
+  orders.push_back(ProcessOrder{i, Action::kCont});
+  events_.push_back(Event{step_, "robot_thawed", i, ""});
+  Robot& r = robots_[static_cast<std::size_t>(i)];
+  r.pending.clear();
+  r.ever_sent = false;  // due at once
+}
+
+void World::restart(int i, const std::string& why, std::vector<ProcessOrder>& orders) {
+  kill(i, why);  // no-op when already dead
+  faults_.set_frozen(i, FaultEngine::kNone);  // the new process is not stopped
+  faults_.set_awaiting(i, true);
+  orders.push_back(ProcessOrder{i, Action::kRestart});
+  events_.push_back(Event{step_, "restart_requested", i, why});
+}
+
+std::vector<int> World::broadcast_with_faults(const Command& c) {
+  // Like radio_receivers (same radio_rng_ draw per in-range alive candidate),
+  // then the faults: partition, frozen receiver, fault losses (their own
+  // generators, one pass per candidate that is neither cut nor frozen), delay.
+  const SpatialGrid& grid = comm_grid();
+  const int s = c.robot;
+  std::vector<int> reached;
+  if (comm_alive_[static_cast<std::size_t>(s)] == 0) return reached;
+  const double loss = s_.noise.message_loss;
+  const bool lossy = loss > 0.0;
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  std::vector<int> candidates;
+  grid.for_each_within(s, faults_.reach(s), [&](int j) {
+    if (comm_alive_[static_cast<std::size_t>(j)] != 0) candidates.push_back(j);
+  });
+  for (int j : candidates) {
+    if (!faults_.hears(s, j, poses_)) continue;
+    const bool base_lost = lossy && uni(radio_rng_) < loss;
+    if (faults_.cut(s, j) || faults_.frozen(j)) continue;
+    const bool fault_lost = faults_.lost(s, j);
+    if (base_lost || fault_lost) continue;
+    reached.push_back(j);
+    Delivery d{step_, *c.broadcast};
+    FaultEntry* e = faults_.delay_for(j);
+    if (e == nullptr) {
+      robots_[static_cast<std::size_t>(j)].pending.push_back(std::move(d));
+      continue;
+    }
+    auto release = [&] {
+      std::int64_t t = step_ + 1 + std::max<std::int64_t>(0, e->f.delay);
+      if (e->f.jitter > 0) t += std::uniform_int_distribution<std::int64_t>(0, e->f.jitter)(e->rng);
+      return t;
+    };
+    const std::int64_t first = release();
+    const bool twice = e->f.duplicate > 0.0 && uni(e->rng) < e->f.duplicate;
+    const std::int64_t second = twice ? release() : 0;
+    delayed_.push_back(Delayed{first, delayed_order_++, j, d});
+    if (twice) delayed_.push_back(Delayed{second, delayed_order_++, j, std::move(d)});
+  }
+  return reached;
+}
+
+void World::release_delayed() {
+  if (delayed_.empty()) return;
+  const auto mid = std::stable_partition(delayed_.begin(), delayed_.end(),
+                                         [this](const Delayed& d) { return d.release > step_; });
+  std::vector<Delayed> out(std::make_move_iterator(mid), std::make_move_iterator(delayed_.end()));
+  delayed_.erase(mid, delayed_.end());
+  std::sort(out.begin(), out.end(), [](const Delayed& a, const Delayed& b) {
+    return a.release != b.release ? a.release < b.release : a.order < b.order;
+  });
+  for (Delayed& d : out) {
+    Robot& r = robots_[static_cast<std::size_t>(d.robot)];
+    if (r.alive && !faults_.frozen(d.robot)) r.pending.push_back(std::move(d.delivery));
+  }
 }
 
 }  // namespace swarm::world

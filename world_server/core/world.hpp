@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "scenario/scenario.hpp"
+#include "world_server/core/faults.hpp"
 #include "world_server/core/medium.hpp"
 #include "world_server/core/physics.hpp"
 
@@ -130,6 +131,27 @@ class World {
   /// Moves every body one step and reads the sensors for the new step.
   void advance();
 
+  // ---------------------------------------------------------------- faults
+  // (world_server/core/faults.hpp; the constructor schedules s.faults)
+  using ProcessOrder = world::ProcessOrder;
+  /// Adds an entry to the fault timeline; at == -1: at the current step (it
+  /// starts at the next begin_step(), which may be the current step's).
+  void schedule(scenario::Fault f);
+  /// Call once at the start of each step, before due()/needs_frame()/commands:
+  /// ends the entries whose duration is over, then starts the entries due at
+  /// this step (in step, then schedule order). Returns what the edge must do to
+  /// agent processes, in order. Calling it again in the same step starts only
+  /// what was scheduled since (a live command with at == -1).
+  std::vector<ProcessOrder> begin_step();
+  /// Frozen robots are never due, get no frames, deliveries to them are dropped;
+  /// their bodies keep their last command.
+  bool frozen(int i) const { return faults_.frozen(i); }
+  /// Killed by a kill-with-duration end or a restart; revive(i, ...) clears it.
+  bool awaiting_restart(int i) const { return faults_.awaiting(i); }
+  std::vector<int> awaiting_restart() const { return faults_.awaiting_list(); }
+  /// The fault engine (entries in force, scheduled count), read-only.
+  const FaultEngine& faults() const { return faults_; }
+
   std::vector<RobotTruth> truth() const;
   /// Events since the previous call.
   std::vector<Event> drain_events();
@@ -143,8 +165,10 @@ class World {
     Command command;           // the command in force
     std::int64_t hold_until = 0;
     std::uint8_t wake_mask = 0x7;
-    IrReading ir;              // readings at the current step (with noise)
+    IrReading ir;              // readings at the current step (with noise and faults)
     bool lit = false;
+    IrReading raw_ir;          // readings at the current step with noise, before faults
+    bool raw_lit = false;
     IrReading sent_ir;         // readings in the last frame
     bool sent_lit = false;
     bool ever_sent = false;
@@ -162,6 +186,21 @@ class World {
   const SpatialGrid& comm_grid();
   bool sensors_changed(const Robot& r) const;
   std::vector<Point> positions() const;
+  // faults
+  std::vector<int> broadcast_with_faults(const Command& c);
+  void start_fault(scenario::Fault f, std::uint64_t seq, std::vector<ProcessOrder>& orders);
+  void end_fault(std::size_t k, std::vector<ProcessOrder>& orders);
+  void thaw(int i, std::vector<ProcessOrder>& orders);
+  void restart(int i, const std::string& why, std::vector<ProcessOrder>& orders);
+  void release_delayed();
+  Event fault_event(const char* kind, const scenario::Fault& f) const;
+
+  struct Delayed {
+    std::int64_t release = 0;  // the step it lands in the robot's pending deliveries
+    std::uint64_t order = 0;   // arrival order
+    int robot = -1;
+    Delivery delivery;
+  };
 
   scenario::Scenario s_;
   std::unique_ptr<Physics> physics_;
@@ -174,6 +213,9 @@ class World {
   std::mt19937_64 radio_rng_;
   std::vector<Event> events_;
   std::uint64_t wakes_ = 0;
+  FaultEngine faults_;
+  std::vector<Delayed> delayed_;    // deliveries in flight (delay faults)
+  std::uint64_t delayed_order_ = 0;
 };
 
 }  // namespace swarm::world
