@@ -22,6 +22,9 @@ const char* topic_name(TopicKind k) {
     case TopicKind::kMetrics: return "swarm_metrics";
     case TopicKind::kRunInfo: return "swarm_run";
     case TopicKind::kMeasures: return "swarm_measures";
+    case TopicKind::kFault: return "swarm_fault";
+    case TopicKind::kFaultReply: return "swarm_fault_reply";
+    case TopicKind::kProcess: return "swarm_process";
   }
   return "?";
 }
@@ -35,6 +38,9 @@ const dds_topic_descriptor_t* descriptor(TopicKind k) {
     case TopicKind::kMetrics: return &swarm_wire_MetricsSample_desc;
     case TopicKind::kRunInfo: return &swarm_wire_RunInfo_desc;
     case TopicKind::kMeasures: return &swarm_wire_MeasuresSample_desc;
+    case TopicKind::kFault: return &swarm_wire_FaultCommand_desc;
+    case TopicKind::kFaultReply: return &swarm_wire_FaultReply_desc;
+    case TopicKind::kProcess: return &swarm_wire_ProcessOrder_desc;
   }
   return nullptr;
 }
@@ -46,7 +52,11 @@ Qos topic_qos(TopicKind k) {
   switch (k) {
     case TopicKind::kCommand:
     case TopicKind::kFrame:
-      // Every command and frame matters: none may be overwritten.
+    case TopicKind::kFault:
+    case TopicKind::kFaultReply:
+    case TopicKind::kProcess:
+      // Every command, frame, fault and order matters: none may be overwritten.
+      // Faults and orders are volatile: a late joiner must not act on old ones.
       dds_qset_history(q.get(), DDS_HISTORY_KEEP_ALL, 0);
       break;
     case TopicKind::kSnapshot:

@@ -12,6 +12,7 @@
 
 #include "dds/dds.hpp"
 #include "robot_agent/core/controller.hpp"
+#include "robot_agent/dds/host_id.hpp"
 
 namespace swarm::agent {
 namespace {
@@ -101,12 +102,11 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
   Entity commands = wire::make_writer(pp.get(), t_cmd.get(), TopicKind::kCommand, "");
   Entity hello = wire::make_writer(pp.get(), t_hello.get(), TopicKind::kHello, "");
 
-  char host[256] = {0};
-  gethostname(host, sizeof host - 1);
+  std::string host = host_id();  // hostname + network namespace
   swarm_wire_AgentHello h{};
   h.robot = opt.id;
   h.pid = static_cast<int32_t>(getpid());
-  h.host = host;
+  h.host = host.data();
   wire::write(hello.get(), h);
 
   Entity waitset(dds_create_waitset(pp.get()), "dds_create_waitset");

@@ -1,6 +1,7 @@
 #include "world_server/dds/world_node.hpp"
 
 #include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,8 +19,10 @@
 #include <map>
 #include <optional>
 #include <thread>
+#include <utility>
 
 #include "dds/dds.hpp"
+#include "robot_agent/dds/host_id.hpp"
 #include "world_server/core/world.hpp"
 
 namespace swarm::world {
@@ -104,11 +107,7 @@ class Agents {
   }
 
   static const std::string& this_host() {
-    static const std::string h = [] {
-      char buf[256] = {0};
-      gethostname(buf, sizeof buf - 1);
-      return std::string(buf);
-    }();
+    static const std::string h = host_id();  // hostname + network namespace
     return h;
   }
 
@@ -144,6 +143,15 @@ class Agents {
           // The same process again: its lease had expired (a starved host), now it is back.
           j.gone = false;
           back(h.robot, "same process (pid " + std::to_string(h.pid) + ") after its lease expired");
+        } else if (j.participant != pp && world.awaiting_restart(h.robot)) {
+          // A fresh process for a robot the world asked to be restarted.
+          j.gone = false;
+          j.pid = h.pid;
+          j.host = h.host ? h.host : "";
+          j.participant = pp;
+          world.add_event(Event{world.step(), "agent_joined", h.robot,
+                                "restart pid=" + std::to_string(h.pid) + " host=" + j.host});
+          rejoined_.push_back(h.robot);
         } else if (j.participant != pp) {
           drop("second agent claims robot " + std::to_string(h.robot));
         }
@@ -170,6 +178,10 @@ class Agents {
     if (it == cache.end()) it = cache.emplace(publication, participant_of(command_readers_[k], publication)).first;
     return it->second == j.participant;
   }
+
+  /// Robots whose restarted process said hello since the last call.
+  std::vector<int> take_rejoined() { return std::exchange(rejoined_, {}); }
+  const Guid& participant(int robot) const { return joined_[static_cast<std::size_t>(robot)].participant; }
 
   int present() const { return present_; }
   /// Robots present and not gone.
@@ -200,6 +212,95 @@ class Agents {
   std::map<std::size_t, std::map<dds_instance_handle_t, int>> instance_robot_;
   std::map<std::size_t, std::map<dds_instance_handle_t, Guid>> command_participant_;
   int present_ = 0;
+  std::vector<int> rejoined_;
+};
+
+/// True when `writer` has matched a reader of participant `pp`.
+bool writer_reaches(dds_entity_t writer, const Guid& pp) {
+  std::array<dds_instance_handle_t, 16> hs{};
+  const dds_return_t n = dds_get_matched_subscriptions(writer, hs.data(), hs.size());
+  for (dds_return_t i = 0; i < n && i < static_cast<dds_return_t>(hs.size()); ++i) {
+    dds_builtintopic_endpoint_t* ep = dds_get_matched_subscription_data(writer, hs[static_cast<std::size_t>(i)]);
+    if (!ep) continue;
+    const bool same = std::memcmp(ep->participant_key.v, pp.data(), pp.size()) == 0;
+    dds_builtintopic_free_endpoint(ep);
+    if (same) return true;
+  }
+  return false;
+}
+
+/// Live faults (swarm fault) in, replies out; process orders out to the launchers.
+class FaultDesk {
+ public:
+  FaultDesk(dds_entity_t pp, int robots, int first_index)
+      : robots_(robots),
+        index_(first_index),
+        t_fault_(wire::make_topic(pp, TopicKind::kFault)),
+        t_reply_(wire::make_topic(pp, TopicKind::kFaultReply)),
+        t_order_(wire::make_topic(pp, TopicKind::kProcess)),
+        reader_(wire::make_reader(pp, t_fault_.get(), TopicKind::kFault, "")),
+        reply_(wire::make_writer(pp, t_reply_.get(), TopicKind::kFaultReply, "")),
+        orders_(wire::make_writer(pp, t_order_.get(), TopicKind::kProcess, "")) {}
+
+  dds_entity_t reader() const { return reader_.get(); }
+
+  /// Reads live fault commands: each well-formed one is scheduled from the
+  /// current step on (or its own later `at`), each bad one rejected with its
+  /// one-line reason. Both are answered and recorded; the run goes on.
+  void take(World& world) {
+    wire::take_each<swarm_wire_FaultCommand>(reader_.get(), 16, [&](const swarm_wire_FaultCommand& c,
+                                                                     const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      swarm_wire_FaultReply r{};
+      r.seq = c.seq;
+      std::string message, id;
+      const std::string text = c.fault_yaml ? c.fault_yaml : "";
+      try {
+        YAML::Node n;
+        try {
+          n = YAML::Load(text);
+        } catch (const YAML::Exception&) {
+          throw scenario::ScenarioError("swarm fault: key 'fault': value '" + text + "': not valid YAML");
+        }
+        scenario::Fault f = scenario::parse_fault(n, "swarm fault", "fault", robots_, index_, true);
+        if (f.at >= 0 && f.at < world.step()) {
+          throw scenario::ScenarioError("swarm fault: key 'fault.at': value '" + std::to_string(f.at) +
+                                        "': that step has passed (the run is at step " + std::to_string(world.step()) + ")");
+        }
+        ++index_;
+        // "Now" is the next step: this one may be under way.
+        if (f.at < 0) f.at = world.step() + 1;
+        r.accepted = true;
+        r.at = f.at;
+        id = f.id;
+        message = "scheduled";
+        world.add_event(Event{world.step(), "fault_received", -1, "id=" + f.id + " " + f.yaml});
+        world.schedule(std::move(f));
+      } catch (const scenario::ScenarioError& e) {
+        r.accepted = false;
+        r.at = world.step();
+        message = e.what();
+        world.add_event(Event{world.step(), "fault_rejected", -1, message});
+      }
+      r.id = const_cast<char*>(id.c_str());
+      r.message = const_cast<char*>(message.c_str());
+      wire::write(reply_.get(), r);
+    });
+  }
+
+  void order(const ProcessOrder& o, std::int64_t step) {
+    swarm_wire_ProcessOrder m{};
+    m.robot = o.robot;
+    m.action = static_cast<uint8_t>(o.action);
+    m.step = step;
+    wire::write(orders_.get(), m);
+  }
+
+ private:
+  int robots_;
+  int index_;
+  Entity t_fault_, t_reply_, t_order_;
+  Entity reader_, reply_, orders_;
 };
 
 /// Owns the wire-side storage of one frame while it is written.
@@ -336,6 +437,8 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     frame_writers.push_back(wire::make_writer(sh.pp.get(), sh.t_frame.get(), TopicKind::kFrame, wire::robot_partition(i)));
   }
 
+  FaultDesk desk(pp0, n, static_cast<int>(s.faults.size()));
+
   // One waitset over every shard's readers (a waitset owned by the library may
   // hold conditions of several domains).
   Entity waitset(dds_create_waitset(DDS_CYCLONEDDS_HANDLE), "dds_create_waitset");
@@ -347,6 +450,10 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       const dds_entity_t cond = wire::check(dds_create_readcondition(r, DDS_ANY_STATE), "readcondition");
       wire::check(dds_waitset_attach(waitset.get(), cond, 0), "dds_waitset_attach");
     }
+  }
+  {
+    const dds_entity_t cond = wire::check(dds_create_readcondition(desk.reader(), DDS_ANY_STATE), "readcondition");
+    wire::check(dds_waitset_attach(waitset.get(), cond, 0), "dds_waitset_attach");
   }
   auto wait_for = [&](dds_duration_t timeout) {
     dds_attach_t xs[1];
@@ -369,10 +476,18 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   std::set<int> lapsed;
   // Lockstep: the frame each waiting robot was sent, to send again after a lapse.
   std::vector<std::optional<Frame>> last_frame(static_cast<std::size_t>(n));
+  // Robots thawed after a freeze, and when: their lease may lapse while the
+  // process comes back, wherever it runs.
+  std::map<int, Clock::time_point> thawed_at;
+  auto excused = [&](int robot) {
+    if (world.frozen(robot)) return true;
+    auto it = thawed_at.find(robot);
+    return it != thawed_at.end() && Clock::now() - it->second < std::chrono::seconds(30);
+  };
   auto lost = [&](int robot) {
     // Before the first step a lost lease only means "not ready yet".
     if (!started || !world.alive(robot)) return;
-    if (agents.local_process_alive(robot)) {
+    if (excused(robot) || agents.local_process_alive(robot)) {
       // A starved host let the lease lapse: wait for the process, do not kill the robot.
       if (lapsed.insert(robot).second) world.add_event(Event{world.step(), "lease_lapsed", robot, "process still runs"});
       return;
@@ -394,7 +509,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   // A lapsed robot whose process is gone after all is dead.
   auto check_lapsed = [&] {
     for (auto it = lapsed.begin(); it != lapsed.end();) {
-      if (agents.local_process_alive(*it)) {
+      if (excused(*it) || agents.local_process_alive(*it)) {
         ++it;
         continue;
       }
@@ -403,6 +518,55 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     }
   };
   Progress progress(opt.run_dir);
+
+  // Restarted robots: a fresh process said hello; it is revived once the
+  // world's frame writer reaches its reader. Lockstep waits for them (so the
+  // record stays a function of the seed); a restart that never comes is given up.
+  std::map<int, Clock::time_point> restart_asked;
+  std::set<int> rejoining, given_up;
+  constexpr auto kRestartTimeout = std::chrono::seconds(60);
+  auto check_rejoined = [&] {
+    for (int r : agents.take_rejoined()) rejoining.insert(r);
+    for (auto it = rejoining.begin(); it != rejoining.end();) {
+      const auto& w = frame_writers[static_cast<std::size_t>(*it)];
+      if (!writer_reaches(w.get(), agents.participant(*it))) {
+        ++it;
+        continue;
+      }
+      lapsed.erase(*it);
+      restart_asked.erase(*it);
+      world.revive(*it, "restarted");
+      it = rejoining.erase(it);
+    }
+    for (auto it = restart_asked.begin(); it != restart_asked.end();) {
+      if (!world.awaiting_restart(it->first)) {
+        it = restart_asked.erase(it);
+      } else if (Clock::now() - it->second > kRestartTimeout) {
+        world.add_event(Event{world.step(), "restart_failed", it->first, "no fresh process within 60 s"});
+        given_up.insert(it->first);
+        it = restart_asked.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  };
+  // Starts and ends the faults due at this step; process faults go out as orders.
+  auto begin_step = [&] {
+    for (const auto& o : world.begin_step()) {
+      desk.order(o, world.step());
+      if (o.action == ProcessOrder::Action::kCont) thawed_at[o.robot] = Clock::now();
+      if (o.action == ProcessOrder::Action::kRestart) {
+        restart_asked[o.robot] = Clock::now();
+        given_up.erase(o.robot);
+      }
+    }
+  };
+  auto restarts_outstanding = [&] {
+    for (int r : world.awaiting_restart()) {
+      if (!given_up.count(r)) return true;
+    }
+    return false;
+  };
 
   // --- Start-up: every agent has said hello and reads its frames; the monitor listens.
   const auto t_start = Clock::now();
@@ -493,12 +657,20 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     }
     const std::int64_t step = world.step();
     if (lockstep) {
-      const auto due = world.due();
       if (step >= next_poll) {
         agents.poll(world, lost, back, drop);
+        desk.take(world);
         next_poll = step + 100;
         check_lapsed();
       }
+      begin_step();
+      // A restarted robot rejoins at the step it was restarted at.
+      while (!stop && restarts_outstanding()) {
+        agents.poll(world, lost, back, drop);
+        check_rejoined();
+        if (restarts_outstanding()) wait_for(DDS_MSECS(20));
+      }
+      const auto due = world.due();
       std::size_t outstanding = 0;
       for (int i : due) {
         auto& f = last_frame[static_cast<std::size_t>(i)];
@@ -517,6 +689,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         if (outstanding == 0) break;
         wait_for(DDS_MSECS(100));
         agents.poll(world, lost, back, drop);
+        desk.take(world);
         check_lapsed();
       }
       // Commands take effect in robot id order, whatever order they arrived in.
@@ -528,9 +701,12 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       }
       if (stop) continue;
     } else {
+      desk.take(world);
+      begin_step();
       take_commands();
       if (step >= next_poll) {
         agents.poll(world, lost, back, drop);
+        check_rejoined();
         next_poll = step + 10;
         check_lapsed();
       }
