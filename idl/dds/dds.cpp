@@ -25,6 +25,7 @@ const char* topic_name(TopicKind k) {
     case TopicKind::kFault: return "swarm_fault";
     case TopicKind::kFaultReply: return "swarm_fault_reply";
     case TopicKind::kProcess: return "swarm_process";
+    case TopicKind::kEvent: return "swarm_event";
   }
   return "?";
 }
@@ -41,6 +42,7 @@ const dds_topic_descriptor_t* descriptor(TopicKind k) {
     case TopicKind::kFault: return &swarm_wire_FaultCommand_desc;
     case TopicKind::kFaultReply: return &swarm_wire_FaultReply_desc;
     case TopicKind::kProcess: return &swarm_wire_ProcessOrder_desc;
+    case TopicKind::kEvent: return &swarm_wire_RunEvent_desc;
   }
   return nullptr;
 }
@@ -73,6 +75,11 @@ Qos topic_qos(TopicKind k) {
     case TopicKind::kHello:
       // Late joiners (the world starting after an agent) still see every agent.
       dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
+      dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+      break;
+    case TopicKind::kEvent:
+      // The run's events as they are recorded; a watcher that joins late gets the recent ones.
+      dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 64);
       dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
       break;
     case TopicKind::kMetrics:

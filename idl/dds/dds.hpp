@@ -53,7 +53,7 @@ class Entity {
 };
 
 /// The topics of a run and their QoS.
-enum class TopicKind { kCommand, kFrame, kSnapshot, kHello, kMetrics, kRunInfo, kMeasures, kFault, kFaultReply, kProcess };
+enum class TopicKind { kCommand, kFrame, kSnapshot, kHello, kMetrics, kRunInfo, kMeasures, kFault, kFaultReply, kProcess, kEvent };
 
 /// Snapshots a late-joining reader (a restarted monitor) still gets: the
 /// writer keeps every snapshot a live reader has not acknowledged (KEEP_ALL),

@@ -184,6 +184,18 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
   Entity metrics_writer = wire::make_writer(pp.get(), t_metrics.get(), TopicKind::kMetrics, "");
   Entity info_writer = wire::make_writer(pp.get(), t_info.get(), TopicKind::kRunInfo, "");
   Entity measures_writer = wire::make_writer(pp.get(), t_measures.get(), TopicKind::kMeasures, "");
+  Entity t_event = wire::make_topic(pp.get(), TopicKind::kEvent);
+  Entity event_writer = wire::make_writer(pp.get(), t_event.get(), TopicKind::kEvent, "");
+  // Every row of events.csv, also on the stream.
+  auto note = [&](EventRow e) {
+    swarm_wire_RunEvent m{};
+    m.step = e.step;
+    m.kind = e.kind.data();
+    m.robot = e.robot;
+    m.detail = e.detail.data();
+    wire::write(event_writer.get(), m);
+    rec.event(std::move(e));
+  };
   Entity waitset(dds_create_waitset(pp.get()), "dds_create_waitset");
   const dds_entity_t cond = wire::check(dds_create_readcondition(snaps.get(), DDS_ANY_STATE), "readcondition");
   wire::check(dds_waitset_attach(waitset.get(), cond, 0), "dds_waitset_attach");
@@ -217,7 +229,7 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
       if (m.step < st.snapshot_step || (m.step == st.snapshot_step && !m.final)) return;
       if (expect_first) {
         if (m.step > *expect_first) {
-          rec.event(EventRow{m.step, "monitor_gap", -1,
+          note(EventRow{m.step, "monitor_gap", -1,
                              "snapshots after step " + std::to_string(st.snapshot_step) + " before step " +
                                  std::to_string(m.step) + " were not received"});
           spdlog::warn("monitor: snapshots from step {} to {} were missed", *expect_first, m.step);
@@ -227,10 +239,10 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
       const auto robots = samples_from(m);
       for (uint32_t k = 0; k < m.events._length; ++k) {
         const auto& e = m.events._buffer[k];
-        rec.event(EventRow{e.step, e.kind ? e.kind : "", e.robot, e.detail ? e.detail : ""});
+        note(EventRow{e.step, e.kind ? e.kind : "", e.robot, e.detail ? e.detail : ""});
       }
       if (auto declared = tracker.check(m.step, robots)) {
-        rec.event(EventRow{*declared, "disconnection_declared", -1,
+        note(EventRow{*declared, "disconnection_declared", -1,
                            "disconnected for more than " + std::to_string(s.coherence_steps()) + " steps"});
       }
       std::optional<MetricsRow> row;
@@ -268,7 +280,7 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
       if (ms.current_count > 0) last_matched = now;
       if (now - last_matched > std::chrono::duration<double>(opt.world_grace_s)) {
         world_lost = true;
-        rec.event(EventRow{st.last_row_step, "world_lost", -1, "the world server disappeared"});
+        note(EventRow{st.last_row_step, "world_lost", -1, "the world server disappeared"});
         rec.commit(st);
         break;
       }

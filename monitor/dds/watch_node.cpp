@@ -40,8 +40,10 @@ int run_watch(const WatchOptions& opt, const std::atomic<bool>& stop) {
   Entity t_measures = wire::make_topic(pp.get(), TopicKind::kMeasures);
   Entity info_reader = wire::make_reader(pp.get(), t_info.get(), TopicKind::kRunInfo, "");
   Entity measures_reader = wire::make_reader(pp.get(), t_measures.get(), TopicKind::kMeasures, "");
+  Entity t_event = wire::make_topic(pp.get(), TopicKind::kEvent);
+  Entity event_reader = wire::make_reader(pp.get(), t_event.get(), TopicKind::kEvent, "");
   Entity waitset(dds_create_waitset(pp.get()), "dds_create_waitset");
-  for (dds_entity_t r : {info_reader.get(), measures_reader.get()}) {
+  for (dds_entity_t r : {info_reader.get(), measures_reader.get(), event_reader.get()}) {
     const dds_entity_t cond = wire::check(dds_create_readcondition(r, DDS_ANY_STATE), "readcondition");
     wire::check(dds_waitset_attach(waitset.get(), cond, 0), "dds_waitset_attach");
   }
@@ -79,8 +81,17 @@ int run_watch(const WatchOptions& opt, const std::atomic<bool>& stop) {
       if (opt.refresh) std::fprintf(opt.out, "\n");
       return 130;
     }
-    dds_attach_t xs[2];
-    wire::check(dds_waitset_wait(waitset.get(), xs, 2, DDS_MSECS(250)), "dds_waitset_wait");
+    dds_attach_t xs[3];
+    wire::check(dds_waitset_wait(waitset.get(), xs, 3, DDS_MSECS(250)), "dds_waitset_wait");
+    // Events (faults, robots lost and back, ...) get a line each, above the refreshing one.
+    wire::take_each<swarm_wire_RunEvent>(event_reader.get(), 64, [&](const swarm_wire_RunEvent& e, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      std::string line = "event step " + std::to_string(e.step) + " " + (e.kind ? e.kind : "");
+      if (e.robot >= 0) line += " robot " + std::to_string(e.robot);
+      if (e.detail && *e.detail) line += ": " + std::string(e.detail);
+      std::fprintf(opt.out, "%s%s\n", opt.refresh ? "\r\033[K" : "", line.c_str());
+      if (opt.refresh && have_values) shown_step = -1;  // redraw the measures line below it
+    });
     wire::take_each<swarm_wire_RunInfo>(info_reader.get(), 4, [&](const swarm_wire_RunInfo& m, const dds_sample_info_t& info) {
       if (!info.valid_data) return;
       have_info = true;
@@ -98,7 +109,7 @@ int run_watch(const WatchOptions& opt, const std::atomic<bool>& stop) {
       fresh = true;
     });
     const bool ended = have_info && status != "running";
-    if (fresh || ended || !have_values) show(ended);
+    if (fresh || ended || !have_values || shown_step < 0) show(ended);
     if (ended) {
       std::fprintf(opt.out, "%srun %s: %s\n", opt.refresh && have_values ? "\n" : "", run_id.c_str(), status.c_str());
       return 0;

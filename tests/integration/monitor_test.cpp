@@ -239,6 +239,8 @@ TEST(SwarmWatch, FollowsARunAndExitsWhenItEnds) {
   EXPECT_NE(out.find("step 100000/100000 (100%)"), std::string::npos) << out;
   EXPECT_NE(out.find("insider_share"), std::string::npos) << out;
   EXPECT_NE(out.find(": completed\n"), std::string::npos) << out;
+  // The run's events stream by as lines of their own.
+  EXPECT_NE(out.find("event step 100000 run_completed"), std::string::npos) << out;
   // A watcher of a finished run answers at once.
   const auto late = run_tool({bin_dir() + "/swarm_watch", run, "--timeout", "10"}, dir + "/watch-late.out", 30.0);
   EXPECT_EQ(late.code, 0) << late.out;
