@@ -8,4 +8,6 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
   add_subdirectory(integration)
 endif()
+# A swarm spread over several hosts: launcher units, swarm agents, the netns harness.
+add_subdirectory(distributed)
 add_subdirectory(bench)

@@ -6,7 +6,9 @@
 
 #include <iostream>
 
+#include "launcher/agents.hpp"
 #include "launcher/evolve.hpp"
+#include "launcher/fault_cli.hpp"
 #include "launcher/run.hpp"
 
 int main(int argc, char** argv) {
@@ -36,12 +38,36 @@ int main(int argc, char** argv) {
   run->add_option("--agent-nice", opt.agent_nice, "scheduling niceness of agents relative to the world");
   run->add_option("--monitor-nice", opt.monitor_nice, "scheduling niceness of the monitor relative to the world");
   run->add_flag("--quiet", opt.quiet, "no progress line");
+  run->add_flag("--distributed", opt.distributed,
+                "spread the run over hosts: world and monitor here, the agents on others (swarm agents)");
+  run->add_option("--host", opt.host, "with --distributed: this host's IPv4 address, the one the other hosts reach");
+  run->add_option("--local-ids", opt.local_ids, "with --distributed: ids of the agents run here too, e.g. 0-9,12 (default none)");
+  run->add_option("--startup-timeout", opt.startup_timeout_s,
+                  "seconds the world waits for every agent (default 60 + 0.1 N, distributed 600)");
+  auto* agents = app.add_subcommand("agents", "run a slice of a distributed run's agents on this host");
+  swarm::launcher::AgentsOptions agents_opt;
+  agents->add_option("run_dir", agents_opt.run_dir, "the run folder of `swarm run --distributed` (or a copy of it)")
+      ->required();
+  agents->add_option("--ids", agents_opt.ids, "robot ids to run here: ids and ranges, e.g. 0-49 or 0-9,12,20-29")
+      ->required();
+  agents->add_option("--host", agents_opt.host, "this host's IPv4 address (default: the one on the route to the world)");
+  agents->add_option("--world", agents_opt.world, "the world's address (default: the one in distributed.json)");
+  agents->add_option("--agent-nice", agents_opt.agent_nice, "scheduling niceness of the agents");
   auto* evolve = app.add_subcommand("evolve", "the genetic algorithm of evolution-beta: swarm runs per genome, generations.csv");
   swarm::launcher::evolve::Options evo;
   evolve->add_option("config", evo.config, "EVOLVE.yaml")->required();
   evolve->add_option("--out", evo.out, "evolution folder (default runs/evolve-<time>-<pid>)");
   evolve->add_option("--jobs", evo.jobs, "swarm runs at once (overrides the file's jobs)");
   evolve->add_flag("--resume", evo.resume, "continue after the folder's last complete generation");
+  auto* fault = app.add_subcommand("fault", "inject one fault into a running run, e.g. swarm fault RUN loss p=0.2 duration=1000");
+  std::string fault_run;
+  std::vector<std::string> fault_words;
+  double fault_timeout = 10.0;
+  fault->add_option("run_dir", fault_run, "the run folder of a running run")->required();
+  fault->add_option("fault", fault_words,
+                    "KIND key=value ... (values read as YAML; at=STEP, default the next step), or one YAML flow map")
+      ->required();
+  fault->add_option("--timeout", fault_timeout, "seconds to wait for the world's answer");
   // Tools that live beside the launcher: it hands the command line over to them.
   auto* watch = app.add_subcommand("watch", "follow a running run: its latest measures on one refreshing line");
   watch->allow_extras();
@@ -68,6 +94,11 @@ int main(int argc, char** argv) {
     std::cerr << "swarm: cannot run " << args[0] << "\n";
     return 1;
   }
+  if (*agents) {
+    agents_opt.bin_dir = swarm::launcher::tool_dir();
+    return swarm::launcher::agents(agents_opt);
+  }
+  if (*fault) return swarm::launcher::fault_command(fault_run, fault_words, fault_timeout);
   if (*evolve) {
     evo.swarm_exe = swarm::launcher::tool_dir() + "/swarm";
     return swarm::launcher::evolve::evolve(evo);

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
@@ -20,6 +21,19 @@ void on_stop_signals(void (*handler)(int)) {
   sigemptyset(&sa.sa_mask);
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
 }
+
+namespace {
+std::atomic<int> g_stop_signal{0};
+std::atomic<int> g_stop_signals{0};
+void record(int sig) {
+  g_stop_signal = sig;
+  ++g_stop_signals;
+}
+}  // namespace
+
+void record_stop_signals() { on_stop_signals(record); }
+int stop_signal() { return g_stop_signal; }
+int stop_signals() { return g_stop_signals; }
 
 Children::~Children() {
   if (!running_.empty()) stop_all(0.5);

@@ -14,6 +14,12 @@ namespace swarm::launcher {
 /// Calls `handler` on SIGINT, SIGTERM and SIGHUP (Ctrl-C, kill, a closed terminal).
 void on_stop_signals(void (*handler)(int));
 
+/// Records SIGINT, SIGTERM and SIGHUP from now on: stop_signal() is the last one
+/// received (0: none yet), stop_signals() how many (a second Ctrl-C means "now").
+void record_stop_signals();
+int stop_signal();
+int stop_signals();
+
 struct Exit {
   pid_t pid = 0;
   int code = 0;     ///< exit code, or 128 + signal

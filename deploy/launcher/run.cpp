@@ -10,12 +10,17 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <thread>
 
+#include "launcher/agents.hpp"
 #include "launcher/cyclone_config.hpp"
+#include "launcher/fleet.hpp"
+#include "launcher/orders.hpp"
+#include "launcher/ids.hpp"
 #include "launcher/process.hpp"
 #include "scenario/scenario.hpp"
 
@@ -24,13 +29,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-std::atomic<int> g_signal{0};
-std::atomic<int> g_signals{0};
-void on_signal(int sig) {
-  g_signal = sig;
-  ++g_signals;
-}
 
 std::string self_dir() {
   std::error_code ec;
@@ -59,6 +57,26 @@ void write_file(const fs::path& p, const std::string& text) {
 bool read_progress(const fs::path& p, long long& step, long long& steps, int& alive) {
   std::ifstream in(p);
   return static_cast<bool>(in >> step >> steps >> alive);
+}
+
+/// The last row of metrics.csv, by column name (empty without rows).
+std::map<std::string, double> read_last_metrics(const fs::path& p) {
+  std::ifstream in(p);
+  std::string header, line, last;
+  std::map<std::string, double> out;
+  if (!std::getline(in, header)) return out;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  std::stringstream hs(header), ls(last);
+  std::string name, value;
+  while (std::getline(hs, name, ',') && std::getline(ls, value, ',')) {
+    try {
+      out[name] = std::stod(value);
+    } catch (const std::exception&) {
+    }
+  }
+  return out;
 }
 
 void append_event(const fs::path& dir, long long step, const std::string& kind, const std::string& detail) {
@@ -110,6 +128,31 @@ int run(const RunOptions& opt) {
     std::cerr << "swarm: " << e.what() << "\n";
     return 2;
   }
+  // Which agents run here: all of them, or in a distributed run the --local-ids slice.
+  std::vector<int> local_ids;
+  if (opt.distributed) {
+    if (opt.host.empty()) {
+      std::cerr << "swarm: --host: missing: --distributed needs this host's address (the one other hosts reach)\n";
+      return 2;
+    }
+    if (!is_ipv4(opt.host)) {
+      std::cerr << "swarm: --host: value '" << opt.host << "': not an IPv4 address\n";
+      return 2;
+    }
+    try {
+      local_ids = parse_id_spec(opt.local_ids, s.robots);
+    } catch (const IdSpecError& e) {
+      std::cerr << "swarm: --local-ids: value '" << opt.local_ids << "': " << e.what() << "\n";
+      return 2;
+    }
+  } else {
+    if (!opt.host.empty() || !opt.local_ids.empty()) {
+      std::cerr << "swarm: " << (opt.host.empty() ? "--local-ids: value '" + opt.local_ids : "--host: value '" + opt.host)
+                << "': only with --distributed\n";
+      return 2;
+    }
+    for (int i = 0; i < s.robots; ++i) local_ids.push_back(i);
+  }
 
   const fs::path dir = opt.out ? fs::path(*opt.out) : fs::path(default_run_dir());
   std::error_code ec;
@@ -122,11 +165,13 @@ int run(const RunOptions& opt) {
   write_file(dir / "scenario.yaml", scenario::to_yaml(s));
   fs::remove(dir / "summary.json", ec);
   fs::remove(dir / "progress", ec);
+  fs::remove(dir / "dds" / "distributed.json", ec);
 
   DdsLayout layout;
   const int shard_size = std::max(1, opt.shard_size);
   layout.shards = (s.robots + shard_size - 1) / shard_size;
   layout.domain = pick_free_domain(static_cast<int>(getpid() % 200), layout.shards);
+  if (opt.distributed) layout.host = layout.world_host = layout.monitor_host = opt.host;
   write_file(dir / "dds" / "world.xml", cyclone_xml(layout, Role::kWorld));
   write_file(dir / "dds" / "monitor.xml", cyclone_xml(layout, Role::kMonitor));
   write_file(dir / "dds" / "watch.xml", cyclone_xml(layout, Role::kWatcher));
@@ -141,17 +186,60 @@ int run(const RunOptions& opt) {
   // A lease must outlast the CPU starvation of a crowded start-up: 1 s up to 200
   // agents on a host, then 1 s per 200 agents (a dead robot is noticed later).
   const double lease_s = opt.lease_s > 0 ? opt.lease_s : std::max(1.0, s.robots / 200.0);
-  const std::string lease = std::to_string(lease_s);
   auto uri = [&](const std::string& name) { return "CYCLONEDDS_URI=file://" + fs::absolute(dir / "dds" / name).string(); };
+  const double startup_timeout_s =
+      opt.startup_timeout_s > 0 ? opt.startup_timeout_s : opt.distributed ? 600.0 : 60.0 + 0.1 * s.robots;
+  FleetConfig fleet_config;
+  fleet_config.bin_dir = bin;
+  fleet_config.scenario = scen;
+  fleet_config.domain = layout.domain;
+  fleet_config.shard_size = shard_size;
+  fleet_config.lease_s = lease_s;
+  for (int k = 0; k < layout.shards; ++k) {
+    fleet_config.shard_configs.push_back(
+        fs::absolute(dir / "dds" / (k == 0 ? std::string("agent.xml") : "agent-" + std::to_string(k) + ".xml")).string());
+  }
+  fleet_config.log = (dir / "logs" / "agents.log").string();
+  fleet_config.nice = opt.agent_nice;
+  if (opt.distributed) {
+    DistributedInfo info;
+    info.world = opt.host;
+    info.domain = layout.domain;
+    info.shards = layout.shards;
+    info.shard_size = shard_size;
+    info.lease_s = lease_s;
+    info.robots = s.robots;
+    info.local_ids = local_ids;
+    write_file(dir / "dds" / "distributed.json", to_json_text(info));
+    std::vector<int> remote;
+    for (int i = 0, j = 0; i < s.robots; ++i) {
+      if (j < static_cast<int>(local_ids.size()) && local_ids[static_cast<std::size_t>(j)] == i) ++j;
+      else remote.push_back(i);
+    }
+    std::cerr << "swarm: distributed run " << dir.string() << ": world at " << opt.host << ", domain " << layout.domain
+              << " (UDP ports " << discovery_port(layout.domain, 0) - 10 << "-" << discovery_port(layout.domain + layout.shards - 1, 0) + 1
+              << "); on each other host: swarm agents " << dir.string() << " --ids "
+              << (remote.empty() ? std::string("(none left)") : format_id_spec(remote)) << " --host THAT_HOST_ADDR"
+              << " (copy the run folder there first)\n";
+  }
 
-  on_stop_signals(on_signal);
+  record_stop_signals();
 
   Children kids;
   pid_t monitor = 0, world = 0;
   const std::vector<std::string> monitor_argv = {bin + "/monitor", "--scenario", scen, "--run-dir", dir.string(),
                                                  "--domain", domain};
   int monitor_restarts = 0;
-  std::vector<pid_t> agents;
+  AgentFleet fleet(kids, fleet_config);
+  // Process faults: the world orders, this launcher acts on the agents it started.
+  const std::string launcher_log = (dir / "logs" / "launcher.log").string();
+  std::optional<ProcessOrders> orders;
+  try {
+    orders.emplace(layout.domain, (dir / "dds" / "watch.xml").string());
+  } catch (const std::exception& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
+    return 1;
+  }
   std::string status = "completed";
   std::string message;
   int code = 0;
@@ -161,14 +249,11 @@ int run(const RunOptions& opt) {
     monitor = kids.spawn(monitor_argv, {uri("monitor.xml")}, (dir / "logs" / "monitor.log").string(), opt.monitor_nice);
     world = kids.spawn({bin + "/world_server", "--scenario", scen, "--run-dir", dir.string(), "--domain", domain,
                         "--shard-size", std::to_string(shard_size), "--realtime-delivery", opt.realtime_delivery, "--launch-epoch", std::to_string(launch_epoch), "--startup-timeout",
-                        std::to_string(60.0 + 0.1 * s.robots)},
+                        std::to_string(startup_timeout_s)},
                        {uri("world.xml")}, (dir / "logs" / "world.log").string());
-    for (int i = 0; i < s.robots && g_signal == 0; ++i) {
-      const int k = i / shard_size;
-      agents.push_back(kids.spawn({bin + "/robot_agent", "--scenario", scen, "--id", std::to_string(i), "--domain",
-                                   std::to_string(layout.domain + k), "--lease", lease},
-                                  {uri(k == 0 ? "agent.xml" : "agent-" + std::to_string(k) + ".xml")},
-                                  (dir / "logs" / "agents.log").string(), opt.agent_nice));
+    for (int i : local_ids) {
+      if (stop_signal() != 0) break;
+      fleet.start(i);
     }
   } catch (const std::exception& e) {
     std::cerr << "swarm: " << e.what() << "\n";
@@ -193,7 +278,7 @@ int run(const RunOptions& opt) {
   };
   while (!(world_done && monitor_done)) {
     const auto now = Clock::now();
-    if (g_signal != 0 && !interrupting) {
+    if (stop_signal() != 0 && !interrupting) {
       interrupting = true;
       status = "interrupted";
       code = 130;
@@ -201,7 +286,7 @@ int run(const RunOptions& opt) {
       if (!world_done) ask(world, world_asked);
       else ask(monitor, monitor_asked);
     }
-    if (g_signals >= 2) {
+    if (stop_signals() >= 2) {
       // A second Ctrl-C: no more waiting.
       kids.signal_all(SIGKILL);
     }
@@ -247,7 +332,7 @@ int run(const RunOptions& opt) {
       } else {
         // A clean exit is an agent told to stop; anything else is a robot failure,
         // which the world records as the robot's loss while the run goes on.
-        if (e.code != 0) ++agents_lost;
+        if (e.code != 0 && !orders->killed_by_order(e.pid)) ++agents_lost;
       }
     }
     // The monitor may still be working through its queue of snapshots: wait for
@@ -278,9 +363,15 @@ int run(const RunOptions& opt) {
       }
       std::fflush(stderr);
     }
+    try {
+      orders->serve(fleet, kids, launcher_log);
+    } catch (const std::exception& e) {
+      std::ofstream(launcher_log, std::ios::app) << "swarm: a process order failed: " << e.what() << "\n";
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (tty) std::fprintf(stderr, "\n");
+  orders->thaw_all(kids);
   // Agents got their stop frames; whatever still runs is told to stop, then killed.
   for (const auto& e : kids.stop_all(5.0)) agents_cpu_s += e.cpu_s;
   const double wall_s = std::chrono::duration<double>(Clock::now() - t_launch).count();
@@ -314,9 +405,20 @@ int run(const RunOptions& opt) {
   j["wall_s"] = wall_s;
   j["run_dir"] = dir.string();
   j["domain"] = layout.domain;
-  j["agent_processes"] = static_cast<int>(agents.size());
+  j["agent_processes"] = static_cast<int>(fleet.pids().size());
+  j["distributed"] = opt.distributed;
+  if (opt.distributed) {
+    j["local_ids"] = local_ids;
+    j["host"] = opt.host;
+  }
+  {
+    // The robots still alive at the last recorded sample.
+    const auto metrics = read_last_metrics(dir / "metrics.csv");
+    if (metrics.count("alive")) j["alive"] = static_cast<int>(metrics.at("alive"));
+  }
   j["agents_exited_early"] = agents_lost;
   j["monitor_restarts_by_launcher"] = monitor_restarts;
+  j["process_orders_carried_out"] = orders->carried_out();
   // CPU seconds each part used over the whole run (start-up and shut-down included).
   j["cpu_s"] = {{"world", world_cpu_s}, {"monitor", monitor_cpu_s}, {"agents", agents_cpu_s}};
   {

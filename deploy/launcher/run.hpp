@@ -17,6 +17,12 @@ struct RunOptions {
   int monitor_nice = 10;                ///< the monitor has a queue; it may lag
   std::string realtime_delivery = "at-decision";  ///< or "immediate"
   bool quiet = false;                   ///< no progress line
+  // A swarm spread over several hosts (`--distributed`): the world and the
+  // monitor here, bound to `host`; other hosts run the rest with `swarm agents`.
+  bool distributed = false;
+  std::string host;                     ///< this host's interface address (required with distributed)
+  std::string local_ids;                ///< id spec of the agents run here too (distributed; default none)
+  double startup_timeout_s = 0.0;       ///< how long the world waits for every agent; 0: 60 + 0.1 N (600 distributed)
 };
 
 /// The folder of the launcher's executable (where its sibling tools are).

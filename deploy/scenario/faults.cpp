@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "scenario/scenario.hpp"
 #include "scenario/yaml_read.hpp"
@@ -304,39 +305,48 @@ const char* to_string(FaultKind k) {
 
 bool RobotSet::contains(int robot) const { return all || std::binary_search(ids.begin(), ids.end(), robot); }
 
-RobotSet parse_robot_set(const std::string& text, const std::string& origin, const std::string& key, int robots) {
-  auto bad = [&](const std::string& why) {
-    throw ScenarioError(origin + ": key '" + key + "': value '" + text + "': " + why);
+std::vector<int> parse_id_list(const std::string& text, int robots) {
+  auto parse_id = [](const std::string& t, const std::string& part) {
+    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos) {
+      throw std::invalid_argument("'" + part + "' is not an id or a range A-B");
+    }
+    return std::stoi(t);
   };
+  std::vector<int> ids;
+  if (text.empty()) return ids;
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t end = text.find(',', begin);
+    const std::string part = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    const std::size_t dash = part.find('-');
+    const int lo = parse_id(part.substr(0, dash), part);
+    const int hi = dash == std::string::npos ? lo : parse_id(part.substr(dash + 1), part);
+    if (hi < lo) throw std::invalid_argument("'" + part + "' is a reversed range");
+    if (hi >= robots) {
+      throw std::invalid_argument("'" + part + "' is outside the run's robots 0-" + std::to_string(robots - 1));
+    }
+    for (int i = lo; i <= hi; ++i) ids.push_back(i);
+    if (end == std::string::npos) break;
+    begin = end + 1;
+  }
+  std::sort(ids.begin(), ids.end());
+  const auto dup = std::adjacent_find(ids.begin(), ids.end());
+  if (dup != ids.end()) throw std::invalid_argument("id " + std::to_string(*dup) + " is given twice");
+  return ids;
+}
+
+RobotSet parse_robot_set(const std::string& text, const std::string& origin, const std::string& key, int robots) {
   RobotSet set;
   if (text == "all") return set;
   set.all = false;
-  std::size_t pos = 0;
-  if (text.empty()) bad("expected ids and ranges such as 0-9,12");
-  while (pos <= text.size()) {
-    const auto comma = text.find(',', pos);
-    const std::string part = text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-    auto number = [&](const std::string& t) {
-      if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos) {
-        bad("expected ids and ranges such as 0-9,12");
-      }
-      const long v = std::stol(t);
-      if (v >= robots) bad("robot " + t + " is not in the run (" + std::to_string(robots) + " robots)");
-      return static_cast<int>(v);
-    };
-    const auto dash = part.find('-');
-    if (dash == std::string::npos) {
-      set.ids.push_back(number(part));
-    } else {
-      const int a = number(part.substr(0, dash)), b = number(part.substr(dash + 1));
-      if (b < a) bad("range " + part + " runs backwards");
-      for (int i = a; i <= b; ++i) set.ids.push_back(i);
-    }
-    if (comma == std::string::npos) break;
-    pos = comma + 1;
+  try {
+    set.ids = parse_id_list(text, robots);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(origin + ": key '" + key + "': value '" + text + "': " + e.what());
   }
-  std::sort(set.ids.begin(), set.ids.end());
-  set.ids.erase(std::unique(set.ids.begin(), set.ids.end()), set.ids.end());
+  if (set.ids.empty()) {
+    throw ScenarioError(origin + ": key '" + key + "': value '" + text + "': expected ids and ranges such as 0-9,12");
+  }
   return set;
 }
 

@@ -112,6 +112,11 @@ Fault parse_fault(const YAML::Node& n, const std::string& origin, const std::str
 /// YAML flow map. Throws ScenarioError naming `origin`.
 Fault parse_fault_words(const std::vector<std::string>& words, const std::string& origin, int robots, int index);
 
+/// Reads a comma list of ids and inclusive ranges, "0-9,12,20-29" (empty: no
+/// ids): sorted, all in 0..robots-1. Throws std::invalid_argument naming the
+/// offending part: malformed, a reversed range, outside the run, an id twice.
+std::vector<int> parse_id_list(const std::string& text, int robots);
+
 /// Reads "0-9,12,20-29" (or "all"). Throws ScenarioError naming origin/key.
 RobotSet parse_robot_set(const std::string& text, const std::string& origin, const std::string& key, int robots);
 

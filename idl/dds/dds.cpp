@@ -56,10 +56,18 @@ Qos topic_qos(TopicKind k) {
     case TopicKind::kFrame:
     case TopicKind::kFault:
     case TopicKind::kFaultReply:
-    case TopicKind::kProcess:
-      // Every command, frame, fault and order matters: none may be overwritten.
-      // Faults and orders are volatile: a late joiner must not act on old ones.
+      // Every command, frame and fault matters: none may be overwritten.
+      // Faults are volatile: a late joiner must not act on old ones.
       dds_qset_history(q.get(), DDS_HISTORY_KEEP_ALL, 0);
+      break;
+    case TopicKind::kProcess:
+      // Every order matters, and a launcher discovered late still gets them all,
+      // in order (each launcher starts before the run's first step, so none of
+      // them can be about a process it started later).
+      dds_qset_history(q.get(), DDS_HISTORY_KEEP_ALL, 0);
+      dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_durability_service(q.get(), 0, DDS_HISTORY_KEEP_ALL, 0, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
+                                  DDS_LENGTH_UNLIMITED);
       break;
     case TopicKind::kSnapshot:
       // Every snapshot matters (KEEP_ALL: the writer holds each one until every

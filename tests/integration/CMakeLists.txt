@@ -56,3 +56,12 @@ target_compile_definitions(evolve_integration_test PRIVATE
   SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
 add_dependencies(evolve_integration_test swarm world_server robot_agent monitor)
 gtest_discover_tests(evolve_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+
+# Faults on purpose over real processes: the timeline, process faults, swarm fault.
+add_executable(faults_integration_test harness.cpp faults_test.cpp)
+target_link_libraries(faults_integration_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
+target_compile_definitions(faults_integration_test PRIVATE
+  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
+add_dependencies(faults_integration_test swarm world_server robot_agent monitor)
+gtest_discover_tests(faults_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)

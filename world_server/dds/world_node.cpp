@@ -243,6 +243,8 @@ class FaultDesk {
         orders_(wire::make_writer(pp, t_order_.get(), TopicKind::kProcess, "")) {}
 
   dds_entity_t reader() const { return reader_.get(); }
+  /// Launchers listening for process orders.
+  std::uint32_t launchers() const { return wire::matched_readers(orders_.get()); }
 
   /// Reads live fault commands: each well-formed one is scheduled from the
   /// current step on (or its own later `at`), each bad one rejected with its
@@ -572,14 +574,15 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   const auto t_start = Clock::now();
   for (;;) {
     agents.poll(world, lost, back, drop);
-    bool ready = agents.live() == n && wire::matched_readers(snap_writer.get()) > 0;
+    // The launchers too (at least one), so that process faults reach them.
+    bool ready = agents.live() == n && wire::matched_readers(snap_writer.get()) > 0 && desk.launchers() > 0;
     for (int i = 0; ready && i < n; ++i) ready = wire::matched_readers(frame_writers[static_cast<std::size_t>(i)].get()) > 0;
     if (ready) break;
     if (stop) return 0;
     if (Clock::now() - t_start > std::chrono::duration<double>(opt.startup_timeout_s)) {
-      spdlog::error("world_server: start-up timed out after {} s: {} of {} agents joined, monitor {}",
+      spdlog::error("world_server: start-up timed out after {} s: {} of {} agents joined, monitor {}, launchers {}",
                     opt.startup_timeout_s, agents.present(), n,
-                    wire::matched_readers(snap_writer.get()) > 0 ? "present" : "absent");
+                    wire::matched_readers(snap_writer.get()) > 0 ? "present" : "absent", desk.launchers());
       return 3;
     }
     wait_for(DDS_MSECS(50));

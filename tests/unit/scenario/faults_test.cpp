@@ -102,7 +102,7 @@ TEST(FaultParse, BadEntriesGetOneLineNamingKeyAndValue) {
   EXPECT_EQ(error_of("[{at: 5, kind: partition, sets: [[0, 1], [1, 2]]}]"),
             "t.yaml: key 'faults[0].sets[1]': value '[1, 2]': robot 1 is in two sets");
   EXPECT_EQ(error_of("[{at: 5, kind: freeze, robots: '9-3'}]"),
-            "t.yaml: key 'faults[0].robots': value '9-3': range 9-3 runs backwards");
+            "t.yaml: key 'faults[0].robots': value '9-3': '9-3' is a reversed range");
   EXPECT_EQ(error_of("[{at: 5, kind: restart, robot: 1, duration: 9}]"),
             "t.yaml: key 'faults[0].duration': value '9': a restart has no duration: it acts once");
   EXPECT_EQ(error_of("{at: 5}"),

@@ -1,0 +1,269 @@
+#include "launcher/agents.hpp"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <thread>
+
+#include "launcher/fleet.hpp"
+#include "launcher/ids.hpp"
+#include "launcher/orders.hpp"
+#include "launcher/process.hpp"
+#include "scenario/scenario.hpp"
+
+namespace swarm::launcher {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string hostname() {
+  char buf[256] = {0};
+  gethostname(buf, sizeof buf - 1);
+  return buf;
+}
+
+}  // namespace
+
+std::string to_json_text(const DistributedInfo& info) {
+  nlohmann::json j;
+  j["world"] = info.world;
+  j["domain"] = info.domain;
+  j["shards"] = info.shards;
+  j["shard_size"] = info.shard_size;
+  j["lease_s"] = info.lease_s;
+  j["robots"] = info.robots;
+  j["local_ids"] = info.local_ids;
+  return j.dump(2) + "\n";
+}
+
+DistributedInfo read_distributed(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read the file (is it the folder of a `swarm run --distributed`?)");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const std::exception&) {
+    throw InputError(path + ": not valid JSON");
+  }
+  if (!j.is_object()) throw InputError(path + ": not a JSON object");
+  DistributedInfo info;
+  auto get = [&](const char* key, auto& out) {
+    if (!j.contains(key)) throw InputError(path + ": key '" + key + "': missing");
+    try {
+      j.at(key).get_to(out);
+    } catch (const std::exception&) {
+      throw InputError(path + ": key '" + key + "': value '" + j.at(key).dump() + "': wrong type");
+    }
+  };
+  get("world", info.world);
+  get("domain", info.domain);
+  get("shards", info.shards);
+  get("shard_size", info.shard_size);
+  get("lease_s", info.lease_s);
+  get("robots", info.robots);
+  if (j.contains("local_ids")) get("local_ids", info.local_ids);
+  if (!is_ipv4(info.world)) throw InputError(path + ": key 'world': value '" + info.world + "': not an IPv4 address");
+  auto positive = [&](const char* key, double v) {
+    if (!(v > 0)) throw InputError(path + ": key '" + key + "': value '" + j.at(key).dump() + "': must be positive");
+  };
+  positive("domain", info.domain);
+  positive("shards", info.shards);
+  positive("shard_size", info.shard_size);
+  positive("lease_s", info.lease_s);
+  positive("robots", info.robots);
+  if (info.shards != (info.robots + info.shard_size - 1) / info.shard_size) {
+    throw InputError(path + ": key 'shards': value '" + std::to_string(info.shards) + "': does not fit robots " +
+                     std::to_string(info.robots) + " and shard_size " + std::to_string(info.shard_size));
+  }
+  return info;
+}
+
+bool is_ipv4(const std::string& addr) {
+  in_addr a{};
+  return inet_pton(AF_INET, addr.c_str(), &a) == 1;
+}
+
+std::string local_address_towards(const std::string& addr) {
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(7400);
+  if (inet_pton(AF_INET, addr.c_str(), &to.sin_addr) != 1) return "";
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return "";
+  std::string out;
+  sockaddr_in me{};
+  socklen_t len = sizeof me;
+  // A connected UDP socket sends nothing: the kernel only picks the route and its source address.
+  if (connect(fd, reinterpret_cast<sockaddr*>(&to), sizeof to) == 0 &&
+      getsockname(fd, reinterpret_cast<sockaddr*>(&me), &len) == 0) {
+    char buf[INET_ADDRSTRLEN] = {0};
+    if (inet_ntop(AF_INET, &me.sin_addr, buf, sizeof buf)) out = buf;
+  }
+  close(fd);
+  return out;
+}
+
+DdsLayout distributed_layout(const DistributedInfo& info, const std::string& host) {
+  DdsLayout l;
+  l.domain = info.domain;
+  l.shards = info.shards;
+  l.host = host;
+  l.world_host = info.world;
+  l.monitor_host = info.world;
+  return l;
+}
+
+int agents(const AgentsOptions& opt) {
+  const fs::path dir(opt.run_dir);
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    std::cerr << "swarm agents: RUN_DIR: value '" << opt.run_dir << "': no such folder\n";
+    return 2;
+  }
+  DistributedInfo info;
+  scenario::Scenario s;
+  std::vector<int> ids;
+  std::string host;
+  try {
+    info = read_distributed((dir / "dds" / "distributed.json").string());
+    if (opt.world) {
+      if (!is_ipv4(*opt.world)) throw InputError("--world: value '" + *opt.world + "': not an IPv4 address");
+      info.world = *opt.world;
+    }
+    if (!fs::exists(dir / "scenario.yaml")) {
+      throw InputError((dir / "scenario.yaml").string() + ": no such file");
+    }
+    try {
+      s = scenario::load((dir / "scenario.yaml").string(), {});
+    } catch (const scenario::ScenarioError& e) {
+      throw InputError(e.what());
+    }
+    if (s.robots != info.robots) {
+      throw InputError((dir / "dds" / "distributed.json").string() + ": key 'robots': value '" +
+                       std::to_string(info.robots) + "': scenario.yaml has " + std::to_string(s.robots));
+    }
+    try {
+      ids = parse_id_spec(opt.ids, s.robots);
+    } catch (const IdSpecError& e) {
+      throw InputError("--ids: value '" + opt.ids + "': " + e.what());
+    }
+    if (ids.empty()) throw InputError("--ids: value '" + opt.ids + "': no ids");
+    for (int id : ids) {
+      for (int local : info.local_ids) {
+        if (id == local) {
+          throw InputError("--ids: value '" + opt.ids + "': robot " + std::to_string(id) +
+                           " runs on the world's host (local_ids in distributed.json)");
+        }
+      }
+    }
+    if (opt.host) {
+      if (!is_ipv4(*opt.host)) throw InputError("--host: value '" + *opt.host + "': not an IPv4 address");
+      host = *opt.host;
+    } else {
+      host = local_address_towards(info.world);
+      if (host.empty()) throw InputError("--host: no route to the world at " + info.world + "; give --host ADDR");
+    }
+  } catch (const InputError& e) {
+    std::cerr << "swarm agents: " << e.what() << "\n";
+    return 2;
+  }
+
+  const std::string tag = "agents-" + hostname() + "-" + std::to_string(getpid());
+  const fs::path cfg_dir = fs::absolute(dir / "dds" / tag);
+  fs::create_directories(cfg_dir, ec);
+  fs::create_directories(dir / "logs", ec);
+  FleetConfig fc;
+  fc.bin_dir = opt.bin_dir;
+  fc.scenario = fs::absolute(dir / "scenario.yaml").string();
+  fc.domain = info.domain;
+  fc.shard_size = info.shard_size;
+  fc.lease_s = info.lease_s;
+  fc.log = fs::absolute(dir / "logs" / (tag + ".log")).string();
+  fc.nice = opt.agent_nice;
+  const DdsLayout layout = distributed_layout(info, host);
+  try {
+    for (int k = 0; k < info.shards; ++k) {
+      const fs::path p = cfg_dir / ("agent-" + std::to_string(k) + ".xml");
+      std::ofstream out(p);
+      out << cyclone_xml(layout, Role::kAgent, k);
+      if (!out) throw std::runtime_error("cannot write " + p.string());
+      fc.shard_configs.push_back(p.string());
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "swarm agents: " << e.what() << "\n";
+    return 1;
+  }
+
+  // Process faults: the world's orders for this slice's robots are carried out here.
+  const fs::path orders_xml = cfg_dir / "launcher.xml";
+  std::optional<ProcessOrders> orders;
+  try {
+    std::ofstream(orders_xml) << cyclone_xml(layout, Role::kWatcher);
+    orders.emplace(info.domain, orders_xml.string());
+  } catch (const std::exception& e) {
+    std::cerr << "swarm agents: " << e.what() << "\n";
+    return 1;
+  }
+
+  record_stop_signals();
+  Children kids;
+  AgentFleet fleet(kids, fc);
+  std::cerr << "swarm agents: " << ids.size() << " agents (ids " << format_id_spec(ids) << ") at " << host
+            << " for the world at " << info.world << ", domain " << info.domain << "; log " << fc.log << "\n";
+  try {
+    for (int id : ids) {
+      if (stop_signal() != 0) break;
+      fleet.start(id);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "swarm agents: " << e.what() << "\n";
+    kids.stop_all(2.0);
+    return 1;
+  }
+  int clean = 0, early = 0;
+  std::optional<Clock::time_point> asked;
+  bool killed = false;
+  while (kids.count() > 0) {
+    if (stop_signal() != 0 && !asked) {
+      // Ctrl-C or SIGTERM: the agents stop (exit 0) on SIGTERM.
+      kids.signal_all(SIGTERM);
+      asked = Clock::now();
+    }
+    if (!killed && (stop_signals() >= 2 || (asked && Clock::now() - *asked > std::chrono::seconds(10)))) {
+      kids.signal_all(SIGKILL);
+      killed = true;
+    }
+    for (const auto& e : kids.reap()) {
+      if (e.code == 0 || orders->killed_by_order(e.pid)) ++clean;
+      else ++early;
+    }
+    try {
+      orders->serve(fleet, kids, fc.log);
+    } catch (const std::exception& e) {
+      std::ofstream(fc.log, std::ios::app) << "swarm agents: a process order failed: " << e.what() << "\n";
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  orders->thaw_all(kids);
+  const int started = static_cast<int>(fleet.pids().size());
+  const int never = static_cast<int>(ids.size()) - started;
+  std::cout << "swarm agents: " << clean << " of " << ids.size() << " agents exited cleanly, " << early
+            << " early" << (never > 0 ? ", " + std::to_string(never) + " not started" : std::string())
+            << (stop_signal() != 0 ? " (interrupted)" : "") << "; log " << fc.log << "\n";
+  if (stop_signal() != 0) return 130;
+  return early == 0 && never == 0 ? 0 : 1;
+}
+
+}  // namespace swarm::launcher

@@ -1,0 +1,115 @@
+#include "launcher/fault_cli.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "dds/dds.hpp"
+#include "scenario/faults.hpp"
+#include "scenario/scenario.hpp"
+
+namespace swarm::launcher {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return {};
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+bool matched(dds_entity_t writer, dds_entity_t reader) {
+  dds_publication_matched_status_t w{};
+  dds_subscription_matched_status_t r{};
+  wire::check(dds_get_publication_matched_status(writer, &w), "publication matched status");
+  wire::check(dds_get_subscription_matched_status(reader, &r), "subscription matched status");
+  return w.current_count > 0 && r.current_count > 0;
+}
+
+}  // namespace
+
+int fault_command(const std::string& run_dir, const std::vector<std::string>& words, double timeout_s) {
+  const fs::path dir(run_dir);
+  scenario::Scenario s;
+  scenario::Fault f;
+  try {
+    if (!fs::exists(dir / "scenario.yaml")) {
+      throw scenario::ScenarioError("swarm fault: key 'RUN_DIR': value '" + run_dir + "': not a run folder (no scenario.yaml)");
+    }
+    s = scenario::load((dir / "scenario.yaml").string(), {});
+    f = scenario::parse_fault_words(words, "swarm fault", s.robots, 0);
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  if (fs::exists(dir / "summary.json")) {
+    std::cerr << "swarm fault: " << run_dir << ": the run has ended (summary.json is written)\n";
+    return 1;
+  }
+  const std::string domain_text = read_text(dir / "dds" / "domain");
+  const std::string config = read_text(dir / "dds" / "watch.xml");
+  if (domain_text.empty() || config.empty()) {
+    std::cerr << "swarm fault: " << run_dir << ": no dds/domain or dds/watch.xml in the run folder\n";
+    return 1;
+  }
+  const auto d = static_cast<dds_domainid_t>(std::stoi(domain_text));
+  try {
+    wire::Entity domain(dds_create_domain(d, config.c_str()), "dds_create_domain");
+    wire::Entity pp = wire::make_participant(d, 10.0);
+    wire::Entity t_fault = wire::make_topic(pp.get(), wire::TopicKind::kFault);
+    wire::Entity t_reply = wire::make_topic(pp.get(), wire::TopicKind::kFaultReply);
+    wire::Entity writer = wire::make_writer(pp.get(), t_fault.get(), wire::TopicKind::kFault, "");
+    wire::Entity reader = wire::make_reader(pp.get(), t_reply.get(), wire::TopicKind::kFaultReply, "");
+    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+    while (!matched(writer.get(), reader.get())) {
+      if (Clock::now() > deadline) {
+        std::cerr << "swarm fault: " << run_dir << ": no world answered on DDS domain " << d << " within "
+                  << timeout_s << " s (has the run ended?)\n";
+        return 1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    std::mt19937_64 rng(std::random_device{}() ^ static_cast<std::uint64_t>(getpid()));
+    swarm_wire_FaultCommand c{};
+    c.seq = static_cast<long long>(rng() >> 1);
+    c.fault_yaml = f.yaml.data();
+    wire::write(writer.get(), c);
+    for (;;) {
+      bool answered = false;
+      int code = 0;
+      wire::take_each<swarm_wire_FaultReply>(reader.get(), 16, [&](const swarm_wire_FaultReply& r,
+                                                                    const dds_sample_info_t& info) {
+        if (!info.valid_data || r.seq != c.seq) return;
+        answered = true;
+        if (r.accepted) {
+          std::cout << "swarm fault: accepted: id " << (r.id ? r.id : "") << ", from step " << r.at << ": " << f.yaml
+                    << "\n";
+        } else {
+          std::cerr << (r.message ? r.message : "swarm fault: rejected") << "\n";
+          code = 2;
+        }
+      });
+      if (answered) return code;
+      if (Clock::now() > deadline) {
+        std::cerr << "swarm fault: " << run_dir << ": the world did not answer within " << timeout_s << " s\n";
+        return 1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  } catch (const wire::DdsError& e) {
+    std::cerr << "swarm fault: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace swarm::launcher
