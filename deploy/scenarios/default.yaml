@@ -30,7 +30,7 @@ clock:                  # clock perturbation [chosen]: a round is lengthened or
 initial_poses: []       # optional [[x, y, theta_degrees], ...], one per robot
 beacon: {enabled: false, x: 0, y: 1000}
 obstacles: []           # [{disc: [x, y, r]}, {polygon: [[x, y], ...]}] or thesis_gaps
-faults: []              # the fault timeline (not implemented in this version)
+faults: []              # the fault timeline: see faults.yaml and README "Faults on purpose"
 wake_every_step: false  # lockstep debug: wake every agent at every step
 # Algorithm-specific keys (SPEC.md 2.2; [chosen] where the thesis is silent).
 group_betas: [7, 3, 1]  # concentric: beta per group, group = id mod 3; [7, 1]:

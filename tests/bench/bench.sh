@@ -2,7 +2,7 @@
 # Benchmarks of the emulator (issue: fast lockstep, a thousand agents). Not part
 # of ctest. Prints one line per figure: "bench <name> <figure> <value> <unit>".
 #
-#   tests/bench/bench.sh [all|lockstep|realtime|latency] [BUILD_DIR]
+#   tests/bench/bench.sh [all|lockstep|realtime|latency|faults] [BUILD_DIR]
 #
 # Medians over REPEAT runs (default 3) for lockstep; realtime sizes from SIZES
 # (default "100 300 1000"). This machine is shared and noisy: read ratios.
@@ -81,10 +81,26 @@ else:
 PY
 }
 
+faults() {  # the cost of an active fault timeline: 20 robots x 100,000 steps, lockstep
+  local timeline='faults=[{at: 0, kind: loss, model: bursty, rate: 0.1, burst: 4}, {at: 0, kind: delay, steps: 3, jitter: 5}, {at: 0, kind: range, noise: 0.2}]'
+  local plain=() faulty=()
+  for r in $(seq "$repeat"); do
+    "$bin/swarm" run --robots 20 --steps 100000 --seed "$r" --out "$out/fp-$r" --quiet >/dev/null
+    "$bin/swarm" run --robots 20 --steps 100000 --seed "$r" --set "$timeline" --out "$out/ff-$r" --quiet >/dev/null
+    plain+=("$(json "$out/fp-$r/summary.json" "j['world_wall_s']")")
+    faulty+=("$(json "$out/ff-$r/summary.json" "j['world_wall_s']")")
+  done
+  local a b; a=$(printf '%s\n' "${plain[@]}" | median); b=$(printf '%s\n' "${faulty[@]}" | median)
+  echo "bench faults_20x100000 no_fault_world_wall_s_median $a s (runs: ${plain[*]})"
+  echo "bench faults_20x100000 bursty_loss_delay_range_noise_world_wall_s_median $b s (runs: ${faulty[*]})"
+  echo "bench faults_20x100000 ratio $(python3 -c "print(round($b/$a, 2))")"
+}
+
 case "$what" in
   lockstep) lockstep 20 100000; lockstep 100 100000 ;;
   realtime) for n in $sizes; do realtime "$n"; done ;;
   latency) latency ;;
+  faults) faults ;;
   all) lockstep 20 100000; lockstep 100 100000; for n in $sizes; do realtime "$n"; done; latency ;;
-  *) echo "usage: $0 [all|lockstep|realtime|latency] [BUILD_DIR]" >&2; exit 2 ;;
+  *) echo "usage: $0 [all|lockstep|realtime|latency|faults] [BUILD_DIR]" >&2; exit 2 ;;
 esac

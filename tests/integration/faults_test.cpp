@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "harness.hpp"
@@ -77,6 +78,12 @@ int in_range(const std::map<int, Pose>& ps, int i, double range, Same&& same_sid
     if (std::hypot(p.x - ps.at(i).x, p.y - ps.at(i).y) <= range && same_side(j)) ++k;
   }
   return k;
+}
+
+long pid_of(const std::vector<Event>& es, int robot, std::size_t nth = 0) {
+  const auto joins = find(es, "agent_joined", robot);
+  if (joins.size() <= nth) return 0;
+  return std::stol(joins[nth].detail.substr(joins[nth].detail.find("pid=") + 4));
 }
 
 std::string status_of(const std::string& dir) {
@@ -222,6 +229,36 @@ TEST(ProcessFaults, FrozenAgentIsStoppedAndThawedWithoutBeingLost) {
   EXPECT_EQ(status_of(dir), "completed");
 }
 
+TEST(ProcessFaults, RealtimeDeadAgentIsNoticedWithinAboutALeaseAndItsBodyStops) {
+  const auto dir = fresh_dir("faults_rt_dead");
+  const auto run = dir + "/run";
+  const pid_t launcher = start_swarm({"run", "--robots", "6", "--steps", "1500", "--mode", "realtime", "--seed", "8",
+                                      "--set", "sample_interval=50", "--out", run}, dir);
+  ASSERT_TRUE(eventually([&] { return pid_of(events_of(run), 3) > 0; }, 60.0));
+  long long at_kill = 0;
+  ASSERT_TRUE(eventually([&] {
+    std::ifstream in(run + "/progress");
+    return (in >> at_kill) && at_kill > 300;
+  }, 60.0));
+  // Killed from outside the emulator: only the participant lease (1 s) tells the world.
+  ASSERT_EQ(kill(static_cast<pid_t>(pid_of(events_of(run), 3)), SIGKILL), 0);
+  ASSERT_EQ(wait_swarm(launcher, 120.0), 0) << read_file(dir + "/launcher.err");
+  const auto lost = find(events_of(run), "robot_lost", 3);
+  ASSERT_EQ(lost.size(), 1u);
+  // 100 steps a second: the lease plus the world's polling, well under two seconds.
+  EXPECT_LE(lost[0].step - at_kill, 200) << "killed near step " << at_kill << ", lost at " << lost[0].step;
+  std::optional<Pose> rest;
+  for (const auto& [step, ps] : poses_of(run)) {
+    if (step <= lost[0].step) continue;
+    EXPECT_FALSE(ps.at(3).alive);
+    if (!rest) rest = ps.at(3);
+    EXPECT_DOUBLE_EQ(ps.at(3).x, rest->x) << "robot 3's body moved after its loss, at " << step;
+    EXPECT_DOUBLE_EQ(ps.at(3).y, rest->y);
+  }
+  EXPECT_TRUE(rest) << "no sample after the loss";
+  EXPECT_EQ(status_of(run), "completed");
+}
+
 TEST(FaultTimeline, EveryOtherKindRunsAndIsRecorded) {
   const auto dir = fresh_dir("faults_kinds");
   const auto r = run_swarm(
@@ -268,12 +305,6 @@ Result fault(const std::string& dir, const std::vector<std::string>& words) {
   std::vector<std::string> args = {"fault", dir};
   args.insert(args.end(), words.begin(), words.end());
   return run_swarm(args, 30.0);
-}
-
-long pid_of(const std::vector<Event>& es, int robot, std::size_t nth = 0) {
-  const auto joins = find(es, "agent_joined", robot);
-  if (joins.size() <= nth) return 0;
-  return std::stol(joins[nth].detail.substr(joins[nth].detail.find("pid=") + 4));
 }
 
 char state_of(long pid) {

@@ -15,4 +15,5 @@ gtest_discover_tests(evolve_test)
 # The fault timeline's parser.
 add_executable(scenario_faults_test faults_test.cpp)
 target_link_libraries(scenario_faults_test PRIVATE swarm_scenario GTest::gtest_main swarm_warnings)
+target_compile_definitions(scenario_faults_test PRIVATE SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
 gtest_discover_tests(scenario_faults_test)

@@ -147,6 +147,16 @@ TEST(FaultParse, RoundTripsThroughTheResolvedScenario) {
   EXPECT_EQ(to_yaml(again), y);
 }
 
+TEST(FaultParse, TheShippedFaultScenarioLoads) {
+  const auto s = load(std::string(SWARM_SCENARIOS_DIR) + "/faults.yaml", {});
+  ASSERT_EQ(s.faults.size(), 6u);
+  EXPECT_EQ(s.faults[0].id, "radio");
+  EXPECT_TRUE(s.faults[0].bursty);
+  EXPECT_EQ(s.faults[2].kind, FaultKind::kKill);
+  EXPECT_EQ(*s.faults[2].duration, 10000);
+  EXPECT_EQ(s.faults[5].target, "radio");
+}
+
 TEST(FaultParse, RobotSetText) {
   EXPECT_EQ(parse_robot_set("0-2,7,5", "x", "ids", 10).ids, (std::vector<int>{0, 1, 2, 5, 7}));
   EXPECT_TRUE(parse_robot_set("all", "x", "ids", 10).all);
