@@ -271,7 +271,7 @@ class FaultDesk {
         }
         ++index_;
         // "Now" is the next step: this one may be under way.
-        if (f.at < 0) f.at = world.step() + 1;
+        if (f.at < 0 || f.at == world.step()) f.at = world.step() + 1;
         r.accepted = true;
         r.at = f.at;
         id = f.id;
