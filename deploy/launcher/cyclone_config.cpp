@@ -1,6 +1,8 @@
 #include "launcher/cyclone_config.hpp"
 
+#include <fcntl.h>
 #include <netinet/in.h>
+#include <sys/file.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -94,10 +96,40 @@ std::string cyclone_xml(const DdsLayout& l, Role role, int shard) {
   return "<CycloneDDS xmlns=\"https://cdds.io/config\">\n" + body + "</CycloneDDS>\n";
 }
 
-int pick_free_domain(int hint, int count) {
+namespace {
+
+/// Takes the host-wide lock of domain d without waiting; returns its fd, or -1
+/// when another launcher holds it. The fd is close-on-exec: children do not hold it.
+int lock_domain(int d) {
+  const std::string path = "/tmp/swarm-dds-domain-" + std::to_string(d) + ".lock";
+  const int fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  if (fd < 0) return -1;
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+}  // namespace
+
+int pick_free_domain(int hint, int count, std::vector<int>& lock_fds) {
   for (int k = 0; k < kMaxDomain; ++k) {
     const int d = 1 + (hint + k) % kMaxDomain;
     if (d + count - 1 > kMaxDomain) continue;
+    std::vector<int> fds;
+    for (int j = 0; j < count; ++j) {
+      const int fd = lock_domain(d + j);
+      if (fd < 0) break;
+      fds.push_back(fd);
+    }
+    auto release = [&] {
+      for (int fd : fds) close(fd);
+    };
+    if (static_cast<int>(fds.size()) < count) {
+      release();
+      continue;
+    }
     bool free = true;
     for (int idx : {kWorldIndex, kMonitorIndex}) {
       const int p = discovery_port(d, idx);
@@ -107,7 +139,11 @@ int pick_free_domain(int hint, int count) {
       const int p = discovery_port(d + j, kWorldIndex);
       free = udp_port_free(p) && udp_port_free(p + 1);
     }
-    if (free) return d;
+    if (free) {
+      lock_fds.insert(lock_fds.end(), fds.begin(), fds.end());
+      return d;
+    }
+    release();
   }
   throw std::runtime_error("no free DDS domain on this host (ports 7650..65000 in use)");
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace swarm::launcher {
 
@@ -28,8 +29,10 @@ int discovery_port(int domain, int index);
 std::string cyclone_xml(const DdsLayout& layout, Role role, int shard = 0);
 
 /// The first of `count` consecutive domain ids whose world ports (and the
-/// monitor's on the first) are free on this host, so that concurrent runs
-/// never hear each other. Starts the search at `hint`. Throws std::runtime_error.
-int pick_free_domain(int hint, int count = 1);
+/// monitor's on the first) are free on this host and that no other launcher
+/// holds, so that concurrent runs never hear each other. Starts the search at
+/// `hint`. The domains stay held (a lock file per domain under /tmp, flock)
+/// until `lock_fds` are closed: keep them open for the run. Throws std::runtime_error.
+int pick_free_domain(int hint, int count, std::vector<int>& lock_fds);
 
 }  // namespace swarm::launcher

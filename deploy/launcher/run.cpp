@@ -170,7 +170,14 @@ int run(const RunOptions& opt) {
   DdsLayout layout;
   const int shard_size = std::max(1, opt.shard_size);
   layout.shards = (s.robots + shard_size - 1) / shard_size;
-  layout.domain = pick_free_domain(static_cast<int>(getpid() % 200), layout.shards);
+  // The run's domains stay held until this function returns (or the launcher dies).
+  struct Locks {
+    std::vector<int> fds;
+    ~Locks() {
+      for (int fd : fds) close(fd);
+    }
+  } domain_locks;
+  layout.domain = pick_free_domain(static_cast<int>(getpid() % 200), layout.shards, domain_locks.fds);
   if (opt.distributed) layout.host = layout.world_host = layout.monitor_host = opt.host;
   write_file(dir / "dds" / "world.xml", cyclone_xml(layout, Role::kWorld));
   write_file(dir / "dds" / "monitor.xml", cyclone_xml(layout, Role::kMonitor));

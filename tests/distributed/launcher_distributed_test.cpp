@@ -136,6 +136,21 @@ TEST(cycloneDistributed, LocalDefaultsStayOnLoopback) {
 
 // --- distributed.json
 
+TEST(cycloneDomain, HeldDomainsAreNotPickedTwice) {
+  // Two launchers starting at once: the second must not take the first's domains.
+  std::vector<int> first, second;
+  const int a = pick_free_domain(97, 2, first);
+  const int b = pick_free_domain(97, 1, second);
+  EXPECT_EQ(first.size(), 2u);
+  EXPECT_NE(b, a);
+  EXPECT_NE(b, a + 1);
+  for (int fd : first) close(fd);
+  for (int fd : second) close(fd);
+  std::vector<int> again;
+  EXPECT_EQ(pick_free_domain(97, 2, again), a) << "released with the launcher";
+  for (int fd : again) close(fd);
+}
+
 TEST(agentsDistributedJson, RoundTrips) {
   const fs::path dir = fresh("djson");
   {
