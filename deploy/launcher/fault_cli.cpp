@@ -11,6 +11,8 @@
 #include <thread>
 
 #include "dds/dds.hpp"
+#include "launcher/agents.hpp"
+#include "launcher/cyclone_config.hpp"
 #include "scenario/faults.hpp"
 #include "scenario/scenario.hpp"
 
@@ -57,7 +59,19 @@ int fault_command(const std::string& run_dir, const std::vector<std::string>& wo
     return 1;
   }
   const std::string domain_text = read_text(dir / "dds" / "domain");
-  const std::string config = read_text(dir / "dds" / "watch.xml");
+  std::string config = read_text(dir / "dds" / "watch.xml");
+  if (fs::exists(dir / "dds" / "distributed.json")) {
+    // A distributed run: from a host other than the world's (a copy of the run
+    // folder), talk to the world from this host's own address.
+    try {
+      const DistributedInfo info = read_distributed((dir / "dds" / "distributed.json").string());
+      const std::string here = local_address_towards(info.world);
+      if (!here.empty() && here != info.world) config = cyclone_xml(distributed_layout(info, here), Role::kWatcher);
+    } catch (const InputError& e) {
+      std::cerr << "swarm fault: " << e.what() << "\n";
+      return 2;
+    }
+  }
   if (domain_text.empty() || config.empty()) {
     std::cerr << "swarm fault: " << run_dir << ": no dds/domain or dds/watch.xml in the run folder\n";
     return 1;

@@ -12,7 +12,9 @@
 #      delay on one agent host's link still gives the same records;
 #   e. process faults from the timeline (kill and restart a robot of one host,
 #      freeze one of the other) are carried out by the agent hosts' launchers
-#      and give the same records as the same timeline run locally.
+#      and give the same records as the same timeline run locally;
+#   f. `swarm fault` from an agent host (its copy of the run folder) reaches the
+#      world: a live kill of a robot of the other host is carried out there.
 # Usage (as root): deploy/netns/netns_run.sh BIN_DIR [WORK_DIR]
 # Exit 0 passed, 1 failed, 77 skipped (not root, no ip / nft, no namespaces).
 set -u
@@ -261,4 +263,23 @@ grep -q "froze robot 7 " "$WORK"/faults/logs/agents-*.log || fail "e: no agent h
 grep -q ',robot_back,2,' "$WORK/faults/events.csv" || fail "e: robot 2 never came back"
 same_records "$WORK/faults" "$WORK/local-faults" "e (process faults)"
 say "e. passed: robot 2 (on $NSA) killed at 3000 and restarted at 7000, robot 7 (on $NSB) frozen 5000-8000; records equal the local run's"
+# --- f. A live fault from an agent host.
+live_fault() {
+  local dir=$1 step=0
+  for _ in $(seq 600); do
+    read -r step _ _ 2>/dev/null <"$dir/progress" && [ "${step:-0}" -gt 2000 ] && break
+    sleep 0.02
+  done
+  [ "${step:-0}" -gt 2000 ] || { echo "the run never reached step 2000" >"$WORK/live.hook"; return 1; }
+  if ! ip netns exec "$NSA" "$BIN/swarm" fault "$dir" kill robot=8 >"$WORK/live.fault.out" 2>&1; then
+    echo "swarm fault from $NSA failed: $(tr '\n' ' ' <"$WORK/live.fault.out")" >"$WORK/live.hook"
+    return 1
+  fi
+}
+dist_run live $CUT_STEPS live_fault
+completed "$WORK/live" "f (live fault from an agent host)"
+grep -q "accepted" "$WORK/live.fault.out" || fail "f: swarm fault did not report acceptance: $(cat "$WORK/live.fault.out")"
+grep -q ',robot_lost,8,fault kill' "$WORK/live/events.csv" || fail "f: robot 8 was not killed by the live fault"
+grep -q "killed robot 8 " "$WORK"/live/logs/agents-*.log || fail "f: $NSB's launcher did not kill robot 8's process"
+say "f. passed: swarm fault from $NSA killed robot 8 on $NSB ($(cat "$WORK/live.fault.out"))"
 say "passed"
