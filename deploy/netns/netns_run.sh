@@ -65,21 +65,42 @@ done
 
 ip netns add "$NSW" 2>/dev/null || skip "cannot create network namespaces"
 ip netns add "$NSA" && ip netns add "$NSB" || fail "cannot create the agent namespaces"
-ip netns exec "$NSW" nft list tables >/dev/null 2>&1 || skip "nftables unusable in a network namespace"
+command -v nsenter >/dev/null || skip "no nsenter command (util-linux)"
+# A process holds each namespace, and every command enters it through that
+# process (nsenter), not by name: a name under /run/netns was seen to vanish
+# mid-run on this machine (twice in about 25 runs, cause not found), and a held
+# namespace lives on without it.
+declare -A HOLD
+for ns in "$NSW" "$NSA" "$NSB"; do
+  ip netns exec "$ns" sleep 100000 &
+  HOLD[$ns]=$!
+  PIDS+=("${HOLD[$ns]}")
+done
+nsnet() { echo "/proc/${HOLD[$1]}/ns/net"; }
+inns() {  # inns NAMESPACE COMMAND...: COMMAND in that network namespace
+  local ns=$1
+  shift
+  nsenter --net="$(nsnet "$ns")" -- "$@"
+}
+for ns in "$NSW" "$NSA" "$NSB"; do
+  for _ in $(seq 50); do [ -e "$(nsnet "$ns")" ] && inns "$ns" true 2>/dev/null && break; sleep 0.05; done
+  inns "$ns" true || fail "cannot enter namespace $ns"
+done
+inns "$NSW" nft list tables >/dev/null 2>&1 || skip "nftables unusable in a network namespace"
 
 net() {
-  ip -n "$NSW" link set lo up &&
-    ip -n "$NSW" link add br0 type bridge &&
-    ip -n "$NSW" addr add 10.77.0.1/24 dev br0 &&
-    ip -n "$NSW" link set br0 up || return 1
+  inns "$NSW" ip link set lo up &&
+    inns "$NSW" ip link add br0 type bridge &&
+    inns "$NSW" ip addr add 10.77.0.1/24 dev br0 &&
+    inns "$NSW" ip link set br0 up || return 1
   local ns n=2
   for ns in "$NSA" "$NSB"; do
-    ip -n "$NSW" link add "v$n" type veth peer name eth0 netns "$ns" &&
-      ip -n "$NSW" link set "v$n" master br0 &&
-      ip -n "$NSW" link set "v$n" up &&
-      ip -n "$ns" link set lo up &&
-      ip -n "$ns" addr add "10.77.0.$n/24" dev eth0 &&
-      ip -n "$ns" link set eth0 up || return 1
+    inns "$NSW" ip link add "v$n" type veth peer name eth0 netns "${HOLD[$ns]}" &&
+      inns "$NSW" ip link set "v$n" master br0 &&
+      inns "$NSW" ip link set "v$n" up &&
+      inns "$ns" ip link set lo up &&
+      inns "$ns" ip addr add "10.77.0.$n/24" dev eth0 &&
+      inns "$ns" ip link set eth0 up || return 1
     n=$((n + 1))
   done
 }
@@ -89,9 +110,9 @@ for n in 2 3; do
   ok=0
   for _ in $(seq 50); do
     if command -v ping >/dev/null; then
-      ip netns exec "$NSW" ping -c1 -W1 "10.77.0.$n" >/dev/null 2>&1 && { ok=1; break; }
+      inns "$NSW" ping -c1 -W1 "10.77.0.$n" >/dev/null 2>&1 && { ok=1; break; }
     else
-      bridge -n "$NSW" link show dev "v$n" 2>/dev/null | grep -q 'state forwarding' && { ok=1; break; }
+      inns "$NSW" bridge link show dev "v$n" 2>/dev/null | grep -q 'state forwarding' && { ok=1; break; }
     fi
     sleep 0.1
   done
@@ -122,16 +143,16 @@ EXTRA=()  # more options of the next dist_run's swarm run
 dist_run() {
   local name=$1 steps=$2 hook=${3:-}
   local dir=$WORK/$name
-  timeout -k 5 90 ip netns exec "$NSW" "$BIN/swarm" run "${SCEN[@]}" "${EXTRA[@]}" --steps "$steps" --out "$dir" \
+  timeout -k 5 90 nsenter --net="$(nsnet "$NSW")" -- "$BIN/swarm" run "${SCEN[@]}" "${EXTRA[@]}" --steps "$steps" --out "$dir" \
     --distributed --host 10.77.0.1 --startup-timeout 30 >"$WORK/$name.world.out" 2>"$WORK/$name.world.err" &
   local wpid=$!
   PIDS+=($wpid)
   for _ in $(seq 100); do [ -f "$dir/dds/distributed.json" ] && break; sleep 0.1; done
   [ -f "$dir/dds/distributed.json" ] || fail "$name: no $dir/dds/distributed.json after 10 s ($(head -c 300 "$WORK/$name.world.err"))"
-  timeout -k 5 90 ip netns exec "$NSA" "$BIN/swarm" agents "$dir" --ids $IDS_A --host 10.77.0.2 \
+  timeout -k 5 90 nsenter --net="$(nsnet "$NSA")" -- "$BIN/swarm" agents "$dir" --ids $IDS_A --host 10.77.0.2 \
     >"$WORK/$name.a.out" 2>&1 &
   local apid=$!
-  timeout -k 5 90 ip netns exec "$NSB" "$BIN/swarm" agents "$dir" --ids $IDS_B --host 10.77.0.3 \
+  timeout -k 5 90 nsenter --net="$(nsnet "$NSB")" -- "$BIN/swarm" agents "$dir" --ids $IDS_B --host 10.77.0.3 \
     >"$WORK/$name.b.out" 2>&1 &
   local bpid=$!
   PIDS+=($apid $bpid)
@@ -159,14 +180,18 @@ same_records() {  # same_records DIR REFERENCE_DIR WHAT
   done
 }
 
+logs_of() {  # logs_of RUN_DIR: the last lines of its world's and monitor's logs, on one line
+  tail -n 4 "$1/logs/world.log" "$1/logs/monitor.log" 2>/dev/null | tr '\n' ' '
+}
+
 completed() {  # completed DIR WHAT
-  [ "$WC" -eq 0 ] || fail "$2: swarm run --distributed exited $WC: $(tail -n 3 "$1.world.err" "$1.world.out" 2>/dev/null | tr '\n' ' ')"
+  [ "$WC" -eq 0 ] || fail "$2: swarm run --distributed exited $WC: $(tail -n 3 "$1.world.err" "$1.world.out" 2>/dev/null | tr '\n' ' ') $(logs_of "$1")"
   [ "$(json "$1/summary.json" status)" = completed ] || fail "$2: status $(json "$1/summary.json" status), not completed"
 }
 
 # --- The reference: the same scenario and seed, every process in one namespace.
-timeout -k 5 90 ip netns exec "$NSW" "$BIN/swarm" run "${SCEN[@]}" --steps $STEPS --out "$WORK/local" \
-  >"$WORK/local.out" 2>&1 || fail "the local reference run failed: $(tail -n 3 "$WORK/local.out" | tr '\n' ' ')"
+timeout -k 5 90 nsenter --net="$(nsnet "$NSW")" -- "$BIN/swarm" run "${SCEN[@]}" --steps $STEPS --out "$WORK/local" \
+  >"$WORK/local.out" 2>&1 || fail "the local reference run failed: $(tail -n 3 "$WORK/local.out" | tr '\n' ' ') $(logs_of "$WORK/local")"
 T_LOCAL=$(json "$WORK/local/summary.json" wall_s)
 S_LOCAL=$(json "$WORK/local/summary.json" world_wall_s)
 
@@ -182,16 +207,16 @@ S_SPLIT=$(json "$WORK/split/summary.json" world_wall_s)
 say "a. passed: split run equals the local run (wall $T_SPLIT s distributed, $T_LOCAL s local; stepping $S_SPLIT s vs $S_LOCAL s)"
 
 # --- b. 20 % of one agent host's outgoing UDP packets dropped by the kernel.
-ip netns exec "$NSB" nft add table inet swarmloss &&
-  ip netns exec "$NSB" nft add chain inet swarmloss output '{ type filter hook output priority 0; policy accept; }' &&
-  ip netns exec "$NSB" nft add rule inet swarmloss output meta l4proto udp numgen random mod 100 '<' 20 counter drop ||
+inns "$NSB" nft add table inet swarmloss &&
+  inns "$NSB" nft add chain inet swarmloss output '{ type filter hook output priority 0; policy accept; }' &&
+  inns "$NSB" nft add rule inet swarmloss output meta l4proto udp numgen random mod 100 '<' 20 counter drop ||
   fail "b: cannot add the nftables loss rule"
-ip netns exec "$NSB" nft add chain inet swarmloss count '{ type filter hook output priority -10; policy accept; }' &&
-  ip netns exec "$NSB" nft add rule inet swarmloss count meta l4proto udp counter || fail "b: cannot add the nftables counter"
+inns "$NSB" nft add chain inet swarmloss count '{ type filter hook output priority -10; policy accept; }' &&
+  inns "$NSB" nft add rule inet swarmloss count meta l4proto udp counter || fail "b: cannot add the nftables counter"
 dist_run loss $STEPS
-DROPPED=$(ip netns exec "$NSB" nft list chain inet swarmloss output | grep -o 'packets [0-9]*' | head -n1 | cut -d' ' -f2)
-SENT=$(ip netns exec "$NSB" nft list chain inet swarmloss count | grep -o 'packets [0-9]*' | head -n1 | cut -d' ' -f2)
-ip netns exec "$NSB" nft delete table inet swarmloss
+DROPPED=$(inns "$NSB" nft list chain inet swarmloss output | grep -o 'packets [0-9]*' | head -n1 | cut -d' ' -f2)
+SENT=$(inns "$NSB" nft list chain inet swarmloss count | grep -o 'packets [0-9]*' | head -n1 | cut -d' ' -f2)
+inns "$NSB" nft delete table inet swarmloss
 completed "$WORK/loss" "b (20 % UDP loss)"
 [ "${DROPPED:-0}" -gt 0 ] || fail "b: the nftables rule dropped no packet"
 same_records "$WORK/loss" "$WORK/local" "b (20 % UDP loss)"
@@ -207,7 +232,7 @@ cut_link() {
     sleep 0.02
   done
   [ "${step:-0}" -gt 2000 ] || { echo "the run never reached step 2000" >"$WORK/cut.hook"; return 1; }
-  ip -n "$NSB" link set eth0 down || { echo "cannot set eth0 of $NSB down" >"$WORK/cut.hook"; return 1; }
+  inns "$NSB" ip link set eth0 down || { echo "cannot set eth0 of $NSB down" >"$WORK/cut.hook"; return 1; }
   local t0 t1 lost
   t0=$(now)
   for _ in $(seq 300); do
@@ -233,16 +258,16 @@ awk -v d="$DETECT" 'BEGIN {exit !(d < 5)}' || fail "c: the robots of the cut hos
 say "c. passed: link of $NSB cut at step $CUT_STEP, robots 5-9 lost within $DETECT s, robots 0-4 ran to step $CUT_STEPS (alive 5, wall $(json "$WORK/cut/summary.json" wall_s) s)"
 
 # The cut link back up for what follows.
-ip -n "$NSB" link set eth0 up || fail "cannot set eth0 of $NSB up again"
+inns "$NSB" ip link set eth0 up || fail "cannot set eth0 of $NSB up again"
 for _ in $(seq 50); do
-  bridge -n "$NSW" link show dev v3 2>/dev/null | grep -q 'state forwarding' && break
+  inns "$NSW" bridge link show dev v3 2>/dev/null | grep -q 'state forwarding' && break
   sleep 0.1
 done
 
 # --- d. netem delay, where the kernel has it.
-if ip netns exec "$NSA" tc qdisc add dev eth0 root netem delay 5ms 2>/dev/null; then
+if inns "$NSA" tc qdisc add dev eth0 root netem delay 5ms 2>/dev/null; then
   dist_run delay $STEPS
-  ip netns exec "$NSA" tc qdisc del dev eth0 root 2>/dev/null
+  inns "$NSA" tc qdisc del dev eth0 root 2>/dev/null
   completed "$WORK/delay" "d (5 ms delay)"
   same_records "$WORK/delay" "$WORK/local" "d (5 ms delay)"
   say "d. passed: with a 5 ms delay on $NSA records equal the local run's (wall $(json "$WORK/delay/summary.json" wall_s) s)"
@@ -251,7 +276,7 @@ else
 fi
 # --- e. Process faults across hosts: the world orders, each agent host's launcher acts.
 FAULTS='faults=[{at: 3000, duration: 4000, kind: kill, robot: 2}, {at: 5000, duration: 3000, kind: freeze, robot: 7}]'
-timeout -k 5 90 ip netns exec "$NSW" "$BIN/swarm" run "${SCEN[@]}" --set "$FAULTS" --steps $STEPS --out "$WORK/local-faults" \
+timeout -k 5 90 nsenter --net="$(nsnet "$NSW")" -- "$BIN/swarm" run "${SCEN[@]}" --set "$FAULTS" --steps $STEPS --out "$WORK/local-faults" \
   >"$WORK/local-faults.out" 2>&1 || fail "e: the local run with faults failed: $(tail -n 3 "$WORK/local-faults.out" | tr '\n' ' ')"
 EXTRA=(--set "$FAULTS")
 dist_run faults $STEPS
@@ -271,7 +296,7 @@ live_fault() {
     sleep 0.02
   done
   [ "${step:-0}" -gt 2000 ] || { echo "the run never reached step 2000" >"$WORK/live.hook"; return 1; }
-  if ! ip netns exec "$NSA" "$BIN/swarm" fault "$dir" kill robot=8 >"$WORK/live.fault.out" 2>&1; then
+  if ! inns "$NSA" "$BIN/swarm" fault "$dir" kill robot=8 >"$WORK/live.fault.out" 2>&1; then
     echo "swarm fault from $NSA failed: $(tr '\n' ' ' <"$WORK/live.fault.out")" >"$WORK/live.hook"
     return 1
   fi
