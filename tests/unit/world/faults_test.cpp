@@ -3,6 +3,7 @@
 // are built directly (no YAML parser), so these tests stand on their own.
 #include "world_server/core/faults.hpp"
 #include "world_server/core/world.hpp"
+#include "commands.hpp"
 
 #include <gtest/gtest.h>
 
@@ -25,6 +26,7 @@ using scenario::FaultKind;
 using scenario::InitialPose;
 using scenario::RobotSet;
 using scenario::Scenario;
+using test::drive;
 using Action = ProcessOrder::Action;
 
 // ---------------------------------------------------------------- helpers
@@ -73,19 +75,6 @@ Fault fault(FaultKind k, std::int64_t at, const std::string& id = "") {
   f.id = id.empty() ? std::string(fault_kind_name(k)) + "-x" : id;
   f.yaml = std::string("{kind: ") + fault_kind_name(k) + "}";
   return f;
-}
-
-Command drive(int robot, std::int64_t step, double left, double right, std::int64_t hold_until,
-              Motion motion = Motion::kForward) {
-  Command c;
-  c.robot = robot;
-  c.step = step;
-  c.left = left;
-  c.right = right;
-  c.motion = motion;
-  c.hold_until = hold_until;
-  c.wake_mask = 0x7;
-  return c;
 }
 
 Command stop(int robot, std::int64_t step, std::int64_t hold_until = 1000000) {

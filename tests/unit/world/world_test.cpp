@@ -2,6 +2,7 @@
 // (world_server/core/world.hpp, physics.hpp), without DDS.
 #include "world_server/core/physics.hpp"
 #include "world_server/core/world.hpp"
+#include "commands.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,6 +22,7 @@ constexpr double kPi = 3.14159265358979323846;
 using scenario::InitialPose;
 using scenario::Obstacle;
 using scenario::Scenario;
+using test::drive;
 
 // ---------------------------------------------------------------- helpers
 
@@ -35,19 +37,6 @@ Scenario placed(const std::vector<std::array<double, 3>>& poses) {
   s.noise.light = 0.0;
   s.noise.actuator = 0.0;
   return s;
-}
-
-Command drive(int robot, std::int64_t step, double left, double right, std::int64_t hold_until,
-              Motion motion = Motion::kForward) {
-  Command c;
-  c.robot = robot;
-  c.step = step;
-  c.left = left;
-  c.right = right;
-  c.motion = motion;
-  c.hold_until = hold_until;
-  c.wake_mask = 0x7;
-  return c;
 }
 
 Command stop(int robot, std::int64_t step, std::int64_t hold_until) {
