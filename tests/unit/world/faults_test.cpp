@@ -3,7 +3,7 @@
 // are built directly (no YAML parser), so these tests stand on their own.
 #include "world_server/core/faults.hpp"
 #include "world_server/core/world.hpp"
-#include "commands.hpp"
+#include "fixtures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,10 +20,8 @@
 namespace swarm::world {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 using scenario::Fault;
 using scenario::FaultKind;
-using scenario::InitialPose;
 using scenario::RobotSet;
 using scenario::Scenario;
 using test::drive;
@@ -31,15 +29,9 @@ using Action = ProcessOrder::Action;
 
 // ---------------------------------------------------------------- helpers
 
-Scenario placed(const std::vector<std::array<double, 3>>& poses) {
-  Scenario s;
-  s.robots = static_cast<int>(poses.size());
-  for (const auto& p : poses) s.initial_poses.push_back(InitialPose{p[0], p[1], p[2] * kPi / 180.0});
-  s.noise.level = 0.0;
-  s.noise.message_loss = 0.0;
-  s.noise.ir = 0.0;
-  s.noise.light = 0.0;
-  s.noise.actuator = 0.0;
+/// Hand-placed robots, no noise, standing still.
+Scenario still(const std::vector<std::array<double, 3>>& poses) {
+  Scenario s = test::placed(poses);
   s.speed = 0.0;
   return s;
 }
@@ -50,14 +42,14 @@ Scenario dense(int side, double spacing = 5.0) {
   for (int y = 0; y < side; ++y) {
     for (int x = 0; x < side; ++x) poses.push_back({x * spacing, y * spacing, 0.0});
   }
-  return placed(poses);
+  return still(poses);
 }
 
 /// Robots on the x axis at the given abscissae, heading +x.
 Scenario on_line(const std::vector<double>& xs) {
   std::vector<std::array<double, 3>> poses;
   for (double x : xs) poses.push_back({x, 0.0, 0.0});
-  return placed(poses);
+  return still(poses);
 }
 
 RobotSet ids(std::vector<int> v) {
@@ -210,11 +202,9 @@ TEST(FaultLoss, UndirectedLinkLosesBothWays) {
   EXPECT_EQ(say(w, 2), (std::vector<int>{0, 1}));
 }
 
-/// Loss on link 0 -> 1 over `n` messages: mean loss and mean run length of losses.
-std::pair<double, double> loss_runs(const Fault& f, int n) {
-  World w(on_line({0, 10}));
-  w.schedule(f);
-  w.begin_step();
+/// Loss on link 0 -> 1 over `n` messages of world `w` (robots 0 and 1 in
+/// range, faults started): mean loss and mean run length of losses.
+std::pair<double, double> loss_runs(World& w, int n) {
   int lost = 0;
   int runs = 0;
   bool prev = false;
@@ -225,6 +215,14 @@ std::pair<double, double> loss_runs(const Fault& f, int n) {
     prev = l;
   }
   return {static_cast<double>(lost) / n, runs > 0 ? static_cast<double>(lost) / runs : 0.0};
+}
+
+/// The same with fault `f` alone on two robots 10 units apart.
+std::pair<double, double> loss_runs(const Fault& f, int n) {
+  World w(on_line({0, 10}));
+  w.schedule(f);
+  w.begin_step();
+  return loss_runs(w, n);
 }
 
 TEST(FaultLoss, BurstyLossHasTheMeanRateAndLongRuns) {
@@ -255,10 +253,9 @@ TEST(FaultLoss, SeveralEntriesCombine) {
   w.schedule(a);
   w.schedule(b);
   w.begin_step();
-  int got = 0;
   const int n = 20000;
-  for (int k = 0; k < n; ++k) got += say(w, 0).empty() ? 0 : 1;
-  EXPECT_NEAR(static_cast<double>(got) / n, 0.25, 3.0 * std::sqrt(0.25 * 0.75 / n));
+  const double delivered = 1.0 - loss_runs(w, n).first;
+  EXPECT_NEAR(delivered, 0.25, 3.0 * std::sqrt(0.25 * 0.75 / n));
 }
 
 TEST(FaultLoss, BaseMessageLossStillApplies) {
@@ -269,10 +266,9 @@ TEST(FaultLoss, BaseMessageLossStillApplies) {
   f.p = 0.5;
   w.schedule(f);
   w.begin_step();
-  int got = 0;
   const int n = 20000;
-  for (int k = 0; k < n; ++k) got += say(w, 0).empty() ? 0 : 1;
-  EXPECT_NEAR(static_cast<double>(got) / n, 0.25, 3.0 * std::sqrt(0.25 * 0.75 / n));
+  const double delivered = 1.0 - loss_runs(w, n).first;
+  EXPECT_NEAR(delivered, 0.25, 3.0 * std::sqrt(0.25 * 0.75 / n));
 }
 
 // ---------------------------------------------------------------- partition
@@ -326,7 +322,7 @@ TEST(FaultPartition, LineThroughTheCentroidSplitsLeftFromRight) {
 
 TEST(FaultPartition, LineThroughAPointAtAnAngle) {
   // A horizontal line (angle 0) through (0, 5): robots below and above.
-  World w(placed({{0, 0, 0}, {10, 0, 0}, {0, 10, 0}, {10, 10, 0}}));
+  World w(still({{0, 0, 0}, {10, 0, 0}, {0, 10, 0}, {10, 10, 0}}));
   Fault f = fault(FaultKind::kPartition, 0);
   f.split = Fault::Split::kLine;
   f.angle_deg = 0.0;
@@ -379,7 +375,7 @@ TEST(FaultRange, AbsoluteRangeBeyondTheGridCell) {
 
 TEST(FaultRange, LobesMakeTheRangeDependOnBearing) {
   // Robot 0 heading +x; range 40 (1 + 0.5 cos b): 60 ahead, 20 behind, 40 sideways.
-  World w(placed({{0, 0, 0}, {50, 0, 0}, {-30, 0, 0}, {0, 35, 0}, {0, -45, 0}}));
+  World w(still({{0, 0, 0}, {50, 0, 0}, {-30, 0, 0}, {0, 35, 0}, {0, -45, 0}}));
   Fault f = fault(FaultKind::kRange, 0);
   f.lobes = 1;
   f.amplitude = 0.5;

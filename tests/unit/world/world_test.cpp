@@ -2,7 +2,7 @@
 // (world_server/core/world.hpp, physics.hpp), without DDS.
 #include "world_server/core/physics.hpp"
 #include "world_server/core/world.hpp"
-#include "commands.hpp"
+#include "fixtures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,21 +23,10 @@ using scenario::InitialPose;
 using scenario::Obstacle;
 using scenario::Scenario;
 using test::drive;
+using test::placed;
 
 // ---------------------------------------------------------------- helpers
 
-/// A scenario with hand-placed robots (x, y, heading in degrees) and no noise.
-Scenario placed(const std::vector<std::array<double, 3>>& poses) {
-  Scenario s;
-  s.robots = static_cast<int>(poses.size());
-  for (const auto& p : poses) s.initial_poses.push_back(InitialPose{p[0], p[1], p[2] * kPi / 180.0});
-  s.noise.level = 0.0;
-  s.noise.message_loss = 0.0;
-  s.noise.ir = 0.0;
-  s.noise.light = 0.0;
-  s.noise.actuator = 0.0;
-  return s;
-}
 
 Command stop(int robot, std::int64_t step, std::int64_t hold_until) {
   return drive(robot, step, 0.0, 0.0, hold_until, Motion::kStop);
