@@ -524,8 +524,9 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   // Restarted robots: a fresh process said hello; it is revived once the
   // world's frame writer reaches its reader. Lockstep waits for them (so the
   // record stays a function of the seed); a restart that never comes is given up.
+  // restart_asked: restarts not yet back nor given up, and when they were asked.
   std::map<int, Clock::time_point> restart_asked;
-  std::set<int> rejoining, given_up;
+  std::set<int> rejoining;
   constexpr auto kRestartTimeout = std::chrono::seconds(60);
   auto check_rejoined = [&] {
     for (int r : agents.take_rejoined()) rejoining.insert(r);
@@ -545,7 +546,6 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         it = restart_asked.erase(it);
       } else if (Clock::now() - it->second > kRestartTimeout) {
         world.add_event(Event{world.step(), "restart_failed", it->first, "no fresh process within 60 s"});
-        given_up.insert(it->first);
         it = restart_asked.erase(it);
       } else {
         ++it;
@@ -557,17 +557,8 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     for (const auto& o : world.begin_step()) {
       desk.order(o, world.step());
       if (o.action == ProcessOrder::Action::kCont) thawed_at[o.robot] = Clock::now();
-      if (o.action == ProcessOrder::Action::kRestart) {
-        restart_asked[o.robot] = Clock::now();
-        given_up.erase(o.robot);
-      }
+      if (o.action == ProcessOrder::Action::kRestart) restart_asked[o.robot] = Clock::now();
     }
-  };
-  auto restarts_outstanding = [&] {
-    for (int r : world.awaiting_restart()) {
-      if (!given_up.count(r)) return true;
-    }
-    return false;
   };
 
   // --- Start-up: every agent has said hello and reads its frames; the monitor listens.
@@ -668,10 +659,10 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       }
       begin_step();
       // A restarted robot rejoins at the step it was restarted at.
-      while (!stop && restarts_outstanding()) {
+      while (!stop && !restart_asked.empty()) {
         agents.poll(world, lost, back, drop);
         check_rejoined();
-        if (restarts_outstanding()) wait_for(DDS_MSECS(20));
+        if (!restart_asked.empty()) wait_for(DDS_MSECS(20));
       }
       const auto due = world.due();
       std::size_t outstanding = 0;
