@@ -207,11 +207,9 @@ int agents(const AgentsOptions& opt) {
   }
 
   // Process faults: the world's orders for this slice's robots are carried out here.
-  const fs::path orders_xml = cfg_dir / "launcher.xml";
   std::optional<ProcessOrders> orders;
   try {
-    std::ofstream(orders_xml) << cyclone_xml(layout, Role::kWatcher);
-    orders.emplace(info.domain, orders_xml.string());
+    orders.emplace(info.domain, cyclone_xml(layout, Role::kWatcher));
   } catch (const std::exception& e) {
     std::cerr << "swarm agents: " << e.what() << "\n";
     return 1;

@@ -3,7 +3,6 @@
 #include <signal.h>
 
 #include <fstream>
-#include <sstream>
 
 #include "dds/dds.hpp"
 
@@ -13,22 +12,10 @@ struct ProcessOrders::Dds {
   wire::Entity domain, pp, topic, reader;  // deleted in reverse order
 };
 
-namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::stringstream b;
-  b << in.rdbuf();
-  return b.str();
-}
-
-}  // namespace
-
 ProcessOrders::ProcessOrders(int domain, const std::string& config_xml) : dds_(std::make_unique<Dds>()) {
   const auto d = static_cast<dds_domainid_t>(domain);
   // The domain with this configuration, for this process only (its children get their own).
-  dds_->domain = wire::Entity(dds_create_domain(d, read_text(config_xml).c_str()), "dds_create_domain");
+  dds_->domain = wire::Entity(dds_create_domain(d, config_xml.c_str()), "dds_create_domain");
   dds_->pp = wire::make_participant(d, 10.0);
   dds_->topic = wire::make_topic(dds_->pp.get(), wire::TopicKind::kProcess);
   dds_->reader = wire::make_reader(dds_->pp.get(), dds_->topic.get(), wire::TopicKind::kProcess, "");

@@ -15,7 +15,7 @@ namespace swarm::launcher {
 
 class ProcessOrders {
  public:
-  /// Joins `domain` (the world's) with the Cyclone configuration in file `config_xml`.
+  /// Joins `domain` (the world's) with the Cyclone configuration `config_xml` (XML text).
   ProcessOrders(int domain, const std::string& config_xml);
   ~ProcessOrders();
   ProcessOrders(const ProcessOrders&) = delete;

@@ -181,7 +181,8 @@ int run(const RunOptions& opt) {
   if (opt.distributed) layout.host = layout.world_host = layout.monitor_host = opt.host;
   write_file(dir / "dds" / "world.xml", cyclone_xml(layout, Role::kWorld));
   write_file(dir / "dds" / "monitor.xml", cyclone_xml(layout, Role::kMonitor));
-  write_file(dir / "dds" / "watch.xml", cyclone_xml(layout, Role::kWatcher));
+  const std::string watch_xml = cyclone_xml(layout, Role::kWatcher);  // watchers, swarm fault, this launcher
+  write_file(dir / "dds" / "watch.xml", watch_xml);
   write_file(dir / "dds" / "agent.xml", cyclone_xml(layout, Role::kAgent, 0));
   for (int k = 1; k < layout.shards; ++k) {
     write_file(dir / "dds" / ("agent-" + std::to_string(k) + ".xml"), cyclone_xml(layout, Role::kAgent, k));
@@ -242,7 +243,7 @@ int run(const RunOptions& opt) {
   const std::string launcher_log = (dir / "logs" / "launcher.log").string();
   std::optional<ProcessOrders> orders;
   try {
-    orders.emplace(layout.domain, (dir / "dds" / "watch.xml").string());
+    orders.emplace(layout.domain, watch_xml);
   } catch (const std::exception& e) {
     std::cerr << "swarm: " << e.what() << "\n";
     return 1;
