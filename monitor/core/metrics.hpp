@@ -2,10 +2,12 @@
 // snapshots. Pure: no DDS, no files.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "monitor/core/geometry.hpp"
@@ -193,5 +195,24 @@ struct RunMeans {
   /// Turns sums into means (an optional column without values: NaN).
   void finish();
 };
+
+/// RunMeans' per-row quantities by their metrics.csv names: the one list that
+/// monitor.state and summary.json are written and read by.
+inline constexpr std::array<std::pair<const char*, double RunMeans::*>, 14> kRunMeanFields = {{
+    {"edge_connectivity", &RunMeans::edge_connectivity},
+    {"vertex_connectivity", &RunMeans::vertex_connectivity},
+    {"area", &RunMeans::area},
+    {"area_per_robot", &RunMeans::area_per_robot},
+    {"area_upper", &RunMeans::area_upper},
+    {"area_lower", &RunMeans::area_lower},
+    {"largest", &RunMeans::largest},
+    {"components", &RunMeans::components},
+    {"forward", &RunMeans::forward},
+    {"turn", &RunMeans::turn},
+    {"reverse", &RunMeans::reverse},
+    {"stop", &RunMeans::stop},
+    {"axial_ratio", &RunMeans::axial_ratio},
+    {"beacon_distance", &RunMeans::beacon_distance},
+}};
 
 }  // namespace swarm::monitor

@@ -56,23 +56,10 @@ std::string state_to_json(const MonitorState& s) {
                   {"mindist_baseline", numbers(t.mindist_baseline)}};
   j["means"] = {{"rows", m.rows},
                 {"odometry_rows", m.odometry_rows},
-                {"edge_connectivity", m.edge_connectivity},
-                {"vertex_connectivity", m.vertex_connectivity},
-                {"area", m.area},
-                {"area_per_robot", m.area_per_robot},
-                {"area_upper", m.area_upper},
-                {"area_lower", m.area_lower},
-                {"largest", m.largest},
-                {"components", m.components},
-                {"forward", m.forward},
-                {"turn", m.turn},
-                {"reverse", m.reverse},
-                {"stop", m.stop},
-                {"axial_ratio", m.axial_ratio},
-                {"beacon_distance", m.beacon_distance},
                 {"extra_names", m.extra_names},
                 {"extra_sum", numbers(m.extra_sum)},
                 {"extra_count", m.extra_count}};
+  for (const auto& [name, field] : kRunMeanFields) j["means"][name] = m.*field;
   j["marks"] = {{"metrics_bytes", s.marks.metrics_bytes},
                 {"poses_bytes", s.marks.poses_bytes},
                 {"events_bytes", s.marks.events_bytes},
@@ -114,22 +101,7 @@ MonitorState state_from_json(const std::string& text) {
     const json& m = get(j, "means");
     s.means.rows = get(m, "rows").get<int>();
     s.means.odometry_rows = get(m, "odometry_rows").get<int>();
-    for (auto [key, value] : {std::pair{"edge_connectivity", &s.means.edge_connectivity},
-                              {"vertex_connectivity", &s.means.vertex_connectivity},
-                              {"area", &s.means.area},
-                              {"area_per_robot", &s.means.area_per_robot},
-                              {"area_upper", &s.means.area_upper},
-                              {"area_lower", &s.means.area_lower},
-                              {"largest", &s.means.largest},
-                              {"components", &s.means.components},
-                              {"forward", &s.means.forward},
-                              {"turn", &s.means.turn},
-                              {"reverse", &s.means.reverse},
-                              {"stop", &s.means.stop},
-                              {"axial_ratio", &s.means.axial_ratio},
-                              {"beacon_distance", &s.means.beacon_distance}}) {
-      *value = get(m, key).get<double>();
-    }
+    for (const auto& [key, member] : kRunMeanFields) s.means.*member = get(m, key).get<double>();
     s.means.extra_names = get(m, "extra_names").get<std::vector<std::string>>();
     s.means.extra_sum = numbers_from(get(m, "extra_sum"));
     s.means.extra_count = get(m, "extra_count").get<std::vector<int>>();

@@ -98,21 +98,8 @@ void publish_run_info(dds_entity_t writer, const std::string& run_id, const std:
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json means_json(const RunMeans& m) {
-  nlohmann::json j = {{"rows", m.rows},
-                      {"edge_connectivity", m.edge_connectivity},
-                      {"vertex_connectivity", m.vertex_connectivity},
-                      {"area", m.area},
-                      {"area_per_robot", m.area_per_robot},
-                      {"area_upper", m.area_upper},
-                      {"area_lower", m.area_lower},
-                      {"largest", m.largest},
-                      {"components", m.components},
-                      {"forward", m.forward},
-                      {"turn", m.turn},
-                      {"reverse", m.reverse},
-                      {"stop", m.stop},
-                      {"axial_ratio", number(m.axial_ratio)},
-                      {"beacon_distance", m.beacon_distance}};
+  nlohmann::json j = {{"rows", m.rows}};
+  for (const auto& [name, field] : kRunMeanFields) j[name] = number(m.*field);
   for (std::size_t i = 0; i < m.extra_names.size(); ++i) j[m.extra_names[i]] = number(m.extra_sum[i]);
   return j;
 }
