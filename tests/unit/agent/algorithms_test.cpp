@@ -15,12 +15,16 @@
 #include <vector>
 
 #include "robot_agent/core/controller.hpp"
+#include "fixtures.hpp"
 #include "robot_agent/core/evolution.hpp"
 
 namespace swarm::agent {
 namespace {
 
 using scenario::Algorithm;
+using test::nlist;
+using test::params;
+using test::steady;
 
 Message msg(int sender, std::vector<int> neighbours = {}, std::uint32_t flags = 0) {
   Message m;
@@ -28,25 +32,6 @@ Message msg(int sender, std::vector<int> neighbours = {}, std::uint32_t flags = 
   m.neighbours = std::move(neighbours);
   m.flags = flags;
   return m;
-}
-
-std::map<int, Message> nlist(const std::vector<Message>& ms) {
-  std::map<int, Message> out;
-  for (const auto& m : ms) out[m.sender] = m;
-  return out;
-}
-
-ControllerParams params(Algorithm a) {
-  ControllerParams p;
-  p.algorithm = a;
-  return p;
-}
-
-ControllerParams steady(Algorithm a) {
-  ControllerParams p = params(a);
-  p.clock.probability = 0.0;
-  p.clock.max_steps = 0;
-  return p;
 }
 
 RoundContext ctx_of(int self, std::set<int> red = {}) {

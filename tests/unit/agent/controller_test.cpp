@@ -2,6 +2,7 @@
 // the algorithms' rule (react), the cadence round, the two control layers and
 // the time contract (waking at every step == waking only at announced events).
 #include "robot_agent/core/controller.hpp"
+#include "fixtures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,9 @@ namespace swarm::agent {
 namespace {
 
 using scenario::Algorithm;
+using test::nlist;
+using test::params;
+using test::steady;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -29,27 +33,6 @@ Message msg(int sender, std::vector<int> neighbours = {}, int round = 0) {
   m.round = round;
   m.neighbours = std::move(neighbours);
   return m;
-}
-
-/// A Nlist from messages (sender -> message).
-std::map<int, Message> nlist(const std::vector<Message>& ms) {
-  std::map<int, Message> out;
-  for (const auto& m : ms) out[m.sender] = m;
-  return out;
-}
-
-ControllerParams params(Algorithm a) {
-  ControllerParams p;
-  p.algorithm = a;
-  return p;
-}
-
-/// Default parameters without clock perturbation: every round lasts exactly `cadence`.
-ControllerParams steady(Algorithm a = Algorithm::kBeta) {
-  ControllerParams p = params(a);
-  p.clock.probability = 0.0;
-  p.clock.max_steps = 0;
-  return p;
 }
 
 struct Ir {
