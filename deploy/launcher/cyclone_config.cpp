@@ -6,6 +6,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <fstream>
 #include <stdexcept>
 
 namespace swarm::launcher {
@@ -13,7 +14,7 @@ namespace {
 
 constexpr int kWorldIndex = 0;
 constexpr int kMonitorIndex = 1;
-constexpr int kMaxDomain = 230;  // 7400 + 250 x 230 + 14 stays below 65536
+constexpr int kHighestDomain = 230;  // 7400 + 250 x 230 + 14 stays below 65536
 
 bool udp_port_free(int port) {
   const int fd = socket(AF_INET, SOCK_DGRAM, 0);
@@ -30,6 +31,22 @@ bool udp_port_free(int port) {
 }  // namespace
 
 int discovery_port(int domain, int index) { return 7400 + 250 * domain + 10 + 2 * index; }
+
+int first_ephemeral_port() {
+  std::ifstream in("/proc/sys/net/ipv4/ip_local_port_range");
+  int low = 0, high = 0;
+  if (in >> low >> high && low > 0) return low;
+  return 32768;  // the kernel's default
+}
+
+int highest_safe_domain(int ephemeral_low) {
+  // The highest fixed port of domain d is the monitor's data port, discovery_port(d, 1) + 1.
+  int d = 0;
+  while (d + 1 <= kHighestDomain && discovery_port(d + 1, 1) + 1 < ephemeral_low) ++d;
+  return d;
+}
+
+bool udp_port_bound(int port) { return !udp_port_free(port); }
 
 namespace {
 
@@ -114,9 +131,12 @@ int lock_domain(int d) {
 }  // namespace
 
 int pick_free_domain(int hint, int count, std::vector<int>& lock_fds) {
-  for (int k = 0; k < kMaxDomain; ++k) {
-    const int d = 1 + (hint + k) % kMaxDomain;
-    if (d + count - 1 > kMaxDomain) continue;
+  // Only domains whose fixed ports lie below the kernel's ephemeral range: there
+  // no other process's port-0 socket (another run's agents, say) can take them.
+  const int max_domain = highest_safe_domain(first_ephemeral_port());
+  for (int k = 0; k < max_domain; ++k) {
+    const int d = 1 + (hint + k) % max_domain;
+    if (d + count - 1 > max_domain) continue;
     std::vector<int> fds;
     for (int j = 0; j < count; ++j) {
       const int fd = lock_domain(d + j);
@@ -145,7 +165,9 @@ int pick_free_domain(int hint, int count, std::vector<int>& lock_fds) {
     }
     release();
   }
-  throw std::runtime_error("no free DDS domain on this host (ports 7650..65000 in use)");
+  throw std::runtime_error("no free DDS domain on this host: domains 1-" + std::to_string(max_domain) +
+                           " (fixed UDP ports below the ephemeral range from " + std::to_string(first_ephemeral_port()) +
+                           ") are all held by other runs or in use");
 }
 
 }  // namespace swarm::launcher

@@ -23,6 +23,16 @@ struct DdsLayout {
 /// (DDSI port mapping: 7400 + 250 domain + 10 + 2 index).
 int discovery_port(int domain, int index);
 
+/// The lowest port of the kernel's ephemeral range (ip_local_port_range; 32768 if unreadable).
+int first_ephemeral_port();
+
+/// The highest domain id all of whose fixed ports lie below `ephemeral_low`
+/// (101 for the kernel's default 32768).
+int highest_safe_domain(int ephemeral_low);
+
+/// True when some socket on this host holds UDP `port` (a bind to it fails).
+bool udp_port_bound(int port);
+
 /// The XML for one role; `shard` picks the agents' domain (domain + shard).
 /// The world's configuration covers every shard's domain. The watcher is a
 /// plain participant on the world's domain that peers with the world and the monitor.

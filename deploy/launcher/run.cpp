@@ -114,6 +114,18 @@ void print_summary(const fs::path& dir, const nlohmann::json& j) {
   if (j.contains("message")) std::cout << "  " << j["message"].get<std::string>() << "\n";
 }
 
+/// Waits (at most `timeout_s`) until the world holds its discovery port on every
+/// shard's domain, so that the first discovery message of a participant made
+/// after this reaches it.
+void wait_for_world_ports(const DdsLayout& l, double timeout_s) {
+  const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  for (int k = 0; k < l.shards; ++k) {
+    while (!udp_port_bound(discovery_port(l.domain + k, 0)) && Clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+}
+
 }  // namespace
 
 std::string tool_dir() { return self_dir(); }
@@ -242,12 +254,6 @@ int run(const RunOptions& opt) {
   // Process faults: the world orders, this launcher acts on the agents it started.
   const std::string launcher_log = (dir / "logs" / "launcher.log").string();
   std::optional<ProcessOrders> orders;
-  try {
-    orders.emplace(layout.domain, watch_xml);
-  } catch (const std::exception& e) {
-    std::cerr << "swarm: " << e.what() << "\n";
-    return 1;
-  }
   std::string status = "completed";
   std::string message;
   int code = 0;
@@ -259,6 +265,10 @@ int run(const RunOptions& opt) {
                         "--shard-size", std::to_string(shard_size), "--realtime-delivery", opt.realtime_delivery, "--launch-epoch", std::to_string(launch_epoch), "--startup-timeout",
                         std::to_string(startup_timeout_s)},
                        {uri("world.xml")}, (dir / "logs" / "world.log").string());
+    // Participants made before the world listens are heard only when they resend
+    // their discovery message (after most of their lease: 8 s for this launcher's).
+    wait_for_world_ports(layout, 10.0);
+    orders.emplace(layout.domain, watch_xml);
     for (int i : local_ids) {
       if (stop_signal() != 0) break;
       fleet.start(i);

@@ -151,6 +151,22 @@ TEST(cycloneDomain, HeldDomainsAreNotPickedTwice) {
   for (int fd : again) close(fd);
 }
 
+TEST(cycloneDomain, FixedPortsStayBelowTheEphemeralRange) {
+  // Another process's port-0 socket can take any port of the ephemeral range.
+  EXPECT_EQ(highest_safe_domain(32768), 101);
+  EXPECT_LT(discovery_port(101, 1) + 1, 32768);
+  EXPECT_GE(discovery_port(102, 0), 32768);
+  EXPECT_EQ(highest_safe_domain(7000), 0);
+  EXPECT_EQ(highest_safe_domain(65536), 230);
+  const int low = first_ephemeral_port();
+  for (int hint : {0, 57, 99, 150, 199}) {
+    std::vector<int> fds;
+    const int d = pick_free_domain(hint, 3, fds);
+    EXPECT_LT(discovery_port(d + 2, 1) + 1, low) << "hint " << hint << " domain " << d;
+    for (int fd : fds) close(fd);
+  }
+}
+
 TEST(agentsDistributedJson, RoundTrips) {
   const fs::path dir = fresh("djson");
   {
