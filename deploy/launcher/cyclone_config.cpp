@@ -6,6 +6,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <stdexcept>
 
@@ -31,6 +32,11 @@ bool udp_port_free(int port) {
 }  // namespace
 
 int discovery_port(int domain, int index) { return 7400 + 250 * domain + 10 + 2 * index; }
+
+int default_shard_size(int robots) {
+  constexpr int kSmallest = 32, kMostDomains = 32;
+  return std::max(kSmallest, (robots + kMostDomains - 1) / kMostDomains);
+}
 
 int first_ephemeral_port() {
   std::ifstream in("/proc/sys/net/ipv4/ip_local_port_range");

@@ -23,6 +23,12 @@ struct DdsLayout {
 /// (DDSI port mapping: 7400 + 250 domain + 10 + 2 index).
 int discovery_port(int domain, int index);
 
+/// Agents per DDS domain when the user names none: 32, or more when a run would
+/// otherwise take more than 32 domains. Discovery within a domain costs about the
+/// square of its agents (each learns of every frame writer there): at 1,000
+/// agents, start-up took 18.8 s with 128 per domain, 7.8 s with 64, 6.8 s with 32.
+int default_shard_size(int robots);
+
 /// The lowest port of the kernel's ephemeral range (ip_local_port_range; 32768 if unreadable).
 int first_ephemeral_port();
 

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   run->add_option("--out", out, "run folder (default runs/<time>-<pid>)");
   run->add_option("--lease", opt.lease_s,
                   "agents' participant lease in seconds: how soon a dead agent is noticed (default 1, or robots/200 above 200)");
-  run->add_option("--shard-size", opt.shard_size, "agents per DDS domain (discovery cost grows with its square)");
+  run->add_option("--shard-size", opt.shard_size, "agents per DDS domain (discovery cost grows with its square); default 32, more above 1,024 robots");
   run->add_option("--realtime-delivery", opt.realtime_delivery,
                   "realtime radio: at-decision (deliveries handed over just before the receiver decides) or immediate")
       ->check(CLI::IsMember({"immediate", "at-decision"}));

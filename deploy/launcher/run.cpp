@@ -180,7 +180,7 @@ int run(const RunOptions& opt) {
   fs::remove(dir / "dds" / "distributed.json", ec);
 
   DdsLayout layout;
-  const int shard_size = std::max(1, opt.shard_size);
+  const int shard_size = opt.shard_size > 0 ? opt.shard_size : default_shard_size(s.robots);
   layout.shards = (s.robots + shard_size - 1) / shard_size;
   // The run's domains stay held until this function returns (or the launcher dies).
   struct Locks {

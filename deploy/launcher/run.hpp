@@ -12,7 +12,7 @@ struct RunOptions {
   std::vector<std::string> overrides;   ///< "key=value", in order
   std::optional<std::string> out;       ///< run folder
   double lease_s = 0.0;                 ///< agents' participant lease (how soon a dead robot is noticed); 0: by size
-  int shard_size = 128;                 ///< agents per DDS domain
+  int shard_size = 0;                   ///< agents per DDS domain; 0: default_shard_size(robots)
   int agent_nice = 0;                   ///< > 0: agents yield to the world, which keeps time
   int monitor_nice = 10;                ///< the monitor has a queue; it may lag
   std::string realtime_delivery = "at-decision";  ///< or "immediate"

@@ -204,10 +204,30 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
   // optional: GCC 12 misreads the optional's state after inlining).
   auto last_matched = Clock::now();
 
+  // Realtime: how far the record trails the world (its stepping wall time
+  // against ours, from the first snapshot seen). A monitor that falls behind
+  // says so in events and keeps going; nothing is lost (KEEP_ALL).
+  std::optional<std::pair<Clock::time_point, double>> wall_anchor;
+  bool behind = false;
+  constexpr double kBehindS = 5.0;
+  auto watch_lag = [&](std::int64_t step, double world_wall_s) {
+    if (s.mode != scenario::Mode::kRealtime) return;
+    if (!wall_anchor) wall_anchor.emplace(Clock::now(), world_wall_s);
+    const double lag = std::chrono::duration<double>(Clock::now() - wall_anchor->first).count() -
+                       (world_wall_s - wall_anchor->second);
+    if (!behind && lag > kBehindS) {
+      behind = true;
+      note(EventRow{step, "monitor_behind", -1, fmt::format("recording {:.1f} s behind the world", lag)});
+    } else if (behind && lag < kBehindS / 2) {
+      behind = false;
+      note(EventRow{step, "monitor_caught_up", -1, fmt::format("recording {:.1f} s behind the world", lag)});
+    }
+  };
+
   while (!stop && !st.final_seen) {
     dds_attach_t xs[1];
     wire::check(dds_waitset_wait(waitset.get(), xs, 1, DDS_MSECS(500)), "dds_waitset_wait");
-    wire::take_each<swarm_wire_WorldSnapshot>(snaps.get(), 8, [&](const swarm_wire_WorldSnapshot& m, const dds_sample_info_t& info) {
+    const int taken = wire::take_each<swarm_wire_WorldSnapshot>(snaps.get(), 8, [&](const swarm_wire_WorldSnapshot& m, const dds_sample_info_t& info) {
       if (!info.valid_data || st.final_seen) return;
       if (!world_seen) last_matched = Clock::now();
       world_seen = true;
@@ -223,6 +243,7 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
         }
         expect_first.reset();
       }
+      watch_lag(m.step, m.wall_s);
       const auto robots = samples_from(m);
       for (uint32_t k = 0; k < m.events._length; ++k) {
         const auto& e = m.events._buffer[k];
@@ -258,7 +279,9 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
       spdlog::error("monitor: no world appeared within {} s", opt.world_timeout_s);
       break;
     }
-    if (world_seen && !st.final_seen) {
+    // Snapshots still queued here came from the world, gone or not: record them
+    // first (a world that has ended waited for them to arrive before it exited).
+    if (world_seen && !st.final_seen && taken == 0) {
       dds_subscription_matched_status_t ms;
       wire::check(dds_get_subscription_matched_status(snaps.get(), &ms), "matched status");
       // A starved host can let a lease lapse for a moment: the world is lost only

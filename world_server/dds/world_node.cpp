@@ -719,7 +719,15 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     if (!lockstep) {
       reached.clear();  // this step's frames went out above
       tick += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s));
-      // Until the next tick, serve commands as they come.
+      // Deferred deliveries go out at the ticks only: commands taken then take
+      // effect at the same step as commands served the moment they arrive, and
+      // the world is not woken once per command (at 1,000 agents, ~2,000 times
+      // a second, with a context switch each).
+      if (opt.defer_deliveries) {
+        std::this_thread::sleep_until(tick);
+        continue;
+      }
+      // Immediate deliveries: until the next tick, serve commands as they come.
       for (;;) {
         const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(tick - Clock::now()).count();
         if (left <= 0 || stop) break;
