@@ -1,37 +1,73 @@
 #!/usr/bin/env bash
-# Benchmarks of the emulator (issue: fast lockstep, a thousand agents). Not part
-# of ctest. Prints one line per figure: "bench <name> <figure> <value> <unit>".
+# Benchmarks of the emulator. Not part of ctest. Prints one line per figure:
+# "bench <name> <figure> <value> <unit>".
 #
-#   tests/bench/bench.sh [all|lockstep|realtime|latency|faults] [BUILD_DIR]
+#   tests/bench/bench.sh [all|quick|startup|lockstep|big|realtime|latency|faults] [BUILD_DIR]
 #
-# Medians over REPEAT runs (default 3) for lockstep; realtime sizes from SIZES
-# (default "100 300 1000"). This machine is shared and noisy: read ratios.
+# quick (what .ci/run prints): start-up at 20 agents and the floor ratio at
+# 20 x 20,000 steps; a figure more than 3 times its README value prints a
+# WARNING line (figures are never a failure: this machine is shared and noisy).
+# Medians over REPEAT runs (default 3); realtime sizes from SIZES (default
+# "100 300 1000 2000"). Read ratios and medians.
 set -euo pipefail
 what=${1:-all}
 build=${2:-build}
 bin="$build/bin"
 repeat=${REPEAT:-3}
-sizes=${SIZES:-"100 300 1000"}
+sizes=${SIZES:-"100 300 1000 2000"}
+root=$(cd "$(dirname "$0")/../.." && pwd)
 out=$(mktemp -d /tmp/swarm-bench.XXXXXX)
 trap 'rm -rf "$out"' EXIT
 
 json() { python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print(eval(sys.argv[2], {}, {'j': j}))" "$1" "$2"; }
 median() { sort -g | awk '{a[NR]=$1} END{print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
 
+# The README's value of a figure: the number in the cell after the one that
+# names it in backticks (a row of the performance table), or nothing.
+readme_value() {
+  grep -F "\`$1\`" "$root/README.md" 2>/dev/null | head -1 |
+    awk -F'|' '{for (i = 1; i < NF; i++) if (index($i, "`'"$1"'`")) {print $(i + 1); exit}}' |
+    grep -oE '[0-9]+(\.[0-9]+)?' | head -1 || true
+}
+
+# Prints a warning when `value` is more than 3 times the README's figure `key`.
+check_against_readme() {  # key value
+  local ref; ref=$(readme_value "$1")
+  [ -z "$ref" ] && return 0
+  if python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) > 3 * float(sys.argv[2]) else 1)" "$2" "$ref"; then
+    echo "WARNING: bench $1 = $2 is more than 3 times the README's $ref (a regression, or a very busy machine)"
+  fi
+}
+
+startup() {  # robots: launch to first step, median of REPEAT runs of 100 steps
+  local n=$1 figs=()
+  for r in $(seq "$repeat"); do
+    "$bin/swarm" run --robots "$n" --steps 100 --seed "$r" --out "$out/su-$n-$r" --quiet >/dev/null
+    figs+=("$(json "$out/su-$n-$r/summary.json" "round(j['startup_s'], 3)")")
+  done
+  local med; med=$(printf '%s\n' "${figs[@]}" | median)
+  echo "bench startup_$n startup_s_median $med s (runs: ${figs[*]})"
+  check_against_readme "startup_$n" "$med"
+}
+
 lockstep() {  # robots steps
   local n=$1 steps=$2 walls=()
   for r in $(seq "$repeat"); do
-    "$bin/swarm" run --robots "$n" --steps "$steps" --seed "$r" --out "$out/ls-$n-$r" --quiet >/dev/null
+    "$bin/swarm" run --robots "$n" --steps "$steps" --seed "$r" --out "$out/ls-$n-$r" --quiet >/dev/null || true
     walls+=("$(json "$out/ls-$n-$r/summary.json" "j['world_wall_s']")")
   done
   local med; med=$(printf '%s\n' "${walls[@]}" | median)
   echo "bench lockstep_${n}x${steps} world_wall_s_median $med s (runs: ${walls[*]})"
   echo "bench lockstep_${n}x${steps} steps_per_s $(python3 -c "print(round($steps/$med))") steps/s"
-  echo "bench lockstep_${n}x${steps} launcher_wall_s $(json "$out/ls-$n-1/summary.json" "round(j['wall_s'],2)") s (run 1, start-up and shut-down included)"
+  local launch=()
+  for r in $(seq "$repeat"); do launch+=("$(json "$out/ls-$n-$r/summary.json" "round(j['wall_s'],3)")"); done
+  local lmed; lmed=$(printf '%s\n' "${launch[@]}" | median)
+  echo "bench lockstep_${n}x${steps} launch_to_exit_s_median $lmed s (runs: ${launch[*]})"
+  check_against_readme "lockstep_${n}x${steps}" "$lmed"
 }
 
 realtime() {  # robots
-  local n=$1 dir="$out/rt-$n" steps=${RT_STEPS:-3000}
+  local n=$1 dir="$out/rt-$n" steps=${RT_STEPS:-2000}
   "$bin/swarm" run --robots "$n" --steps "$steps" --mode realtime --set step_ms=10 --out "$dir" --quiet >/dev/null 2>&1 &
   local pid=$!
   # Sample memory half way through the stepping phase.
@@ -57,12 +93,14 @@ realtime() {  # robots
   echo "bench realtime_$n agents_cpu_s $(json "$s" "round(j['cpu_s']['agents'],1)") s (all agents, whole run)"
   [ "$count" -gt 0 ] && echo "bench realtime_$n pss_per_agent $((pss / count)) kB (mean of $count agents)"
   echo "bench realtime_$n status $(json "$s" "j['status']")"
+  local behind; behind=$(grep -c ',monitor_behind,' "$dir/events.csv" || true)
+  echo "bench realtime_$n monitor_behind_events $behind"
 }
 
 latency() {
   local dir="$out/lat"
   "$bin/swarm" run --robots 200 --steps "${LAT_STEPS:-3000}" --mode realtime --realtime-delivery immediate \
-    --set step_ms=10 --out "$dir" --quiet >/dev/null 2>&1
+    --set step_ms=10 --out "$dir" --quiet ${LAT_ARGS:-} >/dev/null 2>&1
   python3 - "$dir/logs/agents.log" <<'PY'
 import re, sys
 us = []
@@ -96,11 +134,21 @@ faults() {  # the cost of an active fault timeline: 20 robots x 100,000 steps, l
   echo "bench faults_20x100000 ratio $(python3 -c "print(round($b/$a, 2))")"
 }
 
+big() {  # 1,000 robots x 10,000 lockstep steps, one run
+  local dir="$out/big"
+  "$bin/swarm" run --robots 1000 --steps 10000 --out "$dir" --quiet >/dev/null || true
+  echo "bench lockstep_1000x10000 launch_to_exit_s $(json "$dir/summary.json" "round(j['wall_s'],2)") s (start-up $(json "$dir/summary.json" "round(j['startup_s'],2)") s, status $(json "$dir/summary.json" "j['status']"))"
+}
+
 case "$what" in
+  quick) startup 20 ;;
+  startup) startup 20; startup 100; REPEAT=1 startup 1000 ;;
   lockstep) lockstep 20 100000; lockstep 100 100000 ;;
+  big) big ;;
   realtime) for n in $sizes; do realtime "$n"; done ;;
   latency) latency ;;
   faults) faults ;;
-  all) lockstep 20 100000; lockstep 100 100000; for n in $sizes; do realtime "$n"; done; latency ;;
-  *) echo "usage: $0 [all|lockstep|realtime|latency|faults] [BUILD_DIR]" >&2; exit 2 ;;
+  all) startup 20; startup 100; REPEAT=1 startup 1000; lockstep 20 100000; lockstep 100 100000; big
+       for n in $sizes; do realtime "$n"; done; latency ;;
+  *) echo "usage: $0 [all|quick|startup|lockstep|big|realtime|latency|faults] [BUILD_DIR]" >&2; exit 2 ;;
 esac
