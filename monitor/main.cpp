@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <cstdio>
 #include <csignal>
 
 #include "monitor/dds/monitor_node.hpp"
@@ -24,7 +25,11 @@ int main(int argc, char** argv) {
   app.add_flag("--resume", opt.resume,
                "carry on the record of --run-dir after a crash: cut it back to the last recorded snapshot, "
                "restore the measures' memory and skip the snapshots already recorded");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // bad arguments: 2, as everywhere in swarm
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
@@ -35,6 +40,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     spdlog::error("monitor: {}", e.what());
+    return 1;
+  } catch (...) {
+    std::fputs("monitor: an unexpected error\n", stderr);
     return 1;
   }
 }

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <atomic>
+#include <cstdio>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -35,7 +36,11 @@ int main(int argc, char** argv) {
   app.add_option("run_dir", opt.run_dir, "the run folder (swarm run --out DIR)")->required();
   app.add_option("--timeout", opt.timeout_s, "seconds to wait for the run's monitor");
   app.add_option("--dds-config", config, "Cyclone DDS configuration (default: RUN_DIR/dds/watch.xml, else agent.xml)");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // bad arguments: 2, as everywhere in swarm
+  }
 
   // The launcher writes the domain before it starts anything: a watcher started
   // together with its run waits for it.
@@ -74,6 +79,9 @@ int main(int argc, char** argv) {
     return swarm::monitor::run_watch(opt, g_stop);
   } catch (const std::exception& e) {
     std::cerr << "swarm_watch: " << e.what() << "\n";
+    return 1;
+  } catch (...) {
+    std::fputs("swarm watch: an unexpected error\n", stderr);
     return 1;
   }
 }

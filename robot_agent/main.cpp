@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <cstdio>
 #include <csignal>
 
 #include "robot_agent/dds/agent_node.hpp"
@@ -20,7 +21,11 @@ int main(int argc, char** argv) {
   app.add_option("--id", opt.id, "robot id")->required();
   app.add_option("--domain", opt.domain, "DDS domain id");
   app.add_option("--lease", opt.lease_s, "participant lease, seconds");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // bad arguments: 2, as everywhere in swarm
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
@@ -35,6 +40,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     spdlog::error("robot_agent {}: {}", opt.id, e.what());
+    return 1;
+  } catch (...) {
+    std::fputs("robot_agent: an unexpected error\n", stderr);
     return 1;
   }
 }

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <cstdio>
 #include <csignal>
 #include <cstdlib>
 
@@ -27,7 +28,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"immediate", "at-decision"}));
   app.add_option("--startup-timeout", opt.startup_timeout_s, "seconds to wait for every agent");
   app.add_option("--launch-epoch", opt.launch_epoch_s, "launcher start, seconds since the epoch");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // bad arguments: 2, as everywhere in swarm
+  }
   opt.defer_deliveries = delivery == "at-decision";
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -45,6 +50,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     spdlog::error("world_server: {}", e.what());
+    return 1;
+  } catch (...) {
+    std::fputs("world_server: an unexpected error\n", stderr);
     return 1;
   }
 }

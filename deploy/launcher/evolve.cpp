@@ -1,5 +1,6 @@
 #include "launcher/evolve.hpp"
 #include "scenario/yaml_text.hpp"
+#include "scenario/yaml_input.hpp"
 
 #include <signal.h>
 #include <yaml-cpp/yaml.h>
@@ -121,12 +122,7 @@ std::string num(double v) {
 
 Config parse_config(const std::string& yaml_text, const std::string& origin, const std::string& file_dir) {
   Reader r(origin);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(origin + ": key '': value '': not valid YAML (line " + std::to_string(e.mark.line + 1) + ")");
-  }
+  YAML::Node root = scenario::parse_yaml(yaml_text, origin);
   Config c;
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) r.fail("", root, "expected a map of keys");
@@ -184,11 +180,7 @@ Config parse_config(const std::string& yaml_text, const std::string& origin, con
 }
 
 Config load_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": key 'config': value '" + path + "': cannot read the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_config(ss.str(), path, fs::path(path).parent_path().string());
+  return parse_config(scenario::read_input_file(path, "config"), path, fs::path(path).parent_path().string());
 }
 
 std::string config_json(const Config& c) {

@@ -11,7 +11,9 @@
 #include "launcher/fault_cli.hpp"
 #include "launcher/run.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int swarm_main(int argc, char** argv) {
   CLI::App app{"swarm: a DDS-based multi-process swarm emulator"};
   app.require_subcommand(1);
   auto* run = app.add_subcommand("run", "run one swarm: a world, a monitor and one process per robot");
@@ -114,4 +116,18 @@ int main(int argc, char** argv) {
   if (!out.empty()) opt.out = out;
   if (*run) return swarm::launcher::run(opt);
   return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Whatever escapes a command is one line and exit 1, never an abort.
+  try {
+    return swarm_main(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "swarm: an unexpected error\n";
+  }
+  return 1;
 }

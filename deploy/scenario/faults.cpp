@@ -1,4 +1,5 @@
 #include "scenario/faults.hpp"
+#include "scenario/yaml_input.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -361,11 +362,7 @@ Fault parse_fault_words(const std::vector<std::string>& words, const std::string
   }
   YAML::Node n;
   if (words.size() == 1 && !words[0].empty() && words[0].front() == '{') {
-    try {
-      n = YAML::Load(words[0]);
-    } catch (const YAML::Exception&) {
-      throw ScenarioError(origin + ": key 'fault': value '" + words[0] + "': not valid YAML");
-    }
+    n = parse_yaml(words[0], origin, "fault");
   } else {
     n = YAML::Node(YAML::NodeType::Map);
     n["kind"] = words[0];
@@ -375,11 +372,7 @@ Fault parse_fault_words(const std::vector<std::string>& words, const std::string
         throw ScenarioError(origin + ": key '" + words[i] + "': value '': expected key=value");
       }
       const std::string key = words[i].substr(0, eq), text = words[i].substr(eq + 1);
-      try {
-        n[key] = YAML::Load(text);
-      } catch (const YAML::Exception&) {
-        throw ScenarioError(origin + ": key '" + key + "': value '" + text + "': not valid YAML");
-      }
+      n[key] = parse_yaml(text, origin, key);
     }
   }
   return parse_fault(n, origin, "fault", robots, index, true);

@@ -1,4 +1,5 @@
 #include "scenario/scenario.hpp"
+#include "scenario/yaml_input.hpp"
 #include "scenario/yaml_read.hpp"
 #include "scenario/yaml_text.hpp"
 
@@ -309,12 +310,7 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   }
   const std::string key = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
-  YAML::Node value;
-  try {
-    value = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError("--set: key '" + key + "': value '" + text + "': not valid YAML");
-  }
+  YAML::Node value = parse_yaml(text, "--set", key);
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   std::vector<std::string> parts;
   std::stringstream ss(key);
@@ -388,22 +384,12 @@ double Scenario::effective_start_radius() const {
 
 Scenario load_text(const std::string& yaml_text, const std::string& origin,
                    const std::vector<std::string>& overrides) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(origin + ": key '': value '': not valid YAML (line " + std::to_string(e.mark.line + 1) + ")");
-  }
-  return parse(root, origin, overrides);
+  return parse(parse_yaml(yaml_text, origin), origin, overrides);
 }
 
 Scenario load(const std::optional<std::string>& path, const std::vector<std::string>& overrides) {
   if (!path) return load_text("", "(defaults)", overrides);
-  std::ifstream in(*path);
-  if (!in) throw ScenarioError(*path + ": key 'scenario': value '" + *path + "': cannot read the file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return load_text(buf.str(), *path, overrides);
+  return load_text(read_input_file(*path, "scenario"), *path, overrides);
 }
 
 const char* to_string(Mode m) { return m == Mode::kLockstep ? "lockstep" : "realtime"; }

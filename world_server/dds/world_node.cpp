@@ -24,6 +24,7 @@
 #include "dds/dds.hpp"
 #include "robot_agent/dds/host_id.hpp"
 #include "world_server/core/world.hpp"
+#include "scenario/yaml_input.hpp"
 
 namespace swarm::world {
 namespace {
@@ -258,12 +259,7 @@ class FaultDesk {
       std::string message, id;
       const std::string text = c.fault_yaml ? c.fault_yaml : "";
       try {
-        YAML::Node n;
-        try {
-          n = YAML::Load(text);
-        } catch (const YAML::Exception&) {
-          throw scenario::ScenarioError("swarm fault: key 'fault': value '" + text + "': not valid YAML");
-        }
+        const YAML::Node n = scenario::parse_yaml(text, "swarm fault", "fault");
         scenario::Fault f = scenario::parse_fault(n, "swarm fault", "fault", robots_, index_, true);
         if (f.at >= 0 && f.at < world.step()) {
           throw scenario::ScenarioError("swarm fault: key 'fault.at': value '" + std::to_string(f.at) +
@@ -278,7 +274,8 @@ class FaultDesk {
         message = "scheduled";
         world.add_event(Event{world.step(), "fault_received", -1, "id=" + f.id + " " + f.yaml});
         world.schedule(std::move(f));
-      } catch (const scenario::ScenarioError& e) {
+      } catch (const std::exception& e) {
+        // A command that is not a fault, whatever it holds, is rejected: the world never dies of a message.
         r.accepted = false;
         r.at = world.step();
         message = e.what();

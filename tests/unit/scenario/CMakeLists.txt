@@ -17,3 +17,9 @@ add_executable(scenario_faults_test faults_test.cpp)
 target_link_libraries(scenario_faults_test PRIVATE swarm_scenario GTest::gtest_main swarm_warnings)
 target_compile_definitions(scenario_faults_test PRIVATE SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
 gtest_discover_tests(scenario_faults_test)
+
+# The checked YAML input path and a seeded mutation fuzz of the scenario and fault readers.
+add_executable(yaml_input_test yaml_input_test.cpp)
+target_link_libraries(yaml_input_test PRIVATE swarm_scenario yaml-cpp GTest::gtest_main swarm_warnings)
+target_compile_definitions(yaml_input_test PRIVATE SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
+gtest_discover_tests(yaml_input_test)
