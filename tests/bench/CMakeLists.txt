@@ -2,3 +2,7 @@
 # Run them with: build/bin/geometry_bench
 add_executable(geometry_bench geometry_bench.cpp)
 target_link_libraries(geometry_bench PRIVATE swarm_monitor_core GTest::gtest_main)
+# Everything the monitor computes per sample, at 100, 300 and 1,000 robots:
+# build/bin/sample_bench (SWARM_BENCH_POSES=run/poses.csv adds a real run's last sample)
+add_executable(sample_bench sample_bench.cpp)
+target_link_libraries(sample_bench PRIVATE swarm_monitor_core GTest::gtest_main)
