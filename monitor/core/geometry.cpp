@@ -10,111 +10,12 @@
 #include <tuple>
 #include <utility>
 
-// GCC 12 reports false-positive -Wmaybe-uninitialized inside these Boost 1.74
-// headers (boost::optional in adj_list_edge_iterator, min_degree_vertex) once
-// they are inlined; the warnings are attributed to the header lines, so
-// silencing them around the includes does not hide anything in this file.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
-#include <boost/graph/edge_connectivity.hpp>
-#include <boost/property_map/property_map.hpp>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
-
 namespace swarm::monitor {
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-// ---------------------------------------------------------------------------
-// Boost adaptors
-
-using UndirectedGraph =
-    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
-
-UndirectedGraph to_boost(const CommGraph& g) {
-  UndirectedGraph bg(static_cast<std::size_t>(g.size()));
-  for (int v = 0; v < g.size(); ++v) {
-    for (int w : g.neighbours(v)) {
-      if (v < w) {
-        boost::add_edge(static_cast<std::size_t>(v), static_cast<std::size_t>(w), bg);
-      }
-    }
-  }
-  return bg;
-}
-
-bool is_connected(const CommGraph& g) {
-  return connected_components(g).count == 1;
-}
-
-// Split-vertex flow network for local vertex connectivity: vertex v becomes
-// v_in = 2v and v_out = 2v+1 joined by an arc of capacity 1; an undirected
-// edge {u,w} becomes u_out -> w_in and w_out -> u_in of capacity n (effectively
-// unbounded). Every arc has an explicit reverse arc of capacity 0.
-using FlowTraits = boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
-using FlowEdge = FlowTraits::edge_descriptor;
-
-struct FlowArc {
-  long capacity = 0;
-  long residual = 0;
-  FlowEdge reverse;
-};
-
-using FlowGraph =
-    boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property, FlowArc>;
-
-class SplitNetwork {
- public:
-  explicit SplitNetwork(const CommGraph& g)
-      : net_(2 * static_cast<std::size_t>(g.size())),
-        predecessor_(num_vertices(net_)),
-        colour_(num_vertices(net_)),
-        distance_(num_vertices(net_)) {
-    const long big = static_cast<long>(g.size());
-    for (int v = 0; v < g.size(); ++v) {
-      add_arc(in(v), out(v), 1);
-      for (int w : g.neighbours(v)) add_arc(out(v), in(w), big);
-    }
-  }
-
-  /// Maximum number of internally vertex-disjoint s-t paths (s, t non-adjacent).
-  int local_connectivity(int s, int t) {
-    const auto index = get(boost::vertex_index, net_);
-    const long flow = boost::boykov_kolmogorov_max_flow(
-        net_, get(&FlowArc::capacity, net_), get(&FlowArc::residual, net_),
-        get(&FlowArc::reverse, net_),
-        boost::make_iterator_property_map(predecessor_.begin(), index),
-        boost::make_iterator_property_map(colour_.begin(), index),
-        boost::make_iterator_property_map(distance_.begin(), index), index, out(s), in(t));
-    return static_cast<int>(flow);
-  }
-
- private:
-  static std::size_t in(int v) { return 2 * static_cast<std::size_t>(v); }
-  static std::size_t out(int v) { return 2 * static_cast<std::size_t>(v) + 1; }
-
-  void add_arc(std::size_t from, std::size_t to, long capacity) {
-    const FlowEdge forward = boost::add_edge(from, to, net_).first;
-    const FlowEdge backward = boost::add_edge(to, from, net_).first;
-    net_[forward].capacity = capacity;
-    net_[backward].capacity = 0;
-    net_[forward].reverse = backward;
-    net_[backward].reverse = forward;
-  }
-
-  FlowGraph net_;
-  std::vector<FlowEdge> predecessor_;
-  std::vector<boost::default_color_type> colour_;
-  std::vector<std::size_t> distance_;
-};
 
 // ---------------------------------------------------------------------------
 // Union area helpers
@@ -211,49 +112,6 @@ Components connected_components(const CommGraph& g) {
     }
   }
   return result;
-}
-
-int edge_connectivity(const CommGraph& g) {
-  if (g.size() < 2 || !is_connected(g)) return 0;
-  UndirectedGraph bg = to_boost(g);
-  std::vector<boost::graph_traits<UndirectedGraph>::edge_descriptor> cut;
-  const auto lambda = boost::edge_connectivity(bg, std::back_inserter(cut));
-  return static_cast<int>(lambda);
-}
-
-int vertex_connectivity(const CommGraph& g) {
-  const int n = g.size();
-  if (n < 2 || !is_connected(g)) return 0;
-  int best = n - 1;  // value for the complete graph
-  for (int v = 0; v < n; ++v) best = std::min(best, g.degree(v));  // kappa <= delta
-  if (g.edge_count() == n * (n - 1) / 2) return n - 1;
-
-  // Esfahanian-Hakimi: take a vertex v of minimum degree. If some minimum
-  // separator S misses v, S separates v from a vertex not adjacent to it; if
-  // every one holds v, S (being minimal) leaves neighbours of v in two of its
-  // components, and those two are not adjacent. So the local connectivities
-  // from v to its non-neighbours and between non-adjacent pairs of its
-  // neighbours include kappa: about n + delta^2 / 2 max flows instead of Even's
-  // (kappa + 1) n.
-  int v = 0;
-  for (int u = 1; u < n; ++u) {
-    if (g.degree(u) < g.degree(v)) v = u;
-  }
-  SplitNetwork network(g);
-  for (int t = 0; t < n; ++t) {
-    if (t == v || g.adjacent(v, t)) continue;
-    best = std::min(best, network.local_connectivity(v, t));
-    if (best == 1) return 1;  // connected, so cannot go lower
-  }
-  const auto& nb = g.neighbours(v);
-  for (std::size_t a = 0; a < nb.size(); ++a) {
-    for (std::size_t b = a + 1; b < nb.size(); ++b) {
-      if (g.adjacent(nb[a], nb[b])) continue;
-      best = std::min(best, network.local_connectivity(nb[a], nb[b]));
-      if (best == 1) return 1;
-    }
-  }
-  return best;
 }
 
 // ---------------------------------------------------------------------------

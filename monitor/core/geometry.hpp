@@ -42,9 +42,21 @@ int edge_connectivity(const CommGraph& g);
 
 /// Minimum number of vertices whose removal disconnects g (K_n: n-1).
 /// 0 if g is disconnected or has fewer than 2 vertices.
-/// Even's algorithm over Boost max flows on the split-vertex network; about
-/// 35 ms for 100 robots (R = 40 in a disc of radius 80) in a Release build.
 int vertex_connectivity(const CommGraph& g);
+
+/// Both connectivities of g, as edge_connectivity() and vertex_connectivity()
+/// give them; cheaper than the two calls, since kappa <= lambda <= min degree
+/// (kappa = min degree settles lambda with no flow at all).
+/// connectivity.cpp: a bridge or cut vertex is found in linear time; otherwise
+/// Esfahanian-Hakimi (vertex) and a dominating set (edge), over unit-capacity
+/// shortest augmenting paths, each flow stopped at the best cut found so far.
+/// At 1,000 robots (Release, tests/bench/sample_bench.cpp): under 3 ms at mean
+/// degree 12, 0.3 ms for a real run's sample (degree 27, kappa = lambda = 6).
+struct Connectivity {
+  int edge = 0;
+  int vertex = 0;
+};
+Connectivity connectivity(const CommGraph& g);
 
 /// Exact area of the union of discs of equal radius around `centres` (Green's
 /// theorem over the uncovered boundary arcs; exact duplicates count once;

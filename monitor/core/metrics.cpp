@@ -191,8 +191,9 @@ MetricsRow MetricsTracker::row(std::int64_t step, const std::vector<RobotSample>
   r.largest = static_cast<int>(comps.largest.size());
   r.connected = comps.count == 1;
   r.coherent = !st_.declared;
-  r.edge_connectivity = edge_connectivity(g);
-  r.vertex_connectivity = vertex_connectivity(g);
+  const Connectivity kappa_lambda = connectivity(g);
+  r.edge_connectivity = kappa_lambda.edge;
+  r.vertex_connectivity = kappa_lambda.vertex;
   std::vector<Point> largest;
   for (int v : comps.largest) largest.push_back(pts[static_cast<std::size_t>(v)]);
   r.area = union_area(largest, s_.comm_range);

@@ -3,14 +3,14 @@
 // measure on its own, on random connected swarms of 100, 300 and 1,000 robots
 // at a beta swarm's density (R = 40, mean degree about 12). Set
 // SWARM_BENCH_POSES=run/poses.csv to time the last sample of a real run too.
-// Reports medians over repetitions; run with build/bin/sample_bench.
+// Reports medians of thread CPU time over repetitions; run with build/bin/sample_bench.
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <numbers>
 #include <random>
@@ -73,14 +73,21 @@ std::vector<RobotSample> samples_of(const std::vector<Point>& pts) {
   return robots;
 }
 
+/// This thread's CPU time in ms: what one sample costs, whatever else the
+/// (shared, 2-core) machine is running; on an idle core it is the wall time.
+double cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
 template <class F>
 double median_ms(int repetitions, F&& f) {
   std::vector<double> ms;
   for (int i = 0; i < repetitions; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpu_ms();
     f();
-    const auto t1 = std::chrono::steady_clock::now();
-    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    ms.push_back(cpu_ms() - t0);
   }
   std::sort(ms.begin(), ms.end());
   return ms[ms.size() / 2];
