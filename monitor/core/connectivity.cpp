@@ -401,12 +401,8 @@ Connectivity connectivity(const CommGraph& g) {
   return {lambda, kappa};
 }
 
-int edge_connectivity(const CommGraph& g) {
-  const int n = g.size();
-  if (n < 2 || !is_connected(g)) return 0;
-  if (cut_elements(g).bridge) return 1;
-  return edge_connectivity_from(g, 2);
-}
+// kappa is the cheaper of the two and bounds lambda from below (often settling it).
+int edge_connectivity(const CommGraph& g) { return connectivity(g).edge; }
 
 int vertex_connectivity(const CommGraph& g) {
   const int n = g.size();

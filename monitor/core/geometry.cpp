@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
@@ -27,6 +28,47 @@ double arc_term(const Point& c, double r, double t1, double t2) {
                 c.y() * r * (std::cos(t2) - std::cos(t1)));
 }
 
+// ---------------------------------------------------------------------------
+// Pairs of nearby points
+
+/// Calls f(a, b) once for every pair a < b of points in the same or adjacent
+/// cells of a square grid of side just over `reach`: every pair within reach,
+/// and some beyond it (the caller decides). All pairs when the grid would not
+/// be exact (non-positive reach, non-finite or huge coordinates).
+template <class F>
+void for_near_pairs(std::span<const Point> pts, double reach, F&& f) {
+  const int n = static_cast<int>(pts.size());
+  const double side = reach * (1.0 + 1e-6);  // a rounding margin
+  bool gridded = reach > 0.0 && std::isfinite(side);
+  for (const Point& p : pts) gridded = gridded && std::abs(p.x()) < 1e12 * side && std::abs(p.y()) < 1e12 * side;
+  if (!gridded) {
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b) f(a, b);
+    return;
+  }
+  struct Cell {
+    std::int64_t x, y;
+    int point;
+    bool operator<(const Cell& o) const { return std::tie(x, y, point) < std::tie(o.x, o.y, o.point); }
+  };
+  std::vector<Cell> cells(pts.size());
+  for (int i = 0; i < n; ++i) {
+    cells[i] = {static_cast<std::int64_t>(std::floor(pts[i].x() / side)),
+                static_cast<std::int64_t>(std::floor(pts[i].y() / side)), i};
+  }
+  std::vector<Cell> sorted = cells;
+  std::sort(sorted.begin(), sorted.end());
+  for (const Cell& c : cells) {
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      // Cells (x+dx, y-1) .. (x+dx, y+1) are one run of the sorted list.
+      auto it = std::lower_bound(sorted.begin(), sorted.end(), Cell{c.x + dx, c.y - 1, -1});
+      for (; it != sorted.end() && it->x == c.x + dx && it->y <= c.y + 1; ++it) {
+        if (c.point < it->point) f(c.point, it->point);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------
@@ -35,16 +77,13 @@ double arc_term(const Point& c, double r, double t1, double t2) {
 CommGraph::CommGraph(std::span<const Point> points, double range)
     : adjacency_(points.size()) {
   const double range_sq = range * range;
-  const int n = static_cast<int>(points.size());
-  for (int a = 0; a < n; ++a) {
-    for (int b = a + 1; b < n; ++b) {
-      if ((points[a] - points[b]).squaredNorm() <= range_sq) {
-        adjacency_[a].push_back(b);
-        adjacency_[b].push_back(a);
-      }
+  for_near_pairs(points, range, [&](int a, int b) {
+    if ((points[a] - points[b]).squaredNorm() <= range_sq) {
+      adjacency_[a].push_back(b);
+      adjacency_[b].push_back(a);
     }
-  }
-  // Neighbour lists are built in ascending order already.
+  });
+  for (auto& list : adjacency_) std::sort(list.begin(), list.end());
 }
 
 CommGraph::CommGraph(int n, const std::vector<std::pair<int, int>>& edges)
@@ -146,13 +185,21 @@ double union_area(std::span<const Point> centres, double radius) {
   const double r = radius;
   const double diameter = 2.0 * r;
   const double diameter_sq = diameter * diameter;
+  // The discs that overlap disc i (closer than a diameter; the order does not
+  // matter, the arcs are sorted).
+  std::vector<std::vector<int>> overlapping(unique.size());
+  for_near_pairs(unique, diameter, [&](int a, int b) {
+    if ((unique[b] - unique[a]).squaredNorm() < diameter_sq) {
+      overlapping[a].push_back(b);
+      overlapping[b].push_back(a);
+    }
+  });
   double area = 0.0;
   std::vector<std::pair<double, double>> covered;
   for (std::size_t i = 0; i < unique.size(); ++i) {
     const Point& ci = unique[i];
     covered.clear();
-    for (std::size_t j = 0; j < unique.size(); ++j) {
-      if (j == i) continue;
+    for (int j : overlapping[i]) {
       const Point delta = unique[j] - ci;
       const double d_sq = delta.squaredNorm();
       // Externally tangent or disjoint: at most one shared point, measure zero.
