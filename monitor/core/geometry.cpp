@@ -6,25 +6,10 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
-
-// GCC 12 reports false-positive -Wmaybe-uninitialized inside these Boost 1.74
-// headers (boost::optional in adj_list_edge_iterator, min_degree_vertex) once
-// they are inlined; the warnings are attributed to the header lines, so
-// silencing them around the includes does not hide anything in this file.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
-#include <boost/graph/edge_connectivity.hpp>
-#include <boost/property_map/property_map.hpp>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 namespace swarm::monitor {
 
@@ -32,89 +17,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-// ---------------------------------------------------------------------------
-// Boost adaptors
-
-using UndirectedGraph =
-    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
-
-UndirectedGraph to_boost(const CommGraph& g) {
-  UndirectedGraph bg(static_cast<std::size_t>(g.size()));
-  for (int v = 0; v < g.size(); ++v) {
-    for (int w : g.neighbours(v)) {
-      if (v < w) {
-        boost::add_edge(static_cast<std::size_t>(v), static_cast<std::size_t>(w), bg);
-      }
-    }
-  }
-  return bg;
-}
-
-bool is_connected(const CommGraph& g) {
-  return connected_components(g).count == 1;
-}
-
-// Split-vertex flow network for local vertex connectivity: vertex v becomes
-// v_in = 2v and v_out = 2v+1 joined by an arc of capacity 1; an undirected
-// edge {u,w} becomes u_out -> w_in and w_out -> u_in of capacity n (effectively
-// unbounded). Every arc has an explicit reverse arc of capacity 0.
-using FlowTraits = boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
-using FlowEdge = FlowTraits::edge_descriptor;
-
-struct FlowArc {
-  long capacity = 0;
-  long residual = 0;
-  FlowEdge reverse;
-};
-
-using FlowGraph =
-    boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property, FlowArc>;
-
-class SplitNetwork {
- public:
-  explicit SplitNetwork(const CommGraph& g)
-      : net_(2 * static_cast<std::size_t>(g.size())),
-        predecessor_(num_vertices(net_)),
-        colour_(num_vertices(net_)),
-        distance_(num_vertices(net_)) {
-    const long big = static_cast<long>(g.size());
-    for (int v = 0; v < g.size(); ++v) {
-      add_arc(in(v), out(v), 1);
-      for (int w : g.neighbours(v)) add_arc(out(v), in(w), big);
-    }
-  }
-
-  /// Maximum number of internally vertex-disjoint s-t paths (s, t non-adjacent).
-  int local_connectivity(int s, int t) {
-    const auto index = get(boost::vertex_index, net_);
-    const long flow = boost::boykov_kolmogorov_max_flow(
-        net_, get(&FlowArc::capacity, net_), get(&FlowArc::residual, net_),
-        get(&FlowArc::reverse, net_),
-        boost::make_iterator_property_map(predecessor_.begin(), index),
-        boost::make_iterator_property_map(colour_.begin(), index),
-        boost::make_iterator_property_map(distance_.begin(), index), index, out(s), in(t));
-    return static_cast<int>(flow);
-  }
-
- private:
-  static std::size_t in(int v) { return 2 * static_cast<std::size_t>(v); }
-  static std::size_t out(int v) { return 2 * static_cast<std::size_t>(v) + 1; }
-
-  void add_arc(std::size_t from, std::size_t to, long capacity) {
-    const FlowEdge forward = boost::add_edge(from, to, net_).first;
-    const FlowEdge backward = boost::add_edge(to, from, net_).first;
-    net_[forward].capacity = capacity;
-    net_[backward].capacity = 0;
-    net_[forward].reverse = backward;
-    net_[backward].reverse = forward;
-  }
-
-  FlowGraph net_;
-  std::vector<FlowEdge> predecessor_;
-  std::vector<boost::default_color_type> colour_;
-  std::vector<std::size_t> distance_;
-};
 
 // ---------------------------------------------------------------------------
 // Union area helpers
@@ -126,6 +28,47 @@ double arc_term(const Point& c, double r, double t1, double t2) {
                 c.y() * r * (std::cos(t2) - std::cos(t1)));
 }
 
+// ---------------------------------------------------------------------------
+// Pairs of nearby points
+
+/// Calls f(a, b) once for every pair a < b of points in the same or adjacent
+/// cells of a square grid of side just over `reach`: every pair within reach,
+/// and some beyond it (the caller decides). All pairs when the grid would not
+/// be exact (non-positive reach, non-finite or huge coordinates).
+template <class F>
+void for_near_pairs(std::span<const Point> pts, double reach, F&& f) {
+  const int n = static_cast<int>(pts.size());
+  const double side = reach * (1.0 + 1e-6);  // a rounding margin
+  bool gridded = reach > 0.0 && std::isfinite(side);
+  for (const Point& p : pts) gridded = gridded && std::abs(p.x()) < 1e12 * side && std::abs(p.y()) < 1e12 * side;
+  if (!gridded) {
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b) f(a, b);
+    return;
+  }
+  struct Cell {
+    std::int64_t x, y;
+    int point;
+    bool operator<(const Cell& o) const { return std::tie(x, y, point) < std::tie(o.x, o.y, o.point); }
+  };
+  std::vector<Cell> cells(pts.size());
+  for (int i = 0; i < n; ++i) {
+    cells[i] = {static_cast<std::int64_t>(std::floor(pts[i].x() / side)),
+                static_cast<std::int64_t>(std::floor(pts[i].y() / side)), i};
+  }
+  std::vector<Cell> sorted = cells;
+  std::sort(sorted.begin(), sorted.end());
+  for (const Cell& c : cells) {
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      // Cells (x+dx, y-1) .. (x+dx, y+1) are one run of the sorted list.
+      auto it = std::lower_bound(sorted.begin(), sorted.end(), Cell{c.x + dx, c.y - 1, -1});
+      for (; it != sorted.end() && it->x == c.x + dx && it->y <= c.y + 1; ++it) {
+        if (c.point < it->point) f(c.point, it->point);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------
@@ -134,16 +77,13 @@ double arc_term(const Point& c, double r, double t1, double t2) {
 CommGraph::CommGraph(std::span<const Point> points, double range)
     : adjacency_(points.size()) {
   const double range_sq = range * range;
-  const int n = static_cast<int>(points.size());
-  for (int a = 0; a < n; ++a) {
-    for (int b = a + 1; b < n; ++b) {
-      if ((points[a] - points[b]).squaredNorm() <= range_sq) {
-        adjacency_[a].push_back(b);
-        adjacency_[b].push_back(a);
-      }
+  for_near_pairs(points, range, [&](int a, int b) {
+    if ((points[a] - points[b]).squaredNorm() <= range_sq) {
+      adjacency_[a].push_back(b);
+      adjacency_[b].push_back(a);
     }
-  }
-  // Neighbour lists are built in ascending order already.
+  });
+  for (auto& list : adjacency_) std::sort(list.begin(), list.end());
 }
 
 CommGraph::CommGraph(int n, const std::vector<std::pair<int, int>>& edges)
@@ -213,49 +153,6 @@ Components connected_components(const CommGraph& g) {
   return result;
 }
 
-int edge_connectivity(const CommGraph& g) {
-  if (g.size() < 2 || !is_connected(g)) return 0;
-  UndirectedGraph bg = to_boost(g);
-  std::vector<boost::graph_traits<UndirectedGraph>::edge_descriptor> cut;
-  const auto lambda = boost::edge_connectivity(bg, std::back_inserter(cut));
-  return static_cast<int>(lambda);
-}
-
-int vertex_connectivity(const CommGraph& g) {
-  const int n = g.size();
-  if (n < 2 || !is_connected(g)) return 0;
-  int best = n - 1;  // value for the complete graph
-  for (int v = 0; v < n; ++v) best = std::min(best, g.degree(v));  // kappa <= delta
-  if (g.edge_count() == n * (n - 1) / 2) return n - 1;
-
-  // Esfahanian-Hakimi: take a vertex v of minimum degree. If some minimum
-  // separator S misses v, S separates v from a vertex not adjacent to it; if
-  // every one holds v, S (being minimal) leaves neighbours of v in two of its
-  // components, and those two are not adjacent. So the local connectivities
-  // from v to its non-neighbours and between non-adjacent pairs of its
-  // neighbours include kappa: about n + delta^2 / 2 max flows instead of Even's
-  // (kappa + 1) n.
-  int v = 0;
-  for (int u = 1; u < n; ++u) {
-    if (g.degree(u) < g.degree(v)) v = u;
-  }
-  SplitNetwork network(g);
-  for (int t = 0; t < n; ++t) {
-    if (t == v || g.adjacent(v, t)) continue;
-    best = std::min(best, network.local_connectivity(v, t));
-    if (best == 1) return 1;  // connected, so cannot go lower
-  }
-  const auto& nb = g.neighbours(v);
-  for (std::size_t a = 0; a < nb.size(); ++a) {
-    for (std::size_t b = a + 1; b < nb.size(); ++b) {
-      if (g.adjacent(nb[a], nb[b])) continue;
-      best = std::min(best, network.local_connectivity(nb[a], nb[b]));
-      if (best == 1) return 1;
-    }
-  }
-  return best;
-}
-
 // ---------------------------------------------------------------------------
 // Areas
 
@@ -288,13 +185,21 @@ double union_area(std::span<const Point> centres, double radius) {
   const double r = radius;
   const double diameter = 2.0 * r;
   const double diameter_sq = diameter * diameter;
+  // The discs that overlap disc i (closer than a diameter; the order does not
+  // matter, the arcs are sorted).
+  std::vector<std::vector<int>> overlapping(unique.size());
+  for_near_pairs(unique, diameter, [&](int a, int b) {
+    if ((unique[b] - unique[a]).squaredNorm() < diameter_sq) {
+      overlapping[a].push_back(b);
+      overlapping[b].push_back(a);
+    }
+  });
   double area = 0.0;
   std::vector<std::pair<double, double>> covered;
   for (std::size_t i = 0; i < unique.size(); ++i) {
     const Point& ci = unique[i];
     covered.clear();
-    for (std::size_t j = 0; j < unique.size(); ++j) {
-      if (j == i) continue;
+    for (int j : overlapping[i]) {
       const Point delta = unique[j] - ci;
       const double d_sq = delta.squaredNorm();
       // Externally tangent or disjoint: at most one shared point, measure zero.
