@@ -45,6 +45,7 @@ std::string to_json_text(const DistributedInfo& info) {
   j["lease_s"] = info.lease_s;
   j["robots"] = info.robots;
   j["local_ids"] = info.local_ids;
+  if (!info.run_id.empty()) j["run_id"] = info.run_id;
   return j.dump(2) + "\n";
 }
 
@@ -74,6 +75,7 @@ DistributedInfo read_distributed(const std::string& path) {
   get("lease_s", info.lease_s);
   get("robots", info.robots);
   if (j.contains("local_ids")) get("local_ids", info.local_ids);
+  if (j.contains("run_id")) get("run_id", info.run_id);
   if (!is_ipv4(info.world)) throw InputError(path + ": key 'world': value '" + info.world + "': not an IPv4 address");
   auto positive = [&](const char* key, double v) {
     if (!(v > 0)) throw InputError(path + ": key '" + key + "': value '" + j.at(key).dump() + "': must be positive");
@@ -206,6 +208,8 @@ int agents(const AgentsOptions& opt) {
     return 1;
   }
 
+  // This host's agents (and its order reader) know the run's world by its id.
+  if (!info.run_id.empty()) setenv("SWARM_RUN_ID", info.run_id.c_str(), 1);
   // Process faults: the world's orders for this slice's robots are carried out here.
   std::optional<ProcessOrders> orders;
   try {

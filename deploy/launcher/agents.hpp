@@ -21,6 +21,7 @@ struct DistributedInfo {
   double lease_s = 1.0;         ///< agents' participant lease
   int robots = 0;
   std::vector<int> local_ids;   ///< the agents the world's host runs itself
+  std::string run_id;           ///< the run's id (SWARM_RUN_ID of its processes); may be empty
 };
 
 /// Bad input: what() is one line naming the option or file, the key and the value.

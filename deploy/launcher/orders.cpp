@@ -3,6 +3,7 @@
 #include <signal.h>
 
 #include <fstream>
+#include <optional>
 
 #include "dds/dds.hpp"
 
@@ -10,6 +11,7 @@ namespace swarm::launcher {
 
 struct ProcessOrders::Dds {
   wire::Entity domain, pp, topic, reader;  // deleted in reverse order
+  std::optional<wire::SenderCheck> from_world;
 };
 
 ProcessOrders::ProcessOrders(int domain, const std::string& config_xml) : dds_(std::make_unique<Dds>()) {
@@ -19,6 +21,8 @@ ProcessOrders::ProcessOrders(int domain, const std::string& config_xml) : dds_(s
   dds_->pp = wire::make_participant(d, 10.0);
   dds_->topic = wire::make_topic(dds_->pp.get(), wire::TopicKind::kProcess);
   dds_->reader = wire::make_reader(dds_->pp.get(), dds_->topic.get(), wire::TopicKind::kProcess, "");
+  // Orders count only from the run's world.
+  dds_->from_world.emplace(dds_->reader.get(), wire::world_mark(wire::run_id_from_env()));
 }
 
 ProcessOrders::~ProcessOrders() = default;
@@ -28,6 +32,7 @@ int ProcessOrders::serve(AgentFleet& fleet, Children& kids, const std::string& l
   wire::take_each<swarm_wire_ProcessOrder>(dds_->reader.get(), 64, [&](const swarm_wire_ProcessOrder& o,
                                                                         const dds_sample_info_t& info) {
     if (!info.valid_data) return;
+    if (!dds_->from_world->accepts(info)) return;
     const pid_t pid = fleet.pid_of(o.robot);
     if (pid <= 0) return;  // another launcher's robot
     std::ofstream out(log, std::ios::app);
@@ -65,6 +70,8 @@ int ProcessOrders::serve(AgentFleet& fleet, Children& kids, const std::string& l
   carried_out_ += done;
   return done;
 }
+
+std::uint64_t ProcessOrders::rejected() const { return dds_->from_world->rejected(); }
 
 void ProcessOrders::thaw_all(Children& kids) {
   for (const auto& [pid, robot] : stopped_) {

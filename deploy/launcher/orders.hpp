@@ -27,6 +27,8 @@ class ProcessOrders {
   /// Continues every agent this launcher stopped (before the run's agents are told to stop).
   void thaw_all(Children& kids);
   int carried_out() const { return carried_out_; }
+  /// Orders refused because they did not come from the run's world.
+  std::uint64_t rejected() const;
   /// True when `pid` was killed on the world's order (its exit is no failure).
   bool killed_by_order(pid_t pid) const { return killed_.count(pid) > 0; }
 

@@ -13,6 +13,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <thread>
 
@@ -112,6 +113,26 @@ void print_summary(const fs::path& dir, const nlohmann::json& j) {
                 j.value("startup_s", 0.0), num("dropped_messages").c_str());
   std::cout << buf;
   if (j.contains("message")) std::cout << "  " << j["message"].get<std::string>() << "\n";
+}
+
+/// 128 random bits in hex.
+std::string new_run_id() {
+  std::random_device rd;
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%08x%08x%08x%08x", rd(), rd(), rd(), rd());
+  return buf;
+}
+
+/// Frames the agents refused (each agent prints its count in agents.log at exit).
+std::uint64_t agents_rejected_frames(const fs::path& log) {
+  std::ifstream in(log);
+  std::uint64_t total = 0;
+  const std::string tag = "rejected_messages swarm_frame ";
+  for (std::string line; std::getline(in, line);) {
+    const auto at = line.find(tag);
+    if (at != std::string::npos) total += std::strtoull(line.c_str() + at + tag.size(), nullptr, 10);
+  }
+  return total;
 }
 
 /// Waits (at most `timeout_s`) until the world holds its discovery port on every
@@ -221,8 +242,13 @@ int run(const RunOptions& opt) {
   }
   fleet_config.log = (dir / "logs" / "agents.log").string();
   fleet_config.nice = opt.agent_nice;
+  // The run's id: every process of the run gets it (SWARM_RUN_ID) and the world
+  // marks its writers with it, so that no other writer of a topic is obeyed.
+  const std::string run_id = new_run_id();
+  setenv("SWARM_RUN_ID", run_id.c_str(), 1);
   if (opt.distributed) {
     DistributedInfo info;
+    info.run_id = run_id;
     info.world = opt.host;
     info.domain = layout.domain;
     info.shards = layout.shards;
@@ -437,6 +463,21 @@ int run(const RunOptions& opt) {
   j["agents_exited_early"] = agents_lost;
   j["monitor_restarts_by_launcher"] = monitor_restarts;
   j["process_orders_carried_out"] = orders->carried_out();
+  {
+    // Messages refused because they claimed what is not theirs, by topic: the
+    // world's (commands, hellos), the monitor's (snapshots), this launcher's
+    // (process orders) and the agents' (frames).
+    nlohmann::json r = j.value("rejected_messages", nlohmann::json::object());
+    std::ifstream in(dir / "world_stats.json");
+    try {
+      nlohmann::json w;
+      if (in >> w) r.update(w.value("rejected_messages", nlohmann::json::object()));
+    } catch (const std::exception&) {
+    }
+    r["swarm_process"] = orders->rejected();
+    r["swarm_frame"] = agents_rejected_frames(dir / "logs" / "agents.log");
+    j["rejected_messages"] = r;
+  }
   // CPU seconds each part used over the whole run (start-up and shut-down included).
   j["cpu_s"] = {{"world", world_cpu_s}, {"monitor", monitor_cpu_s}, {"agents", agents_cpu_s}};
   {

@@ -1,6 +1,7 @@
 #include "dds/dds.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 
 namespace swarm::wire {
@@ -140,6 +141,46 @@ Entity make_writer(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const st
   const dds_entity_t pub = check(dds_create_publisher(pp, pq.get(), nullptr), "dds_create_publisher");
   auto q = topic_qos(kind);
   return Entity(dds_create_writer(pub, topic, q.get(), nullptr), "dds_create_writer");
+}
+
+Entity make_writer(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const std::string& partition,
+                   const std::string& user_data) {
+  auto pq = partition_qos(partition);
+  const dds_entity_t pub = check(dds_create_publisher(pp, pq.get(), nullptr), "dds_create_publisher");
+  auto q = topic_qos(kind);
+  if (!user_data.empty()) dds_qset_userdata(q.get(), user_data.data(), user_data.size());
+  return Entity(dds_create_writer(pub, topic, q.get(), nullptr), "dds_create_writer");
+}
+
+std::string run_id_from_env() {
+  const char* v = std::getenv("SWARM_RUN_ID");
+  return v ? std::string(v) : std::string();
+}
+
+std::string world_mark(const std::string& run_id) { return run_id.empty() ? std::string() : "swarm-world " + run_id; }
+
+bool SenderCheck::accepts(const dds_sample_info_t& info) {
+  if (expected_.empty()) return true;
+  for (const auto& [h, ok] : known_) {
+    if (h == info.publication_handle) {
+      if (!ok) ++rejected_;
+      return ok;
+    }
+  }
+  bool ok = false;
+  if (dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader_, info.publication_handle)) {
+    void* data = nullptr;
+    size_t size = 0;
+    if (ep->qos && dds_qget_userdata(ep->qos, &data, &size) && data) {
+      ok = std::string(static_cast<const char*>(data), size) == expected_;
+      dds_free(data);
+    }
+    dds_builtintopic_free_endpoint(ep);
+    // A writer not (yet) known is judged again next time; a known one is remembered.
+    known_.emplace_back(info.publication_handle, ok);
+  }
+  if (!ok) ++rejected_;
+  return ok;
 }
 
 std::string robot_partition(int id) {

@@ -73,6 +73,36 @@ Entity make_reader(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const st
 /// A writer of `topic` in a publisher of `partition` (empty: the default partition).
 Entity make_writer(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const std::string& partition);
 
+/// A writer whose USER_DATA QoS holds `user_data` (readers see it at discovery).
+Entity make_writer(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const std::string& partition,
+                   const std::string& user_data);
+
+/// The run id every process of a run is given (environment SWARM_RUN_ID; empty when unset).
+std::string run_id_from_env();
+
+/// The mark the world puts in the USER_DATA of every writer it alone may have
+/// (frames, snapshots, process orders, fault replies): "swarm-world <run id>".
+/// It tells the run's world from any other writer of the topic, such as a
+/// second run started on the same domain by mistake or a stray tool. It is no
+/// defence against a hostile process, which can copy it: DDS Security is.
+std::string world_mark(const std::string& run_id);
+
+/// Accepts samples only from writers whose USER_DATA is `expected` (all, when
+/// it is empty), remembering each writer; counts the samples it refuses.
+class SenderCheck {
+ public:
+  SenderCheck(dds_entity_t reader, std::string expected) : reader_(reader), expected_(std::move(expected)) {}
+  /// True when the sample's writer carries the expected mark.
+  bool accepts(const dds_sample_info_t& info);
+  std::uint64_t rejected() const { return rejected_; }
+
+ private:
+  dds_entity_t reader_;
+  std::string expected_;
+  std::vector<std::pair<dds_instance_handle_t, bool>> known_;
+  std::uint64_t rejected_ = 0;
+};
+
 /// Partition of robot `id`'s frames.
 std::string robot_partition(int id);
 
@@ -88,8 +118,16 @@ int take_each(dds_entity_t reader, int max, F&& f) {
   const dds_return_t n = dds_take(reader, buf.data(), info.data(), static_cast<size_t>(max),
                                   static_cast<uint32_t>(max));
   if (n < 0) check(n, "dds_take");
+  // The loan goes back even when f throws.
+  struct Loan {
+    dds_entity_t reader;
+    std::vector<void*>& buf;
+    dds_return_t n;
+    ~Loan() {
+      if (n > 0) dds_return_loan(reader, buf.data(), n);
+    }
+  } loan{reader, buf, n};
   for (dds_return_t i = 0; i < n; ++i) f(*static_cast<const T*>(buf[i]), info[i]);
-  if (n > 0) dds_return_loan(reader, buf.data(), n);
   return n;
 }
 

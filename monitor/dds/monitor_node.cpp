@@ -186,6 +186,8 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
   Entity waitset(dds_create_waitset(pp.get()), "dds_create_waitset");
   const dds_entity_t cond = wire::check(dds_create_readcondition(snaps.get(), DDS_ANY_STATE), "readcondition");
   wire::check(dds_waitset_attach(waitset.get(), cond, 0), "dds_waitset_attach");
+  // Snapshots count only from the run's world (a second run on this domain by mistake is not it).
+  wire::SenderCheck from_world(snaps.get(), wire::world_mark(wire::run_id_from_env()));
   bool world_seen = false;
   bool world_lost = false;
   auto status = [&]() -> const char* {
@@ -229,6 +231,7 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
     wire::check(dds_waitset_wait(waitset.get(), xs, 1, DDS_MSECS(500)), "dds_waitset_wait");
     const int taken = wire::take_each<swarm_wire_WorldSnapshot>(snaps.get(), 8, [&](const swarm_wire_WorldSnapshot& m, const dds_sample_info_t& info) {
       if (!info.valid_data || st.final_seen) return;
+      if (!from_world.accepts(info)) return;
       if (!world_seen) last_matched = Clock::now();
       world_seen = true;
       // Already recorded (a resumed monitor is replayed the world's recent
@@ -302,6 +305,7 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
   const std::int64_t done = st.last_row_step < 0 ? 0 : st.last_row_step;
   const bool completed = st.final_seen && st.last_row_step == s.steps;
   nlohmann::json j;
+  j["rejected_messages"] = {{"swarm_snapshot", from_world.rejected()}};
   j["robots"] = s.robots;
   j["steps"] = s.steps;
   j["steps_done"] = done;

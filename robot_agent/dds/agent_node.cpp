@@ -109,6 +109,8 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
   h.host = host.data();
   wire::write(hello.get(), h);
 
+  // Frames count only from the run's world.
+  wire::SenderCheck from_world(frames.get(), wire::world_mark(wire::run_id_from_env()));
   Entity waitset(dds_create_waitset(pp.get()), "dds_create_waitset");
   const dds_entity_t cond = wire::check(dds_create_readcondition(frames.get(), DDS_ANY_STATE), "readcondition");
   wire::check(dds_waitset_attach(waitset.get(), cond, 0), "dds_waitset_attach");
@@ -155,6 +157,7 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
     wire::check(dds_waitset_wait(waitset.get(), xs, 1, timeout), "dds_waitset_wait");
     wire::take_each<swarm_wire_SensorFrame>(frames.get(), 16, [&](const swarm_wire_SensorFrame& f, const dds_sample_info_t& info) {
       if (!info.valid_data || done) return;
+      if (!from_world.accepts(info)) return;
       world_seen = true;
       if (f.robot != opt.id) return;  // not ours: partitions should make this impossible
       if (f.stop) {
@@ -206,6 +209,11 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
         return 1;
       }
     }
+  }
+  if (from_world.rejected() > 0) {
+    // Read by the launcher into summary.json's rejected_messages.
+    std::fprintf(stderr, "robot_agent %d: rejected_messages swarm_frame %llu\n", opt.id,
+                 static_cast<unsigned long long>(from_world.rejected()));
   }
   if (!lockstep && !latencies_us().empty()) {
     // One line for the latency benchmark (tests/bench/bench.sh latency).

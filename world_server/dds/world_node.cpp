@@ -115,18 +115,18 @@ class Agents {
   /// Reads hello samples: joins, deaths and returns. Calls lost(robot) for each
   /// death and back(robot, detail) when a lost robot's process reappears.
   template <class Lost, class Back, class Drop>
-  void poll(World& world, Lost&& lost, Back&& back, Drop&& drop) {
-    for (std::size_t k = 0; k < shards(); ++k) poll_shard(k, world, lost, back, drop);
+  void poll(World& world, Lost&& lost, Back&& back, Drop&& reject) {
+    for (std::size_t k = 0; k < shards(); ++k) poll_shard(k, world, lost, back, reject);
   }
 
   template <class Lost, class Back, class Drop>
-  void poll_shard(std::size_t k, World& world, Lost&& lost, Back&& back, Drop&& drop) {
+  void poll_shard(std::size_t k, World& world, Lost&& lost, Back&& back, Drop&& reject) {
     const dds_entity_t reader = hello_readers_[k];
     auto& instances = instance_robot_[k];
     wire::take_each<swarm_wire_AgentHello>(reader, 64, [&](const swarm_wire_AgentHello& h, const dds_sample_info_t& info) {
       if (info.valid_data) {
         if (!in_shard(h.robot, k)) {
-          drop("hello from robot id " + std::to_string(h.robot) + ", not in the run or not in this shard");
+          reject("hello from robot id " + std::to_string(h.robot) + ", not in the run or not in this shard");
           return;
         }
         auto& j = joined_[static_cast<std::size_t>(h.robot)];
@@ -154,12 +154,20 @@ class Agents {
                                 "restart pid=" + std::to_string(h.pid) + " host=" + j.host});
           rejoined_.push_back(h.robot);
         } else if (j.participant != pp) {
-          drop("second agent claims robot " + std::to_string(h.robot));
+          reject("second agent claims robot " + std::to_string(h.robot));
         }
       } else if (info.instance_state != DDS_IST_ALIVE) {
         auto it = instances.find(info.instance_handle);
         if (it == instances.end()) return;
         auto& j = joined_[static_cast<std::size_t>(it->second)];
+        if (info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED) {
+          // Only the robot's own process may end its hello (a clean exit does).
+          const Guid by = participant_of(reader, info.publication_handle);
+          if (by != Guid{} && by != j.participant) {
+            reject("dispose of robot " + std::to_string(it->second) + "'s hello by another process");
+            return;
+          }
+        }
         if (j.present && !j.gone) {
           j.gone = true;
           lost(it->second);
@@ -233,15 +241,15 @@ bool writer_reaches(dds_entity_t writer, const Guid& pp) {
 /// Live faults (swarm fault) in, replies out; process orders out to the launchers.
 class FaultDesk {
  public:
-  FaultDesk(dds_entity_t pp, int robots, int first_index)
+  FaultDesk(dds_entity_t pp, int robots, int first_index, const std::string& mark)
       : robots_(robots),
         index_(first_index),
         t_fault_(wire::make_topic(pp, TopicKind::kFault)),
         t_reply_(wire::make_topic(pp, TopicKind::kFaultReply)),
         t_order_(wire::make_topic(pp, TopicKind::kProcess)),
         reader_(wire::make_reader(pp, t_fault_.get(), TopicKind::kFault, "")),
-        reply_(wire::make_writer(pp, t_reply_.get(), TopicKind::kFaultReply, "")),
-        orders_(wire::make_writer(pp, t_order_.get(), TopicKind::kProcess, "")) {}
+        reply_(wire::make_writer(pp, t_reply_.get(), TopicKind::kFaultReply, "", mark)),
+        orders_(wire::make_writer(pp, t_order_.get(), TopicKind::kProcess, "", mark)) {}
 
   dds_entity_t reader() const { return reader_.get(); }
   /// Launchers listening for process orders.
@@ -427,16 +435,19 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   }
   const dds_entity_t pp0 = shard[0].pp.get();
   Entity t_snap = wire::make_topic(pp0, TopicKind::kSnapshot);
-  Entity snap_writer = wire::make_writer(pp0, t_snap.get(), TopicKind::kSnapshot, "");
+  // Writers only the world may have carry the run's mark, so that readers can
+  // tell them from a stray writer of the same topic.
+  const std::string mark = wire::world_mark(wire::run_id_from_env());
+  Entity snap_writer = wire::make_writer(pp0, t_snap.get(), TopicKind::kSnapshot, "", mark);
   // A partition per robot: a frame crosses the wire only to the one agent that reads it.
   std::vector<Entity> frame_writers;
   frame_writers.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const auto& sh = shard[static_cast<std::size_t>(i / shard_size)];
-    frame_writers.push_back(wire::make_writer(sh.pp.get(), sh.t_frame.get(), TopicKind::kFrame, wire::robot_partition(i)));
+    frame_writers.push_back(wire::make_writer(sh.pp.get(), sh.t_frame.get(), TopicKind::kFrame, wire::robot_partition(i), mark));
   }
 
-  FaultDesk desk(pp0, n, static_cast<int>(s.faults.size()));
+  FaultDesk desk(pp0, n, static_cast<int>(s.faults.size()), mark);
 
   // One waitset over every shard's readers (a waitset owned by the library may
   // hold conditions of several domains).
@@ -460,7 +471,10 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   };
 
   Agents agents(n, shard_size, hello_readers, cmd_readers);
+  // dropped: harmless leftovers (a late duplicate answer under load);
+  // rejected, by topic: messages that claim what is not theirs or are malformed.
   std::uint64_t dropped = 0;
+  std::map<std::string, std::uint64_t> rejected;
   int drop_events = 0;
   auto drop = [&](const std::string& why) {
     ++dropped;
@@ -470,6 +484,17 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       ++drop_events;
     }
   };
+  auto rejector = [&](const char* topic) {
+    return [&, topic](const std::string& why) {
+      ++rejected[topic];
+      if (drop_events < 20) {
+        world.add_event(Event{world.step(), "message_rejected", -1, std::string(topic) + ": " + why});
+        ++drop_events;
+      }
+    };
+  };
+  const auto reject_hello = rejector("swarm_hello");
+  const auto reject_command = rejector("swarm_command");
   bool started = false;
   // Robots whose lease lapsed while their process (on this host) still runs.
   std::set<int> lapsed;
@@ -561,7 +586,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   // --- Start-up: every agent has said hello and reads its frames; the monitor listens.
   const auto t_start = Clock::now();
   for (;;) {
-    agents.poll(world, lost, back, drop);
+    agents.poll(world, lost, back, reject_hello);
     // The launchers too (at least one), so that process faults reach them.
     bool ready = agents.live() == n && wire::matched_readers(snap_writer.get()) > 0 && desk.launchers() > 0;
     for (int i = 0; ready && i < n; ++i) ready = wire::matched_readers(frame_writers[static_cast<std::size_t>(i)].get()) > 0;
@@ -602,11 +627,11 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       if (!info.valid_data) return;
       Command c = command_from_wire(m);
       if (!agents.owns(k, c.robot, info.publication_handle)) {
-        drop("command claims robot " + std::to_string(c.robot) + " from another process or outside the run");
+        reject_command("command claims robot " + std::to_string(c.robot) + " from another process or outside the run");
         return;
       }
       if (auto why = world.validate(c); !why.empty()) {
-        drop("malformed command from robot " + std::to_string(c.robot) + ": " + why);
+        reject_command("malformed command from robot " + std::to_string(c.robot) + ": " + why);
         return;
       }
       if (!world.alive(c.robot)) return;
@@ -649,7 +674,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     const std::int64_t step = world.step();
     if (lockstep) {
       if (step >= next_poll) {
-        agents.poll(world, lost, back, drop);
+        agents.poll(world, lost, back, reject_hello);
         desk.take(world);
         next_poll = step + 100;
         check_lapsed();
@@ -657,7 +682,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       begin_step();
       // A restarted robot rejoins at the step it was restarted at.
       while (!stop && !restart_asked.empty()) {
-        agents.poll(world, lost, back, drop);
+        agents.poll(world, lost, back, reject_hello);
         check_rejoined();
         if (!restart_asked.empty()) wait_for(DDS_MSECS(20));
       }
@@ -679,7 +704,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         }
         if (outstanding == 0) break;
         wait_for(DDS_MSECS(100));
-        agents.poll(world, lost, back, drop);
+        agents.poll(world, lost, back, reject_hello);
         desk.take(world);
         check_lapsed();
       }
@@ -696,7 +721,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       begin_step();
       take_commands();
       if (step >= next_poll) {
-        agents.poll(world, lost, back, drop);
+        agents.poll(world, lost, back, reject_hello);
         check_rejoined();
         next_poll = step + 10;
         check_lapsed();
@@ -748,7 +773,14 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     const double cpu = process_cpu_s() - cpu_at_start;
     std::ofstream out(opt.run_dir + "/world_stats.json");
     out << "{\"steps\": " << world.step() << ", \"stepping_wall_s\": " << w << ", \"stepping_cpu_s\": " << cpu
-        << ", \"cpu_share\": " << (w > 0 ? cpu / w : 0.0) << ", \"agent_wakes\": " << world.wakes() << "}\n";
+        << ", \"cpu_share\": " << (w > 0 ? cpu / w : 0.0) << ", \"agent_wakes\": " << world.wakes()
+        << ", \"rejected_messages\": {";
+    const char* sep = "";
+    for (const auto& [topic, count] : rejected) {
+      out << sep << '"' << topic << "\": " << count;
+      sep = ", ";
+    }
+    out << "}}\n";
   }
   dds_wait_for_acks(snap_writer.get(), DDS_SECS(10));
   spdlog::info("world_server: {} at step {} after {:.2f} s wall", interrupted ? "interrupted" : "completed",
