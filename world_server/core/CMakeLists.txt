@@ -1,5 +1,5 @@
 set(_world_sources medium.cpp)
-foreach(f physics.cpp world.cpp faults.cpp)
+foreach(f physics.cpp world.cpp faults.cpp lockstep.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
     list(APPEND _world_sources ${f})
   endif()

@@ -23,6 +23,7 @@
 
 #include "dds/dds.hpp"
 #include "robot_agent/dds/host_id.hpp"
+#include "world_server/core/lockstep.hpp"
 #include "world_server/core/world.hpp"
 
 namespace swarm::world {
@@ -583,8 +584,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   const double startup_s = opt.launch_epoch_s > 0 ? epoch_now() - opt.launch_epoch_s : 0.0;
   const auto t0 = Clock::now();
   auto wall = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  world.add_event(Event{0, "run_started", -1, std::string("mode=") + scenario::to_string(s.mode) +
-                                                   " robots=" + std::to_string(n)});
+  world.add_event(run_started_event(s, n));
   spdlog::info("world_server: {} agents joined, start-up {:.2f} s", n, startup_s);
 
   const bool lockstep = s.mode == scenario::Mode::kLockstep;
@@ -641,7 +641,6 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     reached.clear();
   };
 
-  const auto snapshot_due = [&](std::int64_t step) { return step % s.check_interval == 0 || step % s.sample_interval == 0; };
   std::int64_t next_poll = 0;
   auto tick = t0;
   while (world.step() < s.steps) {
@@ -664,19 +663,17 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         check_rejoined();
         if (!restart_asked.empty()) wait_for(DDS_MSECS(20));
       }
-      const auto due = world.due();
-      std::size_t outstanding = 0;
-      for (int i : due) {
-        auto& f = last_frame[static_cast<std::size_t>(i)];
-        f = world.take_frame(i);
-        write_frame(frame_writers[static_cast<std::size_t>(i)].get(), *f, true, false);
-        waiting[static_cast<std::size_t>(i)] = 1;
-        ++outstanding;
+      std::vector<int> due;
+      for (auto& f : due_frames(world)) {
+        const auto i = static_cast<std::size_t>(f.robot);
+        due.push_back(f.robot);
+        write_frame(frame_writers[i].get(), f, true, false);
+        last_frame[i] = std::move(f);
+        waiting[i] = 1;
       }
-      world.count_wake(outstanding);
       while (!stop) {
         take_commands();
-        outstanding = 0;
+        std::size_t outstanding = 0;
         for (int i : due) {
           if (waiting[static_cast<std::size_t>(i)] && world.alive(i)) ++outstanding;
         }
@@ -686,13 +683,8 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         desk.take(world);
         check_lapsed();
       }
-      // Commands take effect in robot id order, whatever order they arrived in.
-      for (int i : due) {
-        auto& a = answered[static_cast<std::size_t>(i)];
-        if (a && world.alive(i)) world.apply(*a);
-        a.reset();
-        waiting[static_cast<std::size_t>(i)] = 0;
-      }
+      apply_answers(world, due, answered);
+      for (int i : due) waiting[static_cast<std::size_t>(i)] = 0;
       if (stop) continue;
     } else {
       desk.take(world);
@@ -713,7 +705,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       }
       world.count_wake(woken);
     }
-    if (snapshot_due(step)) write_snapshot(snap_writer.get(), world, world.drain_events(), false, startup_s, wall(), dropped);
+    if (snapshot_due(s, step)) write_snapshot(snap_writer.get(), world, world.drain_events(), false, startup_s, wall(), dropped);
     progress.maybe_write(step, s.steps, world.alive_count());
     world.advance();
     if (!lockstep) {
@@ -730,8 +722,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     }
   }
 
-  world.add_event(Event{world.step(), interrupted ? "run_interrupted" : "run_completed", -1,
-                        "steps=" + std::to_string(world.step()) + " dropped_messages=" + std::to_string(dropped)});
+  world.add_event(run_ended_event(world.step(), interrupted, dropped));
   write_snapshot(snap_writer.get(), world, world.drain_events(), true, startup_s, wall(), dropped);
   progress.maybe_write(world.step(), s.steps, world.alive_count(), true);
   for (int i = 0; i < n; ++i) {
