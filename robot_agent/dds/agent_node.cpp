@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dds/dds.hpp"
+#include "robot_agent/core/answer.hpp"
 #include "robot_agent/core/controller.hpp"
 #include "robot_agent/dds/host_id.hpp"
 
@@ -57,31 +58,32 @@ Observation observation_from(const swarm_wire_SensorFrame& f) {
 }
 
 void write_command(dds_entity_t writer, int id, std::int64_t step, const Decision& d, const Status& st) {
+  const Answer a = answer_for(id, step, d, st);
   swarm_wire_MotionCommand m{};
-  m.robot = id;
-  m.step = step;
-  m.hold_until = d.hold_until;
-  m.left_speed = static_cast<float>(d.wheels.left);
-  m.right_speed = static_cast<float>(d.wheels.right);
-  m.motion = static_cast<uint8_t>(d.wheels.kind);
-  m.wake_mask = d.wake_mask;
-  m.state = static_cast<uint8_t>(st.state);
-  m.red = st.red;
-  m.group = st.group;
-  m.degree = static_cast<int16_t>(st.degree);
-  m.insider = st.insider;
-  m.outsider = st.outsider;
-  m.beta = static_cast<float>(st.beta);
+  m.robot = a.robot;
+  m.step = a.step;
+  m.hold_until = a.hold_until;
+  m.left_speed = a.left;
+  m.right_speed = a.right;
+  m.motion = a.motion;
+  m.wake_mask = a.wake_mask;
+  m.state = a.state;
+  m.red = a.red;
+  m.group = a.group;
+  m.degree = a.degree;
+  m.insider = a.insider;
+  m.outsider = a.outsider;
+  m.beta = a.beta;
   std::vector<int32_t> ids;
   std::vector<float> tfs;
-  if (d.broadcast) {
+  if (a.broadcast) {
     m.has_broadcast = true;
-    m.broadcast.sender = d.broadcast->sender;
-    m.broadcast.round = d.broadcast->round;
-    m.broadcast.flags = d.broadcast->flags;
+    m.broadcast.sender = a.broadcast->sender;
+    m.broadcast.round = a.broadcast->round;
+    m.broadcast.flags = a.broadcast->flags;
     m.broadcast.sent_ns = monotonic_ns();
-    ids.assign(d.broadcast->neighbours.begin(), d.broadcast->neighbours.end());
-    tfs = d.broadcast->tfs;
+    ids.assign(a.broadcast->neighbours.begin(), a.broadcast->neighbours.end());
+    tfs = a.broadcast->tfs;
   }
   wire::borrow(m.broadcast.neighbours, ids);
   wire::borrow(m.broadcast.tfs, tfs);
