@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "dds/dds.hpp"
+#include "monitor/core/intake.hpp"
 #include "monitor/core/metrics.hpp"
 #include "monitor/core/recorder.hpp"
 #include "monitor/core/run_state.hpp"
@@ -23,11 +24,18 @@ using Clock = std::chrono::steady_clock;
 using wire::Entity;
 using wire::TopicKind;
 
-std::vector<RobotSample> samples_from(const swarm_wire_WorldSnapshot& m) {
-  std::vector<RobotSample> out(m.robots._length);
+Snapshot snapshot_from(const swarm_wire_WorldSnapshot& m) {
+  Snapshot snap;
+  snap.step = m.step;
+  snap.final = m.final;
+  snap.startup_s = m.startup_s;
+  snap.wall_s = m.wall_s;
+  snap.dropped_messages = m.dropped_messages;
+  snap.wakes = m.wakes;
+  snap.robots.resize(m.robots._length);
   for (uint32_t i = 0; i < m.robots._length; ++i) {
     const auto& t = m.robots._buffer[i];
-    auto& r = out[i];
+    auto& r = snap.robots[i];
     r.robot = t.robot;
     r.position = {t.x, t.y};
     r.theta = t.theta;
@@ -45,7 +53,11 @@ std::vector<RobotSample> samples_from(const swarm_wire_WorldSnapshot& m) {
     r.steps[2] = t.steps_reverse;
     r.steps[3] = t.steps_stop;
   }
-  return out;
+  for (uint32_t k = 0; k < m.events._length; ++k) {
+    const auto& e = m.events._buffer[k];
+    snap.events.push_back(EventRow{e.step, e.kind ? e.kind : "", e.robot, e.detail ? e.detail : ""});
+  }
+  return snap;
 }
 
 void publish(dds_entity_t writer, const MetricsRow& r) {
@@ -112,12 +124,6 @@ std::int64_t next_snapshot_after(const scenario::Scenario& s, std::int64_t step)
   return std::min({next_multiple(s.check_interval), next_multiple(s.sample_interval), s.steps});
 }
 
-std::string run_id_of(const std::string& dir) {
-  std::error_code ec;
-  const auto p = std::filesystem::canonical(dir, ec);
-  return ec ? dir : p.string();
-}
-
 }  // namespace
 
 int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const std::atomic<bool>& stop) {
@@ -127,19 +133,7 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
   const std::string run_id = run_id_of(opt.run_dir);
   std::string column_list;
   for (const auto& c : columns) column_list += (column_list.empty() ? "" : ",") + c.name;
-  Recorder rec({opt.run_dir, measures,
-                {{"yaml", yaml},
-                 {"run_id", run_id},
-                 {"robots", std::to_string(s.robots)},
-                 {"steps", std::to_string(s.steps)},
-                 {"seed", std::to_string(s.seed)},
-                 {"mode", scenario::to_string(s.mode)},
-                 {"algorithm", scenario::to_string(s.algorithm)},
-                 {"sample_interval", std::to_string(s.sample_interval)},
-                 {"check_interval", std::to_string(s.check_interval)},
-                 {"comm_range", std::to_string(s.comm_range)},
-                 {"columns", column_list}},
-                opt.resume});
+  Recorder rec({opt.run_dir, measures, scenario_rows(s, run_id, column_list), opt.resume});
 
   MonitorState st;
   st.run_id = run_id;
@@ -174,14 +168,17 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
   Entity t_event = wire::make_topic(pp.get(), TopicKind::kEvent);
   Entity event_writer = wire::make_writer(pp.get(), t_event.get(), TopicKind::kEvent, "");
   // Every row of events.csv, also on the stream.
-  auto note = [&](EventRow e) {
+  const EventNote publish_event = [&](const EventRow& e) {
     swarm_wire_RunEvent m{};
     m.step = e.step;
-    m.kind = e.kind.data();
+    m.kind = const_cast<char*>(e.kind.c_str());
     m.robot = e.robot;
-    m.detail = e.detail.data();
+    m.detail = const_cast<char*>(e.detail.c_str());
     wire::write(event_writer.get(), m);
-    rec.event(std::move(e));
+  };
+  auto note = [&](const EventRow& e) {
+    publish_event(e);
+    rec.event(e);
   };
   Entity waitset(dds_create_waitset(pp.get()), "dds_create_waitset");
   const dds_entity_t cond = wire::check(dds_create_readcondition(snaps.get(), DDS_ANY_STATE), "readcondition");
@@ -223,31 +220,7 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
         }
         expect_first.reset();
       }
-      const auto robots = samples_from(m);
-      for (uint32_t k = 0; k < m.events._length; ++k) {
-        const auto& e = m.events._buffer[k];
-        note(EventRow{e.step, e.kind ? e.kind : "", e.robot, e.detail ? e.detail : ""});
-      }
-      if (auto declared = tracker.check(m.step, robots)) {
-        note(EventRow{*declared, "disconnection_declared", -1,
-                           "disconnected for more than " + std::to_string(s.coherence_steps()) + " steps"});
-      }
-      std::optional<MetricsRow> row;
-      if ((m.step % s.sample_interval == 0 || m.final) && m.step != st.last_row_step) {
-        row = tracker.row(m.step, robots);
-        rec.sample(*row, robots);
-        if (row->coherent) st.means.add(*row, tracker.last_row_has_odometry(), measures);
-        ++st.samples;
-        st.last_row_step = m.step;
-      }
-      st.snapshot_step = m.step;
-      st.startup_s = m.startup_s;
-      st.wall_s = m.wall_s;
-      st.dropped_messages = m.dropped_messages;
-      st.wakes = m.wakes;
-      st.final_seen = m.final;
-      st.tracker = tracker.state();
-      rec.commit(st);
+      const auto row = record_snapshot(s, snapshot_from(m), tracker, rec, st, publish_event);
       // Published once recorded: what a watcher sees is on disk.
       if (row) {
         publish(metrics_writer.get(), *row);
