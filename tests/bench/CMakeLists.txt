@@ -2,3 +2,8 @@
 # Run them with: build/bin/geometry_bench
 add_executable(geometry_bench geometry_bench.cpp)
 target_link_libraries(geometry_bench PRIVATE swarm_monitor_core GTest::gtest_main)
+
+# The floor: a lockstep run in one process without DDS, records identical to swarm run's.
+# build/bin/swarm_floor [SCENARIO.yaml] [--robots N] [--steps T] [--seed S] [--set k=v ...] --out DIR
+add_executable(swarm_floor floor.cpp)
+target_link_libraries(swarm_floor PRIVATE swarm_world_core swarm_agent_core swarm_monitor_core swarm_scenario CLI11::CLI11 swarm_warnings)

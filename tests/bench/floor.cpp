@@ -1,0 +1,247 @@
+// swarm_floor: the floor under `swarm run --mode lockstep` (issue "the floor").
+// It steps the same World core and the same Controllers in one process, without
+// DDS, following the lockstep protocol of world_server/dds/world_node.cpp and of
+// the agent edge (robot_agent/dds/agent_node.cpp), and records the snapshots
+// with the same monitor core, so that its poses.csv and metrics.csv are
+// byte-identical to those of a real lockstep run of the same scenario and seed.
+// Its wall time is what a run would cost with no processes and no middleware.
+//
+//   swarm_floor [SCENARIO.yaml] [--robots N] [--steps T] [--seed S] [--set k=v ...] --out DIR
+//
+// DIR gets scenario.yaml, metrics.csv, poses.csv, events.csv (without the
+// process rows: agent_joined, lease_lapsed), run.sqlite, monitor.state and
+// floor.json (wall_s, stepping_wall_s, steps, robots).
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "monitor/core/intake.hpp"
+#include "robot_agent/core/answer.hpp"
+#include "robot_agent/core/controller.hpp"
+#include "scenario/scenario.hpp"
+#include "world_server/core/lockstep.hpp"
+#include "world_server/core/world.hpp"
+
+namespace {
+
+using namespace swarm;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// ------------------------------------------------ what crosses the wire, in process
+
+/// A frame as the agent's edge turns it into an observation (world_node's
+/// write_frame, then agent_node's observation_from).
+agent::Observation observation_of(const world::Frame& f) {
+  agent::Observation o;
+  o.step = f.step;
+  o.ir_left = f.ir.front_left;
+  o.ir_right = f.ir.front_right;
+  o.ir_back = f.ir.back;
+  o.lit = f.lit;
+  o.heard.reserve(f.deliveries.size());
+  for (const auto& d : f.deliveries) {
+    o.heard.push_back(agent::Message{d.payload.sender, d.payload.round, d.payload.flags, d.payload.neighbours, d.payload.tfs});
+  }
+  return o;
+}
+
+/// An answer as the world's edge reads it (world_node's command_from_wire).
+world::Command command_of(const agent::Answer& a) {
+  world::Command c;
+  c.robot = a.robot;
+  c.step = a.step;
+  c.left = a.left;
+  c.right = a.right;
+  c.motion = static_cast<world::Motion>(a.motion);
+  c.hold_until = a.hold_until;
+  c.wake_mask = a.wake_mask;
+  c.status = world::RobotStatus{a.state, a.red, a.group, a.degree, a.insider, a.outsider, a.beta};
+  if (a.broadcast) {
+    const auto& m = *a.broadcast;
+    c.broadcast = world::Payload{m.sender, m.round, m.flags, m.neighbours, m.tfs, 0};
+  }
+  return c;
+}
+
+/// A robot of a snapshot as the monitor's edge reads it (beta travels as a float).
+monitor::RobotSample sample_of(const world::RobotTruth& t) {
+  monitor::RobotSample r;
+  r.robot = t.robot;
+  r.position = {t.pose.position.x(), t.pose.position.y()};
+  r.theta = t.pose.theta;
+  r.alive = t.alive;
+  r.motion = static_cast<int>(t.motion);
+  r.state = t.status.state;
+  r.red = t.status.red;
+  r.group = t.status.group;
+  r.degree = static_cast<std::int16_t>(t.status.degree);
+  r.insider = t.status.insider;
+  r.outsider = t.status.outsider;
+  r.beta = static_cast<float>(t.status.beta);
+  for (int k = 0; k < 4; ++k) r.steps[k] = t.steps[k];
+  return r;
+}
+
+monitor::Snapshot snapshot_of(world::World& w, bool final, double wall_s) {
+  monitor::Snapshot snap;
+  snap.step = w.step();
+  snap.final = final;
+  snap.wall_s = wall_s;
+  snap.wakes = w.wakes();
+  for (const auto& t : w.truth()) snap.robots.push_back(sample_of(t));
+  for (auto& e : w.drain_events()) snap.events.push_back({e.step, std::move(e.kind), e.robot, std::move(e.detail)});
+  return snap;
+}
+
+// ------------------------------------------------ the three roles
+
+/// The agents: one Controller per robot, as each agent process holds it.
+class Agents {
+ public:
+  explicit Agents(const scenario::Scenario& s) : s_(s), params_(agent::ControllerParams::from(s)) {
+    controllers_.reserve(static_cast<std::size_t>(s.robots));
+    for (int i = 0; i < s.robots; ++i) controllers_.push_back(fresh(i));
+  }
+
+  /// A restarted robot: a fresh process, a fresh controller.
+  void restart(int i) { controllers_[static_cast<std::size_t>(i)] = fresh(i); }
+
+  /// The agent's lockstep answer to its frame.
+  world::Command answer(const world::Frame& f) {
+    auto& c = controllers_[static_cast<std::size_t>(f.robot)];
+    const agent::Decision d = c.step(observation_of(f));
+    return command_of(agent::answer_for(f.robot, f.step, d, c.status()));
+  }
+
+ private:
+  agent::Controller fresh(int i) const {
+    return agent::Controller(i, params_, scenario::derive_seed(s_.seed, scenario::kController, static_cast<std::uint64_t>(i)));
+  }
+
+  const scenario::Scenario& s_;
+  agent::ControllerParams params_;
+  std::vector<agent::Controller> controllers_;
+};
+
+/// The monitor: the record of the run folder, fed snapshot by snapshot.
+class Monitor {
+ public:
+  Monitor(const scenario::Scenario& s, const std::string& dir)
+      : s_(s), rec_(options(s, dir)), tracker_(s) {
+    st_.run_id = monitor::run_id_of(dir);
+  }
+  void record(const monitor::Snapshot& snap) { monitor::record_snapshot(s_, snap, tracker_, rec_, st_); }
+
+ private:
+  static monitor::Recorder::Options options(const scenario::Scenario& s, const std::string& dir) {
+    const auto measures = monitor::measures_for(s);
+    std::string columns;
+    for (const auto& c : monitor::metrics_columns(measures)) columns += (columns.empty() ? "" : ",") + c.name;
+    return {dir, measures, monitor::scenario_rows(s, monitor::run_id_of(dir), columns), false};
+  }
+
+  const scenario::Scenario& s_;
+  monitor::Recorder rec_;
+  monitor::MetricsTracker tracker_;
+  monitor::MonitorState st_;
+};
+
+/// Starts and ends the faults due at this step; a restarted robot's fresh
+/// process is back at once (the world's edge waits for it at this step).
+void begin_step(world::World& w, Agents& agents) {
+  for (const auto& o : w.begin_step()) {
+    if (o.action != world::ProcessOrder::Action::kRestart) continue;  // kill, stop, cont: the world has done it
+    agents.restart(o.robot);
+    w.revive(o.robot, "restarted");
+  }
+}
+
+/// The lockstep run (world_node.cpp's run_world, lockstep branch). Returns the stepping wall time.
+double run(const scenario::Scenario& s, const std::string& dir) {
+  world::World w(s);
+  Agents agents(s);
+  Monitor mon(s, dir);
+  std::vector<std::optional<world::Command>> answered(static_cast<std::size_t>(w.size()));
+  const auto t0 = Clock::now();
+  w.add_event(world::run_started_event(s, w.size()));
+  while (w.step() < s.steps) {
+    begin_step(w, agents);
+    std::vector<int> due;
+    for (const auto& f : world::due_frames(w)) {
+      due.push_back(f.robot);
+      answered[static_cast<std::size_t>(f.robot)] = agents.answer(f);
+    }
+    world::apply_answers(w, due, answered);
+    if (world::snapshot_due(s, w.step())) mon.record(snapshot_of(w, false, seconds_since(t0)));
+    w.advance();
+  }
+  w.add_event(world::run_ended_event(w.step(), false, 0));
+  mon.record(snapshot_of(w, true, seconds_since(t0)));
+  return seconds_since(t0);
+}
+
+void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + p.string());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto t_launch = Clock::now();
+  CLI::App app{"swarm_floor: a lockstep run in one process, without DDS (the floor under swarm run)"};
+  std::string scenario_path, out;
+  std::optional<int> robots;
+  std::optional<long long> steps, seed;
+  std::vector<std::string> sets;
+  app.add_option("scenario", scenario_path, "scenario YAML file (defaults when absent)");
+  app.add_option("--robots", robots, "number of robots");
+  app.add_option("--steps", steps, "number of steps");
+  app.add_option("--seed", seed, "random seed");
+  app.add_option("--set", sets, "set a scenario key: key=value (value read as YAML); repeatable");
+  app.add_option("--out", out, "run folder")->required();
+  CLI11_PARSE(app, argc, argv);
+  // As swarm run: the named options are --set shorthands, applied before the explicit ones.
+  std::vector<std::string> overrides{"mode=lockstep"};
+  if (robots) overrides.push_back("robots=" + std::to_string(*robots));
+  if (steps) overrides.push_back("steps=" + std::to_string(*steps));
+  if (seed) overrides.push_back("seed=" + std::to_string(*seed));
+  overrides.insert(overrides.end(), sets.begin(), sets.end());
+  scenario::Scenario s;
+  try {
+    const auto path = scenario_path.empty() ? std::nullopt : std::optional<std::string>(scenario_path);
+    // The processes of a real run read the resolved scenario.yaml: so does the floor.
+    const std::string yaml = scenario::to_yaml(scenario::load(path, overrides));
+    s = scenario::load_text(yaml, "scenario.yaml");
+    if (s.mode != scenario::Mode::kLockstep) throw scenario::ScenarioError("swarm_floor: key 'mode': only lockstep");
+    std::filesystem::create_directories(out);
+    write_text(std::filesystem::path(out) / "scenario.yaml", yaml);
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << "swarm_floor: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    const double stepping = run(s, out);
+    const double wall = seconds_since(t_launch);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "{\"wall_s\": %.3f, \"stepping_wall_s\": %.3f, \"steps\": %lld, \"robots\": %d}\n", wall,
+                  stepping, static_cast<long long>(s.steps), s.robots);
+    write_text(std::filesystem::path(out) / "floor.json", buf);
+    std::printf("swarm_floor: %d robots x %lld steps: wall %.3f s (stepping %.3f s)\n", s.robots,
+                static_cast<long long>(s.steps), wall, stepping);
+  } catch (const std::exception& e) {
+    std::cerr << "swarm_floor: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
