@@ -65,3 +65,13 @@ target_compile_definitions(faults_integration_test PRIVATE
   SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
 add_dependencies(faults_integration_test swarm world_server robot_agent monitor)
 gtest_discover_tests(faults_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+
+# The floor (tests/bench/floor.cpp): its records equal real lockstep runs' byte for byte.
+add_executable(floor_integration_test harness.cpp floor_test.cpp)
+target_link_libraries(floor_integration_test PRIVATE GTest::gtest_main swarm_warnings)
+target_compile_definitions(floor_integration_test PRIVATE
+  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs"
+  SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
+add_dependencies(floor_integration_test swarm world_server robot_agent monitor swarm_floor)
+gtest_discover_tests(floor_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)

@@ -32,7 +32,12 @@ std::string read_file(const std::string& path) {
 }
 
 pid_t start_swarm(const std::vector<std::string>& args, const std::string& dir, bool one_core) {
-  std::vector<std::string> argv{bin_dir() + "/swarm"};
+  return start_program(bin_dir() + "/swarm", args, dir, one_core);
+}
+
+pid_t start_program(const std::string& exe, const std::vector<std::string>& args, const std::string& dir,
+                    bool one_core) {
+  std::vector<std::string> argv{exe};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> cargs;
   for (auto& a : argv) cargs.push_back(a.data());
@@ -83,8 +88,12 @@ CpuLoad::~CpuLoad() {
 }
 
 Result run_swarm(const std::vector<std::string>& args, double timeout_s, bool one_core) {
+  return run_program(bin_dir() + "/swarm", args, timeout_s, one_core);
+}
+
+Result run_program(const std::string& exe, const std::vector<std::string>& args, double timeout_s, bool one_core) {
   const std::string dir = fresh_dir("launcher-io");
-  const pid_t pid = start_swarm(args, dir, one_core);
+  const pid_t pid = start_program(exe, args, dir, one_core);
   Result r;
   r.code = wait_swarm(pid, timeout_s);
   if (r.code == -1) {

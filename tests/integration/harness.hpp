@@ -25,6 +25,9 @@ struct Result {
 /// Runs bin/swarm with `args` and waits (at most timeout_s, then kills it).
 /// With `one_core`, the launcher and everything it starts run on CPU 0 only.
 Result run_swarm(const std::vector<std::string>& args, double timeout_s = 300.0, bool one_core = false);
+/// Runs the executable `exe` with `args` and waits (at most timeout_s, then kills it).
+Result run_program(const std::string& exe, const std::vector<std::string>& args, double timeout_s = 300.0,
+                   bool one_core = false);
 
 /// Busy processes that load every core until destroyed.
 class CpuLoad {
@@ -40,6 +43,9 @@ class CpuLoad {
 
 /// Starts bin/swarm with `args` in the background; its output goes to files in `dir`.
 pid_t start_swarm(const std::vector<std::string>& args, const std::string& dir, bool one_core = false);
+/// Starts `exe` with `args` in the background, as start_swarm does bin/swarm.
+pid_t start_program(const std::string& exe, const std::vector<std::string>& args, const std::string& dir,
+                    bool one_core = false);
 /// Waits for a started launcher; returns its exit code (128 + signal), or -1 on timeout.
 int wait_swarm(pid_t pid, double timeout_s);
 
