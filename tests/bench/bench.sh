@@ -2,7 +2,7 @@
 # Benchmarks of the emulator (issue: fast lockstep, a thousand agents). Not part
 # of ctest. Prints one line per figure: "bench <name> <figure> <value> <unit>".
 #
-#   tests/bench/bench.sh [all|lockstep|realtime|latency|faults] [BUILD_DIR]
+#   tests/bench/bench.sh [all|lockstep|realtime|latency|faults|floor] [BUILD_DIR]
 #
 # Medians over REPEAT runs (default 3) for lockstep; realtime sizes from SIZES
 # (default "100 300 1000"). This machine is shared and noisy: read ratios.
@@ -96,11 +96,36 @@ faults() {  # the cost of an active fault timeline: 20 robots x 100,000 steps, l
   echo "bench faults_20x100000 ratio $(python3 -c "print(round($b/$a, 2))")"
 }
 
+floor() {  # robots steps: swarm_floor (one process, no DDS) against swarm run, same seeds, interleaved
+  local n=$1 steps=$2 fl=() st=() mon=() run=() world=() same=0
+  for r in $(seq "$repeat"); do
+    "$bin/swarm_floor" --robots "$n" --steps "$steps" --seed "$r" --out "$out/fl-$n-$r" >/dev/null
+    "$bin/swarm" run --mode lockstep --robots "$n" --steps "$steps" --seed "$r" --out "$out/fr-$n-$r" --quiet >/dev/null
+    fl+=("$(json "$out/fl-$n-$r/floor.json" "j['wall_s']")")
+    st+=("$(json "$out/fl-$n-$r/floor.json" "j['stepping_wall_s']")")
+    mon+=("$(json "$out/fl-$n-$r/floor.json" "j['monitor_s']")")
+    run+=("$(json "$out/fr-$n-$r/summary.json" "round(j['wall_s'],3)")")
+    world+=("$(json "$out/fr-$n-$r/summary.json" "round(j['world_wall_s'],3)")")
+    cmp -s "$out/fl-$n-$r/poses.csv" "$out/fr-$n-$r/poses.csv" && cmp -s "$out/fl-$n-$r/metrics.csv" "$out/fr-$n-$r/metrics.csv" &&
+      same=$((same + 1))
+  done
+  local f s a w
+  f=$(printf '%s\n' "${fl[@]}" | median); s=$(printf '%s\n' "${st[@]}" | median)
+  a=$(printf '%s\n' "${run[@]}" | median); w=$(printf '%s\n' "${world[@]}" | median)
+  echo "bench floor_${n}x${steps} floor_wall_s_median $f s (runs: ${fl[*]}; stepping ${st[*]}; of which recording ${mon[*]})"
+  echo "bench floor_${n}x${steps} swarm_run_wall_s_median $a s (launch to exit; runs: ${run[*]})"
+  echo "bench floor_${n}x${steps} swarm_run_world_wall_s_median $w s (stepping phase; runs: ${world[*]})"
+  echo "bench floor_${n}x${steps} ratio_run_wall_to_floor $(python3 -c "print(round($a/$f, 1))")"
+  echo "bench floor_${n}x${steps} ratio_world_wall_to_floor_stepping $(python3 -c "print(round($w/$s, 1))")"
+  echo "bench floor_${n}x${steps} records_identical $same/$repeat (poses.csv and metrics.csv)"
+}
+
 case "$what" in
   lockstep) lockstep 20 100000; lockstep 100 100000 ;;
   realtime) for n in $sizes; do realtime "$n"; done ;;
   latency) latency ;;
   faults) faults ;;
+  floor) floor 20 100000; floor 100 100000 ;;
   all) lockstep 20 100000; lockstep 100 100000; for n in $sizes; do realtime "$n"; done; latency ;;
-  *) echo "usage: $0 [all|lockstep|realtime|latency|faults] [BUILD_DIR]" >&2; exit 2 ;;
+  *) echo "usage: $0 [all|lockstep|realtime|latency|faults|floor] [BUILD_DIR]" >&2; exit 2 ;;
 esac

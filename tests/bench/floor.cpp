@@ -10,7 +10,8 @@
 //
 // DIR gets scenario.yaml, metrics.csv, poses.csv, events.csv (without the
 // process rows: agent_joined, lease_lapsed), run.sqlite, monitor.state and
-// floor.json (wall_s, stepping_wall_s, steps, robots).
+// floor.json (wall_s, stepping_wall_s, monitor_s: the part of it spent recording,
+// steps, robots).
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -139,7 +140,13 @@ class Monitor {
       : s_(s), rec_(options(s, dir)), tracker_(s) {
     st_.run_id = monitor::run_id_of(dir);
   }
-  void record(const monitor::Snapshot& snap) { monitor::record_snapshot(s_, snap, tracker_, rec_, st_); }
+  void record(const monitor::Snapshot& snap) {
+    const auto t = Clock::now();
+    monitor::record_snapshot(s_, snap, tracker_, rec_, st_);
+    seconds_ += seconds_since(t);
+  }
+  /// Wall time spent recording (what a real run's monitor process does beside the world).
+  double seconds() const { return seconds_; }
 
  private:
   static monitor::Recorder::Options options(const scenario::Scenario& s, const std::string& dir) {
@@ -153,6 +160,7 @@ class Monitor {
   monitor::Recorder rec_;
   monitor::MetricsTracker tracker_;
   monitor::MonitorState st_;
+  double seconds_ = 0.0;
 };
 
 /// Starts and ends the faults due at this step; a restarted robot's fresh
@@ -165,8 +173,13 @@ void begin_step(world::World& w, Agents& agents) {
   }
 }
 
-/// The lockstep run (world_node.cpp's run_world, lockstep branch). Returns the stepping wall time.
-double run(const scenario::Scenario& s, const std::string& dir) {
+struct Timing {
+  double stepping_s = 0.0;  ///< the whole loop, recording included
+  double monitor_s = 0.0;   ///< of which recording the snapshots
+};
+
+/// The lockstep run (world_node.cpp's run_world, lockstep branch).
+Timing run(const scenario::Scenario& s, const std::string& dir) {
   world::World w(s);
   Agents agents(s);
   Monitor mon(s, dir);
@@ -186,7 +199,7 @@ double run(const scenario::Scenario& s, const std::string& dir) {
   }
   w.add_event(world::run_ended_event(w.step(), false, 0));
   mon.record(snapshot_of(w, true, seconds_since(t0)));
-  return seconds_since(t0);
+  return {seconds_since(t0), mon.seconds()};
 }
 
 void write_text(const std::filesystem::path& p, const std::string& text) {
@@ -231,14 +244,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const double stepping = run(s, out);
+    const Timing t = run(s, out);
     const double wall = seconds_since(t_launch);
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "{\"wall_s\": %.3f, \"stepping_wall_s\": %.3f, \"steps\": %lld, \"robots\": %d}\n", wall,
-                  stepping, static_cast<long long>(s.steps), s.robots);
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "{\"wall_s\": %.3f, \"stepping_wall_s\": %.3f, \"monitor_s\": %.3f, \"steps\": %lld, \"robots\": %d}\n",
+                  wall, t.stepping_s, t.monitor_s, static_cast<long long>(s.steps), s.robots);
     write_text(std::filesystem::path(out) / "floor.json", buf);
-    std::printf("swarm_floor: %d robots x %lld steps: wall %.3f s (stepping %.3f s)\n", s.robots,
-                static_cast<long long>(s.steps), wall, stepping);
+    std::printf("swarm_floor: %d robots x %lld steps: wall %.3f s (stepping %.3f s, of which recording %.3f s)\n", s.robots,
+                static_cast<long long>(s.steps), wall, t.stepping_s, t.monitor_s);
   } catch (const std::exception& e) {
     std::cerr << "swarm_floor: " << e.what() << "\n";
     return 1;
