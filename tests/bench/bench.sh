@@ -2,7 +2,7 @@
 # Benchmarks of the emulator. Not part of ctest. Prints one line per figure:
 # "bench <name> <figure> <value> <unit>".
 #
-#   tests/bench/bench.sh [all|quick|startup|lockstep|big|realtime|latency|faults] [BUILD_DIR]
+#   tests/bench/bench.sh [all|quick|startup|lockstep|big|floor|realtime|latency|monitor|faults] [BUILD_DIR]
 #
 # quick (what .ci/run prints): start-up at 20 agents and the floor ratio at
 # 20 x 20,000 steps; a figure more than 3 times its README value prints a
@@ -140,15 +140,46 @@ big() {  # 1,000 robots x 10,000 lockstep steps, one run
   echo "bench lockstep_1000x10000 launch_to_exit_s $(json "$dir/summary.json" "round(j['wall_s'],2)") s (start-up $(json "$dir/summary.json" "round(j['startup_s'],2)") s, status $(json "$dir/summary.json" "j['status']"))"
 }
 
+floor() {  # robots steps: swarm_floor (one process, no DDS) against swarm run, same seeds, interleaved
+  local n=$1 steps=$2 fl=() st=() mon=() run=() world=() same=0
+  for r in $(seq "$repeat"); do
+    "$bin/swarm_floor" --robots "$n" --steps "$steps" --seed "$r" --out "$out/fl-$n-$r" >/dev/null
+    "$bin/swarm" run --mode lockstep --robots "$n" --steps "$steps" --seed "$r" --out "$out/fr-$n-$r" --quiet >/dev/null
+    fl+=("$(json "$out/fl-$n-$r/floor.json" "j['wall_s']")")
+    st+=("$(json "$out/fl-$n-$r/floor.json" "j['stepping_wall_s']")")
+    mon+=("$(json "$out/fl-$n-$r/floor.json" "j['monitor_s']")")
+    run+=("$(json "$out/fr-$n-$r/summary.json" "round(j['wall_s'],3)")")
+    world+=("$(json "$out/fr-$n-$r/summary.json" "round(j['world_wall_s'],3)")")
+    cmp -s "$out/fl-$n-$r/poses.csv" "$out/fr-$n-$r/poses.csv" && cmp -s "$out/fl-$n-$r/metrics.csv" "$out/fr-$n-$r/metrics.csv" &&
+      same=$((same + 1))
+  done
+  local f s a w
+  f=$(printf '%s\n' "${fl[@]}" | median); s=$(printf '%s\n' "${st[@]}" | median)
+  a=$(printf '%s\n' "${run[@]}" | median); w=$(printf '%s\n' "${world[@]}" | median)
+  echo "bench floor_${n}x${steps} floor_wall_s_median $f s (runs: ${fl[*]}; stepping ${st[*]}; of which recording ${mon[*]})"
+  echo "bench floor_${n}x${steps} swarm_run_wall_s_median $a s (launch to exit; runs: ${run[*]})"
+  echo "bench floor_${n}x${steps} swarm_run_world_wall_s_median $w s (stepping phase; runs: ${world[*]})"
+  echo "bench floor_${n}x${steps} ratio_run_wall_to_floor $(python3 -c "print(round($a/$f, 1))")"
+  echo "bench floor_${n}x${steps} ratio_world_wall_to_floor_stepping $(python3 -c "print(round($w/$s, 1))")"
+  echo "bench floor_${n}x${steps} records_identical $same/$repeat (poses.csv and metrics.csv)"
+  check_against_readme "floor_${n}x${steps}" "$(python3 -c "print(round($a/$f, 2))")"
+}
+
+monitor() {  # the monitor's whole per-sample work at 100, 300 and 1,000 robots
+  "$bin/sample_bench" 2>&1 | grep -E '^bench ' || "$bin/sample_bench" 2>&1 | tail -15
+}
+
 case "$what" in
-  quick) startup 20 ;;
+  quick) startup 20; floor 20 20000 ;;
   startup) startup 20; startup 100; REPEAT=1 startup 1000 ;;
   lockstep) lockstep 20 100000; lockstep 100 100000 ;;
   big) big ;;
   realtime) for n in $sizes; do realtime "$n"; done ;;
   latency) latency ;;
   faults) faults ;;
+  floor) floor 20 100000; floor 100 100000 ;;
+  monitor) monitor ;;
   all) startup 20; startup 100; REPEAT=1 startup 1000; lockstep 20 100000; lockstep 100 100000; big
-       for n in $sizes; do realtime "$n"; done; latency ;;
-  *) echo "usage: $0 [all|quick|startup|lockstep|big|realtime|latency|faults] [BUILD_DIR]" >&2; exit 2 ;;
+       floor 20 100000; floor 100 100000; monitor; for n in $sizes; do realtime "$n"; done; latency ;;
+  *) echo "usage: $0 [all|quick|startup|lockstep|big|floor|realtime|latency|monitor|faults] [BUILD_DIR]" >&2; exit 2 ;;
 esac

@@ -154,7 +154,7 @@ TEST(Faults, AKilledAgentIsARobotFailureNotARunFailure) {
   expect_no_process_left(dir + "/run");
 }
 
-TEST(Faults, MalformedAndForeignMessagesAreDroppedAndCounted) {
+TEST(Faults, MalformedAndForeignMessagesAreRejectedAndCounted) {
   const auto dir = fresh_dir("rogue");
   const pid_t pid = start_swarm({"run", "--robots", "4", "--steps", "1000", "--mode", "realtime", "--set",
                                  "time_scale=1", "--out", dir + "/run", "--quiet"}, dir);
@@ -166,8 +166,10 @@ TEST(Faults, MalformedAndForeignMessagesAreDroppedAndCounted) {
   ASSERT_EQ(wait_swarm(pid, 120.0), 0) << read_file(dir + "/launcher.err");
   const auto j = summary(dir + "/run");
   EXPECT_EQ(j["status"], "completed");
-  EXPECT_GE(j["dropped_messages"].get<int>(), 7) << "6 commands and one hello claimed what is not theirs";
-  EXPECT_NE(read_file(dir + "/run/events.csv").find("message_dropped"), std::string::npos);
+  // Rejected, apart from harmless duplicates (dropped_messages).
+  EXPECT_GE(j["rejected_messages"]["swarm_command"].get<int>(), 6) << "6 commands claimed what is not theirs";
+  EXPECT_GE(j["rejected_messages"]["swarm_hello"].get<int>(), 1) << "a second hello for robot 1";
+  EXPECT_NE(read_file(dir + "/run/events.csv").find("message_rejected"), std::string::npos);
 }
 
 TEST(BadInput, UnknownKeyWrongTypeAbsurdValueMissingFile) {
