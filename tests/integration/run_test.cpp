@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include "harness.hpp"
 #include "scenario/scenario.hpp"
@@ -170,6 +171,87 @@ TEST(Faults, MalformedAndForeignMessagesAreRejectedAndCounted) {
   EXPECT_GE(j["rejected_messages"]["swarm_command"].get<int>(), 6) << "6 commands claimed what is not theirs";
   EXPECT_GE(j["rejected_messages"]["swarm_hello"].get<int>(), 1) << "a second hello for robot 1";
   EXPECT_NE(read_file(dir + "/run/events.csv").find("message_rejected"), std::string::npos);
+}
+
+/// The process of robot `id` of the run in `run_dir` (0 if none).
+pid_t agent_pid(const std::string& run_dir, int id) {
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmd = read_file(e.path().string() + "/cmdline");
+    for (char& c : cmd) c = c == '\0' ? ' ' : c;
+    if (cmd.find("robot_agent ") != std::string::npos && cmd.find(run_dir) != std::string::npos &&
+        cmd.find(" --id " + std::to_string(id) + " ") != std::string::npos) {
+      return static_cast<pid_t>(std::stol(name));
+    }
+  }
+  return 0;
+}
+
+/// The UDP ports bound by process `pid` (its sockets' inodes looked up in /proc/net/udp).
+std::vector<int> udp_ports_of(pid_t pid) {
+  std::set<std::string> inodes;
+  std::error_code ec;
+  for (const auto& fd : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec)) {
+    const std::string link = fs::read_symlink(fd.path(), ec).string();
+    if (link.rfind("socket:[", 0) == 0) inodes.insert(link.substr(8, link.size() - 9));
+  }
+  std::vector<int> ports;
+  std::istringstream udp(read_file("/proc/net/udp"));
+  std::string line;
+  std::getline(udp, line);
+  while (std::getline(udp, line)) {
+    std::istringstream f(line);
+    std::string sl, local, remote, st, queues, tr, retr, uid, timeout, inode;
+    f >> sl >> local >> remote >> st >> queues >> tr >> retr >> uid >> timeout >> inode;
+    if (inodes.count(inode)) ports.push_back(std::stoi(local.substr(local.find(':') + 1), nullptr, 16));
+  }
+  return ports;
+}
+
+TEST(Forgery, SnapshotsOrdersFramesAndDisposesFromOthersAreRefusedAndTheRecordIsUnchanged) {
+  // Without DDS Security: a participant on the run's domain, peered with the
+  // world, the monitor and robot 1's agent, forges what only the world may send.
+  const auto dir = fresh_dir("forgery");
+  const std::vector<std::string> args = {"run", "--robots", "6", "--steps", "150000", "--seed", "3", "--quiet"};
+  auto with_out = [&](const std::string& out) {
+    auto a = args;
+    a.insert(a.end(), {"--out", dir + "/" + out});
+    return a;
+  };
+  ASSERT_EQ(run_swarm(with_out("plain")).code, 0);
+  const pid_t pid = start_swarm(with_out("forged"), dir);
+  const std::string run = dir + "/forged";
+  ASSERT_TRUE(eventually([&] { return fs::exists(run + "/progress"); }, 60.0));
+  const pid_t agent = agent_pid(run, 1);
+  ASSERT_GT(agent, 0);
+  std::string xml = read_file(run + "/dds/watch.xml");
+  std::string peers;
+  for (int port : udp_ports_of(agent)) peers += "<Peer address=\"127.0.0.1:" + std::to_string(port) + "\"/>";
+  ASSERT_FALSE(peers.empty());
+  xml.replace(xml.find("</Peers>"), 0, peers);
+  std::ofstream(dir + "/forger.xml") << xml;
+  const std::string domain = read_file(run + "/dds/domain");
+  const std::string cmd = "CYCLONEDDS_URI=file://" + dir + "/forger.xml " + bin_dir() + "/forger " +
+                          domain.substr(0, domain.find('\n')) + " > " + dir + "/forger.out 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  const bool still_running = !fs::exists(run + "/summary.json");
+  ASSERT_EQ(wait_swarm(pid, 300.0), 0) << read_file(dir + "/launcher.err");
+  ASSERT_TRUE(still_running) << "the run ended before the forger was done: the test proves nothing";
+  EXPECT_NE(read_file(dir + "/forger.out").find("4 of 4"), std::string::npos) << read_file(dir + "/forger.out");
+  const auto j = summary(run);
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_EQ(j["agents_exited_early"], 0);
+  const auto& r = j["rejected_messages"];
+  EXPECT_GE(r["swarm_snapshot"].get<int>(), 1) << r.dump();
+  EXPECT_GE(r["swarm_process"].get<int>(), 1) << r.dump();
+  EXPECT_GE(r["swarm_frame"].get<int>(), 1) << r.dump();
+  EXPECT_GE(r["swarm_hello"].get<int>(), 2) << "a second hello for robot 3, a dispose of robot 2's: " << r.dump();
+  EXPECT_EQ(read_file(run + "/events.csv").find("robot_lost"), std::string::npos);
+  for (const char* f : {"metrics.csv", "poses.csv"}) {
+    EXPECT_EQ(read_file(dir + "/plain/" + f), read_file(run + "/" + f)) << f << " differs from the undisturbed run";
+  }
+  expect_no_process_left(dir);
 }
 
 TEST(BadInput, UnknownKeyWrongTypeAbsurdValueMissingFile) {
