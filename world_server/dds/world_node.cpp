@@ -161,13 +161,11 @@ class Agents {
         auto it = instances.find(info.instance_handle);
         if (it == instances.end()) return;
         auto& j = joined_[static_cast<std::size_t>(it->second)];
-        if (info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED) {
-          // Only the robot's own process may end its hello (a clean exit does).
-          const Guid by = participant_of(reader, info.publication_handle);
-          if (by != Guid{} && by != j.participant) {
-            reject("dispose of robot " + std::to_string(it->second) + "'s hello by another process");
-            return;
-          }
+        if (info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED && still_publishes(reader, j.participant)) {
+          // A dispose while the robot's own hello writer is still there came from
+          // someone else (the robot's own dispose comes as its writer goes).
+          reject("dispose of robot " + std::to_string(it->second) + "'s hello by another process");
+          return;
         }
         if (j.present && !j.gone) {
           j.gone = true;
@@ -202,6 +200,20 @@ class Agents {
   }
 
  private:
+  /// True when a writer of participant `pp` is matched by `reader` now.
+  static bool still_publishes(dds_entity_t reader, const Guid& pp) {
+    std::vector<dds_instance_handle_t> hs(64);
+    dds_return_t n = dds_get_matched_publications(reader, hs.data(), hs.size());
+    if (n > static_cast<dds_return_t>(hs.size())) {
+      hs.resize(static_cast<std::size_t>(n));
+      n = dds_get_matched_publications(reader, hs.data(), hs.size());
+    }
+    for (dds_return_t i = 0; i < n && i < static_cast<dds_return_t>(hs.size()); ++i) {
+      if (participant_of(reader, hs[static_cast<std::size_t>(i)]) == pp) return true;
+    }
+    return false;
+  }
+
   static Guid participant_of(dds_entity_t reader, dds_instance_handle_t publication) {
     Guid g{};
     dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, publication);
