@@ -20,6 +20,7 @@
 #include "launcher/ids.hpp"
 #include "launcher/orders.hpp"
 #include "launcher/process.hpp"
+#include "launcher/security.hpp"
 #include "scenario/scenario.hpp"
 
 namespace swarm::launcher {
@@ -193,11 +194,17 @@ int agents(const AgentsOptions& opt) {
   fc.log = fs::absolute(dir / "logs" / (tag + ".log")).string();
   fc.nice = opt.agent_nice;
   const DdsLayout layout = distributed_layout(info, host);
+  // A secured run: the folder's copy carries every agent's credentials (RUN_DIR/security).
+  const std::string pki = fs::absolute(security::pki_dir(dir.string())).string();
+  auto secured = [&](const std::string& xml, const std::string& identity) {
+    return security::run_secured(dir.string()) ? security::with_security(xml, security::security_section(pki, identity))
+                                               : xml;
+  };
   try {
     for (int k = 0; k < info.shards; ++k) {
       const fs::path p = cfg_dir / ("agent-" + std::to_string(k) + ".xml");
       std::ofstream out(p);
-      out << cyclone_xml(layout, Role::kAgent, k);
+      out << secured(cyclone_xml(layout, Role::kAgent, k), "${SWARM_IDENTITY}");
       if (!out) throw std::runtime_error("cannot write " + p.string());
       fc.shard_configs.push_back(p.string());
     }
@@ -209,7 +216,7 @@ int agents(const AgentsOptions& opt) {
   // Process faults: the world's orders for this slice's robots are carried out here.
   std::optional<ProcessOrders> orders;
   try {
-    orders.emplace(info.domain, cyclone_xml(layout, Role::kWatcher));
+    orders.emplace(info.domain, secured(cyclone_xml(layout, Role::kWatcher), security::kLauncher));
   } catch (const std::exception& e) {
     std::cerr << "swarm agents: " << e.what() << "\n";
     return 1;

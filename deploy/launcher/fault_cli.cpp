@@ -13,6 +13,7 @@
 #include "dds/dds.hpp"
 #include "launcher/agents.hpp"
 #include "launcher/cyclone_config.hpp"
+#include "launcher/security.hpp"
 #include "scenario/faults.hpp"
 #include "scenario/scenario.hpp"
 
@@ -66,7 +67,13 @@ int fault_command(const std::string& run_dir, const std::vector<std::string>& wo
     try {
       const DistributedInfo info = read_distributed((dir / "dds" / "distributed.json").string());
       const std::string here = local_address_towards(info.world);
-      if (!here.empty() && here != info.world) config = cyclone_xml(distributed_layout(info, here), Role::kWatcher);
+      if (!here.empty() && here != info.world) {
+        config = cyclone_xml(distributed_layout(info, here), Role::kWatcher);
+        if (security::run_secured(dir.string())) {
+          config = security::with_security(
+              config, security::security_section(fs::absolute(security::pki_dir(dir.string())).string(), security::kWatcher));
+        }
+      }
     } catch (const InputError& e) {
       std::cerr << "swarm fault: " << e.what() << "\n";
       return 2;

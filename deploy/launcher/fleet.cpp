@@ -20,8 +20,11 @@ pid_t AgentFleet::start(int robot) {
   if (robot < 0 || k >= config_.shard_configs.size()) {
     throw std::runtime_error("robot " + std::to_string(robot) + " has no shard configuration");
   }
-  const pid_t pid = kids_.spawn(argv(robot), {"CYCLONEDDS_URI=file://" + config_.shard_configs[k]}, config_.log,
-                                config_.nice);
+  // SWARM_IDENTITY names the robot's credentials in a secured run's configuration (launcher/security.hpp).
+  const pid_t pid = kids_.spawn(argv(robot),
+                                {"CYCLONEDDS_URI=file://" + config_.shard_configs[k],
+                                 "SWARM_IDENTITY=robot-" + std::to_string(robot)},
+                                config_.log, config_.nice);
   // An earlier PID keeps naming the robot, so that its exit, reaped later, is still the robot's.
   pid_[robot] = pid;
   robot_[pid] = robot;

@@ -22,6 +22,7 @@
 #include "launcher/orders.hpp"
 #include "launcher/ids.hpp"
 #include "launcher/process.hpp"
+#include "launcher/security.hpp"
 #include "scenario/scenario.hpp"
 
 namespace swarm::launcher {
@@ -191,13 +192,29 @@ int run(const RunOptions& opt) {
   } domain_locks;
   layout.domain = pick_free_domain(static_cast<int>(getpid() % 200), layout.shards, domain_locks.fds);
   if (opt.distributed) layout.host = layout.world_host = layout.monitor_host = opt.host;
-  write_file(dir / "dds" / "world.xml", cyclone_xml(layout, Role::kWorld));
-  write_file(dir / "dds" / "monitor.xml", cyclone_xml(layout, Role::kMonitor));
-  const std::string watch_xml = cyclone_xml(layout, Role::kWatcher);  // watchers, swarm fault, this launcher
-  write_file(dir / "dds" / "watch.xml", watch_xml);
-  write_file(dir / "dds" / "agent.xml", cyclone_xml(layout, Role::kAgent, 0));
+  // DDS Security: the run's own CA and one identity per role (launcher/security.hpp).
+  const std::string pki = fs::absolute(security::pki_dir(dir.string())).string();
+  fs::remove_all(pki, ec);
+  if (opt.security) {
+    try {
+      security::make_run_pki(pki, {layout.domain, layout.domain + layout.shards - 1, s.robots, shard_size});
+    } catch (const std::exception& e) {
+      std::cerr << "swarm: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  auto secured = [&](const std::string& xml, const std::string& identity) {
+    return opt.security ? security::with_security(xml, security::security_section(pki, identity)) : xml;
+  };
+  write_file(dir / "dds" / "world.xml", secured(cyclone_xml(layout, Role::kWorld), security::kWorld));
+  write_file(dir / "dds" / "monitor.xml", secured(cyclone_xml(layout, Role::kMonitor), security::kMonitor));
+  write_file(dir / "dds" / "watch.xml", secured(cyclone_xml(layout, Role::kWatcher), security::kWatcher));  // swarm watch, swarm fault
+  const std::string launcher_xml = secured(cyclone_xml(layout, Role::kWatcher), security::kLauncher);  // process orders
+  // One file per shard for all its agents: each agent's identity is robot-<id>, from its environment.
+  write_file(dir / "dds" / "agent.xml", secured(cyclone_xml(layout, Role::kAgent, 0), "${SWARM_IDENTITY}"));
   for (int k = 1; k < layout.shards; ++k) {
-    write_file(dir / "dds" / ("agent-" + std::to_string(k) + ".xml"), cyclone_xml(layout, Role::kAgent, k));
+    write_file(dir / "dds" / ("agent-" + std::to_string(k) + ".xml"),
+               secured(cyclone_xml(layout, Role::kAgent, k), "${SWARM_IDENTITY}"));
   }
   write_file(dir / "dds" / "domain", std::to_string(layout.domain) + "\n");
   const std::string bin = self_dir();
@@ -268,7 +285,7 @@ int run(const RunOptions& opt) {
     // Participants made before the world listens are heard only when they resend
     // their discovery message (after most of their lease: 8 s for this launcher's).
     wait_for_world_ports(layout, 10.0);
-    orders.emplace(layout.domain, watch_xml);
+    orders.emplace(layout.domain, launcher_xml);
     for (int i : local_ids) {
       if (stop_signal() != 0) break;
       fleet.start(i);
@@ -425,6 +442,7 @@ int run(const RunOptions& opt) {
   j["domain"] = layout.domain;
   j["agent_processes"] = static_cast<int>(fleet.pids().size());
   j["distributed"] = opt.distributed;
+  j["security"] = opt.security ? "on" : "off";
   if (opt.distributed) {
     j["local_ids"] = local_ids;
     j["host"] = opt.host;
