@@ -1,5 +1,8 @@
 add_executable(rogue_agent rogue_agent.cpp)
 target_link_libraries(rogue_agent PRIVATE swarm_dds)
+# DDS Security: a participant that tries what its credentials (none, or an agent's) do not allow.
+add_executable(intruder intruder.cpp)
+target_link_libraries(intruder PRIVATE swarm_dds)
 
 add_executable(integration_test harness.cpp run_test.cpp)
 target_link_libraries(integration_test PRIVATE swarm_scenario nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -65,3 +68,12 @@ target_compile_definitions(faults_integration_test PRIVATE
   SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
 add_dependencies(faults_integration_test swarm world_server robot_agent monitor)
 gtest_discover_tests(faults_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+
+# DDS Security over real processes: secured = unsecured records; intruders change nothing.
+add_executable(security_integration_test harness.cpp security_test.cpp)
+target_link_libraries(security_integration_test PRIVATE swarm_launcher_core nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
+target_compile_definitions(security_integration_test PRIVATE
+  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
+add_dependencies(security_integration_test swarm world_server robot_agent monitor intruder)
+gtest_discover_tests(security_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)

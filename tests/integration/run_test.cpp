@@ -156,8 +156,10 @@ TEST(Faults, AKilledAgentIsARobotFailureNotARunFailure) {
 
 TEST(Faults, MalformedAndForeignMessagesAreDroppedAndCounted) {
   const auto dir = fresh_dir("rogue");
+  // The world's own checks, without DDS Security (which keeps this rogue out
+  // altogether: security_integration_test).
   const pid_t pid = start_swarm({"run", "--robots", "4", "--steps", "1000", "--mode", "realtime", "--set",
-                                 "time_scale=1", "--out", dir + "/run", "--quiet"}, dir);
+                                 "time_scale=1", "--out", dir + "/run", "--quiet", "--security", "off"}, dir);
   ASSERT_TRUE(eventually([&] { return fs::exists(dir + "/run/progress"); }, 60.0));
   const std::string domain = read_file(dir + "/run/dds/domain");
   const std::string cmd = "CYCLONEDDS_URI=file://" + dir + "/run/dds/agent.xml " + bin_dir() + "/rogue_agent " +
