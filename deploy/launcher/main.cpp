@@ -38,10 +38,11 @@ int main(int argc, char** argv) {
   run->add_option("--agent-nice", opt.agent_nice, "scheduling niceness of agents relative to the world");
   run->add_option("--monitor-nice", opt.monitor_nice, "scheduling niceness of the monitor relative to the world");
   run->add_flag("--quiet", opt.quiet, "no progress line");
-  std::string security = "on";
+  std::string security = "auto";
   run->add_option("--security", security,
-                  "DDS Security (authenticated, access-controlled, signed and encrypted traffic; RUN_DIR/security): on or off")
-      ->check(CLI::IsMember({"on", "off"}));
+                  "DDS Security (authenticated, access-controlled, signed and encrypted traffic; RUN_DIR/security): "
+                  "on, off, or auto (default: on with --distributed, off on one host)")
+      ->check(CLI::IsMember({"on", "off", "auto"}));
   run->add_flag("--distributed", opt.distributed,
                 "spread the run over hosts: world and monitor here, the agents on others (swarm agents)");
   run->add_option("--host", opt.host, "with --distributed: this host's IPv4 address, the one the other hosts reach");
@@ -116,7 +117,7 @@ int main(int argc, char** argv) {
   if (mode) named.push_back("mode=" + *mode);
   opt.overrides.insert(opt.overrides.begin(), named.begin(), named.end());
   if (!out.empty()) opt.out = out;
-  opt.security = security == "on";
+  if (security != "auto") opt.security = security == "on";
   if (*run) return swarm::launcher::run(opt);
   return 2;
 }

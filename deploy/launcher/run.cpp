@@ -195,7 +195,8 @@ int run(const RunOptions& opt) {
   // DDS Security: the run's own CA and one identity per role (launcher/security.hpp).
   const std::string pki = fs::absolute(security::pki_dir(dir.string())).string();
   fs::remove_all(pki, ec);
-  if (opt.security) {
+  const bool secure = opt.security.value_or(opt.distributed);
+  if (secure) {
     try {
       security::make_run_pki(pki, {layout.domain, layout.domain + layout.shards - 1, s.robots, shard_size});
     } catch (const std::exception& e) {
@@ -204,7 +205,7 @@ int run(const RunOptions& opt) {
     }
   }
   auto secured = [&](const std::string& xml, const std::string& identity) {
-    return opt.security ? security::with_security(xml, security::security_section(pki, identity)) : xml;
+    return secure ? security::with_security(xml, security::security_section(pki, identity)) : xml;
   };
   write_file(dir / "dds" / "world.xml", secured(cyclone_xml(layout, Role::kWorld), security::kWorld));
   write_file(dir / "dds" / "monitor.xml", secured(cyclone_xml(layout, Role::kMonitor), security::kMonitor));
@@ -442,7 +443,7 @@ int run(const RunOptions& opt) {
   j["domain"] = layout.domain;
   j["agent_processes"] = static_cast<int>(fleet.pids().size());
   j["distributed"] = opt.distributed;
-  j["security"] = opt.security ? "on" : "off";
+  j["security"] = secure ? "on" : "off";
   if (opt.distributed) {
     j["local_ids"] = local_ids;
     j["host"] = opt.host;

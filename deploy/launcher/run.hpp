@@ -17,7 +17,10 @@ struct RunOptions {
   int monitor_nice = 10;                ///< the monitor has a queue; it may lag
   std::string realtime_delivery = "at-decision";  ///< or "immediate"
   bool quiet = false;                   ///< no progress line
-  bool security = true;                 ///< DDS Security: the run's own CA, identities, signed permissions (RUN_DIR/security)
+  /// DDS Security (the run's own CA, identities, signed permissions: RUN_DIR/security).
+  /// Unset: on for a distributed run (its traffic crosses a network), off on one
+  /// host (loopback only), where it would cost 1.8x in lockstep (README, "DDS Security").
+  std::optional<bool> security;
   // A swarm spread over several hosts (`--distributed`): the world and the
   // monitor here, bound to `host`; other hosts run the rest with `swarm agents`.
   bool distributed = false;

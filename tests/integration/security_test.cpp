@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 // Long enough (about 3 s on a quiet 2-core machine) for an intruder to join and
 // try for a second while the run goes on.
-const std::vector<std::string> kRun = {"run", "--robots", "20", "--steps", "60000", "--seed", "11", "--quiet"};
+const std::vector<std::string> kRun = {"run", "--robots", "20", "--steps", "60000", "--seed", "11", "--quiet", "--security", "on"};
 
 nlohmann::json summary(const std::string& dir) { return nlohmann::json::parse(read_file(dir + "/summary.json")); }
 
@@ -34,7 +34,9 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 const std::string& baseline() {
   static const std::string dir = [] {
     const auto d = fresh_dir("security-baseline");
-    const auto r = run_swarm(with(kRun, {"--out", d + "/run", "--security", "off"}), 120.0);
+    auto args = with(kRun, {"--out", d + "/run"});
+    args[args.size() - 3] = "off";  // --security off
+    const auto r = run_swarm(args, 120.0);
     EXPECT_EQ(r.code, 0) << r.err;
     return d + "/run";
   }();
@@ -106,6 +108,11 @@ TEST(Security, SecuredLockstepRunRecordsWhatAnUnsecuredOneDoes) {
   const auto r = run_swarm(with(kRun, {"--out", run}), 120.0);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(summary(run)["security"], "on");
+  // One host without --security: off (loopback only), and summary.json says so.
+  const auto plain = run_swarm({"run", "--robots", "2", "--steps", "10", "--quiet", "--out", dir + "/plain"}, 60.0);
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_EQ(summary(dir + "/plain")["security"], "off");
+  EXPECT_FALSE(fs::exists(dir + "/plain/security"));
   EXPECT_EQ(summary(baseline())["security"], "off");
   EXPECT_FALSE(fs::exists(baseline() + "/security"));
   expect_same_record(run);
