@@ -32,7 +32,7 @@ Scenario Reader::read(const YAML::Node& root) const {
   Scenario s;
   if (!root.IsDefined() || root.IsNull()) return s;
   static const std::set<std::string> kTop = {
-      "robots", "steps", "seed", "mode", "step_ms", "time_scale", "algorithm", "alpha", "beta",
+      "robots", "steps", "seed", "mode", "step_ms", "time_scale", "answer_timeout", "algorithm", "alpha", "beta",
       "cadence", "comm_range", "ir_range", "body_radius", "speed", "turn_rate", "reverse_steps",
       "coherence_cadences", "sample_interval", "check_interval", "start_radius", "noise", "clock",
       "initial_poses", "beacon", "obstacles", "faults", "wake_every_step", "group_betas", "radial_preset",
@@ -51,6 +51,7 @@ Scenario Reader::read(const YAML::Node& root) const {
   }
   if (auto n = get("step_ms")) s.step_ms = real("step_ms", n, 0.01, 10000.0);
   if (auto n = get("time_scale")) s.time_scale = real("time_scale", n, 0.001, 1000.0);
+  if (auto n = get("answer_timeout")) s.answer_timeout = real("answer_timeout", n, 0.1, 1e6);
   if (auto n = get("algorithm")) {
     auto v = scalar<std::string>("algorithm", n, "a string");
     if (v == "basic") s.algorithm = Algorithm::kBasic;
@@ -456,6 +457,7 @@ std::string to_yaml(const Scenario& s) {
   e << YAML::Key << "mode" << YAML::Value << to_string(s.mode);
   e << YAML::Key << "step_ms" << YAML::Value << s.step_ms;
   e << YAML::Key << "time_scale" << YAML::Value << s.time_scale;
+  e << YAML::Key << "answer_timeout" << YAML::Value << s.answer_timeout;
   e << YAML::Key << "algorithm" << YAML::Value << to_string(s.algorithm);
   e << YAML::Key << "alpha" << YAML::Value << s.alpha;
   e << YAML::Key << "beta" << YAML::Value << s.beta;

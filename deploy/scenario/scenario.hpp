@@ -100,6 +100,9 @@ struct Scenario {
   Mode mode = Mode::kLockstep;
   double step_ms = 10.0;      ///< realtime: wall milliseconds per step at time_scale 1
   double time_scale = 1.0;    ///< realtime: >1 runs faster than the wall clock
+  /// lockstep: wall seconds the world waits for an agent's answer before it
+  /// gives the robot up as hung (robot_hung); frozen agents are excused
+  double answer_timeout = 30.0;
   Algorithm algorithm = Algorithm::kBeta;
   int alpha = 6;
   int beta = 2;

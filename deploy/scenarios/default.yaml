@@ -6,6 +6,8 @@ seed: 1
 mode: lockstep          # lockstep | realtime
 step_ms: 10             # realtime: wall milliseconds per step at time_scale 1
 time_scale: 1.0         # realtime: 2 runs twice as fast as the wall clock
+answer_timeout: 30      # lockstep: wall seconds without an answer before an agent is given up
+                        # as hung (robot_hung, its process killed); frozen agents are excused
 algorithm: beta         # basic | alpha | beta | localisation | taxis | concentric
                         # | radial | axis | evolution (SPEC.md 2.2)
 alpha: 6

@@ -197,6 +197,7 @@ TEST(ScenarioAlgorithms, TheShippedScenariosLoadWithTheThesisValues) {
   EXPECT_TRUE(ax.beacon.enabled);
   // default.yaml lists every key at its default.
   expect_same_algorithm_keys(file("default.yaml"), Scenario{});
+  EXPECT_EQ(file("default.yaml").answer_timeout, Scenario{}.answer_timeout);
   const auto ev = file("evolution.yaml");
   EXPECT_EQ(ev.algorithm, Algorithm::kEvolution);
   EXPECT_EQ(ev.evolution.genome.size(), 44u);

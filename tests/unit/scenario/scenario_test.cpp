@@ -28,6 +28,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.mode, b.mode);
   EXPECT_EQ(a.step_ms, b.step_ms);
   EXPECT_EQ(a.time_scale, b.time_scale);
+  EXPECT_EQ(a.answer_timeout, b.answer_timeout);
   EXPECT_EQ(a.algorithm, b.algorithm);
   EXPECT_EQ(a.alpha, b.alpha);
   EXPECT_EQ(a.beta, b.beta);
@@ -255,7 +256,7 @@ TEST(ScenarioYaml, RoundTripGivesAnEqualScenario) {
   {
     SCOPED_TRACE("everything changed");
     const Scenario s = load_text(
-        "robots: 3\nsteps: 12345\nseed: 987654321\nmode: realtime\nstep_ms: 2.5\ntime_scale: 3\n"
+        "robots: 3\nsteps: 12345\nseed: 987654321\nmode: realtime\nstep_ms: 2.5\ntime_scale: 3\nanswer_timeout: 4.5\n"
         "algorithm: alpha\nalpha: 4\nbeta: 7\ncadence: 150\ncomm_range: 33.3\nir_range: 6.1\n"
         "body_radius: 1.5\nspeed: 0.013\nturn_rate: 1.7\nreverse_steps: 31\ncoherence_cadences: 12\n"
         "sample_interval: 500\ncheck_interval: 50\nstart_radius: 21.25\nwake_every_step: true\n"
@@ -314,6 +315,8 @@ TEST(ScenarioErrors, NegativeAndAbsurdValues) {
   expect_one_line_naming(error_of([] { from_set({"cadence=-100"}); }), {"--set", "cadence", "-100"});
   expect_one_line_naming(error_of([] { from_set({"speed=-0.01"}); }), {"--set", "speed", "-0.01"});
   expect_one_line_naming(error_of([] { from_set({"comm_range=.nan"}); }), {"--set", "comm_range"});
+  expect_one_line_naming(error_of([] { from_set({"answer_timeout=0"}); }), {"--set", "'answer_timeout'", "'0'"});
+  expect_one_line_naming(error_of([] { from_set({"answer_timeout=soon"}); }), {"--set", "answer_timeout", "soon"});
 }
 
 TEST(ScenarioErrors, UnknownModeAndAlgorithm) {
