@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   run->add_option("--mode", mode, "lockstep or realtime");
   run->add_option("--set", opt.overrides, "set a scenario key: key=value (value read as YAML); repeatable");
   run->add_option("--out", out, "run folder (default runs/<time>-<pid>)");
+  run->add_flag("--force", opt.force, "with --out: overwrite a finished run's folder");
   run->add_option("--lease", opt.lease_s,
                   "agents' participant lease in seconds: how soon a dead agent is noticed (default 1, or robots/200 above 200)");
   run->add_option("--shard-size", opt.shard_size, "agents per DDS domain (discovery cost grows with its square)");

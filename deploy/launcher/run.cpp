@@ -1,6 +1,8 @@
 #include "launcher/run.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -114,6 +116,34 @@ void print_summary(const fs::path& dir, const nlohmann::json& j) {
   if (j.contains("message")) std::cout << "  " << j["message"].get<std::string>() << "\n";
 }
 
+/// The launcher's hold on its run folder: an exclusive flock on DIR/launcher.lock
+/// (which names the holder's PID), kept until the launcher exits, however it
+/// exits. Close-on-exec: no child inherits it, so a straggler process cannot keep
+/// a folder held. Returns the descriptor, or -1 with `why` set.
+int hold_run_dir(const fs::path& dir, std::string& why) {
+  const std::string p = (dir / "launcher.lock").string();
+  const int fd = open(p.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    why = "cannot create " + p;
+    return -1;
+  }
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    char buf[32] = {0};
+    const ssize_t got = pread(fd, buf, sizeof buf - 1, 0);
+    std::string holder(buf, got > 0 ? static_cast<std::size_t>(got) : 0);
+    while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
+    why = "a running run holds this folder" + (holder.empty() ? std::string() : " (launcher pid " + holder + ")") +
+          "; give another --out";
+    close(fd);
+    return -1;
+  }
+  const std::string me = std::to_string(getpid()) + "\n";
+  if (ftruncate(fd, 0) != 0 || pwrite(fd, me.data(), me.size(), 0) != static_cast<ssize_t>(me.size())) {
+    // The lock holds without the PID in it; the PID only makes the refusal clearer.
+  }
+  return fd;
+}
+
 /// Waits (at most `timeout_s`) until the world holds its discovery port on every
 /// shard's domain, so that the first discovery message of a participant made
 /// after this reaches it.
@@ -168,16 +198,45 @@ int run(const RunOptions& opt) {
 
   const fs::path dir = opt.out ? fs::path(*opt.out) : fs::path(default_run_dir());
   std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    std::cerr << "swarm: --out: value '" << dir.string() << "': cannot create the folder\n";
+    return 2;
+  }
+  // One launcher per run folder: a second one into a running run's folder is
+  // refused, and a finished run is overwritten only on request.
+  struct Hold {
+    int fd = -1;
+    ~Hold() {
+      if (fd >= 0) close(fd);
+    }
+  } hold;
+  {
+    std::string why;
+    hold.fd = hold_run_dir(dir, why);
+    if (hold.fd < 0) {
+      std::cerr << "swarm: --out: value '" << dir.string() << "': " << why << "\n";
+      return 2;
+    }
+    for (const char* f : {"summary.json", "metrics.csv"}) {
+      if (!opt.force && fs::exists(dir / f, ec)) {
+        std::cerr << "swarm: --out: value '" << dir.string() << "': holds a finished run (" << f
+                  << "); give --force to overwrite it\n";
+        return 2;
+      }
+    }
+  }
   fs::create_directories(dir / "logs", ec);
   fs::create_directories(dir / "dds", ec);
   if (ec) {
-    std::cerr << "swarm: --out: key 'out': value '" << dir.string() << "': cannot create the folder\n";
+    std::cerr << "swarm: --out: value '" << dir.string() << "': cannot create the folder\n";
     return 2;
   }
   write_file(dir / "scenario.yaml", scenario::to_yaml(s));
-  fs::remove(dir / "summary.json", ec);
-  fs::remove(dir / "progress", ec);
-  fs::remove(dir / "dds" / "distributed.json", ec);
+  for (const fs::path& stale : {dir / "summary.json", dir / "progress", dir / "world_stats.json",
+                                dir / "dds" / "distributed.json"}) {
+    fs::remove(stale, ec);
+  }
 
   DdsLayout layout;
   const int shard_size = std::max(1, opt.shard_size);

@@ -11,6 +11,7 @@ struct RunOptions {
   std::optional<std::string> scenario;  ///< scenario file; defaults when absent
   std::vector<std::string> overrides;   ///< "key=value", in order
   std::optional<std::string> out;       ///< run folder
+  bool force = false;                   ///< --out may hold a finished run: it is overwritten
   double lease_s = 0.0;                 ///< agents' participant lease (how soon a dead robot is noticed); 0: by size
   int shard_size = 128;                 ///< agents per DDS domain
   int agent_nice = 0;                   ///< > 0: agents yield to the world, which keeps time
