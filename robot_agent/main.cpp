@@ -4,12 +4,34 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
 
 #include "robot_agent/dds/agent_node.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
+
+/// For tests only (tests/integration/isolation_test.cpp): with
+/// SWARM_TEST_BEFORE_HELLO=ID:exit or ID:stop (optionally :FILE, then only while
+/// FILE exists) in its environment, robot ID's agent exits with code 1, or stops
+/// itself (SIGSTOP), before its hello: an agent that crashes or hangs at start-up
+/// or right after a restart. Returns true when it is to exit.
+bool test_fault_before_hello(int id) {
+  const char* v = std::getenv("SWARM_TEST_BEFORE_HELLO");
+  if (!v || !*v) return false;
+  const std::string spec(v);
+  const auto a = spec.find(':');
+  if (a == std::string::npos || spec.substr(0, a) != std::to_string(id)) return false;
+  const auto b = spec.find(':', a + 1);
+  const std::string action = spec.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
+  if (b != std::string::npos && !std::filesystem::exists(spec.substr(b + 1))) return false;
+  spdlog::error("robot_agent {}: SWARM_TEST_BEFORE_HELLO={}: {} before its hello", id, spec, action);
+  if (action == "stop") std::raise(SIGSTOP);
+  return action == "exit";
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -29,6 +51,7 @@ int main(int argc, char** argv) {
       spdlog::error("robot_agent: --id {} is outside the run's robots 0..{}", opt.id, s.robots - 1);
       return 2;
     }
+    if (test_fault_before_hello(opt.id)) return 1;
     return swarm::agent::run_agent(s, opt, g_stop);
   } catch (const swarm::scenario::ScenarioError& e) {
     spdlog::error("{}", e.what());

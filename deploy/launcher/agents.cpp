@@ -16,6 +16,7 @@
 #include <optional>
 #include <thread>
 
+#include "dds/agent_exits.hpp"
 #include "launcher/fleet.hpp"
 #include "launcher/ids.hpp"
 #include "launcher/orders.hpp"
@@ -246,6 +247,8 @@ int agents(const AgentsOptions& opt) {
     for (const auto& e : kids.reap()) {
       if (e.code == 0 || orders->killed_by_order(e.pid)) ++clean;
       else ++early;
+      // Heard by the world when it shares this folder (loopback, a shared file system).
+      if (const auto robot = fleet.robot_of(e.pid)) wire::report_agent_exit(dir.string(), {*robot, e.pid, e.code});
     }
     try {
       orders->serve(fleet, kids, fc.log);

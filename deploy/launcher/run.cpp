@@ -18,6 +18,7 @@
 #include <sstream>
 #include <thread>
 
+#include "dds/agent_exits.hpp"
 #include "launcher/agents.hpp"
 #include "launcher/cyclone_config.hpp"
 #include "launcher/fleet.hpp"
@@ -234,7 +235,7 @@ int run(const RunOptions& opt) {
   }
   write_file(dir / "scenario.yaml", scenario::to_yaml(s));
   for (const fs::path& stale : {dir / "summary.json", dir / "progress", dir / "world_stats.json",
-                                dir / "dds" / "distributed.json"}) {
+                                dir / "agent_exits", dir / "dds" / "distributed.json"}) {
     fs::remove(stale, ec);
   }
 
@@ -408,8 +409,11 @@ int run(const RunOptions& opt) {
         }
       } else {
         // A clean exit is an agent told to stop; anything else is a robot failure,
-        // which the world records as the robot's loss while the run goes on.
+        // which the world records as the robot's loss while the run goes on. The
+        // world hears of every exit at once (dds/agent_exits.hpp): an agent dead
+        // before its hello has no DDS presence that could tell it.
         if (e.code != 0 && !orders->killed_by_order(e.pid)) ++agents_lost;
+        if (const auto robot = fleet.robot_of(e.pid)) wire::report_agent_exit(dir.string(), {*robot, e.pid, e.code});
       }
     }
     // The monitor may still be working through its queue of snapshots: wait for
@@ -498,6 +502,9 @@ int run(const RunOptions& opt) {
   j["process_orders_carried_out"] = orders->carried_out();
   // CPU seconds each part used over the whole run (start-up and shut-down included).
   j["cpu_s"] = {{"world", world_cpu_s}, {"monitor", monitor_cpu_s}, {"agents", agents_cpu_s}};
+  // True when the record is a function of the seed alone: a lockstep run in which
+  // the world decided nothing on the wall clock (no robot lost, hung or given up).
+  j["seed_determined"] = false;
   {
     std::ifstream in(dir / "world_stats.json");
     if (in) {
@@ -505,6 +512,7 @@ int run(const RunOptions& opt) {
         nlohmann::json w;
         in >> w;
         j["world_cpu_share"] = w.value("cpu_share", 0.0);
+        j["seed_determined"] = w.value("seed_determined", false);
       } catch (const std::exception&) {
       }
     }

@@ -21,6 +21,7 @@
 #include <thread>
 #include <utility>
 
+#include "dds/agent_exits.hpp"
 #include "dds/dds.hpp"
 #include "robot_agent/dds/host_id.hpp"
 #include "world_server/core/world.hpp"
@@ -184,6 +185,13 @@ class Agents {
   const Guid& participant(int robot) const { return joined_[static_cast<std::size_t>(robot)].participant; }
 
   int present() const { return present_; }
+  /// The PID robot's process said hello with (0: no hello yet).
+  long pid(int robot) const { return joined_[static_cast<std::size_t>(robot)].pid; }
+  /// True when robot said hello and its instance is alive.
+  bool live(int robot) const {
+    const auto& j = joined_[static_cast<std::size_t>(robot)];
+    return j.present && !j.gone;
+  }
   /// Robots present and not gone.
   int live() const {
     int n = 0;
@@ -474,6 +482,9 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     }
   };
   bool started = false;
+  // False once the world decided something on the wall clock (a robot lost or
+  // given up): the record is then no longer a function of the seed alone.
+  bool seed_determined = s.mode == scenario::Mode::kLockstep;
   // Robots whose lease lapsed while their process (on this host) still runs.
   std::set<int> lapsed;
   // Lockstep: the frame each waiting robot was sent, to send again after a lapse.
@@ -495,6 +506,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       return;
     }
     world.kill(robot, "agent process lost");
+    seed_determined = false;
   };
   auto back = [&](int robot, const std::string& detail) {
     if (!started) return;
@@ -516,6 +528,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         continue;
       }
       world.kill(*it, "agent process lost");
+      seed_determined = false;
       it = lapsed.erase(it);
     }
   };
@@ -526,9 +539,22 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   // record stays a function of the seed); a restart that never comes is given up.
   // restart_asked: restarts not yet back nor given up, and when they were asked.
   std::map<int, Clock::time_point> restart_asked;
+  std::map<int, long> restart_from_pid;  // the process a restart replaces
   std::set<int> rejoining;
   constexpr auto kRestartTimeout = std::chrono::seconds(60);
+  // Agent exits the launchers report (dds/agent_exits.hpp): a fresh process that
+  // dies before the world takes it back is a failed restart, given up at once.
+  wire::AgentExitReader exits(opt.run_dir);
   auto check_rejoined = [&] {
+    for (const auto& e : exits.take()) {
+      if (!restart_asked.count(e.robot) || e.pid == restart_from_pid[e.robot]) continue;
+      world.add_event(Event{world.step(), "restart_failed", e.robot,
+                            "the fresh process (pid " + std::to_string(e.pid) + ") exited with code " +
+                                std::to_string(e.code) + " before it was back"});
+      restart_asked.erase(e.robot);
+      rejoining.erase(e.robot);
+      seed_determined = false;
+    }
     for (int r : agents.take_rejoined()) rejoining.insert(r);
     for (auto it = rejoining.begin(); it != rejoining.end();) {
       const auto& w = frame_writers[static_cast<std::size_t>(*it)];
@@ -546,6 +572,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         it = restart_asked.erase(it);
       } else if (Clock::now() - it->second > kRestartTimeout) {
         world.add_event(Event{world.step(), "restart_failed", it->first, "no fresh process within 60 s"});
+        seed_determined = false;
         it = restart_asked.erase(it);
       } else {
         ++it;
@@ -557,24 +584,60 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     for (const auto& o : world.begin_step()) {
       desk.order(o, world.step());
       if (o.action == ProcessOrder::Action::kCont) thawed_at[o.robot] = Clock::now();
-      if (o.action == ProcessOrder::Action::kRestart) restart_asked[o.robot] = Clock::now();
+      if (o.action == ProcessOrder::Action::kRestart) {
+        restart_asked[o.robot] = Clock::now();
+        restart_from_pid[o.robot] = agents.pid(o.robot);
+      }
     }
   };
 
   // --- Start-up: every agent has said hello and reads its frames; the monitor listens.
+  // An agent whose process exited (its launcher says so) or that is not ready by
+  // the start-up timeout is a robot failure like any other: robot_lost at step 0,
+  // and the run starts without it.
   const auto t_start = Clock::now();
+  std::vector<char> given_up(static_cast<std::size_t>(n), 0);
+  int given_up_count = 0;
+  auto give_up = [&](int robot, const std::string& why) {
+    given_up[static_cast<std::size_t>(robot)] = 1;
+    ++given_up_count;
+    world.kill(robot, why);
+    seed_determined = false;
+  };
   for (;;) {
     agents.poll(world, lost, back, drop);
+    for (const auto& e : exits.take()) {
+      // A report about a process that is not the one that said hello is stale.
+      if (e.robot < 0 || e.robot >= n || given_up[static_cast<std::size_t>(e.robot)]) continue;
+      if (agents.pid(e.robot) != 0 && agents.pid(e.robot) != e.pid) continue;
+      give_up(e.robot, "agent process (pid " + std::to_string(e.pid) + ") exited with code " + std::to_string(e.code) +
+                           " before the run started");
+    }
     // The launchers too (at least one), so that process faults reach them.
-    bool ready = agents.live() == n && wire::matched_readers(snap_writer.get()) > 0 && desk.launchers() > 0;
-    for (int i = 0; ready && i < n; ++i) ready = wire::matched_readers(frame_writers[static_cast<std::size_t>(i)].get()) > 0;
-    if (ready) break;
+    const bool others = wire::matched_readers(snap_writer.get()) > 0 && desk.launchers() > 0;
+    std::vector<int> missing;
+    for (int i = 0; i < n; ++i) {
+      if (given_up[static_cast<std::size_t>(i)]) continue;
+      if (!agents.live(i) || wire::matched_readers(frame_writers[static_cast<std::size_t>(i)].get()) == 0) missing.push_back(i);
+    }
+    if (given_up_count == n) {
+      spdlog::error("world_server: every agent exited before the run started (see agents.log)");
+      return 3;
+    }
+    if (others && missing.empty()) break;
     if (stop) return 0;
     if (Clock::now() - t_start > std::chrono::duration<double>(opt.startup_timeout_s)) {
-      spdlog::error("world_server: start-up timed out after {} s: {} of {} agents joined, monitor {}, launchers {}",
-                    opt.startup_timeout_s, agents.present(), n,
-                    wire::matched_readers(snap_writer.get()) > 0 ? "present" : "absent", desk.launchers());
-      return 3;
+      if (!others || static_cast<int>(missing.size()) + given_up_count == n) {
+        spdlog::error("world_server: start-up timed out after {} s: {} of {} agents joined, monitor {}, launchers {}",
+                      opt.startup_timeout_s, agents.present(), n,
+                      wire::matched_readers(snap_writer.get()) > 0 ? "present" : "absent", desk.launchers());
+        return 3;
+      }
+      for (int i : missing) {
+        give_up(i, fmt::format("not ready within the start-up timeout of {:g} s", opt.startup_timeout_s));
+        desk.order(ProcessOrder{i, ProcessOrder::Action::kKill}, 0);  // it must not join later
+      }
+      break;
     }
     wait_for(DDS_MSECS(50));
   }
@@ -585,7 +648,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   auto wall = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   world.add_event(Event{0, "run_started", -1, std::string("mode=") + scenario::to_string(s.mode) +
                                                    " robots=" + std::to_string(n)});
-  spdlog::info("world_server: {} agents joined, start-up {:.2f} s", n, startup_s);
+  spdlog::info("world_server: {} of {} agents joined, start-up {:.2f} s", n - given_up_count, n, startup_s);
 
   const bool lockstep = s.mode == scenario::Mode::kLockstep;
   const double period_s = s.step_ms / 1000.0 / s.time_scale;
@@ -743,7 +806,8 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     const double cpu = process_cpu_s() - cpu_at_start;
     std::ofstream out(opt.run_dir + "/world_stats.json");
     out << "{\"steps\": " << world.step() << ", \"stepping_wall_s\": " << w << ", \"stepping_cpu_s\": " << cpu
-        << ", \"cpu_share\": " << (w > 0 ? cpu / w : 0.0) << ", \"agent_wakes\": " << world.wakes() << "}\n";
+        << ", \"cpu_share\": " << (w > 0 ? cpu / w : 0.0) << ", \"agent_wakes\": " << world.wakes()
+        << ", \"seed_determined\": " << (seed_determined && !interrupted ? "true" : "false") << "}\n";
   }
   dds_wait_for_acks(snap_writer.get(), DDS_SECS(10));
   spdlog::info("world_server: {} at step {} after {:.2f} s wall", interrupted ? "interrupted" : "completed",
