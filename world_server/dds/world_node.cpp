@@ -482,8 +482,8 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     }
   };
   bool started = false;
-  // False once the world decided something on the wall clock (a robot lost or
-  // given up): the record is then no longer a function of the seed alone.
+  // False once the world decided something on the wall clock (a robot lost, hung
+  // or given up): the record is then no longer a function of the seed alone.
   bool seed_determined = s.mode == scenario::Mode::kLockstep;
   // Robots whose lease lapsed while their process (on this host) still runs.
   std::set<int> lapsed;
@@ -655,6 +655,22 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   std::vector<std::optional<Command>> answered(static_cast<std::size_t>(n));
   std::vector<char> waiting(static_cast<std::size_t>(n), 0);
   bool interrupted = false;
+  // Lockstep: an agent that has not answered within answer_timeout wall seconds
+  // and is not excused (frozen on purpose, or just thawed) is hung: robot_hung,
+  // its process killed by order, and the run goes on without it. A lapsed lease
+  // of a live process is waited for as before, but no longer than this.
+  auto give_up_hung = [&](const std::vector<int>& due, Clock::time_point asked) {
+    if (Clock::now() - asked < std::chrono::duration<double>(s.answer_timeout)) return;
+    for (int i : due) {
+      if (!waiting[static_cast<std::size_t>(i)] || !world.alive(i) || excused(i)) continue;
+      world.add_event(
+          Event{world.step(), "robot_hung", i, fmt::format("no answer within answer_timeout {:g} s", s.answer_timeout)});
+      desk.order(ProcessOrder{i, ProcessOrder::Action::kKill}, world.step());
+      lapsed.erase(i);
+      world.kill(i, "hung");
+      seed_determined = false;
+    }
+  };
   std::function<void(std::size_t)> take_shard_commands;
   std::vector<int> reached;  // realtime: receivers of broadcasts not yet handed over
   // Realtime: a frame at least this often keeps each agent's clock anchored.
@@ -737,6 +753,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         ++outstanding;
       }
       world.count_wake(outstanding);
+      const auto asked_at = Clock::now();
       while (!stop) {
         take_commands();
         outstanding = 0;
@@ -748,6 +765,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         agents.poll(world, lost, back, drop);
         desk.take(world);
         check_lapsed();
+        give_up_hung(due, asked_at);
       }
       // Commands take effect in robot id order, whatever order they arrived in.
       for (int i : due) {
