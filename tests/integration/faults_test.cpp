@@ -22,31 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Event {
-  long long step = 0;
-  std::string kind;
-  int robot = -1;
-  std::string detail;
-};
-
-std::vector<Event> events_of(const std::string& dir) {
-  std::vector<Event> out;
-  for (const auto& r : read_csv(dir + "/events.csv").rows) {
-    if (r.size() != 4) continue;
-    out.push_back(Event{std::stoll(r[0]), r[1], std::stoi(r[2]), r[3]});
-  }
-  return out;
-}
-
-/// Events of `kind` (for `robot`, when given).
-std::vector<Event> find(const std::vector<Event>& es, const std::string& kind, int robot = -2) {
-  std::vector<Event> out;
-  for (const auto& e : es) {
-    if (e.kind == kind && (robot == -2 || e.robot == robot)) out.push_back(e);
-  }
-  return out;
-}
-
 struct Pose {
   double x = 0, y = 0;
   int degree = 0;

@@ -144,6 +144,23 @@ Csv read_csv(const std::string& path) {
   return csv;
 }
 
+std::vector<Event> events_of(const std::string& dir) {
+  std::vector<Event> out;
+  for (const auto& r : read_csv(dir + "/events.csv").rows) {
+    if (r.size() != 4) continue;
+    out.push_back(Event{std::stoll(r[0]), r[1], std::stoi(r[2]), r[3]});
+  }
+  return out;
+}
+
+std::vector<Event> find(const std::vector<Event>& es, const std::string& kind, int robot) {
+  std::vector<Event> out;
+  for (const auto& e : es) {
+    if (e.kind == kind && (robot == -2 || e.robot == robot)) out.push_back(e);
+  }
+  return out;
+}
+
 std::vector<pid_t> processes_with(const std::string& needle) {
   std::vector<pid_t> out;
   DIR* d = opendir("/proc");

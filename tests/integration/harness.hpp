@@ -53,6 +53,18 @@ Csv read_csv(const std::string& path);
 
 std::string read_file(const std::string& path);
 
+/// A row of a run's events.csv.
+struct Event {
+  long long step = 0;
+  std::string kind;
+  int robot = -1;
+  std::string detail;
+};
+/// DIR/events.csv's rows.
+std::vector<Event> events_of(const std::string& dir);
+/// Events of `kind` (for `robot`, when given).
+std::vector<Event> find(const std::vector<Event>& es, const std::string& kind, int robot = -2);
+
 /// PIDs of running processes whose command line contains `needle`.
 std::vector<pid_t> processes_with(const std::string& needle);
 
