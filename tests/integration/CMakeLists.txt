@@ -65,3 +65,14 @@ target_compile_definitions(faults_integration_test PRIVATE
   SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
 add_dependencies(faults_integration_test swarm world_server robot_agent monitor)
 gtest_discover_tests(faults_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+
+# Isolation and supervision over real processes: run folders held by their
+# launcher, agents dead or hung at start-up, after a restart or in the lockstep
+# barrier, eight runs at once.
+add_executable(isolation_integration_test harness.cpp isolation_test.cpp)
+target_link_libraries(isolation_integration_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
+target_compile_definitions(isolation_integration_test PRIVATE
+  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
+add_dependencies(isolation_integration_test swarm world_server robot_agent monitor)
+gtest_discover_tests(isolation_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 400)
