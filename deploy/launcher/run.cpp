@@ -1,6 +1,8 @@
 #include "launcher/run.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -17,6 +19,7 @@
 #include <sstream>
 #include <thread>
 
+#include "dds/agent_exits.hpp"
 #include "launcher/agents.hpp"
 #include "launcher/cyclone_config.hpp"
 #include "launcher/fleet.hpp"
@@ -136,6 +139,34 @@ std::uint64_t agents_rejected_frames(const fs::path& log) {
   return total;
 }
 
+/// The launcher's hold on its run folder: an exclusive flock on DIR/launcher.lock
+/// (which names the holder's PID), kept until the launcher exits, however it
+/// exits. Close-on-exec: no child inherits it, so a straggler process cannot keep
+/// a folder held. Returns the descriptor, or -1 with `why` set.
+int hold_run_dir(const fs::path& dir, std::string& why) {
+  const std::string p = (dir / "launcher.lock").string();
+  const int fd = open(p.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    why = "cannot create " + p;
+    return -1;
+  }
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    char buf[32] = {0};
+    const ssize_t got = pread(fd, buf, sizeof buf - 1, 0);
+    std::string holder(buf, got > 0 ? static_cast<std::size_t>(got) : 0);
+    while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
+    why = "a running run holds this folder" + (holder.empty() ? std::string() : " (launcher pid " + holder + ")") +
+          "; give another --out";
+    close(fd);
+    return -1;
+  }
+  const std::string me = std::to_string(getpid()) + "\n";
+  if (ftruncate(fd, 0) != 0 || pwrite(fd, me.data(), me.size(), 0) != static_cast<ssize_t>(me.size())) {
+    // The lock holds without the PID in it; the PID only makes the refusal clearer.
+  }
+  return fd;
+}
+
 /// Waits (at most `timeout_s`) until the world holds its discovery port on every
 /// shard's domain, so that the first discovery message of a participant made
 /// after this reaches it.
@@ -190,16 +221,45 @@ int run(const RunOptions& opt) {
 
   const fs::path dir = opt.out ? fs::path(*opt.out) : fs::path(default_run_dir());
   std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    std::cerr << "swarm: --out: value '" << dir.string() << "': cannot create the folder\n";
+    return 2;
+  }
+  // One launcher per run folder: a second one into a running run's folder is
+  // refused, and a finished run is overwritten only on request.
+  struct Hold {
+    int fd = -1;
+    ~Hold() {
+      if (fd >= 0) close(fd);
+    }
+  } hold;
+  {
+    std::string why;
+    hold.fd = hold_run_dir(dir, why);
+    if (hold.fd < 0) {
+      std::cerr << "swarm: --out: value '" << dir.string() << "': " << why << "\n";
+      return 2;
+    }
+    for (const char* f : {"summary.json", "metrics.csv"}) {
+      if (!opt.force && fs::exists(dir / f, ec)) {
+        std::cerr << "swarm: --out: value '" << dir.string() << "': holds a finished run (" << f
+                  << "); give --force to overwrite it\n";
+        return 2;
+      }
+    }
+  }
   fs::create_directories(dir / "logs", ec);
   fs::create_directories(dir / "dds", ec);
   if (ec) {
-    std::cerr << "swarm: --out: key 'out': value '" << dir.string() << "': cannot create the folder\n";
+    std::cerr << "swarm: --out: value '" << dir.string() << "': cannot create the folder\n";
     return 2;
   }
   write_file(dir / "scenario.yaml", scenario::to_yaml(s));
-  fs::remove(dir / "summary.json", ec);
-  fs::remove(dir / "progress", ec);
-  fs::remove(dir / "dds" / "distributed.json", ec);
+  for (const fs::path& stale : {dir / "summary.json", dir / "progress", dir / "world_stats.json",
+                                dir / "agent_exits", dir / "dds" / "distributed.json"}) {
+    fs::remove(stale, ec);
+  }
 
   DdsLayout layout;
   const int shard_size = opt.shard_size > 0 ? opt.shard_size : default_shard_size(s.robots);
@@ -393,8 +453,11 @@ int run(const RunOptions& opt) {
         }
       } else {
         // A clean exit is an agent told to stop; anything else is a robot failure,
-        // which the world records as the robot's loss while the run goes on.
+        // which the world records as the robot's loss while the run goes on. The
+        // world hears of every exit at once (dds/agent_exits.hpp): an agent dead
+        // before its hello has no DDS presence that could tell it.
         if (e.code != 0 && !orders->killed_by_order(e.pid)) ++agents_lost;
+        if (const auto robot = fleet.robot_of(e.pid)) wire::report_agent_exit(dir.string(), {*robot, e.pid, e.code});
       }
     }
     // The monitor may still be working through its queue of snapshots: wait for
@@ -499,6 +562,9 @@ int run(const RunOptions& opt) {
   }
   // CPU seconds each part used over the whole run (start-up and shut-down included).
   j["cpu_s"] = {{"world", world_cpu_s}, {"monitor", monitor_cpu_s}, {"agents", agents_cpu_s}};
+  // True when the record is a function of the seed alone: a lockstep run in which
+  // the world decided nothing on the wall clock (no robot lost, hung or given up).
+  j["seed_determined"] = false;
   {
     std::ifstream in(dir / "world_stats.json");
     if (in) {
@@ -506,6 +572,7 @@ int run(const RunOptions& opt) {
         nlohmann::json w;
         in >> w;
         j["world_cpu_share"] = w.value("cpu_share", 0.0);
+        j["seed_determined"] = w.value("seed_determined", false);
       } catch (const std::exception&) {
       }
     }

@@ -145,6 +145,7 @@ TEST(Security, IntruderWithoutCredentialsMatchesNothing) {
                       EXPECT_EQ(c.at("matched"), 0) << "no reader of the run matched its writers";
                       EXPECT_EQ(c.at("seen"), 0) << "it read no snapshot";
                       EXPECT_EQ(s["dropped_messages"], 0) << "nothing of it reached the world";
+                      EXPECT_EQ(s["rejected_messages"].value("swarm_command", 0) + s["rejected_messages"].value("swarm_hello", 0), 0);
                     });
 }
 
@@ -166,6 +167,7 @@ TEST(Security, IntruderWithAnotherRunsCredentialsMatchesNothing) {
                       EXPECT_EQ(c.at("matched"), 0);
                       EXPECT_EQ(c.at("seen"), 0);
                       EXPECT_EQ(s["dropped_messages"], 0);
+                      EXPECT_EQ(s["rejected_messages"].value("swarm_command", 0) + s["rejected_messages"].value("swarm_hello", 0), 0);
                     });
 }
 
@@ -185,7 +187,9 @@ TEST(Security, IntruderWithAnAgentsCredentialsCannotWriteWhatIsNotItsOwn) {
                       EXPECT_EQ(c.at("denied"), 6);
                       EXPECT_EQ(c.at("seen"), 0);
                       EXPECT_GE(c.at("written"), 2) << "a hello and at least one command";
-                      EXPECT_EQ(s["dropped_messages"], c.at("written")) << "each forged hello and command is dropped";
+                      const auto& r = s["rejected_messages"];
+                      EXPECT_EQ(r.value("swarm_command", 0) + r.value("swarm_hello", 0), c.at("written"))
+                          << "each forged hello and command is rejected: " << r.dump();
                     });
 }
 

@@ -21,6 +21,7 @@
 #include <thread>
 #include <utility>
 
+#include "dds/agent_exits.hpp"
 #include "dds/dds.hpp"
 #include "robot_agent/dds/host_id.hpp"
 #include "world_server/core/lockstep.hpp"
@@ -192,6 +193,13 @@ class Agents {
   const Guid& participant(int robot) const { return joined_[static_cast<std::size_t>(robot)].participant; }
 
   int present() const { return present_; }
+  /// The PID robot's process said hello with (0: no hello yet).
+  long pid(int robot) const { return joined_[static_cast<std::size_t>(robot)].pid; }
+  /// True when robot said hello and its instance is alive.
+  bool live(int robot) const {
+    const auto& j = joined_[static_cast<std::size_t>(robot)];
+    return j.present && !j.gone;
+  }
   /// Robots present and not gone.
   int live() const {
     int n = 0;
@@ -509,6 +517,9 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   const auto reject_hello = rejector("swarm_hello");
   const auto reject_command = rejector("swarm_command");
   bool started = false;
+  // False once the world decided something on the wall clock (a robot lost, hung
+  // or given up): the record is then no longer a function of the seed alone.
+  bool seed_determined = s.mode == scenario::Mode::kLockstep;
   // Robots whose lease lapsed while their process (on this host) still runs.
   std::set<int> lapsed;
   // Lockstep: the frame each waiting robot was sent, to send again after a lapse.
@@ -530,6 +541,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       return;
     }
     world.kill(robot, "agent process lost");
+    seed_determined = false;
   };
   auto back = [&](int robot, const std::string& detail) {
     if (!started) return;
@@ -551,6 +563,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         continue;
       }
       world.kill(*it, "agent process lost");
+      seed_determined = false;
       it = lapsed.erase(it);
     }
   };
@@ -561,9 +574,22 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   // record stays a function of the seed); a restart that never comes is given up.
   // restart_asked: restarts not yet back nor given up, and when they were asked.
   std::map<int, Clock::time_point> restart_asked;
+  std::map<int, long> restart_from_pid;  // the process a restart replaces
   std::set<int> rejoining;
   constexpr auto kRestartTimeout = std::chrono::seconds(60);
+  // Agent exits the launchers report (dds/agent_exits.hpp): a fresh process that
+  // dies before the world takes it back is a failed restart, given up at once.
+  wire::AgentExitReader exits(opt.run_dir);
   auto check_rejoined = [&] {
+    for (const auto& e : exits.take()) {
+      if (!restart_asked.count(e.robot) || e.pid == restart_from_pid[e.robot]) continue;
+      world.add_event(Event{world.step(), "restart_failed", e.robot,
+                            "the fresh process (pid " + std::to_string(e.pid) + ") exited with code " +
+                                std::to_string(e.code) + " before it was back"});
+      restart_asked.erase(e.robot);
+      rejoining.erase(e.robot);
+      seed_determined = false;
+    }
     for (int r : agents.take_rejoined()) rejoining.insert(r);
     for (auto it = rejoining.begin(); it != rejoining.end();) {
       const auto& w = frame_writers[static_cast<std::size_t>(*it)];
@@ -581,6 +607,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         it = restart_asked.erase(it);
       } else if (Clock::now() - it->second > kRestartTimeout) {
         world.add_event(Event{world.step(), "restart_failed", it->first, "no fresh process within 60 s"});
+        seed_determined = false;
         it = restart_asked.erase(it);
       } else {
         ++it;
@@ -592,24 +619,60 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     for (const auto& o : world.begin_step()) {
       desk.order(o, world.step());
       if (o.action == ProcessOrder::Action::kCont) thawed_at[o.robot] = Clock::now();
-      if (o.action == ProcessOrder::Action::kRestart) restart_asked[o.robot] = Clock::now();
+      if (o.action == ProcessOrder::Action::kRestart) {
+        restart_asked[o.robot] = Clock::now();
+        restart_from_pid[o.robot] = agents.pid(o.robot);
+      }
     }
   };
 
   // --- Start-up: every agent has said hello and reads its frames; the monitor listens.
+  // An agent whose process exited (its launcher says so) or that is not ready by
+  // the start-up timeout is a robot failure like any other: robot_lost at step 0,
+  // and the run starts without it.
   const auto t_start = Clock::now();
+  std::vector<char> given_up(static_cast<std::size_t>(n), 0);
+  int given_up_count = 0;
+  auto give_up = [&](int robot, const std::string& why) {
+    given_up[static_cast<std::size_t>(robot)] = 1;
+    ++given_up_count;
+    world.kill(robot, why);
+    seed_determined = false;
+  };
   for (;;) {
     agents.poll(world, lost, back, reject_hello);
+    for (const auto& e : exits.take()) {
+      // A report about a process that is not the one that said hello is stale.
+      if (e.robot < 0 || e.robot >= n || given_up[static_cast<std::size_t>(e.robot)]) continue;
+      if (agents.pid(e.robot) != 0 && agents.pid(e.robot) != e.pid) continue;
+      give_up(e.robot, "agent process (pid " + std::to_string(e.pid) + ") exited with code " + std::to_string(e.code) +
+                           " before the run started");
+    }
     // The launchers too (at least one), so that process faults reach them.
-    bool ready = agents.live() == n && wire::matched_readers(snap_writer.get()) > 0 && desk.launchers() > 0;
-    for (int i = 0; ready && i < n; ++i) ready = wire::matched_readers(frame_writers[static_cast<std::size_t>(i)].get()) > 0;
-    if (ready) break;
+    const bool others = wire::matched_readers(snap_writer.get()) > 0 && desk.launchers() > 0;
+    std::vector<int> missing;
+    for (int i = 0; i < n; ++i) {
+      if (given_up[static_cast<std::size_t>(i)]) continue;
+      if (!agents.live(i) || wire::matched_readers(frame_writers[static_cast<std::size_t>(i)].get()) == 0) missing.push_back(i);
+    }
+    if (given_up_count == n) {
+      spdlog::error("world_server: every agent exited before the run started (see agents.log)");
+      return 3;
+    }
+    if (others && missing.empty()) break;
     if (stop) return 0;
     if (Clock::now() - t_start > std::chrono::duration<double>(opt.startup_timeout_s)) {
-      spdlog::error("world_server: start-up timed out after {} s: {} of {} agents joined, monitor {}, launchers {}",
-                    opt.startup_timeout_s, agents.present(), n,
-                    wire::matched_readers(snap_writer.get()) > 0 ? "present" : "absent", desk.launchers());
-      return 3;
+      if (!others || static_cast<int>(missing.size()) + given_up_count == n) {
+        spdlog::error("world_server: start-up timed out after {} s: {} of {} agents joined, monitor {}, launchers {}",
+                      opt.startup_timeout_s, agents.present(), n,
+                      wire::matched_readers(snap_writer.get()) > 0 ? "present" : "absent", desk.launchers());
+        return 3;
+      }
+      for (int i : missing) {
+        give_up(i, fmt::format("not ready within the start-up timeout of {:g} s", opt.startup_timeout_s));
+        desk.order(ProcessOrder{i, ProcessOrder::Action::kKill}, 0);  // it must not join later
+      }
+      break;
     }
     wait_for(DDS_MSECS(50));
   }
@@ -619,13 +682,29 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   const auto t0 = Clock::now();
   auto wall = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   world.add_event(run_started_event(s, n));
-  spdlog::info("world_server: {} agents joined, start-up {:.2f} s", n, startup_s);
+  spdlog::info("world_server: {} of {} agents joined, start-up {:.2f} s", n - given_up_count, n, startup_s);
 
   const bool lockstep = s.mode == scenario::Mode::kLockstep;
   const double period_s = s.step_ms / 1000.0 / s.time_scale;
   std::vector<std::optional<Command>> answered(static_cast<std::size_t>(n));
   std::vector<char> waiting(static_cast<std::size_t>(n), 0);
   bool interrupted = false;
+  // Lockstep: an agent that has not answered within answer_timeout wall seconds
+  // and is not excused (frozen on purpose, or just thawed) is hung: robot_hung,
+  // its process killed by order, and the run goes on without it. A lapsed lease
+  // of a live process is waited for as before, but no longer than this.
+  auto give_up_hung = [&](const std::vector<int>& due, Clock::time_point asked) {
+    if (Clock::now() - asked < std::chrono::duration<double>(s.answer_timeout)) return;
+    for (int i : due) {
+      if (!waiting[static_cast<std::size_t>(i)] || !world.alive(i) || excused(i)) continue;
+      world.add_event(
+          Event{world.step(), "robot_hung", i, fmt::format("no answer within answer_timeout {:g} s", s.answer_timeout)});
+      desk.order(ProcessOrder{i, ProcessOrder::Action::kKill}, world.step());
+      lapsed.erase(i);
+      world.kill(i, "hung");
+      seed_determined = false;
+    }
+  };
   std::function<void(std::size_t)> take_shard_commands;
   std::vector<int> reached;  // realtime: receivers of broadcasts not yet handed over
   // Realtime: a frame at least this often keeps each agent's clock anchored.
@@ -705,6 +784,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         last_frame[i] = std::move(f);
         waiting[i] = 1;
       }
+      const auto asked_at = Clock::now();
       while (!stop) {
         take_commands();
         std::size_t outstanding = 0;
@@ -716,6 +796,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
         agents.poll(world, lost, back, reject_hello);
         desk.take(world);
         check_lapsed();
+        give_up_hung(due, asked_at);
       }
       apply_answers(world, due, answered);
       for (int i : due) waiting[static_cast<std::size_t>(i)] = 0;
@@ -783,7 +864,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       out << sep << '"' << topic << "\": " << count;
       sep = ", ";
     }
-    out << "}}\n";
+    out << "}, \"seed_determined\": " << (seed_determined && !interrupted ? "true" : "false") << "}\n";
   }
   dds_wait_for_acks(snap_writer.get(), DDS_SECS(10));
   spdlog::info("world_server: {} at step {} after {:.2f} s wall", interrupted ? "interrupted" : "completed",
