@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace swarm::launcher {
@@ -52,7 +53,25 @@ int highest_safe_domain(int ephemeral_low) {
   return d;
 }
 
-bool udp_port_bound(int port) { return !udp_port_free(port); }
+bool udp_port_bound(int port) {
+  // Read from the kernel's socket table, never by binding the port: a probe that
+  // binds, even for a moment, can make the world's own bind fail (seen once in
+  // a suite run: "failed to create unicast sockets").
+  for (const char* table : {"/proc/net/udp", "/proc/net/udp6"}) {
+    std::ifstream in(table);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      // "  sl  local_address rem_address ...": local_address is ADDR:PORT in hex.
+      std::istringstream f(line);
+      std::string sl, local;
+      if (!(f >> sl >> local)) continue;
+      const auto colon = local.rfind(':');
+      if (colon != std::string::npos && std::stoi(local.substr(colon + 1), nullptr, 16) == port) return true;
+    }
+  }
+  return false;
+}
 
 namespace {
 

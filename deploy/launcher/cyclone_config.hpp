@@ -36,7 +36,8 @@ int first_ephemeral_port();
 /// (101 for the kernel's default 32768).
 int highest_safe_domain(int ephemeral_low);
 
-/// True when some socket on this host holds UDP `port` (a bind to it fails).
+/// True when some socket of this network namespace holds UDP `port` (read from
+/// /proc/net/udp and udp6; the port is never bound to find out).
 bool udp_port_bound(int port);
 
 /// The XML for one role; `shard` picks the agents' domain (domain + shard).

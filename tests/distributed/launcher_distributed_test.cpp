@@ -1,6 +1,9 @@
 // Unit tests of the pieces that spread a run over hosts: id specs, the
 // distributed Cyclone configuration, distributed.json and the agent fleet.
 #include <gtest/gtest.h>
+#include <arpa/inet.h>
+#include <sys/socket.h>
+#include <netinet/in.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -165,6 +168,21 @@ TEST(cycloneDomain, FixedPortsStayBelowTheEphemeralRange) {
     EXPECT_LT(discovery_port(d + 2, 1) + 1, low) << "hint " << hint << " domain " << d;
     for (int fd : fds) close(fd);
   }
+}
+
+TEST(cycloneDomain, ABoundPortIsSeenWithoutBindingIt) {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  socklen_t len = sizeof a;
+  ASSERT_EQ(getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len), 0);
+  const int port = ntohs(a.sin_port);
+  EXPECT_TRUE(udp_port_bound(port));
+  close(fd);
+  EXPECT_FALSE(udp_port_bound(port));
 }
 
 TEST(agentsDistributedJson, RoundTrips) {
