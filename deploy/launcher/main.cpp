@@ -41,6 +41,9 @@ int swarm_main(int argc, char** argv) {
   run->add_option("--agent-nice", opt.agent_nice, "scheduling niceness of agents relative to the world");
   run->add_option("--monitor-nice", opt.monitor_nice, "scheduling niceness of the monitor relative to the world");
   run->add_flag("--quiet", opt.quiet, "no progress line");
+  run->add_option("--cpu-latency", opt.cpu_latency,
+                  "auto: idle cores poll instead of sleeping while the run runs (/dev/cpu_dma_latency, root); off")
+      ->check(CLI::IsMember({"auto", "off"}));
   std::string security = "auto";
   run->add_option("--security", security,
                   "DDS Security (authenticated, access-controlled, signed and encrypted traffic; RUN_DIR/security): "

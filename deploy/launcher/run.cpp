@@ -167,6 +167,35 @@ int hold_run_dir(const fs::path& dir, std::string& why) {
   return fd;
 }
 
+/// While it lives, asks the kernel to keep every CPU's wake-up latency at zero
+/// (the PM QoS interface /dev/cpu_dma_latency): idle cores poll instead of
+/// halting. A lockstep step is a chain of hand-overs between processes; on a
+/// virtual machine each wake of a halted core costs tens of microseconds (20
+/// robots x 100,000 steps: 7.2 s of stepping with halting cores, 2.9 s
+/// without). The cost: idle cores spin while the run runs. Needs write access
+/// to the device (root); held() says whether it was granted.
+class CpuLatencyHold {
+ public:
+  explicit CpuLatencyHold(bool want) {
+    if (!want) return;
+    fd_ = open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC);
+    const std::int32_t zero = 0;
+    if (fd_ >= 0 && write(fd_, &zero, sizeof zero) != static_cast<ssize_t>(sizeof zero)) {
+      close(fd_);
+      fd_ = -1;
+    }
+  }
+  ~CpuLatencyHold() {
+    if (fd_ >= 0) close(fd_);  // the kernel drops the request with the descriptor
+  }
+  CpuLatencyHold(const CpuLatencyHold&) = delete;
+  CpuLatencyHold& operator=(const CpuLatencyHold&) = delete;
+  bool held() const { return fd_ >= 0; }
+
+ private:
+  int fd_ = -1;
+};
+
 /// Waits (at most `timeout_s`) until the world holds its discovery port on every
 /// shard's domain, so that the first discovery message of a participant made
 /// after this reaches it.
@@ -348,6 +377,7 @@ int run(const RunOptions& opt) {
   }
 
   record_stop_signals();
+  const CpuLatencyHold cpu_latency(opt.cpu_latency == "auto");
 
   Children kids;
   pid_t monitor = 0, world = 0;
@@ -543,6 +573,7 @@ int run(const RunOptions& opt) {
     if (metrics.count("alive")) j["alive"] = static_cast<int>(metrics.at("alive"));
   }
   j["agents_exited_early"] = agents_lost;
+  j["cpu_latency_held"] = cpu_latency.held();
   j["monitor_restarts_by_launcher"] = monitor_restarts;
   j["process_orders_carried_out"] = orders->carried_out();
   {

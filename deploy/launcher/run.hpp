@@ -18,6 +18,9 @@ struct RunOptions {
   int monitor_nice = 10;                ///< the monitor has a queue; it may lag
   std::string realtime_delivery = "at-decision";  ///< or "immediate"
   bool quiet = false;                   ///< no progress line
+  /// "auto": while the run runs, ask the kernel for zero CPU wake-up latency
+  /// (/dev/cpu_dma_latency, when this process may open it); "off": do not.
+  std::string cpu_latency = "auto";
   /// DDS Security (the run's own CA, identities, signed permissions: RUN_DIR/security).
   /// Unset: on for a distributed run (its traffic crosses a network), off on one
   /// host (loopback only), where it would cost 1.8x in lockstep (README, "DDS Security").

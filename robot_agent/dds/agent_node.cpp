@@ -7,6 +7,9 @@
 #include <ctime>
 #include <cstdio>
 #include <cmath>
+#include <functional>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -113,14 +116,18 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
 
   // Frames count only from the run's world.
   wire::SenderCheck from_world(frames.get(), wire::world_mark(wire::run_id_from_env()));
-  Entity waitset(dds_create_waitset(pp.get()), "dds_create_waitset");
-  const dds_entity_t cond = wire::check(dds_create_readcondition(frames.get(), DDS_ANY_STATE), "readcondition");
-  wire::check(dds_waitset_attach(waitset.get(), cond, 0), "dds_waitset_attach");
-
   const bool lockstep = s.mode == scenario::Mode::kLockstep;
+  Entity waitset(dds_create_waitset(pp.get()), "dds_create_waitset");
+  // Lockstep: frames are served in Cyclone's receive thread (a listener), so a
+  // wake costs no hand-over to this thread; this thread only waits for the end.
+  // Realtime: this thread serves them, between the decisions its clock makes.
+  const dds_entity_t wake = wire::check(
+      lockstep ? dds_create_guardcondition(pp.get()) : dds_create_readcondition(frames.get(), DDS_ANY_STATE), "condition");
+  wire::check(dds_waitset_attach(waitset.get(), wake, 0), "dds_waitset_attach");
   const double period_s = s.step_ms / 1000.0 / s.time_scale;
-  bool world_seen = false;
-  bool done = false;
+  // Written by the frame listener in lockstep, read here.
+  std::atomic<bool> world_seen{false};
+  std::atomic<bool> done{false};
 
   // Realtime: the agent's own clock, anchored at each frame; it decides at its
   // own hold_until or when a watched sensor changes.
@@ -147,6 +154,74 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
     write_command(commands.get(), opt.id, o.step, decision, controller.status());
   };
 
+  auto take_frames = [&] {
+      wire::take_each<swarm_wire_SensorFrame>(frames.get(), 16, [&](const swarm_wire_SensorFrame& f, const dds_sample_info_t& info) {
+        if (!info.valid_data || done) return;
+        if (!from_world.accepts(info)) return;
+        world_seen = true;
+        if (f.robot != opt.id) return;  // not ours: partitions should make this impossible
+        if (f.stop) {
+          done = true;
+          return;
+        }
+        Observation o = observation_from(f);
+        if (lockstep) {
+          if (!f.answer) return;
+          if (f.step == last_step) {
+            // The world asks again (its copy of our answer was lost): answer the same, do not step twice.
+            write_command(commands.get(), opt.id, last_step, decision, controller.status());
+            return;
+          }
+          decision = controller.step(o);
+          last_step = o.step;
+          write_command(commands.get(), opt.id, o.step, decision, controller.status());
+          return;
+        }
+        const bool changed = !have_anchor ||
+                             ((decision.wake_mask & kWakeIrLeft) && o.ir_left != latest.ir_left) ||
+                             ((decision.wake_mask & kWakeIrRight) && o.ir_right != latest.ir_right) ||
+                             ((decision.wake_mask & kWakeIrBack) && o.ir_back != latest.ir_back) ||
+                             ((decision.wake_mask & kWakeLight) && o.lit != latest.lit);
+        anchor_step = f.step;
+        anchor_time = Clock::now();
+        have_anchor = true;
+        for (auto& m : o.heard) heard.push_back(std::move(m));
+        o.heard.clear();
+        latest = std::move(o);
+        if (changed) decide(f.step);
+      });
+  };
+  std::mutex serving;
+  std::string listener_error;
+  const std::function<void()> serve_frames = [&] {
+    std::lock_guard<std::mutex> lock(serving);
+    if (!listener_error.empty()) return;
+    try {
+      take_frames();
+    } catch (const std::exception& e) {
+      listener_error = e.what();  // exceptions never cross the callback
+    }
+    if (done || !listener_error.empty()) dds_set_guardcondition(wake, true);
+  };
+  struct Listener {
+    static void on_data(dds_entity_t, void* arg) { (*static_cast<const std::function<void()>*>(arg))(); }
+  };
+  // Removed (waiting for a callback under way) before serve_frames goes out of scope.
+  struct ListenerGuard {
+    dds_entity_t reader = 0;
+    ~ListenerGuard() {
+      if (reader > 0) dds_set_listener(reader, nullptr);
+    }
+  } listener_guard;
+  if (lockstep) {
+    std::unique_ptr<dds_listener_t, decltype(&dds_delete_listener)> l(
+        dds_create_listener(const_cast<std::function<void()>*>(&serve_frames)), &dds_delete_listener);
+    dds_lset_data_available(l.get(), &Listener::on_data);
+    wire::check(dds_set_listener(frames.get(), l.get()), "dds_set_listener");
+    listener_guard.reader = frames.get();
+    serve_frames();  // what arrived before the listener was set
+  }
+
   while (!stop && !done) {
     dds_duration_t timeout = DDS_SECS(1);
     if (!lockstep && have_anchor) {
@@ -157,41 +232,10 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
     }
     dds_attach_t xs[1];
     wire::check(dds_waitset_wait(waitset.get(), xs, 1, timeout), "dds_waitset_wait");
-    wire::take_each<swarm_wire_SensorFrame>(frames.get(), 16, [&](const swarm_wire_SensorFrame& f, const dds_sample_info_t& info) {
-      if (!info.valid_data || done) return;
-      if (!from_world.accepts(info)) return;
-      world_seen = true;
-      if (f.robot != opt.id) return;  // not ours: partitions should make this impossible
-      if (f.stop) {
-        done = true;
-        return;
-      }
-      Observation o = observation_from(f);
-      if (lockstep) {
-        if (!f.answer) return;
-        if (f.step == last_step) {
-          // The world asks again (its copy of our answer was lost): answer the same, do not step twice.
-          write_command(commands.get(), opt.id, last_step, decision, controller.status());
-          return;
-        }
-        decision = controller.step(o);
-        last_step = o.step;
-        write_command(commands.get(), opt.id, o.step, decision, controller.status());
-        return;
-      }
-      const bool changed = !have_anchor ||
-                           ((decision.wake_mask & kWakeIrLeft) && o.ir_left != latest.ir_left) ||
-                           ((decision.wake_mask & kWakeIrRight) && o.ir_right != latest.ir_right) ||
-                           ((decision.wake_mask & kWakeIrBack) && o.ir_back != latest.ir_back) ||
-                           ((decision.wake_mask & kWakeLight) && o.lit != latest.lit);
-      anchor_step = f.step;
-      anchor_time = Clock::now();
-      have_anchor = true;
-      for (auto& m : o.heard) heard.push_back(std::move(m));
-      o.heard.clear();
-      latest = std::move(o);
-      if (changed) decide(f.step);
-    });
+    std::unique_lock<std::mutex> lock(serving);
+    if (!listener_error.empty()) throw std::runtime_error(listener_error);
+    if (!lockstep) take_frames();
+    lock.unlock();
     if (!lockstep && have_anchor && !done) {
       const auto now_step = local_step(Clock::now());
       if (now_step >= decision.hold_until) decide(now_step);
