@@ -234,7 +234,9 @@ std::string permissions_xml(const Plan& plan, const std::string& identity, const
     lo = hi = plan.domain_min + robot / std::max(1, plan.shard_size);
     std::string part = "r";
     part += std::to_string(robot);
-    rules = criteria("publish", {"swarm_command", "swarm_hello"}, "") + criteria("subscribe", {"swarm_frame"}, part);
+    // Its hello only in its own partition: the world takes robot i's hello from r<i> alone.
+    rules = criteria("publish", {"swarm_command"}, "") + criteria("publish", {"swarm_hello"}, part) +
+            criteria("subscribe", {"swarm_frame"}, part);
   } else {
     throw std::runtime_error("run PKI: unknown identity " + identity);
   }

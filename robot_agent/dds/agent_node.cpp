@@ -105,7 +105,8 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
   Entity t_hello = wire::make_topic(pp.get(), TopicKind::kHello);
   Entity frames = wire::make_reader(pp.get(), t_frame.get(), TopicKind::kFrame, wire::robot_partition(opt.id));
   Entity commands = wire::make_writer(pp.get(), t_cmd.get(), TopicKind::kCommand, "");
-  Entity hello = wire::make_writer(pp.get(), t_hello.get(), TopicKind::kHello, "");
+  // In its own partition: the world takes a hello for robot i only from partition r<i>.
+  Entity hello = wire::make_writer(pp.get(), t_hello.get(), TopicKind::kHello, wire::robot_partition(opt.id));
 
   std::string host = host_id();  // hostname + network namespace
   swarm_wire_AgentHello h{};

@@ -165,8 +165,8 @@ floor() {  # robots steps: swarm_floor (one process, no DDS) against swarm run, 
   check_against_readme "floor_${n}x${steps}" "$(python3 -c "print(round($a/$f, 2))")"
 }
 
-monitor() {  # the monitor's whole per-sample work at 100, 300 and 1,000 robots
-  "$bin/sample_bench" 2>&1 | grep -E '^bench ' || "$bin/sample_bench" 2>&1 | tail -15
+monitor() {  # the monitor's whole per-sample work at 100, 300 and 1,000 robots (medians of 5 placements)
+  "$bin/sample_bench" 2>&1 | awk '/robots: median sample/ {print "bench monitor_sample_" $1 " median_ms " $5 " ms (sample_bench: every measure of one sample)"}'
 }
 
 case "$what" in

@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   Entity snap = make_writer(pp.get(), t_snap.get(), TopicKind::kSnapshot, "");
   Entity order = make_writer(pp.get(), t_order.get(), TopicKind::kProcess, "");
   Entity frame = make_writer(pp.get(), t_frame.get(), TopicKind::kFrame, robot_partition(1));
-  Entity hello = make_writer(pp.get(), t_hello.get(), TopicKind::kHello, "");
+  Entity hello = make_writer(pp.get(), t_hello.get(), TopicKind::kHello, robot_partition(3));
+  Entity hello2 = make_writer(pp.get(), t_hello.get(), TopicKind::kHello, robot_partition(2));
   int reached = 0;
   if (wait_matched(snap.get())) {
     swarm_wire_WorldSnapshot m{};
@@ -74,10 +75,11 @@ int main(int argc, char** argv) {
     swarm_wire_AgentHello gone{};
     gone.robot = 2;
     gone.host = const_cast<char*>("");
-    dds_dispose(hello.get(), &gone);
+    wait_matched(hello2.get());
+    dds_dispose(hello2.get(), &gone);
     ++reached;
   }
-  for (dds_entity_t w : {snap.get(), order.get(), frame.get(), hello.get()}) dds_wait_for_acks(w, DDS_SECS(5));
+  for (dds_entity_t w : {snap.get(), order.get(), frame.get(), hello.get(), hello2.get()}) dds_wait_for_acks(w, DDS_SECS(5));
   std::printf("forger: %d of 4 forgeries reached a reader\n", reached);
   return 0;
 }

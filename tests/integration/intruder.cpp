@@ -90,7 +90,8 @@ int main(int argc, char** argv) {
   Entity w_reply = writer("fault reply writer", t_reply, TopicKind::kFaultReply, "");
   Entity w_metrics = writer("metrics writer", t_metrics, TopicKind::kMetrics, "");
   Entity w_cmd = writer("command writer", t_cmd, TopicKind::kCommand, "");
-  Entity w_hello = writer("hello writer", t_hello, TopicKind::kHello, "");
+  // A hello for the claimed robot goes in that robot's partition, where the world reads it.
+  Entity w_hello = writer("hello writer of the claimed robot", t_hello, TopicKind::kHello, other);
 
   auto put = [&](const Entity& w, const auto& sample) {
     if (!w) return;

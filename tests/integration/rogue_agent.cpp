@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   Entity t_cmd = make_topic(pp.get(), TopicKind::kCommand);
   Entity t_hello = make_topic(pp.get(), TopicKind::kHello);
   Entity cmd = make_writer(pp.get(), t_cmd.get(), TopicKind::kCommand, "");
-  Entity hello = make_writer(pp.get(), t_hello.get(), TopicKind::kHello, "");
+  Entity hello = make_writer(pp.get(), t_hello.get(), TopicKind::kHello, robot_partition(1));
   // Wait until the world reads us.
   for (int i = 0; i < 100 && matched_readers(cmd.get()) == 0; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

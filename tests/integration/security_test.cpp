@@ -182,11 +182,12 @@ TEST(Security, IntruderWithAnAgentsCredentialsCannotWriteWhatIsNotItsOwn) {
                       EXPECT_EQ(c.at("participant"), 1);
                       EXPECT_EQ(c.at("tried"), 11);
                       // Denied: the snapshot, process, fault reply and metrics topics, robot 5's
-                      // frame reader and a frame writer. Allowed: the frame, command and hello
-                      // topics, a command writer and a hello writer.
-                      EXPECT_EQ(c.at("denied"), 6);
+                      // frame reader, a frame writer and a hello writer in robot 5's partition
+                      // (robot 3 may say hello in r3 only). Allowed: the frame, command and
+                      // hello topics and a command writer.
+                      EXPECT_EQ(c.at("denied"), 7);
                       EXPECT_EQ(c.at("seen"), 0);
-                      EXPECT_GE(c.at("written"), 2) << "a hello and at least one command";
+                      EXPECT_GE(c.at("written"), 1) << "at least one command";
                       const auto& r = s["rejected_messages"];
                       EXPECT_EQ(r.value("swarm_command", 0) + r.value("swarm_hello", 0), c.at("written"))
                           << "each forged hello and command is rejected: " << r.dump();

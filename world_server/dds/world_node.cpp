@@ -131,6 +131,12 @@ class Agents {
           reject("hello from robot id " + std::to_string(h.robot) + ", not in the run or not in this shard");
           return;
         }
+        // Robot i says hello in partition r<i> only: with DDS Security only
+        // robot i's credentials may write there, which binds the id to them.
+        if (const auto part = partition_of(reader, info.publication_handle); part != wire::robot_partition(h.robot)) {
+          reject("hello for robot " + std::to_string(h.robot) + " written in partition '" + part + "'");
+          return;
+        }
         auto& j = joined_[static_cast<std::size_t>(h.robot)];
         const auto pp = participant_of(reader, info.publication_handle);
         instances[info.instance_handle] = h.robot;
@@ -220,6 +226,22 @@ class Agents {
       if (participant_of(reader, hs[static_cast<std::size_t>(i)]) == pp) return true;
     }
     return false;
+  }
+
+  /// The (first) partition of a matched writer, or "" for the default one.
+  static std::string partition_of(dds_entity_t reader, dds_instance_handle_t publication) {
+    std::string out;
+    dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, publication);
+    if (!ep) return out;
+    uint32_t n = 0;
+    char** ps = nullptr;
+    if (ep->qos && dds_qget_partition(ep->qos, &n, &ps)) {
+      if (n > 0 && ps[0]) out = ps[0];
+      for (uint32_t i = 0; i < n; ++i) dds_free(ps[i]);
+      dds_free(ps);
+    }
+    dds_builtintopic_free_endpoint(ep);
+    return out;
   }
 
   static Guid participant_of(dds_entity_t reader, dds_instance_handle_t publication) {
@@ -452,7 +474,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
     sh.t_frame = wire::make_topic(sh.pp.get(), TopicKind::kFrame);
     sh.t_hello = wire::make_topic(sh.pp.get(), TopicKind::kHello);
     sh.cmd_reader = wire::make_reader(sh.pp.get(), sh.t_cmd.get(), TopicKind::kCommand, "");
-    sh.hello_reader = wire::make_reader(sh.pp.get(), sh.t_hello.get(), TopicKind::kHello, "");
+    sh.hello_reader = wire::make_reader(sh.pp.get(), sh.t_hello.get(), TopicKind::kHello, "r*");
   }
   const dds_entity_t pp0 = shard[0].pp.get();
   Entity t_snap = wire::make_topic(pp0, TopicKind::kSnapshot);
