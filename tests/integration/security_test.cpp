@@ -2,6 +2,8 @@
 // the same seed records without security; intruders without the run's
 // credentials, with another run's, or with one agent's, change nothing.
 #include <gtest/gtest.h>
+
+#include <iostream>
 #include <sys/stat.h>
 
 #include <cstdio>
@@ -97,6 +99,14 @@ std::string run_with_intruder(const std::string& name, Config&& config, int clai
   const auto counts = intrude(dir, run, config(run), claim);
   EXPECT_FALSE(fs::exists(run + "/summary.json")) << "the run ended before the intruder was done: lengthen kRun";
   EXPECT_EQ(wait_swarm(pid, 120.0), 0) << read_file(dir + "/launcher.err");
+  {
+    // For the record (the closing figures): what it tried and what the run refused.
+    std::string line = name + ":";
+    for (const auto& [k, v] : counts) line += " " + k + "=" + std::to_string(v);
+    const auto j = summary(run);
+    line += " rejected_messages=" + j["rejected_messages"].dump() + " dropped_messages=" + j["dropped_messages"].dump();
+    std::cout << line << "\n";
+  }
   check(counts, summary(run));
   expect_same_record(run);
   return run;
