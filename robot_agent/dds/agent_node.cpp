@@ -156,41 +156,41 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
   };
 
   auto take_frames = [&] {
-      wire::take_each<swarm_wire_SensorFrame>(frames.get(), 16, [&](const swarm_wire_SensorFrame& f, const dds_sample_info_t& info) {
-        if (!info.valid_data || done) return;
-        if (!from_world.accepts(info)) return;
-        world_seen = true;
-        if (f.robot != opt.id) return;  // not ours: partitions should make this impossible
-        if (f.stop) {
-          done = true;
+    wire::take_each<swarm_wire_SensorFrame>(frames.get(), 16, [&](const swarm_wire_SensorFrame& f, const dds_sample_info_t& info) {
+      if (!info.valid_data || done) return;
+      if (!from_world.accepts(info)) return;
+      world_seen = true;
+      if (f.robot != opt.id) return;  // not ours: partitions should make this impossible
+      if (f.stop) {
+        done = true;
+        return;
+      }
+      Observation o = observation_from(f);
+      if (lockstep) {
+        if (!f.answer) return;
+        if (f.step == last_step) {
+          // The world asks again (its copy of our answer was lost): answer the same, do not step twice.
+          write_command(commands.get(), opt.id, last_step, decision, controller.status());
           return;
         }
-        Observation o = observation_from(f);
-        if (lockstep) {
-          if (!f.answer) return;
-          if (f.step == last_step) {
-            // The world asks again (its copy of our answer was lost): answer the same, do not step twice.
-            write_command(commands.get(), opt.id, last_step, decision, controller.status());
-            return;
-          }
-          decision = controller.step(o);
-          last_step = o.step;
-          write_command(commands.get(), opt.id, o.step, decision, controller.status());
-          return;
-        }
-        const bool changed = !have_anchor ||
-                             ((decision.wake_mask & kWakeIrLeft) && o.ir_left != latest.ir_left) ||
-                             ((decision.wake_mask & kWakeIrRight) && o.ir_right != latest.ir_right) ||
-                             ((decision.wake_mask & kWakeIrBack) && o.ir_back != latest.ir_back) ||
-                             ((decision.wake_mask & kWakeLight) && o.lit != latest.lit);
-        anchor_step = f.step;
-        anchor_time = Clock::now();
-        have_anchor = true;
-        for (auto& m : o.heard) heard.push_back(std::move(m));
-        o.heard.clear();
-        latest = std::move(o);
-        if (changed) decide(f.step);
-      });
+        decision = controller.step(o);
+        last_step = o.step;
+        write_command(commands.get(), opt.id, o.step, decision, controller.status());
+        return;
+      }
+      const bool changed = !have_anchor ||
+                           ((decision.wake_mask & kWakeIrLeft) && o.ir_left != latest.ir_left) ||
+                           ((decision.wake_mask & kWakeIrRight) && o.ir_right != latest.ir_right) ||
+                           ((decision.wake_mask & kWakeIrBack) && o.ir_back != latest.ir_back) ||
+                           ((decision.wake_mask & kWakeLight) && o.lit != latest.lit);
+      anchor_step = f.step;
+      anchor_time = Clock::now();
+      have_anchor = true;
+      for (auto& m : o.heard) heard.push_back(std::move(m));
+      o.heard.clear();
+      latest = std::move(o);
+      if (changed) decide(f.step);
+    });
   };
   std::mutex serving;
   std::string listener_error;
