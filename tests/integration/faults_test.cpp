@@ -234,6 +234,37 @@ TEST(ProcessFaults, RealtimeDeadAgentIsNoticedWithinAboutALeaseAndItsBodyStops) 
   EXPECT_EQ(status_of(run), "completed");
 }
 
+TEST(ProcessFaults, RealtimeAgentSilentForLongerThanItsLeaseIsNotCountedAliveUntilItIsBack) {
+  const auto dir = fresh_dir("faults_rt_silent");
+  const auto run = dir + "/run";
+  const pid_t launcher = start_swarm({"run", "--robots", "6", "--steps", "2500", "--mode", "realtime", "--seed", "8",
+                                      "--set", "sample_interval=50", "--out", run}, dir);
+  ASSERT_TRUE(eventually([&] { return pid_of(events_of(run), 2) > 0; }, 60.0));
+  const auto agent = static_cast<pid_t>(pid_of(events_of(run), 2));
+  ASSERT_TRUE(eventually([&] {
+    std::ifstream in(run + "/progress");
+    long long step = 0;
+    return (in >> step) && step > 300;
+  }, 60.0));
+  // Stopped from outside (no fault, nothing excuses it): after about its 1 s lease it is lost.
+  ASSERT_EQ(kill(agent, SIGSTOP), 0);
+  const bool seen_lost = eventually([&] { return !find(events_of(run), "robot_lost", 2).empty(); }, 20.0);
+  ASSERT_EQ(kill(agent, SIGCONT), 0);
+  ASSERT_TRUE(seen_lost) << "robot 2 still counted alive while its process was stopped";
+  ASSERT_EQ(wait_swarm(launcher, 120.0), 0) << read_file(dir + "/launcher.err");
+  const auto lost = find(events_of(run), "robot_lost", 2);
+  const auto back = find(events_of(run), "robot_back", 2);
+  ASSERT_EQ(lost.size(), 1u);
+  ASSERT_EQ(back.size(), 1u) << "the same process came back";
+  EXPECT_GT(back[0].step, lost[0].step);
+  bool dead_sample = false;
+  for (const auto& [step, ps] : poses_of(run)) {
+    if (step > lost[0].step && step < back[0].step) dead_sample = dead_sample || !ps.at(2).alive;
+  }
+  EXPECT_TRUE(dead_sample) << "no sample shows robot 2 not alive between its loss and its return";
+  EXPECT_EQ(status_of(run), "completed");
+}
+
 TEST(FaultTimeline, EveryOtherKindRunsAndIsRecorded) {
   const auto dir = fresh_dir("faults_kinds");
   const auto r = run_swarm(

@@ -557,8 +557,15 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   auto lost = [&](int robot) {
     // Before the first step a lost lease only means "not ready yet".
     if (!started || !world.alive(robot)) return;
+    if (s.mode == scenario::Mode::kRealtime && !excused(robot) && agents.local_process_alive(robot)) {
+      // Realtime: a robot silent for longer than its lease is not counted alive,
+      // whatever stopped it; if the same process comes back, so does the robot.
+      world.kill(robot, "silent for longer than its lease (its process still runs)");
+      seed_determined = false;
+      return;
+    }
     if (excused(robot) || agents.local_process_alive(robot)) {
-      // A starved host let the lease lapse: wait for the process, do not kill the robot.
+      // Lockstep: a starved host let the lease lapse: wait for the process, do not kill the robot.
       if (lapsed.insert(robot).second) world.add_event(Event{world.step(), "lease_lapsed", robot, "process still runs"});
       return;
     }
