@@ -98,3 +98,13 @@ target_compile_definitions(isolation_integration_test PRIVATE
   SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
 add_dependencies(isolation_integration_test swarm world_server robot_agent monitor)
 gtest_discover_tests(isolation_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 400)
+# Pinned behaviour: every shipped scenario's metrics.csv and poses.csv digests at seed 3, 20,000 steps.
+find_package(OpenSSL REQUIRED)
+add_executable(golden_integration_test harness.cpp golden_test.cpp)
+target_link_libraries(golden_integration_test PRIVATE OpenSSL::Crypto GTest::gtest_main swarm_warnings)
+target_compile_definitions(golden_integration_test PRIVATE
+  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs"
+  SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
+add_dependencies(golden_integration_test swarm world_server robot_agent monitor)
+gtest_discover_tests(golden_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
