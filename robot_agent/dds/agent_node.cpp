@@ -16,7 +16,7 @@
 #include "dds/dds.hpp"
 #include "robot_agent/core/answer.hpp"
 #include "robot_agent/core/controller.hpp"
-#include "robot_agent/dds/host_id.hpp"
+#include "dds/host_id.hpp"
 
 namespace swarm::agent {
 namespace {
