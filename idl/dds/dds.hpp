@@ -109,26 +109,46 @@ std::string robot_partition(int id);
 /// Number of readers matched by `writer` now.
 uint32_t matched_readers(dds_entity_t writer);
 
-/// Takes up to `max` samples with loans; call `f(const T&, const dds_sample_info_t&)` for
-/// each, then returns the loan. Returns the number taken.
+/// Sole owner of the samples one dds_take lent: up to `max` samples of T taken
+/// from `reader` at construction, given back to it in the destructor, also
+/// when the code that reads them throws. Neither copied nor moved (the loan
+/// is tied to its buffer's address). Throws DdsError when the take fails.
+template <class T>
+class Loan {
+ public:
+  Loan(dds_entity_t reader, int max)
+      : reader_(reader), buf_(static_cast<std::size_t>(max), nullptr), info_(static_cast<std::size_t>(max)) {
+    const dds_return_t n =
+        dds_take(reader, buf_.data(), info_.data(), static_cast<size_t>(max), static_cast<uint32_t>(max));
+    n_ = check(n, "dds_take");
+  }
+  ~Loan() {
+    if (n_ > 0) dds_return_loan(reader_, buf_.data(), n_);
+  }
+  Loan(const Loan&) = delete;
+  Loan& operator=(const Loan&) = delete;
+
+  /// Number of samples taken.
+  int size() const { return static_cast<int>(n_); }
+  /// Sample k (valid data only when info(k).valid_data).
+  const T& sample(int k) const { return *static_cast<const T*>(buf_[static_cast<std::size_t>(k)]); }
+  const dds_sample_info_t& info(int k) const { return info_[static_cast<std::size_t>(k)]; }
+
+ private:
+  dds_entity_t reader_;
+  std::vector<void*> buf_;
+  std::vector<dds_sample_info_t> info_;
+  dds_return_t n_ = 0;
+};
+
+/// Takes up to `max` samples with a Loan and calls `f(const T&, const dds_sample_info_t&)`
+/// for each; the loan goes back even when f throws (the samples after it are
+/// then lost). Returns the number taken.
 template <class T, class F>
 int take_each(dds_entity_t reader, int max, F&& f) {
-  std::vector<void*> buf(static_cast<std::size_t>(max), nullptr);
-  std::vector<dds_sample_info_t> info(static_cast<std::size_t>(max));
-  const dds_return_t n = dds_take(reader, buf.data(), info.data(), static_cast<size_t>(max),
-                                  static_cast<uint32_t>(max));
-  if (n < 0) check(n, "dds_take");
-  // The loan goes back even when f throws.
-  struct Loan {
-    dds_entity_t reader;
-    std::vector<void*>& buf;
-    dds_return_t n;
-    ~Loan() {
-      if (n > 0) dds_return_loan(reader, buf.data(), n);
-    }
-  } loan{reader, buf, n};
-  for (dds_return_t i = 0; i < n; ++i) f(*static_cast<const T*>(buf[i]), info[i]);
-  return n;
+  const Loan<T> loan(reader, max);
+  for (int k = 0; k < loan.size(); ++k) f(loan.sample(k), loan.info(k));
+  return loan.size();
 }
 
 /// Points an IDL sequence at a vector's storage (no copy, not released by DDS).
