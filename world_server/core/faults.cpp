@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
+#include "common/numbers.hpp"
 #include "scenario/scenario.hpp"
 
 namespace swarm::world {
@@ -11,8 +11,6 @@ namespace {
 
 using scenario::Fault;
 using scenario::FaultKind;
-
-constexpr double kPi = std::numbers::pi;
 
 bool is_radio(FaultKind k) {
   return k == FaultKind::kLoss || k == FaultKind::kPartition || k == FaultKind::kRange || k == FaultKind::kDelay;

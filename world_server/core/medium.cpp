@@ -3,10 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "common/numbers.hpp"
 
 namespace swarm::world {
 
@@ -145,8 +146,6 @@ std::vector<int> radio_receivers(const SpatialGrid& grid, std::span<const Point>
 // ---------------------------------------------------------------- geometry helpers
 
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 double cross(const Point& a, const Point& b) { return a.x() * b.y() - a.y() * b.x(); }
 

@@ -5,10 +5,10 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "common/numbers.hpp"
+
 namespace swarm::world {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 using scenario::derive_seed;
 using scenario::kActuator;

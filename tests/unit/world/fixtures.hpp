@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/numbers.hpp"
 #include "scenario/scenario.hpp"
 #include "world_server/core/world.hpp"
 
@@ -13,7 +14,7 @@ namespace swarm::world::test {
 
 /// A scenario with hand-placed robots (x, y, heading in degrees) and no noise.
 inline scenario::Scenario placed(const std::vector<std::array<double, 3>>& poses) {
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  constexpr double kDeg = kPi / 180.0;
   scenario::Scenario s;
   s.robots = static_cast<int>(poses.size());
   for (const auto& p : poses) s.initial_poses.push_back(scenario::InitialPose{p[0], p[1], p[2] * kDeg});

@@ -1,5 +1,6 @@
 // Unit tests of the radio medium and the sensors (world_server/core/medium.hpp).
 #include "world_server/core/medium.hpp"
+#include "common/numbers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,7 @@
 namespace swarm::world {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using swarm::kPi;
 using scenario::Obstacle;
 
 std::vector<int> brute_within(const std::vector<Point>& pts, const Point& q, double r, int skip) {

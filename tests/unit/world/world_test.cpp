@@ -18,7 +18,7 @@
 namespace swarm::world {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using swarm::kPi;
 using scenario::InitialPose;
 using scenario::Obstacle;
 using scenario::Scenario;
