@@ -1,0 +1,22 @@
+// The world's IDL <-> value-type conversions: commands in, frames and
+// snapshots out. The wire types stay in this folder.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dds/dds.hpp"
+#include "world_server/core/world.hpp"
+
+namespace swarm::world {
+
+Command command_from_wire(const swarm_wire_MotionCommand& m);
+
+/// Writes robot f.robot's frame; `answer`: lockstep, an answer is awaited; `stop`: the run is over.
+void write_frame(dds_entity_t writer, const Frame& f, bool answer, bool stop);
+
+/// Writes the world's ground truth at its current step with `events` to the monitor.
+void write_snapshot(dds_entity_t writer, const World& world, const std::vector<Event>& events, bool final,
+                    double startup_s, double wall_s, std::uint64_t dropped);
+
+}  // namespace swarm::world

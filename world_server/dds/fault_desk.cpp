@@ -1,0 +1,42 @@
+#include "world_server/dds/fault_desk.hpp"
+
+#include "world_server/core/live_faults.hpp"
+
+namespace swarm::world {
+
+using wire::TopicKind;
+
+FaultDesk::FaultDesk(dds_entity_t pp, int robots, int first_index, const std::string& mark)
+    : robots_(robots),
+      index_(first_index),
+      t_fault_(wire::make_topic(pp, TopicKind::kFault)),
+      t_reply_(wire::make_topic(pp, TopicKind::kFaultReply)),
+      t_order_(wire::make_topic(pp, TopicKind::kProcess)),
+      reader_(wire::make_reader(pp, t_fault_.get(), TopicKind::kFault, "")),
+      reply_(wire::make_writer(pp, t_reply_.get(), TopicKind::kFaultReply, "", mark)),
+      orders_(wire::make_writer(pp, t_order_.get(), TopicKind::kProcess, "", mark)) {}
+
+void FaultDesk::take(World& world) {
+  wire::take_each<swarm_wire_FaultCommand>(reader_.get(), 16, [&](const swarm_wire_FaultCommand& c,
+                                                                   const dds_sample_info_t& info) {
+    if (!info.valid_data) return;
+    const LiveFaultReply reply = take_live_fault(world, c.fault_yaml ? c.fault_yaml : "", robots_, index_);
+    swarm_wire_FaultReply r{};
+    r.seq = c.seq;
+    r.accepted = reply.accepted;
+    r.at = reply.at;
+    r.id = const_cast<char*>(reply.id.c_str());
+    r.message = const_cast<char*>(reply.message.c_str());
+    wire::write(reply_.get(), r);
+  });
+}
+
+void FaultDesk::order(const ProcessOrder& o, std::int64_t step) {
+  swarm_wire_ProcessOrder m{};
+  m.robot = o.robot;
+  m.action = static_cast<uint8_t>(o.action);
+  m.step = step;
+  wire::write(orders_.get(), m);
+}
+
+}  // namespace swarm::world

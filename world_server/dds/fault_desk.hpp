@@ -1,0 +1,38 @@
+// Live faults (swarm fault) in, replies out; process orders out to the
+// launchers. The policy (what is accepted, when it starts) is the core's
+// take_live_fault (world_server/core/live_faults.hpp).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "dds/dds.hpp"
+#include "world_server/core/world.hpp"
+
+namespace swarm::world {
+
+class FaultDesk {
+ public:
+  /// On participant `pp`; `first_index` numbers the first live fault (after
+  /// the scenario's timeline); `mark` goes into the writers' USER_DATA.
+  FaultDesk(dds_entity_t pp, int robots, int first_index, const std::string& mark);
+
+  dds_entity_t reader() const { return reader_.get(); }
+  /// Launchers listening for process orders.
+  std::uint32_t launchers() const { return wire::matched_readers(orders_.get()); }
+
+  /// Reads live fault commands: each is scheduled or rejected, answered and
+  /// recorded; the run goes on.
+  void take(World& world);
+
+  /// Publishes one process order at `step`.
+  void order(const ProcessOrder& o, std::int64_t step);
+
+ private:
+  int robots_;
+  int index_;
+  wire::Entity t_fault_, t_reply_, t_order_;
+  wire::Entity reader_, reply_, orders_;
+};
+
+}  // namespace swarm::world

@@ -1,0 +1,44 @@
+#include "world_server/dds/run_files.hpp"
+
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+
+namespace swarm::world {
+
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) / 1e9;
+}
+
+double epoch_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+void Progress::maybe_write(std::int64_t step, std::int64_t steps, int alive, bool force) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!force && now - last_ < std::chrono::milliseconds(250)) return;
+  last_ = now;
+  const std::string tmp = path_ + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << step << ' ' << steps << ' ' << alive << '\n';
+  }
+  std::rename(tmp.c_str(), path_.c_str());
+}
+
+void write_world_stats(const std::string& run_dir, const WorldStats& st) {
+  std::ofstream out(run_dir + "/world_stats.json");
+  out << "{\"steps\": " << st.steps << ", \"stepping_wall_s\": " << st.wall_s << ", \"stepping_cpu_s\": " << st.cpu_s
+      << ", \"cpu_share\": " << (st.wall_s > 0 ? st.cpu_s / st.wall_s : 0.0) << ", \"agent_wakes\": " << st.agent_wakes
+      << ", \"rejected_messages\": {";
+  const char* sep = "";
+  for (const auto& [topic, count] : st.rejected) {
+    out << sep << '"' << topic << "\": " << count;
+    sep = ", ";
+  }
+  out << "}, \"seed_determined\": " << (st.seed_determined ? "true" : "false") << "}\n";
+}
+
+}  // namespace swarm::world

@@ -1,0 +1,44 @@
+// The files the world writes into its run folder besides the DDS traffic:
+// `progress` (for the launcher's progress line) and `world_stats.json` (the
+// world's own account of the stepping phase, for the summary).
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "world_server/core/world.hpp"
+
+namespace swarm::world {
+
+/// This process's CPU time, seconds.
+double process_cpu_s();
+/// Wall time, seconds since the epoch.
+double epoch_now();
+
+/// RUN_DIR/progress: "step steps alive", replaced at most every 250 ms.
+class Progress {
+ public:
+  explicit Progress(std::string dir) : path_(std::move(dir) + "/progress") {}
+  void maybe_write(std::int64_t step, std::int64_t steps, int alive, bool force = false);
+
+ private:
+  std::string path_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+/// The stepping phase's figures.
+struct WorldStats {
+  std::int64_t steps = 0;
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
+  std::uint64_t agent_wakes = 0;
+  std::map<std::string, std::uint64_t> rejected;  ///< messages rejected, by topic
+  bool seed_determined = false;
+};
+
+/// Writes RUN_DIR/world_stats.json.
+void write_world_stats(const std::string& run_dir, const WorldStats& st);
+
+}  // namespace swarm::world
