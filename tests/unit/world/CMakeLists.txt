@@ -9,3 +9,7 @@ gtest_discover_tests(world_core_test)
 add_executable(world_faults_test faults_test.cpp)
 target_link_libraries(world_faults_test PRIVATE swarm_world_core GTest::gtest_main swarm_warnings)
 gtest_discover_tests(world_faults_test)
+
+add_executable(world_stepper_test stepper_test.cpp)
+target_link_libraries(world_stepper_test PRIVATE swarm_world_core GTest::gtest_main swarm_warnings)
+gtest_discover_tests(world_stepper_test)
