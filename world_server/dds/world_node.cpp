@@ -10,7 +10,6 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
-#include <map>
 #include <optional>
 #include <thread>
 
@@ -23,6 +22,7 @@
 #include "world_server/dds/discovery.hpp"
 #include "world_server/dds/fault_desk.hpp"
 #include "world_server/dds/run_files.hpp"
+#include "world_server/dds/shards.hpp"
 
 namespace swarm::world {
 namespace {
@@ -30,32 +30,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using wire::Entity;
 using wire::TopicKind;
-
-/// Shard k of the agents (robots k*S .. (k+1)*S-1) lives on DDS domain
-/// domain + k: discovery is quadratic within a domain (every agent learns of
-/// every frame writer), so shards keep it to S^2 per shard. Shard 0 shares the
-/// world's own domain with the monitor.
-struct Shard {
-  Entity pp;
-  Entity t_cmd, t_frame, t_hello;
-  Entity cmd_reader, hello_reader;
-  std::map<dds_instance_handle_t, int> instance_robot;             ///< hello instances
-  std::map<dds_instance_handle_t, ParticipantId> command_writers;  ///< their participants
-};
-
-std::vector<Shard> make_shards(const NodeOptions& opt, int n, int shard_size) {
-  std::vector<Shard> shards(static_cast<std::size_t>(std::max(1, (n + shard_size - 1) / shard_size)));
-  for (std::size_t k = 0; k < shards.size(); ++k) {
-    auto& sh = shards[k];
-    sh.pp = wire::make_participant(static_cast<dds_domainid_t>(opt.domain + static_cast<int>(k)), opt.lease_s);
-    sh.t_cmd = wire::make_topic(sh.pp.get(), TopicKind::kCommand);
-    sh.t_frame = wire::make_topic(sh.pp.get(), TopicKind::kFrame);
-    sh.t_hello = wire::make_topic(sh.pp.get(), TopicKind::kHello);
-    sh.cmd_reader = wire::make_reader(sh.pp.get(), sh.t_cmd.get(), TopicKind::kCommand, "");
-    sh.hello_reader = wire::make_reader(sh.pp.get(), sh.t_hello.get(), TopicKind::kHello, "r*");
-  }
-  return shards;
-}
 
 /// True when a process with this PID exists on this host.
 bool process_exists(long pid) { return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM; }
@@ -75,7 +49,7 @@ class Node {
         mark_(wire::world_mark(wire::run_id_from_env())),
         t_snap_(wire::make_topic(pp0(), TopicKind::kSnapshot)),
         snap_writer_(wire::make_writer(pp0(), t_snap_.get(), TopicKind::kSnapshot, "", mark_)),
-        frame_writers_(make_frame_writers()),
+        frame_writers_(make_frame_writers(shards_, n_, shard_size_, mark_)),
         desk_(pp0(), n_, static_cast<int>(s.faults.size()), mark_),
         waitset_(make_waitset()),
         exits_(opt.run_dir),
@@ -90,17 +64,6 @@ class Node {
   /// Seconds on the steady clock since this node began (the Stepper's time).
   double now() const { return std::chrono::duration<double>(Clock::now() - origin_).count(); }
   double wall() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
-
-  /// A partition per robot: a frame crosses the wire only to the one agent that reads it.
-  std::vector<Entity> make_frame_writers() {
-    std::vector<Entity> ws;
-    ws.reserve(static_cast<std::size_t>(n_));
-    for (int i = 0; i < n_; ++i) {
-      const auto& sh = shards_[static_cast<std::size_t>(i / shard_size_)];
-      ws.push_back(wire::make_writer(sh.pp.get(), sh.t_frame.get(), TopicKind::kFrame, wire::robot_partition(i), mark_));
-    }
-    return ws;
-  }
 
   /// One waitset over every shard's readers and the fault desk (a waitset
   /// owned by the library may hold conditions of several domains).

@@ -1,0 +1,33 @@
+#include "world_server/dds/shards.hpp"
+
+#include <algorithm>
+
+namespace swarm::world {
+
+using wire::TopicKind;
+
+std::vector<Shard> make_shards(const NodeOptions& opt, int n, int shard_size) {
+  std::vector<Shard> shards(static_cast<std::size_t>(std::max(1, (n + shard_size - 1) / shard_size)));
+  for (std::size_t k = 0; k < shards.size(); ++k) {
+    auto& sh = shards[k];
+    sh.pp = wire::make_participant(static_cast<dds_domainid_t>(opt.domain + static_cast<int>(k)), opt.lease_s);
+    sh.t_cmd = wire::make_topic(sh.pp.get(), TopicKind::kCommand);
+    sh.t_frame = wire::make_topic(sh.pp.get(), TopicKind::kFrame);
+    sh.t_hello = wire::make_topic(sh.pp.get(), TopicKind::kHello);
+    sh.cmd_reader = wire::make_reader(sh.pp.get(), sh.t_cmd.get(), TopicKind::kCommand, "");
+    sh.hello_reader = wire::make_reader(sh.pp.get(), sh.t_hello.get(), TopicKind::kHello, "r*");
+  }
+  return shards;
+}
+
+std::vector<wire::Entity> make_frame_writers(const std::vector<Shard>& shards, int n, int shard_size, const std::string& mark) {
+  std::vector<wire::Entity> ws;
+  ws.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const auto& sh = shards[static_cast<std::size_t>(i / shard_size)];
+    ws.push_back(wire::make_writer(sh.pp.get(), sh.t_frame.get(), TopicKind::kFrame, wire::robot_partition(i), mark));
+  }
+  return ws;
+}
+
+}  // namespace swarm::world
