@@ -6,4 +6,4 @@ foreach(f physics.cpp world.cpp faults.cpp lockstep.cpp stepper.cpp live_faults.
 endforeach()
 add_library(swarm_world_core STATIC ${_world_sources})
 target_include_directories(swarm_world_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/deploy)
-target_link_libraries(swarm_world_core PUBLIC Eigen3::Eigen swarm_scenario swarm_common PRIVATE box2d::box2d swarm_warnings)
+target_link_libraries(swarm_world_core PUBLIC Eigen3::Eigen swarm_scenario swarm_common PRIVATE box2d::box2d yaml-cpp swarm_warnings)
