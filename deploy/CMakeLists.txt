@@ -4,4 +4,5 @@ target_link_libraries(swarm_scenario PUBLIC Eigen3::Eigen PRIVATE yaml-cpp swarm
 add_subdirectory(report)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/launcher/main.cpp)
   add_subdirectory(launcher)
+  add_subdirectory(evolve)
 endif()

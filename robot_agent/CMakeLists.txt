@@ -1,7 +1,7 @@
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/controller.cpp)
   add_library(swarm_agent_core STATIC core/controller.cpp core/evolution.cpp core/answer.cpp)
   target_include_directories(swarm_agent_core PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(swarm_agent_core PUBLIC swarm_scenario PRIVATE swarm_warnings)
+  target_link_libraries(swarm_agent_core PUBLIC swarm_scenario swarm_common PRIVATE swarm_warnings)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
   add_executable(robot_agent main.cpp dds/agent_node.cpp)

@@ -1,6 +1,6 @@
 include(GoogleTest)
 # Each area has its own folder of unit tests.
-foreach(area monitor world agent scenario)
+foreach(area monitor world agent scenario evolve launcher)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}/CMakeLists.txt)
     add_subdirectory(unit/${area})
   endif()

@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "launcher/agents.hpp"
-#include "launcher/evolve.hpp"
+#include "evolve/evolve.hpp"
 #include "launcher/fault_cli.hpp"
 #include "launcher/run.hpp"
 
@@ -65,7 +65,7 @@ int swarm_main(int argc, char** argv) {
   agents->add_option("--world", agents_opt.world, "the world's address (default: the one in distributed.json)");
   agents->add_option("--agent-nice", agents_opt.agent_nice, "scheduling niceness of the agents");
   auto* evolve = app.add_subcommand("evolve", "the genetic algorithm of evolution-beta: swarm runs per genome, generations.csv");
-  swarm::launcher::evolve::Options evo;
+  swarm::evolve::Options evo;
   evolve->add_option("config", evo.config, "EVOLVE.yaml")->required();
   evolve->add_option("--out", evo.out, "evolution folder (default runs/evolve-<time>-<pid>)");
   evolve->add_option("--jobs", evo.jobs, "swarm runs at once (overrides the file's jobs)");
@@ -112,7 +112,7 @@ int swarm_main(int argc, char** argv) {
   if (*fault) return swarm::launcher::fault_command(fault_run, fault_words, fault_timeout);
   if (*evolve) {
     evo.swarm_exe = swarm::launcher::tool_dir() + "/swarm";
-    return swarm::launcher::evolve::evolve(evo);
+    return swarm::evolve::evolve(evo);
   }
   if (!scenario.empty()) opt.scenario = scenario;
   // The named options are --set shorthands, applied before the explicit ones.

@@ -6,32 +6,7 @@
 namespace swarm::agent::evo {
 
 std::vector<Gene> parse(const std::vector<int>& genome, const scenario::Evolution& e) {
-  std::vector<Gene> genes;
-  const int n = e.tf_count;
-  std::size_t i = 0;
-  while (i + 10 < genome.size() && static_cast<int>(genes.size()) < e.max_genes) {
-    if (genome[i] >= e.promoter_threshold) {
-      ++i;
-      continue;
-    }
-    const int* b = genome.data() + i;  // b[1..10]: the bases
-    Gene g;
-    g.reg1 = b[1] % n;
-    g.reg2 = b[2] % n;
-    g.canalysing = b[3] % 2;
-    g.canal_value = (b[3] / 2) % 2 != 0;
-    g.canal_output = b[4] % 2 != 0;
-    g.negate_other = (b[4] / 2) % 2 != 0;
-    g.lo1 = std::min(b[5], b[6]) / 100.0;
-    g.hi1 = std::max(b[5], b[6]) / 100.0;
-    g.lo2 = std::min(b[7], b[8]) / 100.0;
-    g.hi2 = std::max(b[7], b[8]) / 100.0;
-    g.out = b[9] % n;
-    g.amount = b[10] / 100.0 * e.expression_rate;
-    genes.push_back(g);
-    i += 11;
-  }
-  return genes;
+  return swarm::genome::parse(genome, {e.tf_count, e.promoter_threshold, e.max_genes, e.expression_rate});
 }
 
 bool function(const Gene& g, bool in1, bool in2) {

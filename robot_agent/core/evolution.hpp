@@ -33,22 +33,13 @@
 
 #include <vector>
 
+#include "common/genome.hpp"
 #include "scenario/scenario.hpp"
 
 namespace swarm::agent::evo {
 
-struct Gene {
-  int reg1 = 0;            ///< TF index of the first regulator
-  int reg2 = 0;
-  int canalysing = 0;      ///< which input canalyses: 0 reg1, 1 reg2
-  bool canal_value = false;
-  bool canal_output = false;
-  bool negate_other = false;
-  double lo1 = 0.0, hi1 = 0.0;  ///< activity interval of reg1 (concentration)
-  double lo2 = 0.0, hi2 = 0.0;
-  int out = 0;             ///< TF index expressed
-  double amount = 0.0;     ///< concentration added when active
-};
+/// The genes' reading is shared with swarm evolve (common/genome.hpp).
+using Gene = swarm::genome::Gene;
 
 /// Reads the genes of a genome (see the header comment).
 std::vector<Gene> parse(const std::vector<int>& genome, const scenario::Evolution& e);

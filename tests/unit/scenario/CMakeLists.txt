@@ -7,11 +7,6 @@ target_link_libraries(scenario_algorithms_test PRIVATE swarm_scenario GTest::gte
 gtest_discover_tests(scenario_algorithms_test)
 target_compile_definitions(scenario_algorithms_test PRIVATE SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
 
-# swarm evolve's GA core: configuration, fitness, selection, crossover, mutation, records.
-add_executable(evolve_test evolve_test.cpp)
-target_link_libraries(evolve_test PRIVATE swarm_evolve_core GTest::gtest_main swarm_warnings)
-gtest_discover_tests(evolve_test)
-
 # The fault timeline's parser.
 add_executable(scenario_faults_test faults_test.cpp)
 target_link_libraries(scenario_faults_test PRIVATE swarm_scenario GTest::gtest_main swarm_warnings)

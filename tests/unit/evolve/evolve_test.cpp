@@ -1,5 +1,5 @@
-// Unit tests of swarm evolve's GA core (deploy/launcher/evolve.hpp): no processes.
-#include "launcher/evolve.hpp"
+// Unit tests of swarm evolve's GA core (deploy/evolve/evolve.hpp): no processes.
+#include "evolve/evolve.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace swarm::launcher::evolve {
+namespace swarm::evolve {
 namespace {
 
 namespace fs = std::filesystem;
@@ -303,4 +303,4 @@ TEST(EvolveRecords, PopulationFileRoundTrip) {
 }
 
 }  // namespace
-}  // namespace swarm::launcher::evolve
+}  // namespace swarm::evolve

@@ -1,4 +1,4 @@
-#include "launcher/evolve.hpp"
+#include "evolve/evolve.hpp"
 #include "scenario/yaml_text.hpp"
 #include "scenario/yaml_input.hpp"
 
@@ -23,9 +23,9 @@
 #include <unistd.h>
 
 #include "launcher/process.hpp"
-#include "robot_agent/core/evolution.hpp"
+#include "common/genome.hpp"
 
-namespace swarm::launcher::evolve {
+namespace swarm::evolve {
 namespace {
 
 namespace fs = std::filesystem;
@@ -400,6 +400,13 @@ std::string genome_text(const std::vector<int>& genome) {
 
 // ---------------------------------------------------------------- records
 
+namespace {
+/// How many genes the agents read from `genome` (common/genome.hpp).
+std::size_t genes_in(const std::vector<int>& genome, const scenario::Evolution& e) {
+  return swarm::genome::parse(genome, {e.tf_count, e.promoter_threshold, e.max_genes, e.expression_rate}).size();
+}
+}  // namespace
+
 Stats statistics(const Population& p, int generation, const scenario::Evolution& e) {
   Stats s;
   s.generation = generation;
@@ -408,12 +415,12 @@ Stats statistics(const Population& p, int generation, const scenario::Evolution&
   const auto& best = p[order.front()];
   s.best = best.fitness();
   s.best_genome = best.genome;
-  s.best_genes = static_cast<int>(agent::evo::parse(best.genome, e).size());
+  s.best_genes = static_cast<int>(genes_in(best.genome, e));
   s.best_persistence = generation - best.born;
   const double n = static_cast<double>(p.size());
   for (const auto& ind : p) {
     s.mean += ind.fitness();
-    s.mean_genes += static_cast<double>(agent::evo::parse(ind.genome, e).size());
+    s.mean_genes += static_cast<double>(genes_in(ind.genome, e));
     s.persistence += generation - ind.born;
   }
   s.mean /= n;
@@ -523,7 +530,7 @@ int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& 
     }
   }
   std::vector<double> result(tasks.size(), 0.0);
-  Children kids;
+  launcher::Children kids;
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
   auto fail_run = [&](std::size_t k, const std::string& why) {
@@ -679,7 +686,7 @@ int evolve(const Options& opt) {
     return 1;
   }
 
-  on_stop_signals(on_signal);
+  launcher::on_stop_signals(on_signal);
 
   if (last >= c.generations) {
     std::cout << "evolve " << dir.string() << ": " << last << " generations already done\n";
@@ -715,4 +722,4 @@ int evolve(const Options& opt) {
   return 0;
 }
 
-}  // namespace swarm::launcher::evolve
+}  // namespace swarm::evolve

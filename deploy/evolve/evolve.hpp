@@ -52,7 +52,7 @@
 
 #include "scenario/scenario.hpp"
 
-namespace swarm::launcher::evolve {
+namespace swarm::evolve {
 
 /// EVOLVE.yaml, validated. Errors are scenario::ScenarioError (one line:
 /// file, key, value).
@@ -162,4 +162,4 @@ struct Options {
 /// Runs the GA. Returns 0 done, 1 failed, 2 bad input, 130 interrupted.
 int evolve(const Options& opt);
 
-}  // namespace swarm::launcher::evolve
+}  // namespace swarm::evolve
