@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <csignal>
 
+#include "common/exit_codes.hpp"
+#include "monitor/core/recording.hpp"
 #include "monitor/dds/monitor_node.hpp"
 
 namespace {
@@ -25,6 +27,15 @@ int main(int argc, char** argv) {
   app.add_flag("--resume", opt.resume,
                "carry on the record of --run-dir after a crash: cut it back to the last recorded snapshot, "
                "restore the measures' memory and skip the snapshots already recorded");
+  // The one way another part of the run adds to its record (the launcher's run_failed):
+  // the monitor stays the only writer of events.csv and run.sqlite.
+  std::string add_kind, add_detail;
+  long long add_step = 0;
+  app.add_option("--add-event", add_kind,
+                 "add one event row (this kind) to the record of --run-dir once its monitor has ended, and exit: "
+                 "no DDS; the record is carried on as --resume does");
+  app.add_option("--step", add_step, "with --add-event: the row's step");
+  app.add_option("--detail", add_detail, "with --add-event: the row's detail");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -34,6 +45,10 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, on_signal);
   try {
     const auto s = swarm::scenario::load(scenario_path, {});
+    if (!add_kind.empty()) {
+      swarm::monitor::add_event(s, opt.run_dir, {add_step, add_kind, -1, add_detail});
+      return swarm::exit_code::kOk;
+    }
     return swarm::monitor::run_monitor(s, opt, g_stop);
   } catch (const swarm::scenario::ScenarioError& e) {
     spdlog::error("{}", e.what());
