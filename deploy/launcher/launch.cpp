@@ -1,0 +1,63 @@
+#include "launcher/launch.hpp"
+
+#include <filesystem>
+
+namespace swarm::launcher {
+
+namespace fs = std::filesystem;
+
+std::string RunPlan::scenario() const { return (fs::path(dir) / "scenario.yaml").string(); }
+std::string RunPlan::log(const std::string& name) const { return (fs::path(dir) / "logs" / name).string(); }
+
+std::string RunPlan::uri(const std::string& name) const {
+  return "CYCLONEDDS_URI=file://" + fs::absolute(fs::path(dir) / "dds" / name).string();
+}
+
+Command world_command(const RunPlan& p) {
+  // The world's and the monitor's own leases stay at their longer defaults: only
+  // the agents' lease decides how soon a dead robot is noticed.
+  return {{p.bin + "/world_server", "--scenario", p.scenario(), "--run-dir", p.dir, "--domain", std::to_string(p.domain),
+           "--shard-size", std::to_string(p.shard_size), "--realtime-delivery", p.realtime_delivery, "--launch-epoch",
+           std::to_string(p.launch_epoch), "--startup-timeout", std::to_string(p.startup_timeout_s)},
+          {p.uri("world.xml")},
+          p.log("world.log"),
+          0};
+}
+
+Command monitor_command(const RunPlan& p, bool resume) {
+  Command c{{p.bin + "/monitor", "--scenario", p.scenario(), "--run-dir", p.dir, "--domain", std::to_string(p.domain)},
+            {p.uri("monitor.xml")},
+            p.log("monitor.log"),
+            p.monitor_nice};
+  if (resume) c.argv.push_back("--resume");
+  return c;
+}
+
+Command add_event_command(const RunPlan& p, long long step, const std::string& kind, const std::string& detail) {
+  return {{p.bin + "/monitor", "--scenario", p.scenario(), "--run-dir", p.dir, "--add-event", kind, "--step",
+           std::to_string(step), "--detail", detail},
+          {},
+          p.log("monitor.log"),
+          0};
+}
+
+FleetConfig fleet_config(const RunPlan& p) {
+  FleetConfig c;
+  c.bin_dir = p.bin;
+  c.scenario = p.scenario();
+  c.domain = p.domain;
+  c.shard_size = p.shard_size;
+  c.lease_s = p.lease_s;
+  for (int k = 0; k < p.shards; ++k) {
+    c.shard_configs.push_back(
+        fs::absolute(fs::path(p.dir) / "dds" / (k == 0 ? std::string("agent.xml") : "agent-" + std::to_string(k) + ".xml"))
+            .string());
+  }
+  c.log = p.log("agents.log");
+  c.nice = p.agent_nice;
+  return c;
+}
+
+pid_t start(Children& kids, const Command& c) { return kids.spawn(c.argv, c.env, c.log, c.nice); }
+
+}  // namespace swarm::launcher

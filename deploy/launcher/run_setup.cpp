@@ -1,0 +1,209 @@
+#include "launcher/run_setup.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <thread>
+
+#include "launcher/agents.hpp"
+#include "launcher/ids.hpp"
+#include "launcher/security.hpp"
+
+namespace swarm::launcher {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string default_run_dir() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&t));
+  return "runs/" + std::string(buf) + "-" + std::to_string(getpid());
+}
+
+/// The exclusive flock on DIR/launcher.lock; returns the descriptor, or -1 with `why` set.
+int hold_run_dir(const fs::path& dir, std::string& why) {
+  const std::string p = (dir / "launcher.lock").string();
+  const int fd = open(p.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    why = "cannot create " + p;
+    return -1;
+  }
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    char buf[32] = {0};
+    const ssize_t got = pread(fd, buf, sizeof buf - 1, 0);
+    std::string holder(buf, got > 0 ? static_cast<std::size_t>(got) : 0);
+    while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
+    why = "a running run holds this folder" + (holder.empty() ? std::string() : " (launcher pid " + holder + ")") +
+          "; give another --out";
+    close(fd);
+    return -1;
+  }
+  const std::string me = std::to_string(getpid()) + "\n";
+  if (ftruncate(fd, 0) != 0 || pwrite(fd, me.data(), me.size(), 0) != static_cast<ssize_t>(me.size())) {
+    // The lock holds without the PID in it; the PID only makes the refusal clearer.
+  }
+  return fd;
+}
+
+}  // namespace
+
+double epoch_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+  std::ofstream out(p);
+  if (!out) throw std::runtime_error("cannot write " + p.string());
+  out << text;
+}
+
+std::string new_run_id() {
+  std::random_device rd;
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%08x%08x%08x%08x", rd(), rd(), rd(), rd());
+  return buf;
+}
+
+std::vector<int> local_ids_of(const RunOptions& opt, int robots) {
+  std::vector<int> ids;
+  if (!opt.distributed) {
+    if (!opt.host.empty() || !opt.local_ids.empty()) {
+      throw InputError(opt.host.empty() ? "--local-ids: value '" + opt.local_ids + "': only with --distributed"
+                                        : "--host: value '" + opt.host + "': only with --distributed");
+    }
+    for (int i = 0; i < robots; ++i) ids.push_back(i);
+    return ids;
+  }
+  if (opt.host.empty()) {
+    throw InputError("--host: missing: --distributed needs this host's address (the one other hosts reach)");
+  }
+  if (!is_ipv4(opt.host)) throw InputError("--host: value '" + opt.host + "': not an IPv4 address");
+  try {
+    return parse_id_spec(opt.local_ids, robots);
+  } catch (const IdSpecError& e) {
+    throw InputError("--local-ids: value '" + opt.local_ids + "': " + e.what());
+  }
+}
+
+RunDir::RunDir(const RunOptions& opt, const scenario::Scenario& s)
+    : dir_(opt.out ? fs::path(*opt.out) : fs::path(default_run_dir())) {
+  const std::string bad = "--out: value '" + dir_.string() + "': ";
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) throw InputError(bad + "cannot create the folder");
+  // One launcher per run folder: a second one into a running run's folder is
+  // refused, and a finished run is overwritten only on request.
+  std::string why;
+  fd_ = hold_run_dir(dir_, why);
+  if (fd_ < 0) throw InputError(bad + why);
+  for (const char* f : {"summary.json", "metrics.csv"}) {
+    if (!opt.force && fs::exists(dir_ / f, ec)) {
+      throw InputError(bad + "holds a finished run (" + f + "); give --force to overwrite it");
+    }
+  }
+  fs::create_directories(dir_ / "logs", ec);
+  fs::create_directories(dir_ / "dds", ec);
+  if (ec) throw InputError(bad + "cannot create the folder");
+  write_file(dir_ / "scenario.yaml", scenario::to_yaml(s));
+  // monitor.state too: a monitor that never starts must not leave monitor
+  // --add-event a previous run's record to carry on.
+  for (const fs::path& stale : {dir_ / "summary.json", dir_ / "progress", dir_ / "world_stats.json",
+                                dir_ / "agent_exits", dir_ / "dds" / "distributed.json", dir_ / "monitor.state"}) {
+    fs::remove(stale, ec);
+  }
+}
+
+RunDir::~RunDir() {
+  if (fd_ >= 0) close(fd_);
+}
+
+RunDds::RunDds(const RunOptions& opt, const scenario::Scenario& s, const fs::path& dir) {
+  shard_size_ = opt.shard_size > 0 ? opt.shard_size : default_shard_size(s.robots);
+  layout_.shards = (s.robots + shard_size_ - 1) / shard_size_;
+  layout_.domain = pick_free_domain(static_cast<int>(getpid() % 200), layout_.shards, domain_locks_);
+  if (opt.distributed) layout_.host = layout_.world_host = layout_.monitor_host = opt.host;
+  // DDS Security: the run's own CA and one identity per role (launcher/security.hpp).
+  const std::string pki = fs::absolute(security::pki_dir(dir.string())).string();
+  std::error_code ec;
+  fs::remove_all(pki, ec);
+  secure_ = opt.security.value_or(opt.distributed);
+  if (secure_) security::make_run_pki(pki, {layout_.domain, layout_.domain + layout_.shards - 1, s.robots, shard_size_});
+  auto secured = [&](const std::string& xml, const std::string& identity) {
+    return secure_ ? security::with_security(xml, security::security_section(pki, identity)) : xml;
+  };
+  const fs::path dds = dir / "dds";
+  write_file(dds / "world.xml", secured(cyclone_xml(layout_, Role::kWorld), security::kWorld));
+  write_file(dds / "monitor.xml", secured(cyclone_xml(layout_, Role::kMonitor), security::kMonitor));
+  write_file(dds / "watch.xml", secured(cyclone_xml(layout_, Role::kWatcher), security::kWatcher));  // swarm watch, swarm fault
+  launcher_xml_ = secured(cyclone_xml(layout_, Role::kWatcher), security::kLauncher);  // process orders
+  // One file per shard for all its agents: each agent's identity is robot-<id>, from its environment.
+  write_file(dds / "agent.xml", secured(cyclone_xml(layout_, Role::kAgent, 0), "${SWARM_IDENTITY}"));
+  for (int k = 1; k < layout_.shards; ++k) {
+    write_file(dds / ("agent-" + std::to_string(k) + ".xml"),
+               secured(cyclone_xml(layout_, Role::kAgent, k), "${SWARM_IDENTITY}"));
+  }
+  write_file(dds / "domain", std::to_string(layout_.domain) + "\n");
+}
+
+RunDds::~RunDds() {
+  for (int fd : domain_locks_) close(fd);
+}
+
+void announce_distributed(const RunOptions& opt, const scenario::Scenario& s, const fs::path& dir, const RunDds& dds,
+                          const std::vector<int>& local_ids, double lease_s, const std::string& run_id) {
+  const DdsLayout& l = dds.layout();
+  DistributedInfo info;
+  info.run_id = run_id;
+  info.world = opt.host;
+  info.domain = l.domain;
+  info.shards = l.shards;
+  info.shard_size = dds.shard_size();
+  info.lease_s = lease_s;
+  info.robots = s.robots;
+  info.local_ids = local_ids;
+  write_file(dir / "dds" / "distributed.json", to_json_text(info));
+  std::vector<int> remote;
+  for (int i = 0, j = 0; i < s.robots; ++i) {
+    if (j < static_cast<int>(local_ids.size()) && local_ids[static_cast<std::size_t>(j)] == i) ++j;
+    else remote.push_back(i);
+  }
+  std::cerr << "swarm: distributed run " << dir.string() << ": world at " << opt.host << ", domain " << l.domain
+            << " (UDP ports " << discovery_port(l.domain, 0) - 10 << "-" << discovery_port(l.domain + l.shards - 1, 0) + 1
+            << "); on each other host: swarm agents " << dir.string() << " --ids "
+            << (remote.empty() ? std::string("(none left)") : format_id_spec(remote)) << " --host THAT_HOST_ADDR"
+            << " (copy the run folder there first)\n";
+}
+
+CpuLatencyHold::CpuLatencyHold(bool want) {
+  if (!want) return;
+  fd_ = open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC);
+  const std::int32_t zero = 0;
+  if (fd_ >= 0 && write(fd_, &zero, sizeof zero) != static_cast<ssize_t>(sizeof zero)) {
+    close(fd_);
+    fd_ = -1;
+  }
+}
+
+CpuLatencyHold::~CpuLatencyHold() {
+  if (fd_ >= 0) close(fd_);  // the kernel drops the request with the descriptor
+}
+
+void wait_for_world_ports(const DdsLayout& l, double timeout_s) {
+  const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  for (int k = 0; k < l.shards; ++k) {
+    while (!udp_port_bound(discovery_port(l.domain + k, 0)) && Clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+}
+
+}  // namespace swarm::launcher
