@@ -1,0 +1,4 @@
+# swarm run's supervision rules with a fake clock and scripted child exits (no processes).
+add_executable(launcher_supervisor_test supervisor_test.cpp)
+target_link_libraries(launcher_supervisor_test PRIVATE swarm_supervisor GTest::gtest_main swarm_warnings)
+gtest_discover_tests(launcher_supervisor_test)
