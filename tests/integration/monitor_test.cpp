@@ -39,13 +39,37 @@ std::vector<std::string> split_nul(const std::string& s) {
   return out;
 }
 
-/// The monitor process of the run in `run_dir` (0 if none yet).
-pid_t monitor_of(const std::string& run_dir) {
+/// The process `name` (monitor, world_server) of the run in `run_dir` (0 if none yet).
+pid_t process_of(const std::string& run_dir, const std::string& name) {
   for (pid_t pid : processes_with("--run-dir " + run_dir)) {
     const auto argv = split_nul(read_file("/proc/" + std::to_string(pid) + "/cmdline"));
-    if (!argv.empty() && fs::path(argv[0]).filename() == "monitor") return pid;
+    if (!argv.empty() && fs::path(argv[0]).filename() == name) return pid;
   }
   return 0;
+}
+pid_t monitor_of(const std::string& run_dir) { return process_of(run_dir, "monitor"); }
+
+/// run.sqlite's events as "step,kind,robot,detail", in order.
+std::vector<std::string> sqlite_events(const std::string& path) {
+  std::vector<std::string> out;
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    sqlite3_close(db);
+    return out;
+  }
+  sqlite3_stmt* st = nullptr;
+  sqlite3_prepare_v2(db, "SELECT step, kind, robot, detail FROM events ORDER BY seq", -1, &st, nullptr);
+  while (st && sqlite3_step(st) == SQLITE_ROW) {
+    std::string row;
+    for (int i = 0; i < 4; ++i) {
+      const auto* t = sqlite3_column_text(st, i);
+      row += (i ? "," : "") + std::string(t ? reinterpret_cast<const char*>(t) : "");
+    }
+    out.push_back(row);
+  }
+  sqlite3_finalize(st);
+  sqlite3_close(db);
+  return out;
 }
 
 /// Starts `argv` with `env` added, output to `log`; it dies with this test.
@@ -188,6 +212,32 @@ TEST(MonitorResume, AKilledMonitorReplacedWithResumeLosesAndRepeatsNothing) {
   EXPECT_EQ(read_file(run + "/poses.csv"), read_file(again + "/poses.csv"));
   const auto other = nlohmann::json::parse(read_file(again + "/summary.json"));
   EXPECT_EQ(j["means"], other["means"]) << "the run means survive the restart";
+  EXPECT_TRUE(eventually([&] { return processes_with(dir).empty(); }, 10.0));
+}
+
+TEST(MonitorRecord, RunFailedReachesEventsCsvAndSqlite) {
+  // The world dies mid-run: the launcher fails the run, and the monitor (the
+  // record's only writer) adds run_failed to events.csv and run.sqlite alike.
+  const auto dir = fresh_dir("monitor-run-failed");
+  const std::string run = dir + "/run";
+  const pid_t launcher = start_swarm({"run", "--robots", "6", "--steps", "400000", "--seed", "5", "--set",
+                                      "sample_interval=1000", "--quiet", "--out", run},
+                                     dir);
+  ASSERT_TRUE(eventually([&] { return metrics_rows(run) >= 3; }, 120.0)) << read_file(dir + "/launcher.err");
+  const pid_t world = process_of(run, "world_server");
+  ASSERT_GT(world, 0);
+  ASSERT_EQ(kill(world, SIGKILL), 0);
+  EXPECT_EQ(wait_swarm(launcher, 120.0), 1) << read_file(dir + "/launcher.err");
+  const auto j = nlohmann::json::parse(read_file(run + "/summary.json"));
+  EXPECT_EQ(j["status"], "failed");
+  const auto csv = events_of(run);
+  ASSERT_FALSE(csv.empty());
+  EXPECT_EQ(csv.back().kind, "run_failed");
+  EXPECT_EQ(csv.back().step, j["steps_done"].get<long long>());
+  EXPECT_NE(csv.back().detail.find("world_server exited with code"), std::string::npos) << csv.back().detail;
+  const auto db = sqlite_events(run + "/run.sqlite");
+  ASSERT_EQ(db.size(), csv.size()) << "every row of events.csv is in run.sqlite";
+  EXPECT_EQ(db.back(), std::to_string(csv.back().step) + ",run_failed,-1," + csv.back().detail);
   EXPECT_TRUE(eventually([&] { return processes_with(dir).empty(); }, 10.0));
 }
 
