@@ -22,8 +22,9 @@
 #include <thread>
 #include <unistd.h>
 
-#include "launcher/process.hpp"
+#include "common/exit_codes.hpp"
 #include "common/genome.hpp"
+#include "launcher/process.hpp"
 
 namespace swarm::evolve {
 namespace {
@@ -567,7 +568,7 @@ int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& 
       } catch (const std::exception& e) {
         std::cerr << "swarm evolve: " << e.what() << "\n";
         kids.stop_all(30.0);
-        return 1;
+        return exit_code::kFailed;
       }
     }
     for (const auto& e : kids.reap()) {
@@ -583,11 +584,11 @@ int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& 
         } catch (const std::exception& ex) {
           fail_run(k, ex.what());
         }
-      } else if (e.code == 2) {
+      } else if (e.code == exit_code::kBadInput) {
         std::cerr << "swarm evolve: " << tasks[k].dir.string() << ": swarm run rejected its input (see "
                   << (tasks[k].dir / "launcher.log").string() << ")\n";
         kids.stop_all(30.0);
-        return 2;
+        return exit_code::kBadInput;
       } else {
         fail_run(k, "swarm run exited with code " + std::to_string(e.code));
       }
@@ -596,14 +597,14 @@ int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& 
   }
   if (g_stop != 0) {
     kids.stop_all(30.0);
-    return 130;
+    return exit_code::kInterrupted;
   }
   for (std::size_t k = 0; k < tasks.size(); ++k) {
     auto& ind = pop[static_cast<std::size_t>(tasks[k].genome)];
     ind.fitness_sum += result[k];
     ++ind.runs;
   }
-  return 0;
+  return exit_code::kOk;
 }
 
 std::string default_dir() {
@@ -636,7 +637,7 @@ int evolve(const Options& opt) {
     }
   } catch (const ScenarioError& e) {
     std::cerr << "swarm: " << e.what() << "\n";
-    return 2;
+    return exit_code::kBadInput;
   }
 
   const fs::path dir = opt.out ? fs::path(*opt.out) : fs::path(default_dir());
@@ -644,7 +645,7 @@ int evolve(const Options& opt) {
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
     std::cerr << "swarm: --out: key 'out': value '" << dir.string() << "': cannot create the folder\n";
-    return 2;
+    return exit_code::kBadInput;
   }
   const fs::path stored = dir / "evolve.json";
   int last = 0;
@@ -654,13 +655,13 @@ int evolve(const Options& opt) {
       if (!opt.resume) {
         std::cerr << "swarm: --out: key 'out': value '" << dir.string()
                   << "': holds an evolution already (use --resume, or another folder)\n";
-        return 2;
+        return exit_code::kBadInput;
       }
       const Config old = config_from_json(read_text(stored));
       if (const auto k = config_mismatch(old, c); !k.empty()) {
         std::cerr << "swarm: " << opt.config << ": key '" << k << "': value differs from " << stored.string()
                   << ": cannot resume with another configuration\n";
-        return 2;
+        return exit_code::kBadInput;
       }
       // The last complete generation: files are written atomically, so each one
       // present is whole; take the longest unbroken sequence from 1.
@@ -683,14 +684,14 @@ int evolve(const Options& opt) {
     write_atomic(stored, config_json(c));
   } catch (const std::exception& e) {
     std::cerr << "swarm: " << dir.string() << ": " << e.what() << "\n";
-    return 1;
+    return exit_code::kFailed;
   }
 
   launcher::on_stop_signals(on_signal);
 
   if (last >= c.generations) {
     std::cout << "evolve " << dir.string() << ": " << last << " generations already done\n";
-    return 0;
+    return exit_code::kOk;
   }
   if (last > 0) std::cout << "evolve " << dir.string() << ": resuming after generation " << last << "\n";
   pop = last > 0 ? next_generation(pop, c, last + 1) : initial_population(c);
@@ -699,7 +700,7 @@ int evolve(const Options& opt) {
     const auto t0 = std::chrono::steady_clock::now();
     const int code = evaluate(pop, g, c, c.jobs, dir, opt);
     if (code != 0) {
-      if (code == 130) std::cerr << "swarm evolve: interrupted in generation " << g << " (resume with --resume)\n";
+      if (code == exit_code::kInterrupted) std::cerr << "swarm evolve: interrupted in generation " << g << " (resume with --resume)\n";
       return code;
     }
     const Stats s = statistics(pop, g, base.evolution);
@@ -707,7 +708,7 @@ int evolve(const Options& opt) {
       write_atomic(population_path(dir, g), population_json(pop, g));
     } catch (const std::exception& e) {
       std::cerr << "swarm: " << e.what() << "\n";
-      return 1;
+      return exit_code::kFailed;
     }
     csv << csv_row(s);
     csv.flush();
@@ -716,10 +717,10 @@ int evolve(const Options& opt) {
     std::snprintf(buf, sizeof buf, "generation %d/%d: best %.4g, mean %.4g, sd %.4g, genes %.1f, persistence %.2f (%.1f s)\n",
                   g, c.generations, s.best, s.mean, s.sd, s.mean_genes, s.persistence, wall);
     std::cout << buf << std::flush;
-    if (g_stop != 0) return 130;
+    if (g_stop != 0) return exit_code::kInterrupted;
     if (g < c.generations) pop = next_generation(pop, c, g + 1);
   }
-  return 0;
+  return exit_code::kOk;
 }
 
 }  // namespace swarm::evolve

@@ -16,6 +16,7 @@
 #include <optional>
 #include <thread>
 
+#include "common/exit_codes.hpp"
 #include "dds/agent_exits.hpp"
 #include "launcher/fleet.hpp"
 #include "launcher/ids.hpp"
@@ -129,60 +130,107 @@ DdsLayout distributed_layout(const DistributedInfo& info, const std::string& hos
   return l;
 }
 
+namespace {
+
+/// What `swarm agents` runs: the run's distributed.json and scenario, the slice of ids, this host's address.
+struct Slice {
+  DistributedInfo info;
+  scenario::Scenario s;
+  std::vector<int> ids;
+  std::string host;
+};
+
+/// Reads and checks the run folder and the options. Throws InputError.
+Slice read_slice(const AgentsOptions& opt, const fs::path& dir) {
+  Slice sl;
+  sl.info = read_distributed((dir / "dds" / "distributed.json").string());
+  if (opt.world) {
+    if (!is_ipv4(*opt.world)) throw InputError("--world: value '" + *opt.world + "': not an IPv4 address");
+    sl.info.world = *opt.world;
+  }
+  if (!fs::exists(dir / "scenario.yaml")) throw InputError((dir / "scenario.yaml").string() + ": no such file");
+  try {
+    sl.s = scenario::load((dir / "scenario.yaml").string(), {});
+  } catch (const scenario::ScenarioError& e) {
+    throw InputError(e.what());
+  }
+  if (sl.s.robots != sl.info.robots) {
+    throw InputError((dir / "dds" / "distributed.json").string() + ": key 'robots': value '" +
+                     std::to_string(sl.info.robots) + "': scenario.yaml has " + std::to_string(sl.s.robots));
+  }
+  try {
+    sl.ids = parse_id_spec(opt.ids, sl.s.robots);
+  } catch (const IdSpecError& e) {
+    throw InputError("--ids: value '" + opt.ids + "': " + e.what());
+  }
+  if (sl.ids.empty()) throw InputError("--ids: value '" + opt.ids + "': no ids");
+  for (int id : sl.ids) {
+    for (int local : sl.info.local_ids) {
+      if (id == local) {
+        throw InputError("--ids: value '" + opt.ids + "': robot " + std::to_string(id) +
+                         " runs on the world's host (local_ids in distributed.json)");
+      }
+    }
+  }
+  if (opt.host) {
+    if (!is_ipv4(*opt.host)) throw InputError("--host: value '" + *opt.host + "': not an IPv4 address");
+    sl.host = *opt.host;
+  } else {
+    sl.host = local_address_towards(sl.info.world);
+    if (sl.host.empty()) throw InputError("--host: no route to the world at " + sl.info.world + "; give --host ADDR");
+  }
+  return sl;
+}
+
+/// Runs the fleet's agents until all have exited; counts the clean and the early exits.
+void supervise_agents(Children& kids, AgentFleet& fleet, ProcessOrders& orders, const fs::path& dir,
+                      const std::string& log, int& clean, int& early) {
+  std::optional<Clock::time_point> asked;
+  bool killed = false;
+  while (kids.count() > 0) {
+    if (stop_signal() != 0 && !asked) {
+      // Ctrl-C or SIGTERM: the agents stop (exit 0) on SIGTERM.
+      kids.signal_all(SIGTERM);
+      asked = Clock::now();
+    }
+    if (!killed && (stop_signals() >= 2 || (asked && Clock::now() - *asked > std::chrono::seconds(10)))) {
+      kids.signal_all(SIGKILL);
+      killed = true;
+    }
+    for (const auto& e : kids.reap()) {
+      if (e.code == 0 || orders.killed_by_order(e.pid)) ++clean;
+      else ++early;
+      // Heard by the world when it shares this folder (loopback, a shared file system).
+      if (const auto robot = fleet.robot_of(e.pid)) wire::report_agent_exit(dir.string(), {*robot, e.pid, e.code});
+    }
+    try {
+      orders.serve(fleet, kids, log);
+    } catch (const std::exception& e) {
+      std::ofstream(log, std::ios::app) << "swarm agents: a process order failed: " << e.what() << "\n";
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+}  // namespace
+
 int agents(const AgentsOptions& opt) {
   const fs::path dir(opt.run_dir);
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
     std::cerr << "swarm agents: RUN_DIR: value '" << opt.run_dir << "': no such folder\n";
-    return 2;
+    return exit_code::kBadInput;
   }
-  DistributedInfo info;
-  scenario::Scenario s;
-  std::vector<int> ids;
-  std::string host;
+  Slice sl;
   try {
-    info = read_distributed((dir / "dds" / "distributed.json").string());
-    if (opt.world) {
-      if (!is_ipv4(*opt.world)) throw InputError("--world: value '" + *opt.world + "': not an IPv4 address");
-      info.world = *opt.world;
-    }
-    if (!fs::exists(dir / "scenario.yaml")) {
-      throw InputError((dir / "scenario.yaml").string() + ": no such file");
-    }
-    try {
-      s = scenario::load((dir / "scenario.yaml").string(), {});
-    } catch (const scenario::ScenarioError& e) {
-      throw InputError(e.what());
-    }
-    if (s.robots != info.robots) {
-      throw InputError((dir / "dds" / "distributed.json").string() + ": key 'robots': value '" +
-                       std::to_string(info.robots) + "': scenario.yaml has " + std::to_string(s.robots));
-    }
-    try {
-      ids = parse_id_spec(opt.ids, s.robots);
-    } catch (const IdSpecError& e) {
-      throw InputError("--ids: value '" + opt.ids + "': " + e.what());
-    }
-    if (ids.empty()) throw InputError("--ids: value '" + opt.ids + "': no ids");
-    for (int id : ids) {
-      for (int local : info.local_ids) {
-        if (id == local) {
-          throw InputError("--ids: value '" + opt.ids + "': robot " + std::to_string(id) +
-                           " runs on the world's host (local_ids in distributed.json)");
-        }
-      }
-    }
-    if (opt.host) {
-      if (!is_ipv4(*opt.host)) throw InputError("--host: value '" + *opt.host + "': not an IPv4 address");
-      host = *opt.host;
-    } else {
-      host = local_address_towards(info.world);
-      if (host.empty()) throw InputError("--host: no route to the world at " + info.world + "; give --host ADDR");
-    }
+    sl = read_slice(opt, dir);
   } catch (const InputError& e) {
     std::cerr << "swarm agents: " << e.what() << "\n";
-    return 2;
+    return exit_code::kBadInput;
   }
+  const DistributedInfo& info = sl.info;
+  const std::vector<int>& ids = sl.ids;
+  const std::string& host = sl.host;
 
   const std::string tag = "agents-" + hostname() + "-" + std::to_string(getpid());
   const fs::path cfg_dir = fs::absolute(dir / "dds" / tag);
@@ -203,6 +251,10 @@ int agents(const AgentsOptions& opt) {
     return security::run_secured(dir.string()) ? security::with_security(xml, security::security_section(pki, identity))
                                                : xml;
   };
+  // This host's agents (and its order reader) know the run's world by its id.
+  if (!info.run_id.empty()) setenv("SWARM_RUN_ID", info.run_id.c_str(), 1);
+  // Process faults: the world's orders for this slice's robots are carried out here.
+  std::optional<ProcessOrders> orders;
   try {
     for (int k = 0; k < info.shards; ++k) {
       const fs::path p = cfg_dir / ("agent-" + std::to_string(k) + ".xml");
@@ -211,20 +263,10 @@ int agents(const AgentsOptions& opt) {
       if (!out) throw std::runtime_error("cannot write " + p.string());
       fc.shard_configs.push_back(p.string());
     }
-  } catch (const std::exception& e) {
-    std::cerr << "swarm agents: " << e.what() << "\n";
-    return 1;
-  }
-
-  // This host's agents (and its order reader) know the run's world by its id.
-  if (!info.run_id.empty()) setenv("SWARM_RUN_ID", info.run_id.c_str(), 1);
-  // Process faults: the world's orders for this slice's robots are carried out here.
-  std::optional<ProcessOrders> orders;
-  try {
     orders.emplace(info.domain, secured(cyclone_xml(layout, Role::kWatcher), security::kLauncher));
   } catch (const std::exception& e) {
     std::cerr << "swarm agents: " << e.what() << "\n";
-    return 1;
+    return exit_code::kFailed;
   }
 
   record_stop_signals();
@@ -240,42 +282,18 @@ int agents(const AgentsOptions& opt) {
   } catch (const std::exception& e) {
     std::cerr << "swarm agents: " << e.what() << "\n";
     kids.stop_all(2.0);
-    return 1;
+    return exit_code::kFailed;
   }
   int clean = 0, early = 0;
-  std::optional<Clock::time_point> asked;
-  bool killed = false;
-  while (kids.count() > 0) {
-    if (stop_signal() != 0 && !asked) {
-      // Ctrl-C or SIGTERM: the agents stop (exit 0) on SIGTERM.
-      kids.signal_all(SIGTERM);
-      asked = Clock::now();
-    }
-    if (!killed && (stop_signals() >= 2 || (asked && Clock::now() - *asked > std::chrono::seconds(10)))) {
-      kids.signal_all(SIGKILL);
-      killed = true;
-    }
-    for (const auto& e : kids.reap()) {
-      if (e.code == 0 || orders->killed_by_order(e.pid)) ++clean;
-      else ++early;
-      // Heard by the world when it shares this folder (loopback, a shared file system).
-      if (const auto robot = fleet.robot_of(e.pid)) wire::report_agent_exit(dir.string(), {*robot, e.pid, e.code});
-    }
-    try {
-      orders->serve(fleet, kids, fc.log);
-    } catch (const std::exception& e) {
-      std::ofstream(fc.log, std::ios::app) << "swarm agents: a process order failed: " << e.what() << "\n";
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  supervise_agents(kids, fleet, *orders, dir, fc.log, clean, early);
   orders->thaw_all(kids);
   const int started = static_cast<int>(fleet.pids().size());
   const int never = static_cast<int>(ids.size()) - started;
   std::cout << "swarm agents: " << clean << " of " << ids.size() << " agents exited cleanly, " << early
             << " early" << (never > 0 ? ", " + std::to_string(never) + " not started" : std::string())
             << (stop_signal() != 0 ? " (interrupted)" : "") << "; log " << fc.log << "\n";
-  if (stop_signal() != 0) return 130;
-  return early == 0 && never == 0 ? 0 : 1;
+  if (stop_signal() != 0) return exit_code::kInterrupted;
+  return early == 0 && never == 0 ? exit_code::kOk : exit_code::kFailed;
 }
 
 }  // namespace swarm::launcher

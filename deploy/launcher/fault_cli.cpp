@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/exit_codes.hpp"
 #include "dds/dds.hpp"
 #include "launcher/agents.hpp"
 #include "launcher/cyclone_config.hpp"
@@ -53,11 +54,11 @@ int fault_command(const std::string& run_dir, const std::vector<std::string>& wo
     f = scenario::parse_fault_words(words, "swarm fault", s.robots, 0);
   } catch (const scenario::ScenarioError& e) {
     std::cerr << e.what() << "\n";
-    return 2;
+    return exit_code::kBadInput;
   }
   if (fs::exists(dir / "summary.json")) {
     std::cerr << "swarm fault: " << run_dir << ": the run has ended (summary.json is written)\n";
-    return 1;
+    return exit_code::kFailed;
   }
   const std::string domain_text = read_text(dir / "dds" / "domain");
   std::string config = read_text(dir / "dds" / "watch.xml");
@@ -76,12 +77,12 @@ int fault_command(const std::string& run_dir, const std::vector<std::string>& wo
       }
     } catch (const InputError& e) {
       std::cerr << "swarm fault: " << e.what() << "\n";
-      return 2;
+      return exit_code::kBadInput;
     }
   }
   if (domain_text.empty() || config.empty()) {
     std::cerr << "swarm fault: " << run_dir << ": no dds/domain or dds/watch.xml in the run folder\n";
-    return 1;
+    return exit_code::kFailed;
   }
   const auto d = static_cast<dds_domainid_t>(std::stoi(domain_text));
   try {
@@ -96,7 +97,7 @@ int fault_command(const std::string& run_dir, const std::vector<std::string>& wo
       if (Clock::now() > deadline) {
         std::cerr << "swarm fault: " << run_dir << ": no world answered on DDS domain " << d << " within "
                   << timeout_s << " s (has the run ended?)\n";
-        return 1;
+        return exit_code::kFailed;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
@@ -123,13 +124,13 @@ int fault_command(const std::string& run_dir, const std::vector<std::string>& wo
       if (answered) return code;
       if (Clock::now() > deadline) {
         std::cerr << "swarm fault: " << run_dir << ": the world did not answer within " << timeout_s << " s\n";
-        return 1;
+        return exit_code::kFailed;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   } catch (const wire::DdsError& e) {
     std::cerr << "swarm fault: " << e.what() << "\n";
-    return 1;
+    return exit_code::kFailed;
   }
 }
 

@@ -6,8 +6,9 @@
 
 #include <iostream>
 
-#include "launcher/agents.hpp"
+#include "common/exit_codes.hpp"
 #include "evolve/evolve.hpp"
+#include "launcher/agents.hpp"
 #include "launcher/fault_cli.hpp"
 #include "launcher/run.hpp"
 
@@ -90,7 +91,7 @@ int swarm_main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    return rc == 0 ? swarm::exit_code::kOk : swarm::exit_code::kBadInput;
   }
   if (*watch || *report) {
     const std::string dir = swarm::launcher::tool_dir();
@@ -103,7 +104,7 @@ int swarm_main(int argc, char** argv) {
     cargs.push_back(nullptr);
     execv(cargs[0], cargs.data());
     std::cerr << "swarm: cannot run " << args[0] << "\n";
-    return 1;
+    return swarm::exit_code::kFailed;
   }
   if (*agents) {
     agents_opt.bin_dir = swarm::launcher::tool_dir();
@@ -125,7 +126,7 @@ int swarm_main(int argc, char** argv) {
   if (!out.empty()) opt.out = out;
   if (security != "auto") opt.security = security == "on";
   if (*run) return swarm::launcher::run(opt);
-  return 2;
+  return swarm::exit_code::kBadInput;
 }
 
 }  // namespace
@@ -139,5 +140,5 @@ int main(int argc, char** argv) {
   } catch (...) {
     std::cerr << "swarm: an unexpected error\n";
   }
-  return 1;
+  return swarm::exit_code::kFailed;
 }
