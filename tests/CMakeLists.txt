@@ -1,6 +1,6 @@
 include(GoogleTest)
 # Each area has its own folder of unit tests.
-foreach(area monitor world agent scenario)
+foreach(area monitor world agent scenario evolve launcher)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}/CMakeLists.txt)
     add_subdirectory(unit/${area})
   endif()
@@ -15,6 +15,18 @@ add_subdirectory(bench)
 # Every unit test executable (no processes, no DDS), for the sanitizer build in
 # CI: cmake --build --preset asan-ubsan --target unit_tests
 add_custom_target(unit_tests)
-add_dependencies(unit_tests agent_controller_test agent_algorithms_test monitor_core_test scenario_test
-                 scenario_algorithms_test evolve_test scenario_faults_test yaml_input_test world_medium_test
-                 world_core_test world_faults_test world_stepper_test)
+add_dependencies(unit_tests
+  agent_controller_test
+  agent_algorithms_test
+  monitor_core_test
+  scenario_test
+  scenario_algorithms_test
+  evolve_test
+  scenario_faults_test
+  yaml_input_test
+  world_medium_test
+  world_core_test
+  world_faults_test
+  world_stepper_test
+  launcher_supervisor_test
+)

@@ -6,8 +6,9 @@
 
 #include <iostream>
 
+#include "common/exit_codes.hpp"
+#include "evolve/evolve.hpp"
 #include "launcher/agents.hpp"
-#include "launcher/evolve.hpp"
 #include "launcher/fault_cli.hpp"
 #include "launcher/run.hpp"
 
@@ -65,7 +66,7 @@ int swarm_main(int argc, char** argv) {
   agents->add_option("--world", agents_opt.world, "the world's address (default: the one in distributed.json)");
   agents->add_option("--agent-nice", agents_opt.agent_nice, "scheduling niceness of the agents");
   auto* evolve = app.add_subcommand("evolve", "the genetic algorithm of evolution-beta: swarm runs per genome, generations.csv");
-  swarm::launcher::evolve::Options evo;
+  swarm::evolve::Options evo;
   evolve->add_option("config", evo.config, "EVOLVE.yaml")->required();
   evolve->add_option("--out", evo.out, "evolution folder (default runs/evolve-<time>-<pid>)");
   evolve->add_option("--jobs", evo.jobs, "swarm runs at once (overrides the file's jobs)");
@@ -90,7 +91,7 @@ int swarm_main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    return rc == 0 ? swarm::exit_code::kOk : swarm::exit_code::kBadInput;
   }
   if (*watch || *report) {
     const std::string dir = swarm::launcher::tool_dir();
@@ -103,7 +104,7 @@ int swarm_main(int argc, char** argv) {
     cargs.push_back(nullptr);
     execv(cargs[0], cargs.data());
     std::cerr << "swarm: cannot run " << args[0] << "\n";
-    return 1;
+    return swarm::exit_code::kFailed;
   }
   if (*agents) {
     agents_opt.bin_dir = swarm::launcher::tool_dir();
@@ -112,7 +113,7 @@ int swarm_main(int argc, char** argv) {
   if (*fault) return swarm::launcher::fault_command(fault_run, fault_words, fault_timeout);
   if (*evolve) {
     evo.swarm_exe = swarm::launcher::tool_dir() + "/swarm";
-    return swarm::launcher::evolve::evolve(evo);
+    return swarm::evolve::evolve(evo);
   }
   if (!scenario.empty()) opt.scenario = scenario;
   // The named options are --set shorthands, applied before the explicit ones.
@@ -125,7 +126,7 @@ int swarm_main(int argc, char** argv) {
   if (!out.empty()) opt.out = out;
   if (security != "auto") opt.security = security == "on";
   if (*run) return swarm::launcher::run(opt);
-  return 2;
+  return swarm::exit_code::kBadInput;
 }
 
 }  // namespace
@@ -139,5 +140,5 @@ int main(int argc, char** argv) {
   } catch (...) {
     std::cerr << "swarm: an unexpected error\n";
   }
-  return 1;
+  return swarm::exit_code::kFailed;
 }

@@ -1,4 +1,4 @@
-#include "launcher/evolve.hpp"
+#include "evolve/evolve.hpp"
 #include "scenario/yaml_text.hpp"
 #include "scenario/yaml_input.hpp"
 
@@ -22,10 +22,11 @@
 #include <thread>
 #include <unistd.h>
 
+#include "common/exit_codes.hpp"
+#include "common/genome.hpp"
 #include "launcher/process.hpp"
-#include "robot_agent/core/evolution.hpp"
 
-namespace swarm::launcher::evolve {
+namespace swarm::evolve {
 namespace {
 
 namespace fs = std::filesystem;
@@ -400,6 +401,13 @@ std::string genome_text(const std::vector<int>& genome) {
 
 // ---------------------------------------------------------------- records
 
+namespace {
+/// How many genes the agents read from `genome` (common/genome.hpp).
+std::size_t genes_in(const std::vector<int>& genome, const scenario::Evolution& e) {
+  return swarm::genome::parse(genome, {e.tf_count, e.promoter_threshold, e.max_genes, e.expression_rate}).size();
+}
+}  // namespace
+
 Stats statistics(const Population& p, int generation, const scenario::Evolution& e) {
   Stats s;
   s.generation = generation;
@@ -408,12 +416,12 @@ Stats statistics(const Population& p, int generation, const scenario::Evolution&
   const auto& best = p[order.front()];
   s.best = best.fitness();
   s.best_genome = best.genome;
-  s.best_genes = static_cast<int>(agent::evo::parse(best.genome, e).size());
+  s.best_genes = static_cast<int>(genes_in(best.genome, e));
   s.best_persistence = generation - best.born;
   const double n = static_cast<double>(p.size());
   for (const auto& ind : p) {
     s.mean += ind.fitness();
-    s.mean_genes += static_cast<double>(agent::evo::parse(ind.genome, e).size());
+    s.mean_genes += static_cast<double>(genes_in(ind.genome, e));
     s.persistence += generation - ind.born;
   }
   s.mean /= n;
@@ -523,7 +531,7 @@ int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& 
     }
   }
   std::vector<double> result(tasks.size(), 0.0);
-  Children kids;
+  launcher::Children kids;
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
   auto fail_run = [&](std::size_t k, const std::string& why) {
@@ -560,7 +568,7 @@ int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& 
       } catch (const std::exception& e) {
         std::cerr << "swarm evolve: " << e.what() << "\n";
         kids.stop_all(30.0);
-        return 1;
+        return exit_code::kFailed;
       }
     }
     for (const auto& e : kids.reap()) {
@@ -576,11 +584,11 @@ int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& 
         } catch (const std::exception& ex) {
           fail_run(k, ex.what());
         }
-      } else if (e.code == 2) {
+      } else if (e.code == exit_code::kBadInput) {
         std::cerr << "swarm evolve: " << tasks[k].dir.string() << ": swarm run rejected its input (see "
                   << (tasks[k].dir / "launcher.log").string() << ")\n";
         kids.stop_all(30.0);
-        return 2;
+        return exit_code::kBadInput;
       } else {
         fail_run(k, "swarm run exited with code " + std::to_string(e.code));
       }
@@ -589,14 +597,14 @@ int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& 
   }
   if (g_stop != 0) {
     kids.stop_all(30.0);
-    return 130;
+    return exit_code::kInterrupted;
   }
   for (std::size_t k = 0; k < tasks.size(); ++k) {
     auto& ind = pop[static_cast<std::size_t>(tasks[k].genome)];
     ind.fitness_sum += result[k];
     ++ind.runs;
   }
-  return 0;
+  return exit_code::kOk;
 }
 
 std::string default_dir() {
@@ -629,7 +637,7 @@ int evolve(const Options& opt) {
     }
   } catch (const ScenarioError& e) {
     std::cerr << "swarm: " << e.what() << "\n";
-    return 2;
+    return exit_code::kBadInput;
   }
 
   const fs::path dir = opt.out ? fs::path(*opt.out) : fs::path(default_dir());
@@ -637,7 +645,7 @@ int evolve(const Options& opt) {
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
     std::cerr << "swarm: --out: key 'out': value '" << dir.string() << "': cannot create the folder\n";
-    return 2;
+    return exit_code::kBadInput;
   }
   const fs::path stored = dir / "evolve.json";
   int last = 0;
@@ -647,13 +655,13 @@ int evolve(const Options& opt) {
       if (!opt.resume) {
         std::cerr << "swarm: --out: key 'out': value '" << dir.string()
                   << "': holds an evolution already (use --resume, or another folder)\n";
-        return 2;
+        return exit_code::kBadInput;
       }
       const Config old = config_from_json(read_text(stored));
       if (const auto k = config_mismatch(old, c); !k.empty()) {
         std::cerr << "swarm: " << opt.config << ": key '" << k << "': value differs from " << stored.string()
                   << ": cannot resume with another configuration\n";
-        return 2;
+        return exit_code::kBadInput;
       }
       // The last complete generation: files are written atomically, so each one
       // present is whole; take the longest unbroken sequence from 1.
@@ -676,14 +684,14 @@ int evolve(const Options& opt) {
     write_atomic(stored, config_json(c));
   } catch (const std::exception& e) {
     std::cerr << "swarm: " << dir.string() << ": " << e.what() << "\n";
-    return 1;
+    return exit_code::kFailed;
   }
 
-  on_stop_signals(on_signal);
+  launcher::on_stop_signals(on_signal);
 
   if (last >= c.generations) {
     std::cout << "evolve " << dir.string() << ": " << last << " generations already done\n";
-    return 0;
+    return exit_code::kOk;
   }
   if (last > 0) std::cout << "evolve " << dir.string() << ": resuming after generation " << last << "\n";
   pop = last > 0 ? next_generation(pop, c, last + 1) : initial_population(c);
@@ -692,7 +700,7 @@ int evolve(const Options& opt) {
     const auto t0 = std::chrono::steady_clock::now();
     const int code = evaluate(pop, g, c, c.jobs, dir, opt);
     if (code != 0) {
-      if (code == 130) std::cerr << "swarm evolve: interrupted in generation " << g << " (resume with --resume)\n";
+      if (code == exit_code::kInterrupted) std::cerr << "swarm evolve: interrupted in generation " << g << " (resume with --resume)\n";
       return code;
     }
     const Stats s = statistics(pop, g, base.evolution);
@@ -700,7 +708,7 @@ int evolve(const Options& opt) {
       write_atomic(population_path(dir, g), population_json(pop, g));
     } catch (const std::exception& e) {
       std::cerr << "swarm: " << e.what() << "\n";
-      return 1;
+      return exit_code::kFailed;
     }
     csv << csv_row(s);
     csv.flush();
@@ -709,10 +717,10 @@ int evolve(const Options& opt) {
     std::snprintf(buf, sizeof buf, "generation %d/%d: best %.4g, mean %.4g, sd %.4g, genes %.1f, persistence %.2f (%.1f s)\n",
                   g, c.generations, s.best, s.mean, s.sd, s.mean_genes, s.persistence, wall);
     std::cout << buf << std::flush;
-    if (g_stop != 0) return 130;
+    if (g_stop != 0) return exit_code::kInterrupted;
     if (g < c.generations) pop = next_generation(pop, c, g + 1);
   }
-  return 0;
+  return exit_code::kOk;
 }
 
-}  // namespace swarm::launcher::evolve
+}  // namespace swarm::evolve
