@@ -13,4 +13,4 @@ target_link_libraries(swarm_launcher_core PUBLIC swarm_evolve_core swarm_scenari
 
 add_executable(swarm main.cpp run.cpp)
 target_include_directories(swarm PRIVATE ${PROJECT_SOURCE_DIR}/deploy)
-target_link_libraries(swarm PRIVATE swarm_launcher_core swarm_evolve_core swarm_scenario CLI11::CLI11 nlohmann_json::nlohmann_json swarm_warnings)
+target_link_libraries(swarm PRIVATE swarm_sweep swarm_launcher_core swarm_evolve_core swarm_scenario CLI11::CLI11 nlohmann_json::nlohmann_json swarm_warnings)

@@ -10,6 +10,7 @@
 #include "launcher/evolve.hpp"
 #include "launcher/fault_cli.hpp"
 #include "launcher/run.hpp"
+#include "sweep/runner.hpp"
 
 namespace {
 
@@ -70,6 +71,8 @@ int swarm_main(int argc, char** argv) {
   evolve->add_option("--out", evo.out, "evolution folder (default runs/evolve-<time>-<pid>)");
   evolve->add_option("--jobs", evo.jobs, "swarm runs at once (overrides the file's jobs)");
   evolve->add_flag("--resume", evo.resume, "continue after the folder's last complete generation");
+  swarm::sweep::Options sweep_opt;
+  auto* sweep = swarm::sweep::add_command(app, sweep_opt);
   auto* fault = app.add_subcommand("fault", "inject one fault into a running run, e.g. swarm fault RUN loss p=0.2 duration=1000");
   std::string fault_run;
   std::vector<std::string> fault_words;
@@ -108,6 +111,10 @@ int swarm_main(int argc, char** argv) {
   if (*agents) {
     agents_opt.bin_dir = swarm::launcher::tool_dir();
     return swarm::launcher::agents(agents_opt);
+  }
+  if (*sweep) {
+    sweep_opt.swarm_exe = swarm::launcher::tool_dir() + "/swarm";
+    return swarm::sweep::sweep(sweep_opt);
   }
   if (*fault) return swarm::launcher::fault_command(fault_run, fault_words, fault_timeout);
   if (*evolve) {

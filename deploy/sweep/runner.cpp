@@ -1,0 +1,295 @@
+#include "sweep/runner.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "common/exit_codes.hpp"
+#include "scenario/scenario.hpp"
+#include "sweep/pool.hpp"
+#include "sweep/store.hpp"
+#include "sweep/sweep.hpp"
+
+namespace swarm::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return "";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_atomic(const fs::path& p, const std::string& text) {
+  const fs::path tmp = p.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, p);
+}
+
+std::string default_dir() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&t));
+  return "runs/sweep-" + std::string(buf) + "-" + std::to_string(getpid());
+}
+
+std::string duration(double s) {
+  char buf[64];
+  if (!std::isfinite(s) || s < 0) return "?";
+  if (s < 90) std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 5400) std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
+  else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  return buf;
+}
+
+struct Task {
+  int run_id;  ///< 1-based position in the plan
+  int cell;
+  uint64_t seed;
+  std::string rel;
+};
+
+}  // namespace
+
+CLI::App* add_command(CLI::App& app, Options& opt) {
+  auto* c = app.add_subcommand("sweep", "many swarm runs over a grid of scenario values: results.csv, cells.csv, sweep.sqlite");
+  c->add_option("sweep_file", opt.file, "SWEEP.yaml (see deploy/experiments/)")->required();
+  c->add_option("--out", opt.out, "sweep folder (default runs/sweep-<time>-<pid>)");
+  c->add_option("--jobs", opt.jobs, "swarm runs at once (default: the number of cores)");
+  c->add_flag("--resume", opt.resume, "go on in a sweep folder: finished runs are kept, the others run");
+  c->add_flag("--quick", opt.quick, "the file's quick seeds and steps (default: 2 seeds, at most 5000 steps)");
+  c->add_option("--set", opt.set, "set a scenario key for every run: key=value (value read as YAML); repeatable");
+  c->add_flag("--dry-run", opt.dry_run, "check every cell's scenario and print the plan; start nothing");
+  return c;
+}
+
+int sweep(const Options& opt) {
+  // ---- everything checked before anything starts
+  Sweep s;
+  std::vector<Cell> cs;
+  std::vector<std::map<std::string, std::string>> cell_values;
+  std::map<std::string, std::string> fixed;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  try {
+    s = load(opt.file);
+    if (opt.quick) apply_quick(s);
+    add_sets(s, opt.set);
+    if (opt.jobs) {
+      if (*opt.jobs < 1 || *opt.jobs > 256) {
+        throw ScenarioError("--jobs: key 'jobs': value '" + std::to_string(*opt.jobs) + "': out of range [1, 256]");
+      }
+      jobs = *opt.jobs;
+    }
+    cs = cells(s);
+    for (const auto& c : cs) {
+      try {
+        const auto sc = scenario::load(s.base, overrides(s, c, s.seeds.front()));
+        cell_values.push_back(main_values(scenario::to_yaml(sc)));
+      } catch (const ScenarioError& e) {
+        throw ScenarioError(opt.file + ": cell " + c.name + ": " + e.what());
+      }
+    }
+    for (const auto& [k, v] : cell_values.front()) {
+      bool same = k != "seed";
+      for (const auto& m : cell_values) same = same && m.count(k) && m.at(k) == v;
+      if (same) fixed[k] = v;
+    }
+  } catch (const ScenarioError& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
+    return exit_code::kBadInput;
+  }
+  const std::size_t total = cs.size() * s.seeds.size();
+  if (opt.dry_run) {
+    std::cout << "sweep " << opt.file << ": " << cs.size() << " cells x " << s.seeds.size() << " seeds = " << total
+              << " runs, " << (s.steps ? std::to_string(*s.steps) : std::string("the scenario's")) << " steps, "
+              << s.mode << (s.quick ? " (quick)" : "") << "\n";
+    for (const auto& c : cs) {
+      std::cout << "  " << c.name << ":";
+      for (const auto& o : overrides(s, c, s.seeds.front())) {
+        if (o.rfind("seed=", 0) != 0) std::cout << " " << o;
+      }
+      std::cout << "\n";
+    }
+    return exit_code::kOk;
+  }
+
+  const fs::path dir = opt.out ? fs::path(*opt.out) : fs::path(default_dir());
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    std::cerr << "swarm: --out: key 'out': value '" << dir.string() << "': cannot create the folder\n";
+    return exit_code::kBadInput;
+  }
+  // One sweep per folder at a time.
+  const int lock = open((dir / "sweep.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock < 0 || flock(lock, LOCK_EX | LOCK_NB) != 0) {
+    std::cerr << "swarm: --out: key 'out': value '" << dir.string() << "': another sweep runs in this folder\n";
+    return exit_code::kBadInput;
+  }
+  const std::string plan = plan_json(s, fixed);
+  const fs::path stored = dir / "sweep.json";
+  if (fs::exists(stored)) {
+    if (!opt.resume) {
+      std::cerr << "swarm: --out: key 'out': value '" << dir.string()
+                << "': holds a sweep already (use --resume, or another folder)\n";
+      return exit_code::kBadInput;
+    }
+    if (const auto k = plan_mismatch(read_text(stored), plan); !k.empty()) {
+      std::cerr << "swarm: " << opt.file << ": key '" << k << "': value differs from " << stored.string()
+                << ": cannot resume another sweep\n";
+      return exit_code::kBadInput;
+    }
+  }
+
+  std::vector<Task> tasks;
+  for (const auto& c : cs) {
+    for (auto seed : s.seeds) {
+      tasks.push_back({static_cast<int>(tasks.size()) + 1, c.index, seed, run_rel_dir(c, seed)});
+    }
+  }
+  std::vector<RunResult> results;
+  std::vector<Task> todo;
+  std::unique_ptr<Store> store;
+  const auto record = [&](const Task& t, const RunResult& r) {
+    results.push_back(r);
+    const fs::path run = dir / t.rel;
+    store->add(t.run_id, cs[static_cast<std::size_t>(t.cell)], r, cell_values[static_cast<std::size_t>(t.cell)],
+               r.status == "completed" ? read_text(run / "metrics.csv") : std::string());
+  };
+  const auto write_tables = [&] {
+    write_atomic(dir / "results.csv", results_csv(s, cs, results));
+    write_atomic(dir / "cells.csv", cells_csv(s, cs, results));
+  };
+  try {
+    write_atomic(stored, plan);
+    store = std::make_unique<Store>((dir / "sweep.sqlite").string(), s);
+    for (const auto& t : tasks) {
+      const std::string summary = read_text(dir / t.rel / "summary.json");
+      if (!summary.empty() && finished(summary, t.seed, s.steps)) {
+        record(t, result_from_summary(summary, t.cell, t.seed, t.rel));
+      } else {
+        todo.push_back(t);
+      }
+    }
+    write_tables();
+  } catch (const std::exception& e) {
+    std::cerr << "swarm: " << dir.string() << ": " << e.what() << "\n";
+    return exit_code::kFailed;
+  }
+  const std::size_t kept = results.size();
+  if (kept > 0) std::cout << "sweep " << dir.string() << ": " << kept << " of " << total << " runs already done\n";
+
+  catch_stop_signals();
+  const bool tty = isatty(STDOUT_FILENO) != 0;
+  const auto t0 = Clock::now();
+  Pool pool;
+  std::map<pid_t, Task> running;
+  std::size_t next = 0, failures = 0, done_now = 0;
+  const auto progress = [&] {
+    const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double per_min = el > 0 ? static_cast<double>(done_now) / (el / 60.0) : 0.0;
+    const std::size_t left = total - results.size();
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "sweep: %zu/%zu runs, %.1f runs/min, ETA %s, %zu failed, %zu running", results.size(),
+                  total, per_min, done_now > 0 ? duration(static_cast<double>(left) / per_min * 60.0).c_str() : "?", failures, running.size());
+    if (tty) std::cout << "\r" << buf << "\033[K" << std::flush;
+    else std::cout << buf << "\n" << std::flush;
+  };
+  int code = exit_code::kOk;
+  while ((next < todo.size() || !running.empty()) && stop_requested() == 0) {
+    while (running.size() < static_cast<std::size_t>(jobs) && next < todo.size() && stop_requested() == 0) {
+      const Task& t = todo[next++];
+      const fs::path run = dir / t.rel;
+      fs::remove_all(run, ec);
+      fs::create_directories(run, ec);
+      std::vector<std::string> argv = {opt.swarm_exe, "run"};
+      if (s.base) argv.push_back(*s.base);
+      argv.insert(argv.end(), {"--out", run.string(), "--quiet"});
+      for (const auto& o : overrides(s, cs[static_cast<std::size_t>(t.cell)], t.seed)) {
+        argv.push_back("--set");
+        argv.push_back(o);
+      }
+      try {
+        running[pool.spawn(argv, (run / "sweep.log").string())] = t;
+      } catch (const std::exception& e) {
+        std::cerr << "\nswarm sweep: " << e.what() << "\n";
+        code = exit_code::kFailed;
+        break;
+      }
+    }
+    if (code != exit_code::kOk) break;
+    for (const auto& e : pool.reap()) {
+      const auto it = running.find(e.pid);
+      if (it == running.end()) continue;
+      const Task t = it->second;
+      running.erase(it);
+      if (stop_requested() != 0) break;  // in flight: redone on --resume
+      const fs::path run = dir / t.rel;
+      const std::string summary = read_text(run / "summary.json");
+      try {
+        if (e.code == exit_code::kOk && finished(summary, t.seed, s.steps)) {
+          record(t, result_from_summary(summary, t.cell, t.seed, t.rel));
+        } else {
+          if (e.code == exit_code::kBadInput) {
+            std::cerr << "\nswarm sweep: " << run.string() << ": swarm run rejected its input (see "
+                      << (run / "sweep.log").string() << ")\n";
+            code = exit_code::kBadInput;
+          } else {
+            std::cerr << (tty ? "\n" : "") << "swarm sweep: " << run.string() << ": swarm run exited with code " << e.code
+                      << " (see " << (run / "sweep.log").string() << ")\n";
+          }
+          ++failures;
+          record(t, failed_result(t.cell, t.seed, t.rel, "failed"));
+        }
+        ++done_now;
+        write_tables();
+      } catch (const std::exception& ex) {
+        std::cerr << "\nswarm sweep: " << ex.what() << "\n";
+        code = exit_code::kFailed;
+      }
+      progress();
+    }
+    if (code != exit_code::kOk) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (stop_requested() != 0 || code != exit_code::kOk) {
+    pool.stop_all(30.0);
+    try {
+      write_tables();
+    } catch (const std::exception&) {
+    }
+    if (tty) std::cout << "\n";
+    if (code != exit_code::kOk) return code;
+    std::cerr << "swarm sweep: interrupted: " << results.size() << " of " << total
+              << " runs done (go on with: swarm sweep " << opt.file << " --out " << dir.string() << " --resume)\n";
+    return exit_code::kInterrupted;
+  }
+  if (tty) std::cout << "\n";
+  const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::cout << "sweep " << dir.string() << ": " << total << " runs (" << done_now << " now, " << kept << " kept), "
+            << failures << " failed, " << duration(el) << "; results.csv, cells.csv, sweep.sqlite\n";
+  return failures > 0 ? exit_code::kFailed : exit_code::kOk;
+}
+
+}  // namespace swarm::sweep

@@ -1,0 +1,33 @@
+// `swarm sweep SWEEP.yaml [--out DIR] [--jobs J] [--resume] [--quick] [--set k=v ...] [--dry-run]`:
+// the process part. Every run is a real `swarm run` into DIR/runs/<cell>/<seed>/;
+// results.csv, cells.csv and sweep.sqlite are rewritten as runs finish.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace swarm::sweep {
+
+struct Options {
+  std::string file;                 ///< SWEEP.yaml
+  std::optional<std::string> out;   ///< DIR (default runs/sweep-<time>-<pid>)
+  std::optional<int> jobs;          ///< runs at once (default: the number of cores)
+  bool resume = false;
+  bool quick = false;
+  bool dry_run = false;             ///< check every cell's scenario, print the plan, start nothing
+  std::vector<std::string> set;     ///< --set for every run
+  std::string swarm_exe;            ///< the launcher to run
+};
+
+/// Registers `sweep` on the launcher's command line.
+CLI::App* add_command(CLI::App& app, Options& opt);
+
+/// Returns 0 every run completed, 1 some run failed, 2 bad input (nothing started), 130 interrupted.
+int sweep(const Options& opt);
+
+}  // namespace swarm::sweep
