@@ -530,12 +530,23 @@ std::string header_start(const Sweep& s) {
 
 }  // namespace
 
-std::string results_csv(const Sweep& s, const std::vector<Cell>& cs, std::vector<RunResult> rs) {
+namespace {
+
+/// Plan order (cell, then the seeds' order), whatever order the runs finished in:
+/// the same sums, to the last bit, after a resume.
+std::vector<RunResult> in_plan_order(const Sweep& s, std::vector<RunResult> rs) {
   std::map<uint64_t, std::size_t> seed_pos;
   for (std::size_t i = 0; i < s.seeds.size(); ++i) seed_pos[s.seeds[i]] = i;
   std::stable_sort(rs.begin(), rs.end(), [&](const RunResult& a, const RunResult& b) {
     return a.cell != b.cell ? a.cell < b.cell : seed_pos[a.seed] < seed_pos[b.seed];
   });
+  return rs;
+}
+
+}  // namespace
+
+std::string results_csv(const Sweep& s, const std::vector<Cell>& cs, std::vector<RunResult> rs) {
+  rs = in_plan_order(s, std::move(rs));
   const auto names = measure_names(rs);
   std::string out = header_start(s) + ",seed,status,successful,coherent,disconnected_at";
   for (const auto& m : names) out += "," + csv_field(m);
@@ -553,7 +564,8 @@ std::string results_csv(const Sweep& s, const std::vector<Cell>& cs, std::vector
   return out;
 }
 
-std::string cells_csv(const Sweep& s, const std::vector<Cell>& cs, const std::vector<RunResult>& rs) {
+std::string cells_csv(const Sweep& s, const std::vector<Cell>& cs, const std::vector<RunResult>& unordered) {
+  const auto rs = in_plan_order(s, unordered);
   const auto names = measure_names(rs);
   std::string out = header_start(s) + ",runs,n,failed,successful,success_share";
   for (const auto& m : names) {

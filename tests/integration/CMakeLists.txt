@@ -98,3 +98,11 @@ target_compile_definitions(isolation_integration_test PRIVATE
   SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
 add_dependencies(isolation_integration_test swarm world_server robot_agent monitor)
 gtest_discover_tests(isolation_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 400)
+# swarm sweep over real swarm runs: the tables against the run folders, SIGINT and --resume, bad sweep files.
+add_executable(sweep_integration_test harness.cpp sweep_test.cpp)
+target_link_libraries(sweep_integration_test PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3 GTest::gtest_main swarm_warnings)
+target_compile_definitions(sweep_integration_test PRIVATE
+  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
+add_dependencies(sweep_integration_test swarm world_server robot_agent monitor)
+gtest_discover_tests(sweep_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 600)
