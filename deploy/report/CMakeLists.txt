@@ -1,2 +1,4 @@
 # swarm_report.py beside the executables, so that the launcher finds it in its own folder.
 configure_file(swarm_report.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/swarm_report.py COPYONLY)
+# The figures of a swarm sweep folder (swarm_report.py hands such a folder over to it).
+configure_file(sweep_report.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/sweep_report.py COPYONLY)

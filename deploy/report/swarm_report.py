@@ -465,6 +465,12 @@ def write_index(runs, out_dir, plots, snapshots):
 # --------------------------------------------------------------------------
 
 def main(argv=None):
+    # A swarm sweep folder: its figures come from sweep_report.py, beside this file.
+    args_in = sys.argv[1:] if argv is None else argv
+    if args_in and os.path.isfile(os.path.join(args_in[0], "sweep.json")):
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import sweep_report
+        return sweep_report.main(args_in)
     parser = argparse.ArgumentParser(description="Pictures of swarm runs: measures over time, snapshots, index.html.")
     parser.add_argument("runs", nargs="+", metavar="RUN_DIR", help="run folders (swarm run --out DIR)")
     parser.add_argument("--out", help="output folder (default: RUN_DIR/report, or ./report for several runs)")
