@@ -23,6 +23,8 @@ constexpr int64_t kMaxSteps = int64_t{1} << 40;
 constexpr uint64_t kMaxSeed = uint64_t{1} << 62;
 constexpr std::size_t kMaxRuns = 1000000;
 constexpr int64_t kQuickSteps = 5000;
+/// A varied key that only names cells (never given to swarm run).
+const std::string kLabel = "label";
 
 std::string value_text(const YAML::Node& n) {
   std::string out = scenario::describe(n);
@@ -132,14 +134,14 @@ void flatten(const Reader& r, const std::string& prefix, const YAML::Node& n, st
 }
 
 /// One key's list of values (vary or zip).
-std::vector<std::string> value_list(const Reader& r, const std::string& where, const YAML::Node& n) {
+std::vector<std::string> value_list(const Reader& r, const std::string& where, const YAML::Node& n, bool unique = true) {
   if (!n.IsSequence() || n.size() == 0) r.fail(where, n, "expected a non-empty list of values");
   std::vector<std::string> out;
   std::set<std::string> seen;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string t = scenario::describe(n[i]);
     if (n[i].IsNull()) r.fail(where + "[" + std::to_string(i) + "]", n[i], "an empty value");
-    if (!seen.insert(t).second) r.fail(where, t, "a value given twice");
+    if (!seen.insert(t).second && unique) r.fail(where, t, "a value given twice");
     out.push_back(t);
   }
   return out;
@@ -153,7 +155,7 @@ Axis zip_axis(const Reader& r, const std::string& where, const YAML::Node& n) {
   for (const auto& kv : n) {
     const std::string key = kv.first.Scalar();
     check_scenario_key(r, where + "." + key, key, kv.second);
-    auto vals = value_list(r, where + "." + key, kv.second);
+    auto vals = value_list(r, where + "." + key, kv.second, false);
     if (!columns.empty() && vals.size() != columns.front().size()) {
       r.fail(where + "." + key, kv.second,
              "has " + std::to_string(vals.size()) + " values, the others " + std::to_string(columns.front().size()));
@@ -161,9 +163,11 @@ Axis zip_axis(const Reader& r, const std::string& where, const YAML::Node& n) {
     a.keys.push_back(key);
     columns.push_back(std::move(vals));
   }
+  std::set<std::vector<std::string>> seen;
   for (std::size_t i = 0; i < columns.front().size(); ++i) {
     std::vector<std::string> v;
     for (const auto& c : columns) v.push_back(c[i]);
+    if (!seen.insert(v).second) r.fail(where, "position " + std::to_string(i), "the same values as an earlier position");
     a.values.push_back(std::move(v));
   }
   return a;
@@ -359,7 +363,8 @@ std::vector<Cell> cells(const Sweep& s) {
       const auto& a = s.axes[k];
       for (std::size_t j = 0; j < a.keys.size(); ++j) {
         c.params.emplace_back(a.keys[j], a.values[pos[k]][j]);
-        if (j == 0) c.name += "_" + safe(a.keys[j]) + "-" + safe(a.values[pos[k]][j]);
+        const bool labelled = std::find(a.keys.begin(), a.keys.end(), kLabel) != a.keys.end();
+        if (labelled ? a.keys[j] == kLabel : j == 0) c.name += "_" + safe(a.keys[j]) + "-" + safe(a.values[pos[k]][j]);
       }
     }
     out.push_back(std::move(c));
@@ -369,7 +374,9 @@ std::vector<Cell> cells(const Sweep& s) {
 
 std::vector<std::string> overrides(const Sweep& s, const Cell& c, uint64_t seed) {
   std::vector<std::string> out = s.set;
-  for (const auto& [k, v] : c.params) out.push_back(k + "=" + v);
+  for (const auto& [k, v] : c.params) {
+    if (k != kLabel) out.push_back(k + "=" + v);
+  }
   if (s.steps) out.push_back("steps=" + std::to_string(*s.steps));
   out.push_back("seed=" + std::to_string(seed));
   out.push_back("mode=" + s.mode);

@@ -18,7 +18,9 @@
 //   quick: {seeds: 1-2, steps: 5000}      # what --quick runs instead (default: the first 2 seeds,
 //                                         # steps at most 5000)
 // Keys in vary/zip are scenario keys (dotted: noise.level); values are YAML
-// values, each given to `swarm run --set key=value`.
+// values, each given to `swarm run --set key=value`. One exception: a key
+// `label` (in a zip: the name of each position, e.g. the reading it stands
+// for) only names the cells and is a column of the tables; the runs never see it.
 #pragma once
 
 #include <cstdint>

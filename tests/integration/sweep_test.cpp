@@ -174,6 +174,16 @@ TEST(Sweep, ResultsEqualSummariesCellsEqualRecomputationSqliteEqualsCsv) {
   EXPECT_EQ(k, metrics.rows.size());
   sqlite3_close(db);
 
+  // swarm report draws the sweep's figures (skipped without matplotlib).
+  const auto rep = run_swarm({"report", d + "/s"}, 120.0);
+  if (rep.err.find("matplotlib") == std::string::npos) {
+    EXPECT_EQ(rep.code, 0) << rep.out << rep.err;
+    for (const char* f : {"index.html", "success.png", "odometry.png", "measure_edge_connectivity.png"}) {
+      EXPECT_TRUE(fs::exists(d + "/s/report/" + f)) << f;
+    }
+    EXPECT_NE(read_file(d + "/s/report/index.html").find("measure_edge_connectivity.png"), std::string::npos);
+  }
+
   // A second sweep into the same folder without --resume is refused; with it nothing is redone.
   const auto before = fs::last_write_time(d + "/s/" + results[0].at("run_dir") + "/summary.json");
   auto again = run_swarm({"sweep", file, "--out", d + "/s"}, 60.0);

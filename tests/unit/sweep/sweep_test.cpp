@@ -69,6 +69,15 @@ TEST(SweepFile, ListValuesAndNegativeValuesMakeDistinctFolders) {
   EXPECT_NE(cs[0].name, cs[1].name);
 }
 
+TEST(SweepFile, ALabelNamesZipPositionsAndIsNoScenarioKey) {
+  const auto s = parse_text("zip: {label: [today, no_loss], noise.message_loss: [0.02, 0]}\nseeds: [1]\n");
+  const auto cs = cells(s);
+  ASSERT_EQ(cs.size(), 2u);
+  EXPECT_EQ(cs[1].name, "001_label-no_loss");
+  EXPECT_EQ(cs[1].params[0], (std::pair<std::string, std::string>{"label", "no_loss"}));
+  EXPECT_EQ(overrides(s, cs[1], 1), (std::vector<std::string>{"noise.message_loss=0", "seed=1", "mode=lockstep"}));
+}
+
 TEST(SweepFile, SeedsAsListRangeOrMap) {
   EXPECT_EQ(parse_text("seeds: [4, 2]\n").seeds, (std::vector<uint64_t>{4, 2}));
   EXPECT_EQ(parse_text("seeds: 1-3\n").seeds, (std::vector<uint64_t>{1, 2, 3}));
@@ -83,6 +92,8 @@ TEST(SweepFile, BadInputIsOneLineNamingFileKeyAndValue) {
   EXPECT_EQ(error_of("vary: {beta: [1, 1]}\nseeds: [1]\n"), "s.yaml: key 'vary.beta': value '1': a value given twice");
   EXPECT_EQ(error_of("zip: {beta: [1, 2], robots: [20]}\nseeds: [1]\n"),
             "s.yaml: key 'zip.robots': value '[20]': has 1 values, the others 2");
+  EXPECT_EQ(error_of("zip: {beta: [1, 1], robots: [20, 20]}\nseeds: [1]\n"),
+            "s.yaml: key 'zip': value 'position 1': the same values as an earlier position");
   EXPECT_EQ(error_of("vary: {beta: [1]}\nzip: {beta: [2]}\nseeds: [1]\n"),
             "s.yaml: key 'beta': value 'beta': varied twice (in vary and zip, or in two zips)");
   EXPECT_EQ(error_of("set: {beta: 3}\nvary: {beta: [1]}\nseeds: [1]\n"), "s.yaml: key 'set.beta': value '3': also varied (vary or zip)");
