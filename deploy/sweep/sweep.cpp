@@ -1,5 +1,10 @@
 #include "sweep/sweep.hpp"
 
+// GCC 12 warns falsely on `"," + std::string` once inlined (GCC bug 105651).
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
