@@ -217,6 +217,7 @@ int sweep(const Options& opt) {
     else std::cout << buf << "\n" << std::flush;
   };
   int code = exit_code::kOk;
+  bool changed = false;
   while ((next < todo.size() || !running.empty()) && stop_requested() == 0) {
     while (running.size() < static_cast<std::size_t>(jobs) && next < todo.size() && stop_requested() == 0) {
       const Task& t = todo[next++];
@@ -239,6 +240,8 @@ int sweep(const Options& opt) {
       }
     }
     if (code != exit_code::kOk) break;
+    if (changed) progress();  // after the next runs started: "running" counts them
+    changed = false;
     for (const auto& e : pool.reap()) {
       const auto it = running.find(e.pid);
       if (it == running.end()) continue;
@@ -268,7 +271,7 @@ int sweep(const Options& opt) {
         std::cerr << "\nswarm sweep: " << ex.what() << "\n";
         code = exit_code::kFailed;
       }
-      progress();
+      changed = true;
     }
     if (code != exit_code::kOk) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -285,6 +288,7 @@ int sweep(const Options& opt) {
               << " runs done (go on with: swarm sweep " << opt.file << " --out " << dir.string() << " --resume)\n";
     return exit_code::kInterrupted;
   }
+  if (changed) progress();
   if (tty) std::cout << "\n";
   const double el = std::chrono::duration<double>(Clock::now() - t0).count();
   std::cout << "sweep " << dir.string() << ": " << total << " runs (" << done_now << " now, " << kept << " kept), "
