@@ -1,6 +1,6 @@
 include(GoogleTest)
 # Each area has its own folder of unit tests.
-foreach(area monitor world agent scenario evolve launcher)
+foreach(area monitor world agent scenario evolve launcher sweep)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}/CMakeLists.txt)
     add_subdirectory(unit/${area})
   endif()
@@ -29,4 +29,5 @@ add_dependencies(unit_tests
   world_faults_test
   world_stepper_test
   launcher_supervisor_test
+  sweep_core_test
 )
