@@ -7,10 +7,10 @@ target_link_libraries(swarm_evolve_core PUBLIC swarm_scenario PRIVATE swarm_agen
 # configuration, id specs, distributed.json, the agent fleet, `swarm agents`.
 # Process faults (orders.cpp) and live faults (fault_cli.cpp) are the launcher's DDS edge.
 find_package(OpenSSL REQUIRED)
-add_library(swarm_launcher_core STATIC cyclone_config.cpp ids.cpp fleet.cpp agents.cpp orders.cpp fault_cli.cpp security.cpp)
+add_library(swarm_launcher_core STATIC cyclone_config.cpp ids.cpp fleet.cpp agents.cpp orders.cpp fault_cli.cpp security.cpp hosts.cpp)
 target_include_directories(swarm_launcher_core PUBLIC ${PROJECT_SOURCE_DIR}/deploy)
-target_link_libraries(swarm_launcher_core PUBLIC swarm_evolve_core swarm_scenario swarm_dds PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto ${CMAKE_DL_LIBS} swarm_warnings)
+target_link_libraries(swarm_launcher_core PUBLIC swarm_evolve_core swarm_scenario swarm_dds PRIVATE nlohmann_json::nlohmann_json yaml-cpp OpenSSL::Crypto ${CMAKE_DL_LIBS} swarm_warnings)
 
-add_executable(swarm main.cpp run.cpp)
+add_executable(swarm main.cpp run.cpp ssh_fleet.cpp)
 target_include_directories(swarm PRIVATE ${PROJECT_SOURCE_DIR}/deploy)
 target_link_libraries(swarm PRIVATE swarm_launcher_core swarm_evolve_core swarm_scenario CLI11::CLI11 nlohmann_json::nlohmann_json swarm_warnings)

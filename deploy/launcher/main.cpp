@@ -10,6 +10,7 @@
 #include "launcher/evolve.hpp"
 #include "launcher/fault_cli.hpp"
 #include "launcher/run.hpp"
+#include "launcher/ssh_fleet.hpp"
 
 namespace {
 
@@ -55,6 +56,10 @@ int swarm_main(int argc, char** argv) {
   run->add_option("--local-ids", opt.local_ids, "with --distributed: ids of the agents run here too, e.g. 0-9,12 (default none)");
   run->add_option("--startup-timeout", opt.startup_timeout_s,
                   "seconds the world waits for every agent (default 60 + 0.1 N, distributed 600)");
+  std::string hosts_file;
+  bool allow_missing = false;
+  run->add_option("--hosts", hosts_file, "HOSTS.yaml: spread the run over these hosts over SSH (world here)");
+  run->add_flag("--allow-missing", allow_missing, "with --hosts: a host that cannot be reached loses its robots at step 0");
   auto* agents = app.add_subcommand("agents", "run a slice of a distributed run's agents on this host");
   swarm::launcher::AgentsOptions agents_opt;
   agents->add_option("run_dir", agents_opt.run_dir, "the run folder of `swarm run --distributed` (or a copy of it)")
@@ -64,6 +69,8 @@ int swarm_main(int argc, char** argv) {
   agents->add_option("--host", agents_opt.host, "this host's IPv4 address (default: the one on the route to the world)");
   agents->add_option("--world", agents_opt.world, "the world's address (default: the one in distributed.json)");
   agents->add_option("--agent-nice", agents_opt.agent_nice, "scheduling niceness of the agents");
+  bool stop_on_eof = false;
+  agents->add_flag("--stop-on-stdin-eof", stop_on_eof, "stop when stdin closes (an SSH session of swarm run --hosts)");
   auto* evolve = app.add_subcommand("evolve", "the genetic algorithm of evolution-beta: swarm runs per genome, generations.csv");
   swarm::launcher::evolve::Options evo;
   evolve->add_option("config", evo.config, "EVOLVE.yaml")->required();
@@ -106,6 +113,7 @@ int swarm_main(int argc, char** argv) {
     return 1;
   }
   if (*agents) {
+    if (stop_on_eof) swarm::launcher::stop_on_stdin_eof();
     agents_opt.bin_dir = swarm::launcher::tool_dir();
     return swarm::launcher::agents(agents_opt);
   }
@@ -124,6 +132,7 @@ int swarm_main(int argc, char** argv) {
   opt.overrides.insert(opt.overrides.begin(), named.begin(), named.end());
   if (!out.empty()) opt.out = out;
   if (security != "auto") opt.security = security == "on";
+  if (*run && !hosts_file.empty()) return swarm::launcher::run_with_hosts(opt, hosts_file, allow_missing);
   if (*run) return swarm::launcher::run(opt);
   return 2;
 }

@@ -24,3 +24,12 @@ add_test(NAME netns_distributed_test
                  ${CMAKE_BINARY_DIR}/test-runs/netns)
 set_tests_properties(netns_distributed_test PROPERTIES
   LABELS "integration;netns" RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77)
+
+# swarm run --hosts: the hosts file and the id split (unit), bad hosts files on the command line.
+add_executable(hosts_test hosts_test.cpp)
+target_link_libraries(hosts_test PRIVATE swarm_launcher_core GTest::gtest_main swarm_warnings)
+gtest_discover_tests(hosts_test)
+add_test(NAME hosts_cli_test
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/distributed/hosts_cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 ${CMAKE_BINARY_DIR}/test-runs/hosts-cli)
+set_tests_properties(hosts_cli_test PROPERTIES TIMEOUT 60)

@@ -1,0 +1,726 @@
+#include "launcher/ssh_fleet.hpp"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "dds/agent_exits.hpp"
+#include "launcher/agents.hpp"
+#include "launcher/hosts.hpp"
+#include "launcher/ids.hpp"
+#include "launcher/process.hpp"
+#include "launcher/security.hpp"
+#include "scenario/scenario.hpp"
+
+namespace swarm::launcher {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double epoch_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string random_hex(int bytes) {
+  std::random_device rd;
+  std::string out;
+  char buf[4];
+  for (int i = 0; i < bytes; ++i) {
+    std::snprintf(buf, sizeof buf, "%02x", rd() & 0xff);
+    out += buf;
+  }
+  return out;
+}
+
+/// A child process with its stdin, stdout and stderr on pipes, in a process
+/// group of its own (a Ctrl-C reaches it only through the launcher), killed
+/// when the launcher dies.
+class Session {
+ public:
+  Session(const std::vector<std::string>& argv, const std::string& input, bool keep_stdin_open) : pending_(input) {
+    int in[2], to[2], te[2];
+    if (pipe2(in, O_CLOEXEC) != 0 || pipe2(to, O_CLOEXEC) != 0 || pipe2(te, O_CLOEXEC) != 0) {
+      throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    }
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    const pid_t parent = getpid();
+    pid_ = fork();
+    if (pid_ < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    if (pid_ == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (getppid() != parent) _exit(127);
+      setpgid(0, 0);
+      ::signal(SIGPIPE, SIG_DFL);
+      dup2(in[0], STDIN_FILENO);
+      dup2(to[1], STDOUT_FILENO);
+      dup2(te[1], STDERR_FILENO);
+      execvp(args[0], args.data());
+      std::fprintf(stderr, "cannot run %s: %s\n", args[0], std::strerror(errno));
+      _exit(127);
+    }
+    setpgid(pid_, pid_);
+    close(in[0]);
+    close(to[1]);
+    close(te[1]);
+    in_ = in[1];
+    out_ = to[0];
+    err_ = te[0];
+    for (int fd : {in_, out_, err_}) fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);
+    close_after_input_ = !keep_stdin_open;
+    pump();
+  }
+  ~Session() {
+    if (!done_) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+    for (int fd : {in_, out_, err_}) {
+      if (fd >= 0) close(fd);
+    }
+  }
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  /// Writes what is pending, reads what arrived, reaps the process; returns true once it has exited.
+  bool pump() {
+    while (in_ >= 0 && !pending_.empty()) {
+      const ssize_t n = ::write(in_, pending_.data(), pending_.size());
+      if (n > 0) pending_.erase(0, static_cast<std::size_t>(n));
+      else if (n < 0 && errno == EINTR) continue;
+      else if (n < 0 && errno == EAGAIN) break;
+      else {
+        close_stdin();
+        break;
+      }
+    }
+    if (in_ >= 0 && pending_.empty() && close_after_input_) close_stdin();
+    drain(out_, out);
+    drain(err_, err);
+    if (!done_) {
+      int st = 0;
+      const pid_t r = waitpid(pid_, &st, WNOHANG);
+      if (r == pid_) {
+        done_ = true;
+        code_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+      }
+    }
+    if (done_) {
+      drain(out_, out);
+      drain(err_, err);
+    }
+    return done_;
+  }
+  void send(const std::string& text) {
+    pending_ += text;
+    pump();
+  }
+  void close_stdin() {
+    if (in_ >= 0) close(in_);
+    in_ = -1;
+  }
+  bool stdin_open() const { return in_ >= 0; }
+  void signal(int sig) {
+    if (!done_) kill(pid_, sig);
+  }
+  bool done() const { return done_; }
+  int code() const { return code_; }
+  pid_t pid() const { return pid_; }
+  /// Waits (pumping) until it exits or `timeout_s` passes.
+  bool wait(double timeout_s) {
+    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+    while (!pump()) {
+      if (Clock::now() > until) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }
+  std::string out, err;
+
+ private:
+  static void drain(int fd, std::string& into) {
+    if (fd < 0) return;
+    char buf[65536];
+    for (;;) {
+      const ssize_t n = ::read(fd, buf, sizeof buf);
+      if (n > 0) into.append(buf, static_cast<std::size_t>(n));
+      else if (n < 0 && errno == EINTR) continue;
+      else break;
+    }
+  }
+  pid_t pid_ = 0;
+  int in_ = -1, out_ = -1, err_ = -1;
+  std::string pending_;
+  bool close_after_input_ = true;
+  bool done_ = false;
+  int code_ = -1;
+};
+
+/// Runs a short local command; its stdout (empty, with code -1, on timeout).
+struct Captured {
+  int code = -1;
+  std::string out, err;
+};
+Captured capture(const std::vector<std::string>& argv, double timeout_s) {
+  Session s(argv, "", false);
+  Captured c;
+  if (s.wait(timeout_s)) c.code = s.code();
+  c.out = s.out;
+  c.err = s.err;
+  return c;
+}
+
+/// Why an SSH session failed, in one phrase, from its exit code and stderr.
+std::string ssh_reason(int code, const std::string& err) {
+  const std::string last = hosts::last_line(err);
+  if (code == 255) {
+    if (last.find("Permission denied") != std::string::npos) {
+      return "cannot log in without a password (BatchMode, no prompts; give it a key or an agent): " + last;
+    }
+    if (last.find("Host key verification failed") != std::string::npos) {
+      return "its host key is not known here (add it to known_hosts first): " + last;
+    }
+    return "cannot connect over SSH: " + (last.empty() ? std::string("ssh exited with 255") : last);
+  }
+  return "exited with code " + std::to_string(code) + (last.empty() ? std::string() : ": " + last);
+}
+
+std::string describe(const hosts::Host& h) {
+  std::string s = "host " + h.name + " (" + (h.user.empty() ? "" : h.user + "@") + h.ssh;
+  if (h.port > 0) s += " port " + std::to_string(h.port);
+  return s + ")";
+}
+
+/// A UDP socket on the world's address, on a port the OS picks, for the probes.
+struct ProbeSocket {
+  int fd = -1;
+  int port = 0;
+  explicit ProbeSocket(const std::string& addr) {
+    fd = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = 0;
+    if (fd < 0 || inet_pton(AF_INET, addr.c_str(), &a.sin_addr) != 1 ||
+        bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+      if (fd >= 0) close(fd);
+      fd = -1;
+      return;
+    }
+    socklen_t len = sizeof a;
+    getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+    port = ntohs(a.sin_port);
+  }
+  ~ProbeSocket() {
+    if (fd >= 0) close(fd);
+  }
+  /// Every datagram that arrived since the last call.
+  std::vector<std::string> take() {
+    std::vector<std::string> got;
+    char buf[256];
+    for (;;) {
+      const ssize_t n = recv(fd, buf, sizeof buf, 0);
+      if (n <= 0) break;
+      got.emplace_back(buf, static_cast<std::size_t>(n));
+    }
+    return got;
+  }
+};
+
+std::string default_run_dir() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&t));
+  return "runs/" + std::string(buf) + "-" + std::to_string(getpid());
+}
+
+std::string fmt(double x, const char* f = "%.2f") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, x);
+  return buf;
+}
+
+/// The `swarm run --distributed` command line of this run, with the world's ids here.
+std::vector<std::string> child_argv(const RunOptions& opt, const std::string& self, const std::string& dir,
+                                    const std::string& world, const std::vector<int>& local_ids) {
+  std::vector<std::string> a = {self, "run"};
+  if (opt.scenario) a.push_back(*opt.scenario);
+  for (const auto& o : opt.overrides) {
+    a.push_back("--set");
+    a.push_back(o);
+  }
+  a.insert(a.end(), {"--out", dir});
+  if (opt.force) a.push_back("--force");
+  if (opt.lease_s > 0) a.insert(a.end(), {"--lease", std::to_string(opt.lease_s)});
+  if (opt.shard_size > 0) a.insert(a.end(), {"--shard-size", std::to_string(opt.shard_size)});
+  a.insert(a.end(), {"--realtime-delivery", opt.realtime_delivery, "--agent-nice", std::to_string(opt.agent_nice),
+                     "--monitor-nice", std::to_string(opt.monitor_nice), "--cpu-latency", opt.cpu_latency});
+  if (opt.security) a.insert(a.end(), {"--security", *opt.security ? "on" : "off"});
+  if (opt.startup_timeout_s > 0) a.insert(a.end(), {"--startup-timeout", std::to_string(opt.startup_timeout_s)});
+  a.insert(a.end(), {"--distributed", "--host", world, "--quiet"});
+  if (!local_ids.empty()) a.insert(a.end(), {"--local-ids", format_id_spec(local_ids)});
+  return a;
+}
+
+struct HostState {
+  hosts::Host host;
+  std::vector<int> ids;
+  std::string phase = "checking";
+  // Checks.
+  std::unique_ptr<Session> check;
+  std::string token;
+  bool go_sent = false;
+  double t0 = 0.0, t1 = 0.0;
+  bool probe_arrived = false;
+  std::optional<hosts::Offset> offset;
+  std::string failure;        ///< why it is missing (empty: fine)
+  // The agents session.
+  std::unique_ptr<Session> agents;
+  std::string remote_dir;
+  std::string marker;
+  double t_started = 0.0;     ///< seconds from launch until its agents were being started
+  bool lost_reported = false;
+  std::optional<int> exit_code;
+};
+
+}  // namespace
+
+void stop_on_stdin_eof() {
+  std::thread([] {
+    char buf[256];
+    for (;;) {
+      const ssize_t n = ::read(STDIN_FILENO, buf, sizeof buf);
+      if (n == 0 || (n < 0 && errno != EINTR)) break;
+    }
+    ::kill(getpid(), SIGTERM);
+  }).detach();
+}
+
+int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool allow_missing) {
+  const auto t_launch = Clock::now();
+  if (opt.distributed || !opt.host.empty() || !opt.local_ids.empty()) {
+    std::cerr << "swarm: --hosts: value '" << hosts_file
+              << "': not with --distributed, --host or --local-ids (the hosts file says where everything runs)\n";
+    return 2;
+  }
+  const std::string self = tool_dir() + "/swarm";
+  hosts::HostsFile file;
+  scenario::Scenario s;
+  try {
+    file = hosts::load_hosts(hosts_file, self);
+  } catch (const hosts::HostsError& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    s = scenario::load(opt.scenario, opt.overrides);
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
+    return 2;
+  }
+  hosts::Split split;
+  try {
+    split = hosts::split_ids(file, s.robots);
+  } catch (const hosts::HostsError& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
+    return 2;
+  }
+  std::string world = file.world_address;
+  if (world.empty()) {
+    world = local_address_towards(file.hosts.front().address);
+    if (world.empty()) {
+      std::cerr << "swarm: " << hosts_file << ": key 'world.address': value '': no route to "
+                << file.hosts.front().address << " here; give world.address\n";
+      return 2;
+    }
+  }
+  if (!file.ssh_config.empty() && !fs::exists(file.ssh_config)) {
+    std::cerr << "swarm: " << hosts_file << ": key 'ssh_config': value '" << file.ssh_config << "': no such file\n";
+    return 2;
+  }
+  std::vector<HostState> hs;
+  for (std::size_t k = 0; k < file.hosts.size(); ++k) {
+    if (split.host_ids[k].empty()) continue;  // a host given no robots is not contacted
+    HostState h;
+    h.host = file.hosts[k];
+    h.ids = split.host_ids[k];
+    hs.push_back(std::move(h));
+  }
+  const bool tty = isatty(STDERR_FILENO) && !opt.quiet;
+  ::signal(SIGPIPE, SIG_IGN);
+  record_stop_signals();
+
+  // --- Checks, every host at once: same build, UDP reaches the world's address, clock offset.
+  const std::string local_version_out = [&] {
+    const Captured c = capture({self, "--version"}, 10.0);
+    return c.code == 0 && !hosts::last_line(c.out).empty() ? c.out : std::string();
+  }();
+  const hosts::BuildCheck how = local_version_out.empty() ? hosts::BuildCheck::kChecksum : hosts::BuildCheck::kVersion;
+  std::string local_version = local_version_out;
+  while (!local_version.empty() && local_version.back() == '\n') local_version.pop_back();
+  std::vector<std::string> local_sums;
+  if (how == hosts::BuildCheck::kChecksum) {
+    local_sums = hosts::parse_sums(capture({"sha256sum", self, tool_dir() + "/robot_agent"}, 30.0).out);
+    if (local_sums.size() != 2) {
+      std::cerr << "swarm: cannot checksum " << self << " and robot_agent here (sha256sum)\n";
+      return 1;
+    }
+  }
+  ProbeSocket probe(world);
+  if (probe.fd < 0) {
+    std::cerr << "swarm: " << hosts_file << ": key 'world.address': value '" << world << "': not an address of this host\n";
+    return 2;
+  }
+  for (auto& h : hs) {
+    h.token = "swarm-probe-" + random_hex(8);
+    h.check = std::make_unique<Session>(
+        hosts::ssh_argv(file, h.host, hosts::check_script(h.host, how, world, probe.port, h.token)), "", true);
+  }
+  auto progress = [&](const std::string& tail) {
+    if (!tty) return;
+    std::string line = "\r[swarm]";
+    for (const auto& h : hs) line += " " + h.host.name + ": " + h.phase;
+    std::fprintf(stderr, "%s  %s  %.1f s   ", line.c_str(), tail.c_str(), since(t_launch));
+    std::fflush(stderr);
+  };
+  constexpr double kCheckTimeout = 20.0;  // ssh's ConnectTimeout is 5 s
+  std::string mismatch;
+  for (;;) {
+    bool all = true;
+    for (auto& h : hs) {
+      const bool ended = h.check->pump();
+      if (!h.go_sent && h.check->out.find("ready\n") != std::string::npos) {
+        h.t0 = epoch_now();
+        h.check->send("go\n");
+        h.go_sent = true;
+      }
+      if (h.go_sent && h.t1 == 0.0 && h.check->out.find("clock ") != std::string::npos &&
+          h.check->out.find('\n', h.check->out.find("clock ")) != std::string::npos) {
+        h.t1 = epoch_now();
+      }
+      if (!ended) all = false;
+    }
+    for (const auto& d : probe.take()) {
+      for (auto& h : hs) {
+        if (d == h.token) h.probe_arrived = true;
+      }
+    }
+    if (all || stop_signal() != 0 || since(t_launch) > kCheckTimeout) break;
+    progress("");
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  // A probe sent just before its session ended may still be on the way.
+  for (int i = 0; i < 50; ++i) {
+    bool waiting = false;
+    for (auto& h : hs) {
+      if (h.check->done() && h.check->code() == 0 && !h.probe_arrived && hosts::parse_check_output(h.check->out).probe_sent) waiting = true;
+    }
+    for (const auto& d : probe.take()) {
+      for (auto& h : hs) {
+        if (d == h.token) h.probe_arrived = true;
+      }
+    }
+    if (!waiting) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (stop_signal() != 0) {
+    if (tty) std::fprintf(stderr, "\n");
+    std::cerr << "swarm: interrupted while checking the hosts; nothing started\n";
+    return 130;
+  }
+  std::ostringstream check_log;
+  for (auto& h : hs) {
+    const auto c = hosts::parse_check_output(h.check->out);
+    if (!h.check->done()) {
+      h.failure = "no answer over SSH within " + fmt(kCheckTimeout, "%.0f") + " s";
+      h.check.reset();
+    } else if (h.check->code() != 0) {
+      h.failure = ssh_reason(h.check->code(), h.check->err);
+    } else if (!c.ready || !c.clock) {
+      h.failure = "the check printed nothing useful: " + hosts::last_line(h.check->out + "\n" + h.check->err);
+    } else {
+      h.offset = hosts::clock_offset(h.t0, *c.clock, h.t1);
+      const std::string why = hosts::compare_build(how, local_version, local_sums, c);
+      if (!why.empty()) {
+        if (mismatch.empty()) mismatch = describe(h.host) + ": not the same build as here (" + why + ")";
+        h.failure = "not the same build: " + why;
+      } else if (c.probe_nobash) {
+        check_log << h.host.name << ": UDP probe skipped (no bash there)\n";
+      } else if (!h.probe_arrived) {
+        h.failure = "UDP from there to the world's address " + world + " (port " + std::to_string(probe.port) +
+                    ") does not arrive: a firewall, or the wrong world.address";
+      }
+    }
+    check_log << h.host.name << ": " << (h.failure.empty() ? "checks passed" : h.failure);
+    if (h.offset) check_log << "; clock offset " << fmt(h.offset->offset, "%+.4f") << " s +- " << fmt(h.offset->error, "%.4f") << " s";
+    check_log << "\n";
+    if (!h.failure.empty()) h.phase = "missing";
+  }
+  if (!mismatch.empty()) {
+    if (tty) std::fprintf(stderr, "\n");
+    std::cerr << "swarm: " << mismatch << "\n";
+    return 2;
+  }
+  for (const auto& h : hs) {
+    if (!h.failure.empty() && !allow_missing) {
+      if (tty) std::fprintf(stderr, "\n");
+      std::cerr << "swarm: " << describe(h.host) << ": " << h.failure << "; nothing started\n";
+      return 1;
+    }
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  std::cerr << "swarm: " << hs.size() << " hosts checked: build compared by "
+            << (how == hosts::BuildCheck::kVersion ? "swarm --version" : "SHA-256 of swarm and robot_agent (this build has no --version)")
+            << ", UDP to the world's address " << world << " probed; lockstep needs no synchronised clocks\n";
+
+  // --- The world (and the world's host's agents) here: swarm run --distributed, as a child.
+  const std::string dir = opt.out ? *opt.out : default_run_dir();
+  const auto argv = child_argv(opt, self, dir, world, split.world_ids);
+  std::vector<char*> cargs;
+  for (const auto& a : argv) cargs.push_back(const_cast<char*>(a.c_str()));
+  cargs.push_back(nullptr);
+  const fs::path info_path = fs::path(dir) / "dds" / "distributed.json";
+  const auto spawned = fs::file_time_type::clock::now();
+  const pid_t parent = getpid();
+  const pid_t child = fork();
+  if (child < 0) {
+    std::cerr << "swarm: fork: " << std::strerror(errno) << "\n";
+    return 1;
+  }
+  if (child == 0) {
+    // Dies (gracefully: it ends the run) with this launcher; Ctrl-C reaches it through this launcher only.
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(127);
+    setpgid(0, 0);
+    ::signal(SIGPIPE, SIG_DFL);
+    execv(cargs[0], cargs.data());
+    _exit(127);
+  }
+  setpgid(child, child);
+  std::optional<int> child_code;
+  auto reap_child = [&] {
+    if (child_code) return true;
+    int st = 0;
+    if (waitpid(child, &st, WNOHANG) == child) child_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+    return child_code.has_value();
+  };
+  int forwarded = 0;
+  auto forward_signals = [&] {
+    while (forwarded < stop_signals()) {
+      ++forwarded;
+      if (!child_code) kill(child, stop_signal() == SIGHUP ? SIGTERM : stop_signal());
+    }
+  };
+  // The run's distributed.json (this run's: written after the child started).
+  bool have_info = false;
+  while (!have_info) {
+    forward_signals();
+    std::error_code ec;
+    if (fs::exists(info_path, ec) && fs::last_write_time(info_path, ec) >= spawned) {
+      try {
+        read_distributed(info_path.string());
+        have_info = true;
+        break;
+      } catch (const std::exception&) {
+      }
+    }
+    if (reap_child()) {
+      // Bad input or a held folder: the child said why.
+      return *child_code;
+    }
+    for (auto& h : hs) h.phase = h.failure.empty() ? "waiting for the world" : "missing";
+    progress("");
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  const bool secured = security::run_secured(dir);
+  auto log_path = fs::path(dir) / "logs" / "hosts.log";
+  std::ofstream hosts_log(log_path, std::ios::app);
+  hosts_log << check_log.str();
+  // Robots of a missing host: lost at step 0 (the world reads agent_exits at start-up).
+  auto report_lost = [&](HostState& h, int code) {
+    if (h.lost_reported) return;
+    h.lost_reported = true;
+    for (int id : h.ids) wire::report_agent_exit(dir, {id, 0, code});
+  };
+  bool failed_start = false;
+  std::string fail_line;
+  // --- Copy each host its files and start its agents, in one SSH session per host.
+  for (auto& h : hs) {
+    if (!h.failure.empty()) {
+      report_lost(h, 255);
+      continue;
+    }
+    const auto files = hosts::files_for(h.ids, secured);
+    std::vector<std::string> tar = {"tar", "-c", "-f", "-", "-C", dir};
+    tar.insert(tar.end(), files.begin(), files.end());
+    const Captured t = capture(tar, 60.0);
+    if (t.code != 0) {
+      h.failure = "cannot pack its files here: " + hosts::last_line(t.err);
+      fail_line = describe(h.host) + ": " + h.failure;
+      failed_start = true;
+      break;
+    }
+    h.remote_dir = hosts::remote_run_dir(h.host, dir);
+    h.marker = "swarm-hosts-log-" + random_hex(8);
+    h.agents = std::make_unique<Session>(
+        hosts::ssh_argv(file, h.host, hosts::agents_script(h.host, h.remote_dir, t.out.size(), h.ids, world, h.marker)),
+        t.out, true);
+    h.phase = "copying";
+  }
+
+  // --- The run: per-host start-up on the progress line; a host that fails before the start is fatal (or lost).
+  bool started = false;
+  bool stopping = false;
+  auto stop_remote = [&] {
+    for (auto& h : hs) {
+      if (h.agents) h.agents->close_stdin();  // the session's stdin closes: swarm agents there stops
+    }
+  };
+  auto last_print = Clock::now() - std::chrono::seconds(1);
+  while (!reap_child()) {
+    forward_signals();
+    if (stop_signal() != 0 && !stopping) {
+      stopping = true;
+      stop_remote();
+    }
+    if (failed_start && !stopping) {
+      stopping = true;
+      kill(child, SIGTERM);
+      stop_remote();
+    }
+    if (!started) {
+      long long step = 0, steps = 0;
+      int alive = 0;
+      std::ifstream in(fs::path(dir) / "progress");
+      started = static_cast<bool>(in >> step >> steps >> alive);
+    }
+    for (auto& h : hs) {
+      if (!h.agents) continue;
+      const bool ended = h.agents->pump();
+      if (h.phase == "copying" && h.agents->out.find("copied\n") != std::string::npos) {
+        h.phase = "starting";
+        h.t_started = since(t_launch);
+      }
+      if (h.phase == "starting" && h.agents->err.find("swarm agents: ") != std::string::npos) h.phase = "agents up";
+      if (started && h.phase == "agents up") h.phase = "running";
+      if (ended && !h.exit_code) {
+        h.exit_code = h.agents->code();
+        hosts_log << h.host.name << ": the SSH session ended with code " << *h.exit_code << " at "
+                  << fmt(since(t_launch)) << " s\n";
+        if (!started && !stopping && *h.exit_code != 0) {
+          const std::string why = ssh_reason(*h.exit_code, h.agents->err);
+          if (allow_missing) {
+            h.failure = why;
+            h.phase = "missing";
+            report_lost(h, *h.exit_code);
+          } else {
+            fail_line = describe(h.host) + ": its agents did not start: " + why;
+            failed_start = true;
+          }
+        } else if (h.phase != "missing") {
+          h.phase = "ended";
+        }
+      }
+    }
+    if (tty && Clock::now() - last_print > std::chrono::milliseconds(200)) {
+      last_print = Clock::now();
+      long long step = 0, steps = s.steps;
+      int alive = s.robots;
+      std::ifstream in(fs::path(dir) / "progress");
+      if (in >> step >> steps >> alive) {
+        progress("step " + std::to_string(step) + "/" + std::to_string(steps) + " (" +
+                 fmt(100.0 * static_cast<double>(step) / static_cast<double>(std::max(1LL, steps)), "%.0f") +
+                 "%)  alive " + std::to_string(alive) + "/" + std::to_string(s.robots));
+      } else {
+        progress("starting " + std::to_string(s.robots) + " agents");
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  // --- The end: every remote session ends (its agents stop with it), each host's log comes home.
+  stop_remote();
+  const auto t_end = Clock::now();
+  for (auto& h : hs) {
+    if (!h.agents) continue;
+    if (!h.agents->wait(std::max(0.5, 20.0 - since(t_end)))) {
+      // Killing the local ssh ends the session: the remote side sees its stdin close.
+      h.agents->signal(SIGKILL);
+      h.agents->wait(5.0);
+      hosts_log << h.host.name << ": the SSH session did not end within 20 s; ssh killed\n";
+    }
+    h.exit_code = h.agents->code();
+    const std::string& out = h.agents->out;
+    const auto at = out.find(h.marker + "\n");
+    const fs::path agents_log = fs::path(dir) / "logs" / ("agents-" + h.host.name + ".log");
+    if (at != std::string::npos) {
+      std::ofstream(agents_log) << out.substr(at + h.marker.size() + 1);
+    }
+    hosts_log << h.host.name << ": " << hosts::last_line(out.substr(0, at == std::string::npos ? out.size() : at)) << "\n"
+              << h.host.name << " stderr: " << h.agents->err;
+    if (!h.agents->err.empty() && h.agents->err.back() != '\n') hosts_log << "\n";
+  }
+  hosts_log.close();
+
+  // hosts.json: the plan and what each host did.
+  nlohmann::json j;
+  j["hosts_file"] = hosts_file;
+  j["world"] = {{"address", world}, {"ids", format_id_spec(split.world_ids)}};
+  j["build_check"] = how == hosts::BuildCheck::kVersion ? "version" : "checksum";
+  j["hosts"] = nlohmann::json::array();
+  for (const auto& h : hs) {
+    nlohmann::json e = {{"name", h.host.name},        {"address", h.host.address}, {"ssh", h.host.ssh},
+                        {"ids", format_id_spec(h.ids)}, {"remote_dir", h.remote_dir},
+                        {"agents_started_s", h.t_started}};
+    if (h.offset) e["clock_offset_s"] = h.offset->offset, e["clock_offset_error_s"] = h.offset->error;
+    if (!h.failure.empty()) e["missing"] = h.failure;
+    if (h.exit_code) e["exit_code"] = *h.exit_code;
+    j["hosts"].push_back(e);
+  }
+  std::ofstream(fs::path(dir) / "hosts.json") << j.dump(2) << "\n";
+  if (s.mode == scenario::Mode::kRealtime) {
+    // A realtime run's world keeps time on its own clock; each host's offset from it, for the record.
+    std::ofstream ev(fs::path(dir) / "events.csv", std::ios::app);
+    for (const auto& h : hs) {
+      if (!h.offset) continue;
+      ev << "0,host_clock_offset,-1,\"host " << h.host.name << " (" << h.host.address << "): "
+         << fmt(h.offset->offset, "%+.4f") << " s +- " << fmt(h.offset->error, "%.4f") << " s\"\n";
+    }
+  }
+  if (failed_start) {
+    std::cerr << "swarm: " << fail_line << "; everything stopped\n";
+    return 1;
+  }
+  for (const auto& h : hs) {
+    if (!h.failure.empty()) std::cerr << "swarm: " << describe(h.host) << ": missing, its robots " << format_id_spec(h.ids) << " lost at step 0: " << h.failure << "\n";
+  }
+  return *child_code;
+}
+
+}  // namespace swarm::launcher
