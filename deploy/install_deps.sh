@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libboost-graph-dev libsqlite3-dev nlohmann-json3-dev
   python3 python3-matplotlib python3-yaml
   iproute2 procps nftables
+  openssh-client openssh-server
   libssl-dev openssl
 )
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 
@@ -19,9 +20,20 @@ namespace fs = std::filesystem;
 
 std::string scalar_text(const YAML::Node& n) {
   if (n.IsScalar()) return n.Scalar();
+  std::function<void(YAML::Node)> flow = [&](YAML::Node x) {
+    if (!x.IsSequence() && !x.IsMap()) return;
+    x.SetStyle(YAML::EmitterStyle::Flow);
+    for (auto it = x.begin(); it != x.end(); ++it) flow(x.IsMap() ? YAML::Node(it->second) : YAML::Node(*it));
+  };
+  YAML::Node c = YAML::Clone(n);
+  flow(c);
   YAML::Emitter e;
-  e << YAML::Flow << n;
-  return e.c_str();
+  e << c;
+  std::string s = e.c_str();
+  for (char& ch : s) {
+    if (ch == '\n' || ch == '\r') ch = ' ';  // one line, always
+  }
+  return s;
 }
 
 [[noreturn]] void bad(const std::string& path, const std::string& key, const std::string& value, const std::string& why) {

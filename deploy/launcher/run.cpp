@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -369,7 +370,8 @@ int run(const RunOptions& opt) {
       if (j < static_cast<int>(local_ids.size()) && local_ids[static_cast<std::size_t>(j)] == i) ++j;
       else remote.push_back(i);
     }
-    std::cerr << "swarm: distributed run " << dir.string() << ": world at " << opt.host << ", domain " << layout.domain
+    // Under `swarm run --hosts` (ssh_fleet.cpp) the launcher starts the other hosts' agents itself.
+    if (!std::getenv("SWARM_HOSTS_FILE")) std::cerr << "swarm: distributed run " << dir.string() << ": world at " << opt.host << ", domain " << layout.domain
               << " (UDP ports " << discovery_port(layout.domain, 0) - 10 << "-" << discovery_port(layout.domain + layout.shards - 1, 0) + 1
               << "); on each other host: swarm agents " << dir.string() << " --ids "
               << (remote.empty() ? std::string("(none left)") : format_id_spec(remote)) << " --host THAT_HOST_ADDR"

@@ -374,6 +374,7 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
   }
   const bool tty = isatty(STDERR_FILENO) && !opt.quiet;
   ::signal(SIGPIPE, SIG_IGN);
+  setenv("SWARM_HOSTS_FILE", hosts_file.c_str(), 1);  // the child run: the hosts are taken care of
   record_stop_signals();
 
   // --- Checks, every host at once: same build, UDP reaches the world's address, clock offset.
@@ -499,6 +500,7 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
             << (how == hosts::BuildCheck::kVersion ? "swarm --version" : "SHA-256 of swarm and robot_agent (this build has no --version)")
             << ", UDP to the world's address " << world << " probed; lockstep needs no synchronised clocks\n";
 
+  const double t_checked = since(t_launch);
   // --- The world (and the world's host's agents) here: swarm run --distributed, as a child.
   const std::string dir = opt.out ? *opt.out : default_run_dir();
   const auto argv = child_argv(opt, self, dir, world, split.world_ids);
@@ -561,7 +563,8 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
   const bool secured = security::run_secured(dir);
   auto log_path = fs::path(dir) / "logs" / "hosts.log";
   std::ofstream hosts_log(log_path, std::ios::app);
-  hosts_log << check_log.str();
+  hosts_log << check_log.str() << "checks done at " << fmt(t_checked) << " s, the world's distributed.json at "
+            << fmt(since(t_launch)) << " s\n";
   // Robots of a missing host: lost at step 0 (the world reads agent_exits at start-up).
   auto report_lost = [&](HostState& h, int code) {
     if (h.lost_reported) return;
@@ -626,9 +629,16 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
       if (h.phase == "copying" && h.agents->out.find("copied\n") != std::string::npos) {
         h.phase = "starting";
         h.t_started = since(t_launch);
+        hosts_log << h.host.name << ": files copied at " << fmt(h.t_started) << " s\n";
       }
-      if (h.phase == "starting" && h.agents->err.find("swarm agents: ") != std::string::npos) h.phase = "agents up";
-      if (started && h.phase == "agents up") h.phase = "running";
+      if (h.phase == "starting" && h.agents->err.find("swarm agents: ") != std::string::npos) {
+        h.phase = "agents up";
+        hosts_log << h.host.name << ": swarm agents started at " << fmt(since(t_launch)) << " s\n";
+      }
+      if (started && h.phase == "agents up") {
+        h.phase = "running";
+        hosts_log << h.host.name << ": running (the world's first step) at " << fmt(since(t_launch)) << " s\n";
+      }
       if (ended && !h.exit_code) {
         h.exit_code = h.agents->code();
         hosts_log << h.host.name << ": the SSH session ended with code " << *h.exit_code << " at "
@@ -665,8 +675,14 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
   }
   if (tty) std::fprintf(stderr, "\n");
   // --- The end: every remote session ends (its agents stop with it), each host's log comes home.
-  stop_remote();
   const auto t_end = Clock::now();
+  if (!stopping) {
+    // A run that ended by itself told its agents to stop: give them a moment to exit on their own.
+    for (auto& h : hs) {
+      if (h.agents) h.agents->wait(std::max(0.0, 5.0 - since(t_end)));
+    }
+  }
+  stop_remote();
   for (auto& h : hs) {
     if (!h.agents) continue;
     if (!h.agents->wait(std::max(0.5, 20.0 - since(t_end)))) {
@@ -676,11 +692,18 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
       hosts_log << h.host.name << ": the SSH session did not end within 20 s; ssh killed\n";
     }
     h.exit_code = h.agents->code();
+    hosts_log << h.host.name << ": the SSH session ended with code " << *h.exit_code << " at " << fmt(since(t_launch))
+              << " s (the run's end: " << fmt(std::chrono::duration<double>(t_end - t_launch).count()) << " s)\n";
     const std::string& out = h.agents->out;
     const auto at = out.find(h.marker + "\n");
     const fs::path agents_log = fs::path(dir) / "logs" / ("agents-" + h.host.name + ".log");
-    if (at != std::string::npos) {
-      std::ofstream(agents_log) << out.substr(at + h.marker.size() + 1);
+    {
+      // What swarm agents said there, then its agents' log.
+      std::ofstream log(agents_log);
+      log << "# swarm agents on " << describe(h.host) << ", robots " << format_id_spec(h.ids) << ", in "
+          << h.remote_dir << " (exit " << h.agents->code() << ")\n"
+          << h.agents->err << out.substr(0, at == std::string::npos ? out.size() : at);
+      if (at != std::string::npos) log << "# the agents' log\n" << out.substr(at + h.marker.size() + 1);
     }
     hosts_log << h.host.name << ": " << hosts::last_line(out.substr(0, at == std::string::npos ? out.size() : at)) << "\n"
               << h.host.name << " stderr: " << h.agents->err;

@@ -33,3 +33,12 @@ add_test(NAME hosts_cli_test
          COMMAND ${PROJECT_SOURCE_DIR}/tests/distributed/hosts_cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                  ${CMAKE_BINARY_DIR}/test-runs/hosts-cli)
 set_tests_properties(hosts_cli_test PROPERTIES TIMEOUT 60)
+
+# swarm run --hosts over real SSH: an sshd per agent namespace (keys made by the
+# test), records equal a one-host run, Ctrl-C / the launcher's death / an sshd
+# down leave nothing running, --allow-missing loses that host's robots. Root only: skipped (77) elsewhere.
+add_test(NAME netns_hosts_test
+         COMMAND ${PROJECT_SOURCE_DIR}/deploy/netns/netns_hosts.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 ${CMAKE_BINARY_DIR}/test-runs/netns-hosts)
+set_tests_properties(netns_hosts_test PROPERTIES
+  LABELS "integration;netns" RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77)
