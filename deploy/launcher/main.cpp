@@ -132,6 +132,7 @@ int swarm_main(int argc, char** argv) {
   opt.overrides.insert(opt.overrides.begin(), named.begin(), named.end());
   if (!out.empty()) opt.out = out;
   if (security != "auto") opt.security = security == "on";
+  if (allow_missing && hosts_file.empty()) return std::cerr << "swarm: --allow-missing: only with --hosts\n", 2;
   if (*run && !hosts_file.empty()) return swarm::launcher::run_with_hosts(opt, hosts_file, allow_missing);
   if (*run) return swarm::launcher::run(opt);
   return 2;

@@ -434,7 +434,10 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     }
     if (all || stop_signal() != 0 || since(t_launch) > kCheckTimeout) break;
     progress("");
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    // While a clock answer is due, poll closely: its arrival time is half of the offset's estimate.
+    bool clock_due = false;
+    for (const auto& h : hs) clock_due = clock_due || (h.go_sent && h.t1 == 0.0 && !h.check->done());
+    std::this_thread::sleep_for(clock_due ? std::chrono::microseconds(200) : std::chrono::microseconds(5000));
   }
   // A probe sent just before its session ended may still be on the way.
   for (int i = 0; i < 50; ++i) {

@@ -11,6 +11,7 @@
 #   c. the launcher killed (SIGKILL) mid-run: every remote agent stops too;
 #   d. with one host's sshd down: one line naming that host, exit 1, nothing running;
 #   e. the same with --allow-missing: that host's robots lost at step 0, the run completes;
+#   g. a realtime run records each host's clock offset (host_clock_offset rows in events.csv);
 #   f. (a figure, only with NETNS_HOSTS_CHECKS="... f") start-up of 20 robots over the three namespaces.
 # Usage (as root): deploy/netns/netns_hosts.sh BIN_DIR [WORK_DIR]
 # Exit 0 passed, 1 failed, 77 skipped (not root, no namespaces, no sshd).
@@ -27,8 +28,8 @@ NSW=$TAG-w   # world host 10.77.0.1 (bridge)
 NSA=$TAG-a   # agent host 10.77.0.2
 NSB=$TAG-b   # agent host 10.77.0.3
 SSHD=/usr/sbin/sshd
-# NETNS_HOSTS_CHECKS: the checks to run (default a b c d e; f is a measurement, on request).
-CHECKS=" ${NETNS_HOSTS_CHECKS:-a b c d e} "
+# NETNS_HOSTS_CHECKS: the checks to run (default a b c d e g; f is a measurement, on request).
+CHECKS=" ${NETNS_HOSTS_CHECKS:-a b c d e g} "
 want() { [[ "$CHECKS" == *" $1 "* ]]; }
 
 skip() { echo "netns_hosts: skipped: $*"; exit 77; }
@@ -338,6 +339,15 @@ say "e. passed: --allow-missing with b down: robots 5-9 lost at step 0, robots 0
 start_sshd "$NSB" 10.77.0.3 b
 fi
 
+
+# --- g. Realtime: each host's clock offset in events.csv.
+if want g; then
+hosts_run realtime --steps 2000 --mode realtime --set time_scale=10
+[ $RC -eq 0 ] || fail "g: the realtime run exited $RC: $(tail -n 3 "$WORK/realtime.err" | tr '\n' ' ')"
+OFFS=$(grep -c ',host_clock_offset,' "$WORK/realtime/events.csv")
+[ "$OFFS" = 2 ] || fail "g: $OFFS host_clock_offset rows in events.csv, not 2"
+say "g. passed: realtime run: $(grep ',host_clock_offset,' "$WORK/realtime/events.csv" | cut -d'"' -f2 | tr '\n' ';')"
+fi
 
 # --- f. A figure: start-up of 20 robots over the three namespaces (launch until the world's first step).
 if want f; then
