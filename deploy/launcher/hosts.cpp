@@ -295,7 +295,8 @@ std::string check_script(const Host& h, BuildCheck how, const std::string& world
     s << "sha256sum \"$S\" \"$B/robot_agent\" 2>/dev/null | sed 's/^/sum: /'\n";
   }
   s << "if command -v bash >/dev/null 2>&1; then bash -c 'printf %s \"$1\" > \"/dev/udp/$2/$3\"' _ " << shell_quote(token)
-    << " " << shell_quote(world) << " " << probe_port << " && echo probe-sent; else echo probe-nobash; fi\n";
+    << " " << shell_quote(world) << " " << probe_port << " && echo probe-sent; else echo probe-nobash; fi\n"
+    << "echo checked\n";
   return s.str();
 }
 
@@ -375,13 +376,14 @@ std::vector<std::string> files_for(const std::vector<int>& ids, bool secured) {
   return f;
 }
 
-std::string agents_script(const Host& h, const std::string& remote_dir, std::size_t tar_bytes,
-                          const std::vector<int>& ids, const std::string& world, const std::string& marker) {
+std::string agents_script(const Host& h, const std::string& remote_dir, const std::vector<int>& ids,
+                          const std::string& world, const std::string& marker) {
   std::ostringstream s;
-  s << "S=" << shell_quote(h.swarm) << "; D=" << shell_quote(remote_dir) << "\n"
+  s << "read -r cmd n || exit 0; [ \"$cmd\" = go ] || exit 0\n"
+    << "S=" << shell_quote(h.swarm) << "; D=" << shell_quote(remote_dir) << "\n"
     << "umask 077; mkdir -p \"$D\" && cd \"$D\" || { echo \"swarm hosts: cannot create $D\" >&2; exit 3; }\n"
     << "rm -rf dds security logs scenario.yaml agent_exits\n"
-    << "head -c " << tar_bytes << " | tar -x -f - || { echo \"swarm hosts: cannot unpack the run's files in $D\" >&2; exit 3; }\n"
+    << "head -c \"$n\" | tar -x -f - || { echo \"swarm hosts: cannot unpack the run's files in $D\" >&2; exit 3; }\n"
     << "echo copied\n"
     // swarm agents reads stdin until it closes: the SSH session's end stops it.
     << "\"$S\" agents . --ids " << format_id_spec(ids) << " --host " << shell_quote(h.address) << " --world "
@@ -389,6 +391,8 @@ std::string agents_script(const Host& h, const std::string& remote_dir, std::siz
     << "echo " << shell_quote(marker) << "; cat logs/agents-*.log 2>/dev/null; exit $rc\n";
   return s.str();
 }
+
+std::string remote_sh(const std::string& script) { return "sh -c " + shell_quote(script); }
 
 Offset clock_offset(double t0, double remote, double t1) {
   Offset o;

@@ -84,10 +84,11 @@ std::vector<std::string> ssh_argv(const HostsFile& f, const Host& h, const std::
 /// has the flag, else by the SHA-256 of swarm and robot_agent.
 enum class BuildCheck { kVersion, kChecksum };
 
-/// The check session's script: prints "ready", waits for one line on stdin,
-/// prints "clock <epoch seconds>", then the build's identity ("version: ..."
-/// lines and "version-rc N", or "sum: HASH PATH" lines), and sends the UDP probe
-/// `token` to world:port ("probe-sent", or "probe-nobash" without bash there).
+/// The first part of a host's SSH session: prints "ready", waits for one line
+/// on stdin, prints "clock <epoch seconds>", then the build's identity
+/// ("version: ..." lines and "version-rc N", or "sum: HASH PATH" lines), sends
+/// the UDP probe `token` to world:port ("probe-sent", or "probe-nobash" without
+/// bash there) and prints "checked".
 std::string check_script(const Host& h, BuildCheck how, const std::string& world, int probe_port, const std::string& token);
 
 /// What a check session printed.
@@ -118,12 +119,16 @@ std::string remote_run_dir(const Host& h, const std::string& local_run_dir);
 /// CA certificate, the governance, the launcher's identity and robot-<i>'s only.
 std::vector<std::string> files_for(const std::vector<int>& ids, bool secured);
 
-/// The agents session's script: unpacks `tar_bytes` bytes of a tar archive
-/// from stdin into the run's copy (old copy's files removed first), prints
-/// "copied", runs `swarm agents` there (stopping when stdin closes), then
+/// The second part of the session: waits for a line "go N" (anything else, or
+/// the end of stdin: exit 0), unpacks the N bytes of a tar archive that follow
+/// on stdin into the run's copy (the old copy's files removed first), prints
+/// "copied", runs `swarm agents` there (it stops when stdin closes), then
 /// prints `marker` and the agents' log, and exits with swarm agents' code.
-std::string agents_script(const Host& h, const std::string& remote_dir, std::size_t tar_bytes,
-                          const std::vector<int>& ids, const std::string& world, const std::string& marker);
+std::string agents_script(const Host& h, const std::string& remote_dir, const std::vector<int>& ids,
+                          const std::string& world, const std::string& marker);
+
+/// The remote command that runs `script` with sh, whatever the login's shell is.
+std::string remote_sh(const std::string& script);
 
 /// The clock offset of a host (remote - local, seconds) from a request sent at
 /// local time t0, answered with remote time `remote`, received at t1; `error`

@@ -372,6 +372,7 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     h.ids = split.host_ids[k];
     hs.push_back(std::move(h));
   }
+  const std::string dir = opt.out ? *opt.out : default_run_dir();
   const bool tty = isatty(STDERR_FILENO) && !opt.quiet;
   ::signal(SIGPIPE, SIG_IGN);
   setenv("SWARM_HOSTS_FILE", hosts_file.c_str(), 1);  // the child run: the hosts are taken care of
@@ -398,11 +399,17 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     std::cerr << "swarm: " << hosts_file << ": key 'world.address': value '" << world << "': not an address of this host\n";
     return 2;
   }
+  // One SSH session per host for everything: the checks, then (on "go N") the
+  // copy and swarm agents, so that a host costs one SSH handshake.
   for (auto& h : hs) {
     h.token = "swarm-probe-" + random_hex(8);
-    h.check = std::make_unique<Session>(
-        hosts::ssh_argv(file, h.host, hosts::check_script(h.host, how, world, probe.port, h.token)), "", true);
+    h.remote_dir = hosts::remote_run_dir(h.host, dir);
+    h.marker = "swarm-hosts-log-" + random_hex(8);
+    const std::string script = hosts::check_script(h.host, how, world, probe.port, h.token) +
+                               hosts::agents_script(h.host, h.remote_dir, h.ids, world, h.marker);
+    h.check = std::make_unique<Session>(hosts::ssh_argv(file, h.host, hosts::remote_sh(script)), "", true);
   }
+  auto checked = [](const HostState& h) { return h.check->out.find("checked\n") != std::string::npos; };
   auto progress = [&](const std::string& tail) {
     if (!tty) return;
     std::string line = "\r[swarm]";
@@ -425,7 +432,7 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
           h.check->out.find('\n', h.check->out.find("clock ")) != std::string::npos) {
         h.t1 = epoch_now();
       }
-      if (!ended) all = false;
+      if (!ended && !checked(h)) all = false;
     }
     for (const auto& d : probe.take()) {
       for (auto& h : hs) {
@@ -443,7 +450,7 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
   for (int i = 0; i < 50; ++i) {
     bool waiting = false;
     for (auto& h : hs) {
-      if (h.check->done() && h.check->code() == 0 && !h.probe_arrived && hosts::parse_check_output(h.check->out).probe_sent) waiting = true;
+      if (checked(h) && !h.probe_arrived && hosts::parse_check_output(h.check->out).probe_sent) waiting = true;
     }
     for (const auto& d : probe.take()) {
       for (auto& h : hs) {
@@ -461,10 +468,9 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
   std::ostringstream check_log;
   for (auto& h : hs) {
     const auto c = hosts::parse_check_output(h.check->out);
-    if (!h.check->done()) {
+    if (!h.check->done() && !checked(h)) {
       h.failure = "no answer over SSH within " + fmt(kCheckTimeout, "%.0f") + " s";
-      h.check.reset();
-    } else if (h.check->code() != 0) {
+    } else if (!checked(h) && h.check->code() != 0) {
       h.failure = ssh_reason(h.check->code(), h.check->err);
     } else if (!c.ready || !c.clock) {
       h.failure = "the check printed nothing useful: " + hosts::last_line(h.check->out + "\n" + h.check->err);
@@ -484,7 +490,10 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     check_log << h.host.name << ": " << (h.failure.empty() ? "checks passed" : h.failure);
     if (h.offset) check_log << "; clock offset " << fmt(h.offset->offset, "%+.4f") << " s +- " << fmt(h.offset->error, "%.4f") << " s";
     check_log << "\n";
-    if (!h.failure.empty()) h.phase = "missing";
+    if (!h.failure.empty()) {
+      h.phase = "missing";
+      h.check.reset();  // its ssh ends: the session there ends with it
+    }
   }
   if (!mismatch.empty()) {
     if (tty) std::fprintf(stderr, "\n");
@@ -505,7 +514,6 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
 
   const double t_checked = since(t_launch);
   // --- The world (and the world's host's agents) here: swarm run --distributed, as a child.
-  const std::string dir = opt.out ? *opt.out : default_run_dir();
   const auto argv = child_argv(opt, self, dir, world, split.world_ids);
   std::vector<char*> cargs;
   for (const auto& a : argv) cargs.push_back(const_cast<char*>(a.c_str()));
@@ -592,11 +600,8 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
       failed_start = true;
       break;
     }
-    h.remote_dir = hosts::remote_run_dir(h.host, dir);
-    h.marker = "swarm-hosts-log-" + random_hex(8);
-    h.agents = std::make_unique<Session>(
-        hosts::ssh_argv(file, h.host, hosts::agents_script(h.host, h.remote_dir, t.out.size(), h.ids, world, h.marker)),
-        t.out, true);
+    h.agents = std::move(h.check);
+    h.agents->send("go " + std::to_string(t.out.size()) + "\n" + t.out);
     h.phase = "copying";
   }
 

@@ -32,7 +32,7 @@ gtest_discover_tests(hosts_test)
 add_test(NAME hosts_cli_test
          COMMAND ${PROJECT_SOURCE_DIR}/tests/distributed/hosts_cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                  ${CMAKE_BINARY_DIR}/test-runs/hosts-cli)
-set_tests_properties(hosts_cli_test PROPERTIES TIMEOUT 60)
+set_tests_properties(hosts_cli_test PROPERTIES LABELS integration TIMEOUT 60)
 
 # swarm run --hosts over real SSH: an sshd per agent namespace (keys made by the
 # test), records equal a one-host run, Ctrl-C / the launcher's death / an sshd

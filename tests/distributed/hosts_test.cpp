@@ -175,6 +175,7 @@ TEST(Ssh, CommandLineHasNoPromptsAndQuotes) {
   EXPECT_EQ(a, want);
   EXPECT_EQ(shell_quote("a'b c"), "'a'\\''b c'");
   EXPECT_EQ(shell_quote(""), "''");
+  EXPECT_EQ(remote_sh("echo x"), "sh -c 'echo x'");
 }
 
 TEST(Ssh, CheckOutputAndBuildComparison) {
@@ -206,8 +207,10 @@ TEST(Ssh, ScriptsNameWhatTheyUse) {
   EXPECT_NE(check.find("sha256sum"), std::string::npos);
   EXPECT_NE(check.find("'tok' '10.0.0.1' 4321"), std::string::npos);
   EXPECT_NE(check_script(f.hosts[0], BuildCheck::kVersion, "10.0.0.1", 1, "t").find("--version"), std::string::npos);
-  const std::string run = agents_script(f.hosts[0], "/tmp/r/run1", 10240, range(2, 4), "10.0.0.1", "MARK");
-  EXPECT_NE(run.find("head -c 10240 | tar -x"), std::string::npos);
+  const std::string run = agents_script(f.hosts[0], "/tmp/r/run1", range(2, 4), "10.0.0.1", "MARK");
+  EXPECT_EQ(run.rfind("read -r cmd n || exit 0; [ \"$cmd\" = go ] || exit 0\n", 0), 0u);
+  EXPECT_NE(run.find("head -c \"$n\" | tar -x"), std::string::npos);
+  EXPECT_NE(check.find("echo checked"), std::string::npos);
   EXPECT_NE(run.find("agents . --ids 2-4 --host '10.0.0.2' --world '10.0.0.1' --stop-on-stdin-eof"), std::string::npos);
   EXPECT_NE(run.find("echo 'MARK'"), std::string::npos);
   EXPECT_EQ(remote_run_dir(f.hosts[0], "runs/split/"), "/tmp/r/split");
