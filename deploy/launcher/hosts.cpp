@@ -284,16 +284,14 @@ std::vector<std::string> ssh_argv(const HostsFile& f, const Host& h, const std::
   return a;
 }
 
-std::string check_script(const Host& h, BuildCheck how, const std::string& world, int probe_port, const std::string& token) {
+std::string check_script(const Host& h, const std::string& world, int probe_port, const std::string& token) {
   std::ostringstream s;
   s << "S=" << shell_quote(h.swarm) << "; B=$(dirname \"$S\")\n"
     << "echo ready; read -r go; echo \"clock $(date +%s.%N)\"\n"
     << "if [ ! -x \"$S\" ] || [ ! -x \"$B/robot_agent\" ]; then echo nobin; exit 0; fi\n";
-  if (how == BuildCheck::kVersion) {
-    s << "out=$(\"$S\" --version 2>/dev/null); rc=$?; printf '%s\\n' \"$out\" | sed 's/^/version: /'; echo \"version-rc $rc\"\n";
-  } else {
-    s << "sha256sum \"$S\" \"$B/robot_agent\" 2>/dev/null | sed 's/^/sum: /'\n";
-  }
+  // Both identities: which one counts is decided here meanwhile (whether this build has --version).
+  s << "out=$(\"$S\" --version 2>/dev/null); rc=$?; printf '%s\\n' \"$out\" | sed 's/^/version: /'; echo \"version-rc $rc\"\n"
+    << "sha256sum \"$S\" \"$B/robot_agent\" 2>/dev/null | sed 's/^/sum: /'\n";
   s << "if command -v bash >/dev/null 2>&1; then bash -c 'printf %s \"$1\" > \"/dev/udp/$2/$3\"' _ " << shell_quote(token)
     << " " << shell_quote(world) << " " << probe_port << " && echo probe-sent; else echo probe-nobash; fi\n"
     << "echo checked\n";

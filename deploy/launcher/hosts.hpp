@@ -86,10 +86,10 @@ enum class BuildCheck { kVersion, kChecksum };
 
 /// The first part of a host's SSH session: prints "ready", waits for one line
 /// on stdin, prints "clock <epoch seconds>", then the build's identity
-/// ("version: ..." lines and "version-rc N", or "sum: HASH PATH" lines), sends
+/// ("version: ..." lines and "version-rc N", and "sum: HASH PATH" lines), sends
 /// the UDP probe `token` to world:port ("probe-sent", or "probe-nobash" without
 /// bash there) and prints "checked".
-std::string check_script(const Host& h, BuildCheck how, const std::string& world, int probe_port, const std::string& token);
+std::string check_script(const Host& h, const std::string& world, int probe_port, const std::string& token);
 
 /// What a check session printed.
 struct CheckOutput {

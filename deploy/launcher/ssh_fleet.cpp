@@ -379,6 +379,22 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
   record_stop_signals();
 
   // --- Checks, every host at once: same build, UDP reaches the world's address, clock offset.
+  ProbeSocket probe(world);
+  if (probe.fd < 0) {
+    std::cerr << "swarm: " << hosts_file << ": key 'world.address': value '" << world << "': not an address of this host\n";
+    return 2;
+  }
+  // One SSH session per host for everything: the checks, then (on "go N") the
+  // copy and swarm agents, so that a host costs one SSH handshake.
+  for (auto& h : hs) {
+    h.token = "swarm-probe-" + random_hex(8);
+    h.remote_dir = hosts::remote_run_dir(h.host, dir);
+    h.marker = "swarm-hosts-log-" + random_hex(8);
+    const std::string script = hosts::check_script(h.host, world, probe.port, h.token) +
+                               hosts::agents_script(h.host, h.remote_dir, h.ids, world, h.marker);
+    h.check = std::make_unique<Session>(hosts::ssh_argv(file, h.host, hosts::remote_sh(script)), "", true);
+  }
+  // This build's identity, while the sessions connect.
   const std::string local_version_out = [&] {
     const Captured c = capture({self, "--version"}, 10.0);
     return c.code == 0 && !hosts::last_line(c.out).empty() ? c.out : std::string();
@@ -393,21 +409,6 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
       std::cerr << "swarm: cannot checksum " << self << " and robot_agent here (sha256sum)\n";
       return 1;
     }
-  }
-  ProbeSocket probe(world);
-  if (probe.fd < 0) {
-    std::cerr << "swarm: " << hosts_file << ": key 'world.address': value '" << world << "': not an address of this host\n";
-    return 2;
-  }
-  // One SSH session per host for everything: the checks, then (on "go N") the
-  // copy and swarm agents, so that a host costs one SSH handshake.
-  for (auto& h : hs) {
-    h.token = "swarm-probe-" + random_hex(8);
-    h.remote_dir = hosts::remote_run_dir(h.host, dir);
-    h.marker = "swarm-hosts-log-" + random_hex(8);
-    const std::string script = hosts::check_script(h.host, how, world, probe.port, h.token) +
-                               hosts::agents_script(h.host, h.remote_dir, h.ids, world, h.marker);
-    h.check = std::make_unique<Session>(hosts::ssh_argv(file, h.host, hosts::remote_sh(script)), "", true);
   }
   auto checked = [](const HostState& h) { return h.check->out.find("checked\n") != std::string::npos; };
   auto progress = [&](const std::string& tail) {

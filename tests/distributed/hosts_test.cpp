@@ -202,11 +202,11 @@ TEST(Ssh, CheckOutputAndBuildComparison) {
 
 TEST(Ssh, ScriptsNameWhatTheyUse) {
   const HostsFile f = parse_hosts(kGood, "/x/h.yaml", "/s/swarm");
-  const std::string check = check_script(f.hosts[0], BuildCheck::kChecksum, "10.0.0.1", 4321, "tok");
+  const std::string check = check_script(f.hosts[0], "10.0.0.1", 4321, "tok");
   EXPECT_NE(check.find("S='/opt/s/bin/swarm'"), std::string::npos);
   EXPECT_NE(check.find("sha256sum"), std::string::npos);
   EXPECT_NE(check.find("'tok' '10.0.0.1' 4321"), std::string::npos);
-  EXPECT_NE(check_script(f.hosts[0], BuildCheck::kVersion, "10.0.0.1", 1, "t").find("--version"), std::string::npos);
+  EXPECT_NE(check.find("--version"), std::string::npos);
   const std::string run = agents_script(f.hosts[0], "/tmp/r/run1", range(2, 4), "10.0.0.1", "MARK");
   EXPECT_EQ(run.rfind("read -r cmd n || exit 0; [ \"$cmd\" = go ] || exit 0\n", 0), 0u);
   EXPECT_NE(run.find("head -c \"$n\" | tar -x"), std::string::npos);
