@@ -233,7 +233,8 @@ same_records() {  # same_records DIR REFERENCE_DIR WHAT
     cmp -s "$1/$f" "$2/$f" || fail "$3: $1/$f differs from the local run's $2/$f"
   done
 }
-SCEN=(--robots $ROBOTS --seed $SEED --quiet)
+# A 5 s lease: on a crowded machine a starved agent in another namespace is not taken for lost.
+SCEN=(--robots $ROBOTS --seed $SEED --quiet --lease 5)
 hosts_run() {  # hosts_run NAME [swarm run options...]: in the foreground, exit code in RC
   local name=$1
   shift
