@@ -30,4 +30,5 @@ add_dependencies(unit_tests
   world_stepper_test
   launcher_supervisor_test
   sweep_core_test
+  hosts_test
 )
