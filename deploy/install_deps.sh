@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the emulator builds and tests with, when any is
-# missing. Needs root (or sudo). Safe to run again: it does nothing when all are there.
+# missing, and the npm packages of `swarm export` (deploy/export, from its
+# package-lock.json) into deploy/export/node_modules. Needs root (or sudo) for
+# the Debian part. Safe to run again: it does nothing when all are there.
 set -euo pipefail
 
 packages=(
@@ -8,7 +10,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   libbox2d-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev
   libgtest-dev libboost-graph-dev libsqlite3-dev nlohmann-json3-dev
-  python3 python3-matplotlib python3-yaml
+  python3 python3-matplotlib python3-yaml python3-pandas
   iproute2 procps nftables
   libssl-dev openssl
 )
@@ -19,13 +21,30 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
-if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+# Node.js and npm for swarm export: Debian's nodejs and npm, unless a node
+# with npm is already there (a Node.js package that bundles npm, for one).
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  for p in nodejs npm; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+fi
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "[setup] installing: ${missing[*]}" >&2
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-echo "[setup] installing: ${missing[*]}" >&2
-sudo=""
-if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
-export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+# swarm export's npm packages (@mcap/core, @foxglove/schemas, yaml), exactly as
+# locked; again only when the lock file changed since the last install.
+export_dir=$(cd "$(dirname "$0")/export" && pwd)
+stamp="$export_dir/node_modules/.swarm-installed-lock"
+if ! cmp -s "$export_dir/package-lock.json" "$stamp" 2>/dev/null; then
+  echo "[setup] npm ci in deploy/export" >&2
+  (cd "$export_dir" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  cp "$export_dir/package-lock.json" "$stamp"
+fi

@@ -11,6 +11,6 @@ add_library(swarm_launcher_core STATIC cyclone_config.cpp ids.cpp fleet.cpp agen
 target_include_directories(swarm_launcher_core PUBLIC ${PROJECT_SOURCE_DIR}/deploy)
 target_link_libraries(swarm_launcher_core PUBLIC swarm_evolve_core swarm_scenario swarm_dds PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto ${CMAKE_DL_LIBS} swarm_warnings)
 
-add_executable(swarm main.cpp run.cpp)
+add_executable(swarm main.cpp run.cpp export_mcap.cpp)
 target_include_directories(swarm PRIVATE ${PROJECT_SOURCE_DIR}/deploy)
-target_link_libraries(swarm PRIVATE swarm_launcher_core swarm_evolve_core swarm_scenario CLI11::CLI11 nlohmann_json::nlohmann_json swarm_warnings)
+target_link_libraries(swarm PRIVATE swarm_provenance swarm_launcher_core swarm_evolve_core swarm_scenario CLI11::CLI11 nlohmann_json::nlohmann_json swarm_warnings)

@@ -8,6 +8,7 @@
 
 #include "launcher/agents.hpp"
 #include "launcher/evolve.hpp"
+#include "launcher/export_mcap.hpp"
 #include "launcher/fault_cli.hpp"
 #include "launcher/run.hpp"
 
@@ -86,18 +87,23 @@ int swarm_main(int argc, char** argv) {
   auto* report = app.add_subcommand("report", "plots, snapshots and index.html for one or several run folders");
   report->allow_extras();
   report->prefix_command();
+  auto* exporter = app.add_subcommand("export", "a run folder as an MCAP file for Foxglove: swarm export RUN_DIR --mcap FILE");
+  exporter->allow_extras();
+  exporter->prefix_command();
+  exporter->set_help_flag();  // --help is the exporter's own
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
-  if (*watch || *report) {
+  if (*watch || *report || *exporter) {
     const std::string dir = swarm::launcher::tool_dir();
     std::vector<std::string> args;
     if (*watch) args = {dir + "/swarm_watch"};
+    else if (*exporter) args = {swarm::launcher::node_exe(), dir + "/swarm_export.js"};
     else args = {"/usr/bin/python3", dir + "/swarm_report.py"};
-    for (const auto& a : (*watch ? watch : report)->remaining()) args.push_back(a);
+    for (const auto& a : (*watch ? watch : *exporter ? exporter : report)->remaining()) args.push_back(a);
     std::vector<char*> cargs;
     for (auto& a : args) cargs.push_back(a.data());
     cargs.push_back(nullptr);

@@ -21,7 +21,9 @@
 
 #include "dds/agent_exits.hpp"
 #include "launcher/agents.hpp"
+#include "common/provenance.hpp"
 #include "launcher/cyclone_config.hpp"
+#include "launcher/export_mcap.hpp"
 #include "launcher/fleet.hpp"
 #include "launcher/orders.hpp"
 #include "launcher/ids.hpp"
@@ -609,8 +611,10 @@ int run(const RunOptions& opt) {
     }
   }
   if (!message.empty()) j["message"] = message;
+  provenance::stamp(j);
   write_file(dir / "summary.json", j.dump(2) + "\n");
   if (status == "failed") append_event(dir, j.value("steps_done", 0LL), "run_failed", message);
+  if (s.record_mcap) code = record_mcap(dir.string(), code);
   print_summary(dir, j);
   if (!message.empty()) std::cerr << "swarm: " << message << "\n";
   return code;

@@ -123,6 +123,7 @@ struct Scenario {
   Beacon beacon;
   std::vector<Obstacle> obstacles;
   bool wake_every_step = false;    ///< lockstep debug: wake every agent at every step
+  bool record_mcap = false;        ///< write RUN_DIR/run.mcap (swarm export) when the run ends
   /// The fault timeline (scenario/faults.hpp), in the order given.
   std::vector<Fault> faults;
 

@@ -34,6 +34,7 @@ beacon: {enabled: false, x: 0, y: 1000}
 obstacles: []           # [{disc: [x, y, r]}, {polygon: [[x, y], ...]}] or thesis_gaps
 faults: []              # the fault timeline: see faults.yaml and README "Faults on purpose"
 wake_every_step: false  # lockstep debug: wake every agent at every step
+record_mcap: false      # true: RUN_DIR/run.mcap for Foxglove when the run ends (swarm export)
 # Algorithm-specific keys (SPEC.md 2.2; [chosen] where the thesis is silent).
 group_betas: [7, 3, 1]  # concentric: beta per group, group = id mod 3; [7, 1]:
                         # group 0 (a third) at 7, the other two thirds at 1

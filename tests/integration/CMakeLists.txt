@@ -38,6 +38,27 @@ if(SWARM_SYSTEM_PYTHON3)
   set_tests_properties(report_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 
+# swarm export and record_mcap over a real run, read back with @mcap/core (deploy/export/node_modules,
+# from deploy/install_deps.sh).
+find_program(SWARM_NODE node)
+if(SWARM_NODE)
+  add_test(NAME mcap_export_test
+           COMMAND ${SWARM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/mcap_test.js
+                   --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   --export-dir ${PROJECT_SOURCE_DIR}/deploy/export
+                   --tmp ${CMAKE_BINARY_DIR}/test-runs/mcap)
+  set_tests_properties(mcap_export_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+endif()
+# deploy/python/swarm_data.py (pandas) on real run folders; skipped (exit 77) without python3-pandas.
+if(SWARM_SYSTEM_PYTHON3)
+  add_test(NAME pandas_data_test
+           COMMAND ${SWARM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/swarm_data_test.py
+                   --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   --module ${PROJECT_SOURCE_DIR}/deploy/python
+                   --tmp ${CMAKE_BINARY_DIR}/test-runs/pandas)
+  set_tests_properties(pandas_data_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
+
 # The algorithm family over real processes (taxis, localisation, axis).
 add_executable(algorithms_integration_test harness.cpp algorithms_test.cpp)
 target_link_libraries(algorithms_integration_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
