@@ -23,3 +23,9 @@ add_executable(yaml_input_test yaml_input_test.cpp)
 target_link_libraries(yaml_input_test PRIVATE swarm_scenario yaml-cpp GTest::gtest_main swarm_warnings)
 target_compile_definitions(yaml_input_test PRIVATE SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
 gtest_discover_tests(yaml_input_test)
+
+# Provenance of a record (summary.json's version, commit, command, started_at, host).
+add_executable(provenance_test provenance_test.cpp)
+target_link_libraries(provenance_test PRIVATE swarm_provenance GTest::gtest_main swarm_warnings)
+target_compile_definitions(provenance_test PRIVATE SWARM_PROJECT_VERSION="${PROJECT_VERSION}")
+gtest_discover_tests(provenance_test)
