@@ -18,4 +18,4 @@ add_custom_target(unit_tests)
 add_dependencies(unit_tests agent_controller_test agent_algorithms_test monitor_core_test scenario_test
                  scenario_algorithms_test evolve_test scenario_faults_test yaml_input_test world_medium_test
                  world_core_test world_faults_test)
-add_dependencies(unit_tests provenance_test)  # summary.json provenance
+add_dependencies(unit_tests provenance_test evolve_example_test)  # provenance; deploy/EVOLVE.yaml
