@@ -27,6 +27,7 @@ python3 has them after deploy/install_deps.sh).
 from __future__ import annotations
 
 import glob
+import io
 import json
 import os
 from dataclasses import dataclass, field
@@ -71,9 +72,16 @@ def _path(run_dir: str, name: str) -> str:
     return p
 
 
+def _complete_lines(path: str) -> io.StringIO:
+    """The file up to its last newline: a running run's row being written is left out."""
+    with open(path, newline="") as f:
+        text = f.read()
+    return io.StringIO(text[: text.rfind("\n") + 1])
+
+
 def read_metrics(run_dir: str) -> pd.DataFrame:
     """metrics.csv: empty fields (a measure that does not exist) are NaN."""
-    df = pd.read_csv(_path(run_dir, "metrics.csv"))
+    df = pd.read_csv(_complete_lines(_path(run_dir, "metrics.csv")))
     for c in ("step", "robots", "alive", "components", "largest", "connected", "coherent",
               "edge_connectivity", "vertex_connectivity"):
         if c in df.columns and df[c].notna().all():
@@ -83,12 +91,12 @@ def read_metrics(run_dir: str) -> pd.DataFrame:
 
 def read_poses(run_dir: str) -> pd.DataFrame:
     """poses.csv: x, y in units, theta in radians (README "Units")."""
-    return pd.read_csv(_path(run_dir, "poses.csv"))
+    return pd.read_csv(_complete_lines(_path(run_dir, "poses.csv")))
 
 
 def read_events(run_dir: str) -> pd.DataFrame:
     """events.csv: `detail` stays text (empty string when there is none)."""
-    return pd.read_csv(_path(run_dir, "events.csv"), dtype={"kind": str, "detail": str},
+    return pd.read_csv(_complete_lines(_path(run_dir, "events.csv")), dtype={"kind": str, "detail": str},
                        keep_default_na=False)
 
 
