@@ -1,5 +1,5 @@
 // `swarm evolve`: the genetic algorithm of the evolution-beta-algorithm
-// (SPEC.md 2.2, thesis ch. 6.3.2, table 6.41). Every genome is tested by real
+// (robot_agent/README.md "The algorithms", thesis ch. 6.3.2, table 6.41). Every genome is tested by real
 // `swarm run` processes (lockstep); its fitness comes from their metrics.csv.
 //
 // The GA core (configuration, fitness, selection, crossover, mutation, the

@@ -1,4 +1,4 @@
-// swarm: the launcher (DESIGN.md 1). `swarm run` starts a world, a monitor and
+// swarm: the launcher (README "Running a swarm"). `swarm run` starts a world, a monitor and
 // one agent process per robot, and stops them all.
 #include <CLI/CLI.hpp>
 

@@ -1,4 +1,4 @@
-// `swarm run`: one world, one monitor and N agents on this host (DESIGN.md 1).
+// `swarm run`: one world, one monitor and N agents on this host (README "Running a swarm").
 #pragma once
 
 #include <optional>

@@ -25,7 +25,7 @@ class Reader : public FieldReader {
   Scenario read(const YAML::Node& root) const;
 
  private:
-  /// group_betas, radial_*, beta_matrix, speed_ratio, evolution.* (SPEC.md 2.2).
+  /// group_betas, radial_*, beta_matrix, speed_ratio, evolution.* (robot_agent/README.md "The algorithms").
   void read_algorithm_keys(const YAML::Node& root, Scenario& s) const;
 };
 
@@ -88,7 +88,7 @@ Scenario Reader::read(const YAML::Node& root) const {
     s.noise.message_loss = n["message_loss"] ? real("noise.message_loss", n["message_loss"], 0.0, 1.0) : s.noise.level;
     s.noise.light = n["light"] ? real("noise.light", n["light"], 0.0, 1.0) : s.noise.level;
     s.noise.actuator = n["actuator"] ? real("noise.actuator", n["actuator"], 0.0, 1.0) : s.noise.level;
-    // IR false readings stay off unless set (SPEC.md 2.3).
+    // IR false readings stay off unless set (robot_agent/README.md "Noise the robot lives with").
     s.noise.ir = n["ir"] ? real("noise.ir", n["ir"], 0.0, 1.0) : 0.0;
   }
   if (auto n = get("clock")) {
@@ -118,7 +118,7 @@ Scenario Reader::read(const YAML::Node& root) const {
   if (auto n = get("obstacles")) {
     if (n.IsScalar()) {
       if (n.Scalar() != "thesis_gaps") fail("obstacles", n, "expected a list or the name thesis_gaps");
-      // Three discs of diameter 80, on the line 150 north, 80 apart edge to edge (SPEC.md 3).
+      // Three discs of diameter 80, on the line 150 north, 80 apart edge to edge (world_server/README.md "The physics").
       for (double x : {-160.0, 0.0, 160.0}) {
         Obstacle o;
         o.kind = Obstacle::Kind::kDisc;

@@ -1,5 +1,5 @@
-# The default scenario: 20 robots, beta = 2, every key of SPEC.md section 1 at
-# its default. Units: distances in units, time in steps.
+# The default scenario: 20 robots, beta = 2, every key at its default.
+# Units (README "Units"): distances in units, time in steps, angles in degrees.
 robots: 20
 steps: 100000
 seed: 1
@@ -9,7 +9,7 @@ time_scale: 1.0         # realtime: 2 runs twice as fast as the wall clock
 answer_timeout: 30      # lockstep: wall seconds without an answer before an agent is given up
                         # as hung (robot_hung, its process killed); frozen agents are excused
 algorithm: beta         # basic | alpha | beta | localisation | taxis | concentric
-                        # | radial | axis | evolution (SPEC.md 2.2)
+                        # | radial | axis | evolution (robot_agent/README.md "The algorithms")
 alpha: 6
 beta: 2
 cadence: 100            # steps between two broadcasts of a robot
@@ -25,7 +25,7 @@ check_interval: 100     # steps between two connectivity checks
 start_radius: 0         # start disc radius; 0 = chosen from the swarm size
 noise:
   level: 0.02           # sets message_loss, light and actuator unless set apart
-  ir: 0                 # IR false readings per sensor per step (SPEC.md 2.3)
+  ir: 0                 # IR false readings per sensor per step (robot_agent/README.md "Noise the robot lives with")
 clock:                  # clock perturbation [chosen]: a round is lengthened or
   probability: 0.1      # shortened by up to max_steps with this probability
   max_steps: 10
@@ -35,7 +35,7 @@ obstacles: []           # [{disc: [x, y, r]}, {polygon: [[x, y], ...]}] or thesi
 faults: []              # the fault timeline: see faults.yaml and README "Faults on purpose"
 wake_every_step: false  # lockstep debug: wake every agent at every step
 record_mcap: false      # true: RUN_DIR/run.mcap for Foxglove when the run ends (swarm export)
-# Algorithm-specific keys (SPEC.md 2.2; [chosen] where the thesis is silent).
+# Algorithm-specific keys (robot_agent/README.md "The algorithms"; [chosen] where the thesis is silent).
 group_betas: [7, 3, 1]  # concentric: beta per group, group = id mod 3; [7, 1]:
                         # group 0 (a third) at 7, the other two thirds at 1
 radial_preset: topology_a  # radial: topology_a (each group prefers the next,

@@ -1,4 +1,4 @@
-// Integration evidence for the algorithm family (SPEC.md 2.2, 5): the real
+// Integration evidence for the algorithm family (robot_agent/README.md "The algorithms" and "What the thesis found"): the real
 // launcher, real processes over real DDS, lockstep, short runs. Each test
 // prints the figures it measured.
 #include <gtest/gtest.h>
@@ -83,7 +83,7 @@ double largest_component_centroid_y(const std::vector<PoseRow>& robots, double r
   return c.empty() ? 0.0 : y / static_cast<double>(c.size());
 }
 
-/// The monitor's axial ratio (SPEC.md 4) of the largest component: squared
+/// The monitor's axial ratio (monitor/README.md "The measures") of the largest component: squared
 /// distances to the horizontal line through its centroid over those to the vertical.
 double largest_component_axial_ratio(const std::vector<PoseRow>& robots, double range) {
   const auto c = largest_component(robots, range);
@@ -137,7 +137,7 @@ double metrics_progress(const std::string& dir) {
   return std::stod(m.rows.back()[static_cast<std::size_t>(c)]) - std::stod(m.rows.front()[static_cast<std::size_t>(c)]);
 }
 
-/// Localisation measure (SPEC.md 4, thesis ch. 4.5.2): mean distance to the
+/// Localisation measure (monitor/README.md "The measures", thesis ch. 4.5.2): mean distance to the
 /// swarm's centroid of insiders, of outsiders and of every robot, averaged
 /// over the samples after the first (labels need a completed round). One
 /// helper, so that it can later read the monitor's own columns instead.

@@ -1,4 +1,4 @@
-// Unit tests of the algorithm family beyond beta (SPEC.md 2.2): localisation,
+// Unit tests of the algorithm family beyond beta (robot_agent/README.md "The algorithms"): localisation,
 // taxis, concentric, radial, axis, evolution. Each algorithm's decisions on
 // hand-made neighbour lists, the evolution mechanism on hand-made genomes, and
 // the time contract (waking only at announced events == waking every step) for

@@ -1,4 +1,4 @@
-// Unit tests of the algorithm-specific scenario keys (SPEC.md 2.2): algorithm
+// Unit tests of the algorithm-specific scenario keys (robot_agent/README.md "The algorithms"): algorithm
 // names, group_betas, radial_preset / radial_betas / beta_matrix, speed_ratio,
 // evolution.*: defaults, strict one-line errors, and the to_yaml round trip.
 #include <gtest/gtest.h>

@@ -151,7 +151,7 @@ double closest_approach(double v, bool three, int* at = nullptr) {
 }
 
 TEST(Physics, RobotsDrivenIntoEachOtherDoNotOverlap) {
-  // The default speed (SPEC.md 1) and twice it.
+  // The default speed (README "Units") and twice it.
   for (double v : {0.01, 0.02}) {
     for (bool three : {false, true}) {
       const double closest = closest_approach(v, three);
