@@ -32,3 +32,4 @@ add_dependencies(unit_tests
   sweep_core_test
   hosts_test
 )
+add_dependencies(unit_tests provenance_test evolve_example_test)  # provenance; deploy/EVOLVE.yaml

@@ -17,6 +17,6 @@ target_include_directories(swarm_supervisor PUBLIC ${PROJECT_SOURCE_DIR}/deploy)
 target_link_libraries(swarm_supervisor PUBLIC swarm_common PRIVATE swarm_warnings)
 
 # swarm run's edge: set-up, how children start, the supervision loop, the summary.
-add_executable(swarm main.cpp run.cpp run_setup.cpp launch.cpp run_summary.cpp ssh_fleet.cpp)
+add_executable(swarm main.cpp run.cpp run_setup.cpp launch.cpp run_summary.cpp ssh_fleet.cpp export_mcap.cpp)
 target_include_directories(swarm PRIVATE ${PROJECT_SOURCE_DIR}/deploy)
-target_link_libraries(swarm PRIVATE swarm_sweep swarm_launcher_core swarm_supervisor swarm_evolve swarm_scenario CLI11::CLI11 nlohmann_json::nlohmann_json swarm_warnings)
+target_link_libraries(swarm PRIVATE swarm_provenance swarm_sweep swarm_launcher_core swarm_supervisor swarm_evolve swarm_scenario CLI11::CLI11 nlohmann_json::nlohmann_json swarm_warnings)

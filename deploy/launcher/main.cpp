@@ -1,4 +1,4 @@
-// swarm: the launcher (DESIGN.md 1). `swarm run` starts a world, a monitor and
+// swarm: the launcher (README "Running a swarm"). `swarm run` starts a world, a monitor and
 // one agent process per robot, and stops them all.
 #include <CLI/CLI.hpp>
 
@@ -9,6 +9,7 @@
 #include "common/exit_codes.hpp"
 #include "evolve/evolve.hpp"
 #include "launcher/agents.hpp"
+#include "launcher/export_mcap.hpp"
 #include "launcher/fault_cli.hpp"
 #include "launcher/run.hpp"
 #include "sweep/runner.hpp"
@@ -97,18 +98,23 @@ int swarm_main(int argc, char** argv) {
   auto* report = app.add_subcommand("report", "plots, snapshots and index.html for one or several run folders");
   report->allow_extras();
   report->prefix_command();
+  auto* exporter = app.add_subcommand("export", "a run folder as an MCAP file for Foxglove: swarm export RUN_DIR --mcap FILE");
+  exporter->allow_extras();
+  exporter->prefix_command();
+  exporter->set_help_flag();  // --help is the exporter's own
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? swarm::exit_code::kOk : swarm::exit_code::kBadInput;
   }
-  if (*watch || *report) {
+  if (*watch || *report || *exporter) {
     const std::string dir = swarm::launcher::tool_dir();
     std::vector<std::string> args;
     if (*watch) args = {dir + "/swarm_watch"};
+    else if (*exporter) args = {swarm::launcher::node_exe(), dir + "/swarm_export.js"};
     else args = {"/usr/bin/python3", dir + "/swarm_report.py"};
-    for (const auto& a : (*watch ? watch : report)->remaining()) args.push_back(a);
+    for (const auto& a : (*watch ? watch : *exporter ? exporter : report)->remaining()) args.push_back(a);
     std::vector<char*> cargs;
     for (auto& a : args) cargs.push_back(a.data());
     cargs.push_back(nullptr);

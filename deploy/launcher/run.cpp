@@ -15,8 +15,10 @@
 #include <thread>
 
 #include "common/exit_codes.hpp"
+#include "common/provenance.hpp"
 #include "dds/agent_exits.hpp"
 #include "launcher/agents.hpp"
+#include "launcher/export_mcap.hpp"
 #include "launcher/fleet.hpp"
 #include "launcher/launch.hpp"
 #include "launcher/orders.hpp"
@@ -253,11 +255,14 @@ int run(const RunOptions& opt) {
   f.monitor_cpu_s = r.monitor_cpu_s;
   f.agents_cpu_s = r.agents_cpu_s;
   merge_summary(j, dir->path(), f);
+  provenance::stamp(j);
   write_file(dir->path() / "summary.json", j.dump(2) + "\n");
   if (f.outcome.status == "failed") record_run_failed(r, j.value("steps_done", 0LL), f.outcome.message);
+  int code = f.outcome.code;
+  if (s.record_mcap) code = record_mcap(dir->path().string(), code);
   print_summary(dir->path(), j);
   if (!f.outcome.message.empty()) std::cerr << "swarm: " << f.outcome.message << "\n";
-  return f.outcome.code;
+  return code;
 }
 
 }  // namespace swarm::launcher
