@@ -25,8 +25,3 @@ target_link_libraries(provenance_test PRIVATE swarm_provenance GTest::gtest_main
 target_compile_definitions(provenance_test PRIVATE SWARM_PROJECT_VERSION="${PROJECT_VERSION}")
 gtest_discover_tests(provenance_test)
 
-# The shipped example deploy/EVOLVE.yaml loads.
-add_executable(evolve_example_test evolve_example_test.cpp)
-target_link_libraries(evolve_example_test PRIVATE swarm_evolve_core GTest::gtest_main swarm_warnings)
-target_compile_definitions(evolve_example_test PRIVATE SWARM_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
-gtest_discover_tests(evolve_example_test)

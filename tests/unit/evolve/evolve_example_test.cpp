@@ -1,9 +1,9 @@
 // deploy/EVOLVE.yaml, the shipped example for swarm evolve, is a valid configuration.
 #include <gtest/gtest.h>
 
-#include "launcher/evolve.hpp"
+#include "evolve/evolve.hpp"
 
-namespace swarm::launcher::evolve {
+namespace swarm::evolve {
 namespace {
 
 TEST(EvolveExample, ShippedFileLoads) {
@@ -18,4 +18,4 @@ TEST(EvolveExample, ShippedFileLoads) {
 }
 
 }  // namespace
-}  // namespace swarm::launcher::evolve
+}  // namespace swarm::evolve
