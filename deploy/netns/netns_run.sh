@@ -45,12 +45,25 @@ for exe in swarm world_server monitor robot_agent; do
   [ -x "$BIN/$exe" ] || fail "$BIN/$exe is missing: build it first"
 done
 
+# Signals go only to this script's own live children: bash reaps a finished
+# child at once, and PIDs wrap within minutes on a busy machine (pid_max
+# 32768, ~200 new processes a second under 8 parallel builds), so a PID
+# remembered from earlier may by now be anybody's process, for instance the
+# namespace holder of a harness running at the same time in another build (seen:
+# "nsenter: cannot open /proc/PID/ns/net", then "b: cannot add the nftables
+# loss rule"; nftables itself works in these namespaces).
+ours() { [ "$(sed 's/.*) //' "/proc/$1/stat" 2>/dev/null | cut -d' ' -f2)" = "$$" ]; }
+kill_ours() {  # kill_ours SIGNAL PID...
+  local sig=$1 p
+  shift
+  for p in "$@"; do ours "$p" && kill "-$sig" "$p" 2>/dev/null; done
+  return 0
+}
 PIDS=()
 cleanup() {
-  local p
-  for p in "${PIDS[@]}"; do kill -TERM "$p" 2>/dev/null; done
+  kill_ours TERM "${PIDS[@]}"
   sleep 0.2
-  for p in "${PIDS[@]}"; do kill -KILL "$p" 2>/dev/null; done
+  kill_ours KILL "${PIDS[@]}"
   for ns in "$NSW" "$NSA" "$NSB"; do ip netns del "$ns" 2>/dev/null; done
   [ -n "${OWN_WORK:-}" ] && rm -rf "$WORK"
 }
@@ -60,7 +73,7 @@ trap 'exit 130' INT TERM
 # Namespaces an earlier, killed invocation left behind (its PID is gone).
 for ns in $(ip netns list 2>/dev/null | awk '{print $1}' | grep "^$PREFIX-[0-9]*-[wab]$"); do
   pid=${ns#$PREFIX-}; pid=${pid%-*}
-  kill -0 "$pid" 2>/dev/null || ip netns del "$ns" 2>/dev/null
+  tr '\0' ' ' <"/proc/$pid/cmdline" 2>/dev/null | grep -q netns_run || ip netns del "$ns" 2>/dev/null
 done
 
 ip netns add "$NSW" 2>/dev/null || skip "cannot create network namespaces"
@@ -165,7 +178,7 @@ dist_run() {
   wait $wpid; WC=$?
   if [ -n "$hpid" ]; then wait $hpid || fail "$name: $(cat "$WORK/$name.hook" 2>/dev/null)"; fi
   # Agents whose world is unreachable would wait 20 s to notice: stop them.
-  (sleep 5; kill -TERM $apid $bpid 2>/dev/null) &
+  (sleep 5; kill_ours TERM $apid $bpid) &
   local killer=$!
   wait $apid; AC=$?
   wait $bpid; BC=$?
