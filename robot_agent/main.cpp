@@ -1,4 +1,6 @@
 // robot_agent: one robot. Sees only its own sensors and the radio, over DDS.
+#include <signal.h>
+
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -50,6 +52,13 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  // The launcher starts agents with SIGTERM blocked (deploy/launcher/fleet.cpp),
+  // so that one sent during start-up is not the default action's death (exit
+  // 143, counted as an early exit): it is delivered here, to the handler.
+  sigset_t term;
+  sigemptyset(&term);
+  sigaddset(&term, SIGTERM);
+  sigprocmask(SIG_UNBLOCK, &term, nullptr);
   try {
     const auto s = swarm::scenario::load(scenario_path, {});
     if (opt.id < 0 || opt.id >= s.robots) {

@@ -21,10 +21,12 @@ pid_t AgentFleet::start(int robot) {
     throw std::runtime_error("robot " + std::to_string(robot) + " has no shard configuration");
   }
   // SWARM_IDENTITY names the robot's credentials in a secured run's configuration (launcher/security.hpp).
+  // SIGTERM held until robot_agent has its handler: stopped during its start-up
+  // (loading, argument parsing), an agent still exits 0, not by the signal.
   const pid_t pid = kids_.spawn(argv(robot),
                                 {"CYCLONEDDS_URI=file://" + config_.shard_configs[k],
                                  "SWARM_IDENTITY=robot-" + std::to_string(robot)},
-                                config_.log, config_.nice);
+                                config_.log, config_.nice, /*hold_sigterm=*/true);
   // An earlier PID keeps naming the robot, so that its exit, reaped later, is still the robot's.
   pid_[robot] = pid;
   robot_[pid] = robot;

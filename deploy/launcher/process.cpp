@@ -40,7 +40,7 @@ Children::~Children() {
 }
 
 pid_t Children::spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env,
-                      const std::string& log, int nice) {
+                      const std::string& log, int nice, bool hold_sigterm) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -53,6 +53,12 @@ pid_t Children::spawn(const std::vector<std::string>& argv, const std::vector<st
     if (getppid() != parent) _exit(127);
     setpgid(0, group_);
     ::signal(SIGINT, SIG_IGN);
+    if (hold_sigterm) {
+      sigset_t term;
+      sigemptyset(&term);
+      sigaddset(&term, SIGTERM);
+      sigprocmask(SIG_BLOCK, &term, nullptr);
+    }
     if (nice != 0) setpriority(PRIO_PROCESS, 0, getpriority(PRIO_PROCESS, 0) + nice);
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (fd >= 0) {

@@ -35,8 +35,12 @@ class Children {
 
   /// Starts `argv` with extra environment `env` ("K=V"), output to `log`, at
   /// scheduling priority `nice` (added to the launcher's). Throws on failure.
+  /// With `hold_sigterm`, the program starts with SIGTERM blocked (the mask
+  /// survives exec): a SIGTERM that comes before it installed its handler
+  /// waits for the program to unblock it (robot_agent does, right after), and
+  /// does not kill it by the default action. Only for programs that unblock it.
   pid_t spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env,
-              const std::string& log, int nice = 0);
+              const std::string& log, int nice = 0, bool hold_sigterm = false);
   /// Reaps exited children without blocking.
   std::vector<Exit> reap();
   void signal(pid_t pid, int sig);

@@ -128,6 +128,33 @@ TEST(agentsCommand, SplitRunOnLoopbackEqualsLocalRun) {
   EXPECT_EQ(configs, 1);
 }
 
+// A SIGTERM that reaches robot_agent before its handler (as under a busy
+// scheduler, right after swarm agents started it) is a stop, exit 0, not a
+// death by the signal: the launcher starts it with SIGTERM blocked, and here
+// the signal is already pending at exec.
+TEST(robotAgent, ASigtermPendingAtItsStartIsAStop) {
+  const std::string dir = fake_run_dir("agent-pending-term", kGoodJson);
+  const std::string exe = bin_dir() + "/robot_agent";
+  const std::string scen = dir + "/scenario.yaml";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    sigset_t term;
+    sigemptyset(&term);
+    sigaddset(&term, SIGTERM);
+    sigprocmask(SIG_BLOCK, &term, nullptr);
+    raise(SIGTERM);  // pending, and still pending after exec
+    execl(exe.c_str(), exe.c_str(), "--scenario", scen.c_str(), "--id", "2", "--domain", "7", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const int code = swarm::test::wait_swarm(pid, 60.0);
+  if (code == -1) {
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+  }
+  EXPECT_EQ(code, 0) << "robot_agent did not stop on a SIGTERM pending at its start (-1: still running after 60 s)";
+}
+
 // SIGTERM (or Ctrl-C) to swarm agents reaches its agents: all stop, none is left behind.
 TEST(agentsCommand, SigtermStopsEveryAgentItStarted) {
   // A world that is nowhere (TEST-NET-1): the agents wait for it until told to stop.

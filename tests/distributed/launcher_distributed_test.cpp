@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -279,3 +280,33 @@ TEST(fleetAgents, StartsEachRobotOnItsShardAndRestarts) {
   EXPECT_EQ(slurp(dir / "out-3"), "file:///cfg/a1.xml\nfile:///cfg/a1.xml\n");
   fs::remove_all(dir);
 }
+
+// An agent stopped during its start-up must still exit 0: the fleet starts it
+// with SIGTERM blocked (robot_agent unblocks it once its handler is there).
+TEST(fleetAgents, StartsAgentsWithSigtermBlocked) {
+  const fs::path dir = fresh("fleet-mask");
+  {
+    std::ofstream script(dir / "robot_agent");
+    script << "#!/bin/sh\ngrep '^SigBlk:' /proc/$$/status | cut -f2 > " << (dir / "mask").string() << "\n";
+  }
+  fs::permissions(dir / "robot_agent", fs::perms::owner_all);
+  Children kids;
+  FleetConfig c;
+  c.bin_dir = dir.string();
+  c.scenario = (dir / "scenario.yaml").string();
+  c.shard_configs = {"/cfg/a0.xml"};
+  c.log = (dir / "agents.log").string();
+  AgentFleet fleet(kids, c);
+  const pid_t p = fleet.start(0);
+  const auto exits = kids.wait_for({p}, 30.0);
+  ASSERT_EQ(exits.size(), 1u);
+  EXPECT_EQ(exits[0].code, 0);
+  const unsigned long long mask = std::stoull(slurp(dir / "mask"), nullptr, 16);
+  EXPECT_NE(mask & (1ULL << (SIGTERM - 1)), 0u) << std::hex << mask;
+  // Other children (the world, the monitor) are not held.
+  const pid_t q = kids.spawn({(dir / "robot_agent").string()}, {}, c.log);
+  kids.wait_for({q}, 30.0);
+  EXPECT_EQ(std::stoull(slurp(dir / "mask"), nullptr, 16) & (1ULL << (SIGTERM - 1)), 0u);
+  fs::remove_all(dir);
+}
+
