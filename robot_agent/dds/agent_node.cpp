@@ -168,6 +168,16 @@ int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::a
       Observation o = observation_from(f);
       if (lockstep) {
         if (!f.answer) return;
+        if (f.step < last_step) {
+          // A frame of a step already answered, delivered again (seen under a
+          // loaded scheduler: a robot's answers for some 30 old steps reached
+          // the world late, as "unexpected command", and the run's records
+          // differed). Stepping the controller on it would change what it
+          // decides next: ignore it; the world drops the stale answer anyway.
+          spdlog::warn("robot_agent {}: ignored a frame for step {} after step {} (delivered again)", opt.id, f.step,
+                       last_step);
+          return;
+        }
         if (f.step == last_step) {
           // The world asks again (its copy of our answer was lost): answer the same, do not step twice.
           write_command(commands.get(), opt.id, last_step, decision, controller.status());
