@@ -89,7 +89,10 @@ for ns in "$NSW" "$NSA" "$NSB"; do
   HOLD[$ns]=$!
   PIDS+=("${HOLD[$ns]}")
 done
-nsnet() { echo "/proc/${HOLD[$1]}/ns/net"; }
+nsnet() {  # the namespace's file: this script's open descriptor once it has one, else the holder's
+  if [ -n "${NSFD[$1]:-}" ]; then echo "/proc/$$/fd/${NSFD[$1]}"; else echo "/proc/${HOLD[$1]}/ns/net"; fi
+}
+declare -A NSFD
 inns() {  # inns NAMESPACE COMMAND...: COMMAND in that network namespace
   local ns=$1
   shift
@@ -98,6 +101,16 @@ inns() {  # inns NAMESPACE COMMAND...: COMMAND in that network namespace
 for ns in "$NSW" "$NSA" "$NSB"; do
   for _ in $(seq 50); do [ -e "$(nsnet "$ns")" ] && inns "$ns" true 2>/dev/null && break; sleep 0.05; done
   inns "$ns" true || fail "cannot enter namespace $ns"
+done
+# And this script holds each namespace by an open descriptor, entered through
+# /proc/$$/fd/N: the holder processes were seen killed mid-run from outside
+# (every "sleep 100000" of two harness runs at once, within 0.3 s; then
+# "nsenter: cannot open /proc/PID/ns/net" and "b: cannot add the nftables loss
+# rule"). The holders stay for `ip link ... netns PID` below.
+for ns in "$NSW" "$NSA" "$NSB"; do
+  exec {fd}<"$(nsnet "$ns")" || fail "cannot open namespace $ns"
+  NSFD[$ns]=$fd
+  inns "$ns" true || fail "cannot enter namespace $ns by its descriptor"
 done
 inns "$NSW" nft list tables >/dev/null 2>&1 || skip "nftables unusable in a network namespace"
 
