@@ -1,6 +1,6 @@
-add_library(swarm_scenario STATIC scenario/scenario.cpp scenario/faults.cpp scenario/yaml_input.cpp)
+add_library(swarm_scenario STATIC scenario/scenario.cpp scenario/key_access.cpp scenario/faults.cpp scenario/yaml_input.cpp)
 target_include_directories(swarm_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swarm_scenario PUBLIC Eigen3::Eigen PRIVATE yaml-cpp swarm_warnings)
+target_link_libraries(swarm_scenario PUBLIC Eigen3::Eigen swarm_common PRIVATE yaml-cpp swarm_warnings)
 add_subdirectory(report)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/launcher/main.cpp)
   add_subdirectory(launcher)

@@ -1,4 +1,5 @@
 #include "scenario/scenario.hpp"
+#include "scenario/key_access.hpp"
 #include "scenario/yaml_input.hpp"
 #include "scenario/yaml_read.hpp"
 #include "scenario/yaml_text.hpp"
@@ -12,10 +13,11 @@
 #include <set>
 #include <sstream>
 
+#include "common/assert.hpp"
+#include "common/numbers.hpp"
+
 namespace swarm::scenario {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// Reads one scenario tree into a Scenario, naming `origin` in every error.
 class Reader : public FieldReader {
@@ -25,213 +27,140 @@ class Reader : public FieldReader {
   Scenario read(const YAML::Node& root) const;
 
  private:
-  /// group_betas, radial_*, beta_matrix, speed_ratio, evolution.* (SPEC.md 2.2).
-  void read_algorithm_keys(const YAML::Node& root, Scenario& s) const;
+  void read_initial_poses(const YAML::Node& n, Scenario& s) const;
+  void read_obstacles(const YAML::Node& n, Scenario& s) const;
+  Obstacle read_polygon(const std::string& key, const YAML::Node& p) const;
+  void read_faults(const YAML::Node& n, Scenario& s) const;
+  /// group_betas, radial_betas, beta_matrix (and radial_preset custom), evolution.genome (SPEC.md 2.2).
+  void read_algorithm_lists(const YAML::Node& root, Scenario& s) const;
 };
 
 Scenario Reader::read(const YAML::Node& root) const {
   Scenario s;
   if (!root.IsDefined() || root.IsNull()) return s;
-  static const std::set<std::string> kTop = {
-      "robots", "steps", "seed", "mode", "step_ms", "time_scale", "answer_timeout", "algorithm", "alpha", "beta",
-      "cadence", "comm_range", "ir_range", "body_radius", "speed", "turn_rate", "reverse_steps",
-      "coherence_cadences", "sample_interval", "check_interval", "start_radius", "noise", "clock",
-      "initial_poses", "beacon", "obstacles", "faults", "wake_every_step", "group_betas", "radial_preset",
-      "radial_betas", "beta_matrix", "speed_ratio", "evolution"};
-  map_keys("", root, kTop);
-
-  auto get = [&](const char* k) { return root[k]; };
-  if (auto n = get("robots")) s.robots = static_cast<int>(integer("robots", n, 1, 5000));
-  if (auto n = get("steps")) s.steps = integer("steps", n, 1, int64_t{1} << 40);
-  if (auto n = get("seed")) s.seed = static_cast<uint64_t>(integer("seed", n, 0, int64_t{1} << 62));
-  if (auto n = get("mode")) {
-    auto v = scalar<std::string>("mode", n, "a string");
-    if (v == "lockstep") s.mode = Mode::kLockstep;
-    else if (v == "realtime") s.mode = Mode::kRealtime;
-    else fail("mode", n, "expected lockstep or realtime");
-  }
-  if (auto n = get("step_ms")) s.step_ms = real("step_ms", n, 0.01, 10000.0);
-  if (auto n = get("time_scale")) s.time_scale = real("time_scale", n, 0.001, 1000.0);
-  if (auto n = get("answer_timeout")) s.answer_timeout = real("answer_timeout", n, 0.1, 1e6);
-  if (auto n = get("algorithm")) {
-    auto v = scalar<std::string>("algorithm", n, "a string");
-    if (v == "basic") s.algorithm = Algorithm::kBasic;
-    else if (v == "alpha") s.algorithm = Algorithm::kAlpha;
-    else if (v == "beta") s.algorithm = Algorithm::kBeta;
-    else if (v == "localisation") s.algorithm = Algorithm::kLocalisation;
-    else if (v == "taxis") s.algorithm = Algorithm::kTaxis;
-    else if (v == "concentric") s.algorithm = Algorithm::kConcentric;
-    else if (v == "radial") s.algorithm = Algorithm::kRadial;
-    else if (v == "axis") s.algorithm = Algorithm::kAxis;
-    else if (v == "evolution") s.algorithm = Algorithm::kEvolution;
-    else fail("algorithm", n, "expected basic, alpha, beta, localisation, taxis, concentric, radial, axis or evolution");
-  }
-  if (auto n = get("alpha")) s.alpha = static_cast<int>(integer("alpha", n, 0, 10000));
-  if (auto n = get("beta")) s.beta = static_cast<int>(integer("beta", n, 0, 10000));
-  if (auto n = get("cadence")) s.cadence = static_cast<int>(integer("cadence", n, 1, 1000000));
-  if (auto n = get("comm_range")) s.comm_range = real("comm_range", n, 1e-3, 1e6);
-  if (auto n = get("ir_range")) s.ir_range = real("ir_range", n, 0.0, 1e6);
-  if (auto n = get("body_radius")) s.body_radius = real("body_radius", n, 1e-3, 1e4);
-  if (auto n = get("speed")) s.speed = real("speed", n, 0.0, 1.0);
-  if (auto n = get("turn_rate")) s.turn_rate_deg = real("turn_rate", n, 1e-3, 90.0);
-  if (auto n = get("reverse_steps")) s.reverse_steps = static_cast<int>(integer("reverse_steps", n, 0, 1000000));
-  if (auto n = get("coherence_cadences")) s.coherence_cadences = static_cast<int>(integer("coherence_cadences", n, 1, 1000000));
-  if (auto n = get("sample_interval")) s.sample_interval = integer("sample_interval", n, 1, int64_t{1} << 40);
-  if (auto n = get("check_interval")) s.check_interval = integer("check_interval", n, 1, int64_t{1} << 40);
-  if (auto n = get("start_radius")) s.start_radius = real("start_radius", n, 0.0, 1e6);
-  if (auto n = get("wake_every_step")) s.wake_every_step = boolean("wake_every_step", n);
-
-  if (auto n = get("noise")) {
-    map_keys("noise", n, {"level", "message_loss", "ir", "light", "actuator"});
-    if (n["level"]) s.noise.level = real("noise.level", n["level"], 0.0, 1.0);
-    s.noise.message_loss = n["message_loss"] ? real("noise.message_loss", n["message_loss"], 0.0, 1.0) : s.noise.level;
-    s.noise.light = n["light"] ? real("noise.light", n["light"], 0.0, 1.0) : s.noise.level;
-    s.noise.actuator = n["actuator"] ? real("noise.actuator", n["actuator"], 0.0, 1.0) : s.noise.level;
-    // IR false readings stay off unless set (SPEC.md 2.3).
-    s.noise.ir = n["ir"] ? real("noise.ir", n["ir"], 0.0, 1.0) : 0.0;
-  }
-  if (auto n = get("clock")) {
-    map_keys("clock", n, {"probability", "max_steps"});
-    if (n["probability"]) s.clock.probability = real("clock.probability", n["probability"], 0.0, 1.0);
-    if (n["max_steps"]) s.clock.max_steps = static_cast<int>(integer("clock.max_steps", n["max_steps"], 0, 1000000));
-  }
-  if (auto n = get("beacon")) {
-    map_keys("beacon", n, {"enabled", "x", "y"});
-    if (n["enabled"]) s.beacon.enabled = boolean("beacon.enabled", n["enabled"]);
-    if (n["x"]) s.beacon.x = real("beacon.x", n["x"], -1e9, 1e9);
-    if (n["y"]) s.beacon.y = real("beacon.y", n["y"], -1e9, 1e9);
-  }
-  if (auto n = get("initial_poses")) {
-    if (!n.IsSequence()) fail("initial_poses", n, "expected a list of [x, y, theta_degrees]");
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      const auto key = "initial_poses[" + std::to_string(i) + "]";
-      const auto p = n[i];
-      if (!p.IsSequence() || p.size() != 3) fail(key, p, "expected [x, y, theta_degrees]");
-      InitialPose pose;
-      pose.x = real(key, p[0], -1e9, 1e9);
-      pose.y = real(key, p[1], -1e9, 1e9);
-      pose.theta_rad = real(key, p[2], -1e6, 1e6) * kPi / 180.0;
-      s.initial_poses.push_back(pose);
-    }
-  }
-  if (auto n = get("obstacles")) {
-    if (n.IsScalar()) {
-      if (n.Scalar() != "thesis_gaps") fail("obstacles", n, "expected a list or the name thesis_gaps");
-      // Three discs of diameter 80, on the line 150 north, 80 apart edge to edge (SPEC.md 3).
-      for (double x : {-160.0, 0.0, 160.0}) {
-        Obstacle o;
-        o.kind = Obstacle::Kind::kDisc;
-        o.centre = {x, 150.0};
-        o.radius = 40.0;
-        s.obstacles.push_back(o);
-      }
-    } else if (n.IsSequence()) {
-      for (std::size_t i = 0; i < n.size(); ++i) {
-        const auto key = "obstacles[" + std::to_string(i) + "]";
-        const auto o = n[i];
-        if (!o.IsMap()) fail(key, o, "expected {disc: [x, y, r]} or {polygon: [[x, y], ...]}");
-        Obstacle ob;
-        if (o["disc"] && o.size() == 1) {
-          const auto d = o["disc"];
-          if (!d.IsSequence() || d.size() != 3) fail(key + ".disc", d, "expected [x, y, radius]");
-          ob.kind = Obstacle::Kind::kDisc;
-          ob.centre = {real(key + ".disc", d[0], -1e9, 1e9), real(key + ".disc", d[1], -1e9, 1e9)};
-          ob.radius = real(key + ".disc", d[2], 1e-6, 1e9);
-        } else if (o["polygon"] && o.size() == 1) {
-          const auto p = o["polygon"];
-          if (!p.IsSequence() || p.size() < 3) fail(key + ".polygon", p, "expected at least 3 [x, y] vertices");
-          ob.kind = Obstacle::Kind::kPolygon;
-          for (const auto& v : p) {
-            if (!v.IsSequence() || v.size() != 2) fail(key + ".polygon", v, "expected [x, y]");
-            ob.vertices.emplace_back(real(key + ".polygon", v[0], -1e9, 1e9), real(key + ".polygon", v[1], -1e9, 1e9));
-          }
-          // Orientation: make it counter-clockwise; reject non-convex shapes.
-          double area2 = 0.0;
-          for (std::size_t k = 0; k < ob.vertices.size(); ++k) {
-            const auto& a = ob.vertices[k];
-            const auto& b = ob.vertices[(k + 1) % ob.vertices.size()];
-            area2 += a.x() * b.y() - b.x() * a.y();
-          }
-          if (std::abs(area2) < 1e-9) fail(key + ".polygon", p, "polygon has no area");
-          if (area2 < 0) std::reverse(ob.vertices.begin(), ob.vertices.end());
-          const auto m = ob.vertices.size();
-          for (std::size_t k = 0; k < m; ++k) {
-            const Eigen::Vector2d e1 = ob.vertices[(k + 1) % m] - ob.vertices[k];
-            const Eigen::Vector2d e2 = ob.vertices[(k + 2) % m] - ob.vertices[(k + 1) % m];
-            if (e1.x() * e2.y() - e1.y() * e2.x() < -1e-12) fail(key + ".polygon", p, "polygon must be convex");
-          }
-          if (m > 8) fail(key + ".polygon", p, "at most 8 vertices (Box2D)");
-          Eigen::Vector2d c{0, 0};
-          for (const auto& v : ob.vertices) c += v;
-          ob.centre = c / static_cast<double>(m);
-        } else {
-          fail(key, o, "expected {disc: [x, y, r]} or {polygon: [[x, y], ...]}");
-        }
-        s.obstacles.push_back(ob);
-      }
-    } else {
-      fail("obstacles", n, "expected a list or the name thesis_gaps");
-    }
-  }
-  read_algorithm_keys(root, s);
-  if (auto n = get("faults")) {
-    if (!n.IsSequence()) fail("faults", n, "expected a list of entries such as {at: 2000, kind: loss, p: 0.5}");
-    std::set<std::string> ids;
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      const std::string key = "faults[" + std::to_string(i) + "]";
-      Fault f = parse_fault(n[i], origin_, key, s.robots, static_cast<int>(i), false);
-      if (!ids.insert(f.id).second) fail(key + ".id", YAML::Node(f.id), "two entries have this id");
-      s.faults.push_back(std::move(f));
-    }
-  }
-
-  // Cross-field checks.
-  if (!s.initial_poses.empty() && static_cast<int>(s.initial_poses.size()) != s.robots) {
-    fail("initial_poses", root["initial_poses"],
-         "has " + std::to_string(s.initial_poses.size()) + " poses for " + std::to_string(s.robots) + " robots");
-  }
-  if (s.ir_range < 2 * s.body_radius) {
-    fail("ir_range", root["ir_range"] ? root["ir_range"] : YAML::Node(s.ir_range),
-         "must be at least 2 x body_radius (sensors reach from the body's edge)");
-  }
-  if (s.comm_range <= 2 * s.body_radius) {
-    fail("comm_range", root["comm_range"] ? root["comm_range"] : YAML::Node(s.comm_range),
-         "must exceed 2 x body_radius");
-  }
-  if (s.clock.max_steps >= s.cadence) {
-    fail("clock.max_steps", YAML::Node(s.clock.max_steps), "must be below cadence");
-  }
+  check_known_keys(*this, root);
+  read_scalar_keys(*this, root, s);
+  if (auto n = root["initial_poses"]) read_initial_poses(n, s);
+  if (auto n = root["obstacles"]) read_obstacles(n, s);
+  read_algorithm_lists(root, s);
+  if (auto n = root["faults"]) read_faults(n, s);
+  validate(s, origin_);
   return s;
 }
 
-void Reader::read_algorithm_keys(const YAML::Node& root, Scenario& s) const {
-  constexpr int64_t kMaxBeta = 10000;
+void Reader::read_initial_poses(const YAML::Node& n, Scenario& s) const {
+  if (!n.IsSequence()) fail("initial_poses", n, "expected a list of [x, y, theta_degrees]");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const auto key = "initial_poses[" + std::to_string(i) + "]";
+    const auto p = n[i];
+    if (!p.IsSequence() || p.size() != 3) fail(key, p, "expected [x, y, theta_degrees]");
+    InitialPose pose;
+    pose.x = real(key, p[0], -1e9, 1e9);
+    pose.y = real(key, p[1], -1e9, 1e9);
+    pose.theta_rad = real(key, p[2], -1e6, 1e6) * kPi / 180.0;
+    s.initial_poses.push_back(pose);
+  }
+  if (!s.initial_poses.empty() && static_cast<int>(s.initial_poses.size()) != s.robots) {
+    fail("initial_poses", n,
+         "has " + std::to_string(s.initial_poses.size()) + " poses for " + std::to_string(s.robots) + " robots");
+  }
+}
+
+void Reader::read_obstacles(const YAML::Node& n, Scenario& s) const {
+  if (n.IsScalar()) {
+    if (n.Scalar() != "thesis_gaps") fail("obstacles", n, "expected a list or the name thesis_gaps");
+    // Three discs of diameter 80, on the line 150 north, 80 apart edge to edge (SPEC.md 3).
+    for (double x : {-160.0, 0.0, 160.0}) {
+      Obstacle o;
+      o.kind = Obstacle::Kind::kDisc;
+      o.centre = {x, 150.0};
+      o.radius = 40.0;
+      s.obstacles.push_back(o);
+    }
+    return;
+  }
+  if (!n.IsSequence()) fail("obstacles", n, "expected a list or the name thesis_gaps");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const auto key = "obstacles[" + std::to_string(i) + "]";
+    const auto o = n[i];
+    if (!o.IsMap()) fail(key, o, "expected {disc: [x, y, r]} or {polygon: [[x, y], ...]}");
+    if (o["disc"] && o.size() == 1) {
+      const auto d = o["disc"];
+      if (!d.IsSequence() || d.size() != 3) fail(key + ".disc", d, "expected [x, y, radius]");
+      Obstacle ob;
+      ob.kind = Obstacle::Kind::kDisc;
+      ob.centre = {real(key + ".disc", d[0], -1e9, 1e9), real(key + ".disc", d[1], -1e9, 1e9)};
+      ob.radius = real(key + ".disc", d[2], 1e-6, 1e9);
+      s.obstacles.push_back(ob);
+    } else if (o["polygon"] && o.size() == 1) {
+      s.obstacles.push_back(read_polygon(key + ".polygon", o["polygon"]));
+    } else {
+      fail(key, o, "expected {disc: [x, y, r]} or {polygon: [[x, y], ...]}");
+    }
+  }
+}
+
+Obstacle Reader::read_polygon(const std::string& key, const YAML::Node& p) const {
+  if (!p.IsSequence() || p.size() < 3) fail(key, p, "expected at least 3 [x, y] vertices");
+  Obstacle ob;
+  ob.kind = Obstacle::Kind::kPolygon;
+  for (const auto& v : p) {
+    if (!v.IsSequence() || v.size() != 2) fail(key, v, "expected [x, y]");
+    ob.vertices.emplace_back(real(key, v[0], -1e9, 1e9), real(key, v[1], -1e9, 1e9));
+  }
+  // Orientation: make it counter-clockwise; reject non-convex shapes.
+  double area2 = 0.0;
+  for (std::size_t k = 0; k < ob.vertices.size(); ++k) {
+    const auto& a = ob.vertices[k];
+    const auto& b = ob.vertices[(k + 1) % ob.vertices.size()];
+    area2 += a.x() * b.y() - b.x() * a.y();
+  }
+  if (std::abs(area2) < 1e-9) fail(key, p, "polygon has no area");
+  if (area2 < 0) std::reverse(ob.vertices.begin(), ob.vertices.end());
+  const auto m = ob.vertices.size();
+  for (std::size_t k = 0; k < m; ++k) {
+    const Eigen::Vector2d e1 = ob.vertices[(k + 1) % m] - ob.vertices[k];
+    const Eigen::Vector2d e2 = ob.vertices[(k + 2) % m] - ob.vertices[(k + 1) % m];
+    if (e1.x() * e2.y() - e1.y() * e2.x() < -1e-12) fail(key, p, "polygon must be convex");
+  }
+  if (m > 8) fail(key, p, "at most 8 vertices (Box2D)");
+  Eigen::Vector2d c{0, 0};
+  for (const auto& v : ob.vertices) c += v;
+  ob.centre = c / static_cast<double>(m);
+  return ob;
+}
+
+void Reader::read_faults(const YAML::Node& n, Scenario& s) const {
+  if (!n.IsSequence()) fail("faults", n, "expected a list of entries such as {at: 2000, kind: loss, p: 0.5}");
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string key = "faults[" + std::to_string(i) + "]";
+    Fault f = parse_fault(n[i], origin_, key, s.robots, static_cast<int>(i), false);
+    if (!ids.insert(f.id).second) fail(key + ".id", YAML::Node(f.id), "two entries have this id");
+    s.faults.push_back(std::move(f));
+  }
+}
+
+void Reader::read_algorithm_lists(const YAML::Node& root, Scenario& s) const {
+  const auto max_beta = static_cast<int64_t>(key_spec("group_betas").hi);
   if (auto n = root["group_betas"]) {
     if (!n.IsSequence() || n.size() < 1 || n.size() > 3) {
       fail("group_betas", n, "expected a list of 1 to 3 betas, e.g. [7, 3, 1] or [7, 1]");
     }
     s.group_betas.clear();
     for (std::size_t i = 0; i < n.size(); ++i) {
-      s.group_betas.push_back(static_cast<int>(integer("group_betas[" + std::to_string(i) + "]", n[i], 0, kMaxBeta)));
+      s.group_betas.push_back(static_cast<int>(integer("group_betas[" + std::to_string(i) + "]", n[i], 0, max_beta)));
     }
   }
   if (auto n = root["radial_betas"]) {
     if (!n.IsSequence() || n.size() != 3) fail("radial_betas", n, "expected [own, preferred, other], e.g. [7, 3, 1]");
     for (std::size_t i = 0; i < 3; ++i) {
-      s.radial_betas[i] = static_cast<int>(integer("radial_betas[" + std::to_string(i) + "]", n[i], 0, kMaxBeta));
+      s.radial_betas[i] = static_cast<int>(integer("radial_betas[" + std::to_string(i) + "]", n[i], 0, max_beta));
     }
   }
   const YAML::Node preset = root["radial_preset"];
   const YAML::Node matrix = root["beta_matrix"];
-  if (preset) {
-    const auto v = scalar<std::string>("radial_preset", preset, "a string");
-    if (v == "topology_a") s.radial_preset = RadialPreset::kTopologyA;
-    else if (v == "topology_b") s.radial_preset = RadialPreset::kTopologyB;
-    else if (v == "custom") s.radial_preset = RadialPreset::kCustom;
-    else fail("radial_preset", preset, "expected topology_a, topology_b or custom");
-  } else if (matrix) {
-    s.radial_preset = RadialPreset::kCustom;  // a matrix alone means a custom one
-  }
+  if (!preset && matrix) s.radial_preset = RadialPreset::kCustom;  // a matrix alone means a custom one
   if (matrix) {
     if (s.radial_preset != RadialPreset::kCustom) {
       fail("beta_matrix", matrix, std::string("conflicts with radial_preset ") + to_string(s.radial_preset) +
@@ -245,60 +174,19 @@ void Reader::read_algorithm_keys(const YAML::Node& root, Scenario& s) const {
       const auto key = "beta_matrix[" + std::to_string(i) + "]";
       if (!row.IsSequence() || row.size() != 3) fail(key, row, "expected a row of 3 betas");
       for (std::size_t j = 0; j < 3; ++j) {
-        s.beta_matrix[i][j] = static_cast<int>(integer(key + "[" + std::to_string(j) + "]", row[j], 0, kMaxBeta));
+        s.beta_matrix[i][j] = static_cast<int>(integer(key + "[" + std::to_string(j) + "]", row[j], 0, max_beta));
       }
     }
   } else if (s.radial_preset == RadialPreset::kCustom) {
     fail("radial_preset", preset, "custom needs a beta_matrix");
   }
   if (s.radial_preset != RadialPreset::kCustom) s.beta_matrix = Scenario::radial_matrix(s.radial_preset, s.radial_betas);
-  if (auto n = root["speed_ratio"]) {
-    s.speed_ratio = real("speed_ratio", n, -1e6, 1e6);
-    if (s.speed_ratio != 0.0 && std::abs(s.speed_ratio) < 1.0) {
-      fail("speed_ratio", n, "expected 0 or |s| >= 1 (the faster robots move at the nominal speed)");
-    }
-  }
-  if (auto n = root["evolution"]) {
-    map_keys("evolution", n,
-             {"genome", "tf_count", "promoter_threshold", "max_genes", "expression_rate", "decay",
-              "diffusion_threshold", "diffusion_fraction", "switch_threshold", "speed_step", "speed_min",
-              "speed_max", "beta_step", "beta_min", "beta_max"});
-    Evolution& e = s.evolution;
-    if (auto g = n["genome"]) {
-      if (!g.IsSequence()) fail("evolution.genome", g, "expected a list of integers 0..100");
-      if (g.size() > 100000) fail("evolution.genome", g, "longer than 100000 bases");
-      e.genome.clear();
-      for (std::size_t i = 0; i < g.size(); ++i) {
-        e.genome.push_back(static_cast<int>(integer("evolution.genome[" + std::to_string(i) + "]", g[i], 0, 100)));
-      }
-    }
-    auto ireal = [&](const char* k, double& v, double lo, double hi) {
-      if (auto x = n[k]) v = real(std::string("evolution.") + k, x, lo, hi);
-    };
-    auto iint = [&](const char* k, int& v, int64_t lo, int64_t hi) {
-      if (auto x = n[k]) v = static_cast<int>(integer(std::string("evolution.") + k, x, lo, hi));
-    };
-    iint("tf_count", e.tf_count, 6, 100);
-    iint("promoter_threshold", e.promoter_threshold, 0, 101);
-    iint("max_genes", e.max_genes, 0, 100000);
-    ireal("expression_rate", e.expression_rate, 0.0, 1e3);
-    ireal("decay", e.decay, 0.0, 1.0);
-    ireal("diffusion_threshold", e.diffusion_threshold, 0.0, 1.0);
-    ireal("diffusion_fraction", e.diffusion_fraction, 0.0, 1.0);
-    ireal("switch_threshold", e.switch_threshold, 0.0, 1.0);
-    ireal("speed_step", e.speed_step, 0.0, 1e3);
-    ireal("speed_min", e.speed_min, 0.0, 1e3);
-    ireal("speed_max", e.speed_max, 0.0, 1e3);
-    ireal("beta_step", e.beta_step, 0.0, 1e4);
-    ireal("beta_min", e.beta_min, 0.0, 1e4);
-    ireal("beta_max", e.beta_max, 0.0, 1e4);
-    if (e.speed_min > e.speed_max) fail("evolution.speed_min", n["speed_min"] ? n["speed_min"] : YAML::Node(e.speed_min), "must not exceed evolution.speed_max");
-    if (e.beta_min > e.beta_max) fail("evolution.beta_min", n["beta_min"] ? n["beta_min"] : YAML::Node(e.beta_min), "must not exceed evolution.beta_max");
-  }
-  if (s.algorithm == Algorithm::kEvolution) {
-    // The wheels must stay below the world's 1 unit per step.
-    if (s.speed * s.evolution.speed_max > 1.0) {
-      fail("evolution.speed_max", YAML::Node(s.evolution.speed_max), "speed x speed_max exceeds 1 unit per step");
+  if (auto g = node_at(root, "evolution.genome")) {
+    if (!g.IsSequence()) fail("evolution.genome", g, "expected a list of integers 0..100");
+    if (g.size() > 100000) fail("evolution.genome", g, "longer than 100000 bases");
+    s.evolution.genome.clear();
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      s.evolution.genome.push_back(static_cast<int>(integer("evolution.genome[" + std::to_string(i) + "]", g[i], 0, 100)));
     }
   }
 }
@@ -433,96 +321,163 @@ BetaMatrix Scenario::radial_matrix(RadialPreset preset, const std::array<int, 3>
   return BetaMatrix{{{own, pref, other}, {other, own, pref}, {pref, other, own}}};
 }
 
-std::string to_yaml(const Scenario& s) {
-  YAML::Emitter e;
-  e.SetDoublePrecision(17);
-  e << YAML::BeginMap;
-  e << YAML::Key << "robots" << YAML::Value << s.robots;
-  e << YAML::Key << "steps" << YAML::Value << s.steps;
-  e << YAML::Key << "seed" << YAML::Value << s.seed;
-  e << YAML::Key << "mode" << YAML::Value << to_string(s.mode);
-  e << YAML::Key << "step_ms" << YAML::Value << s.step_ms;
-  e << YAML::Key << "time_scale" << YAML::Value << s.time_scale;
-  e << YAML::Key << "answer_timeout" << YAML::Value << s.answer_timeout;
-  e << YAML::Key << "algorithm" << YAML::Value << to_string(s.algorithm);
-  e << YAML::Key << "alpha" << YAML::Value << s.alpha;
-  e << YAML::Key << "beta" << YAML::Value << s.beta;
-  e << YAML::Key << "cadence" << YAML::Value << s.cadence;
-  e << YAML::Key << "comm_range" << YAML::Value << s.comm_range;
-  e << YAML::Key << "ir_range" << YAML::Value << s.ir_range;
-  e << YAML::Key << "body_radius" << YAML::Value << s.body_radius;
-  e << YAML::Key << "speed" << YAML::Value << s.speed;
-  e << YAML::Key << "turn_rate" << YAML::Value << s.turn_rate_deg;
-  e << YAML::Key << "reverse_steps" << YAML::Value << s.reverse_steps;
-  e << YAML::Key << "coherence_cadences" << YAML::Value << s.coherence_cadences;
-  e << YAML::Key << "sample_interval" << YAML::Value << s.sample_interval;
-  e << YAML::Key << "check_interval" << YAML::Value << s.check_interval;
-  e << YAML::Key << "start_radius" << YAML::Value << s.start_radius;
-  e << YAML::Key << "wake_every_step" << YAML::Value << s.wake_every_step;
-  e << YAML::Key << "noise" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "level" << YAML::Value << s.noise.level
-    << YAML::Key << "message_loss" << YAML::Value << s.noise.message_loss
-    << YAML::Key << "ir" << YAML::Value << s.noise.ir
-    << YAML::Key << "light" << YAML::Value << s.noise.light
-    << YAML::Key << "actuator" << YAML::Value << s.noise.actuator << YAML::EndMap;
-  e << YAML::Key << "clock" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "probability" << YAML::Value << s.clock.probability
-    << YAML::Key << "max_steps" << YAML::Value << s.clock.max_steps << YAML::EndMap;
-  e << YAML::Key << "initial_poses" << YAML::Value << YAML::BeginSeq;
-  for (const auto& p : s.initial_poses) {
-    e << YAML::Flow << YAML::BeginSeq << p.x << p.y << p.theta_rad * 180.0 / kPi << YAML::EndSeq;
-  }
-  e << YAML::EndSeq;
-  e << YAML::Key << "beacon" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "enabled" << YAML::Value << s.beacon.enabled
-    << YAML::Key << "x" << YAML::Value << s.beacon.x
-    << YAML::Key << "y" << YAML::Value << s.beacon.y << YAML::EndMap;
-  e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
-  for (const auto& o : s.obstacles) {
-    e << YAML::BeginMap;
-    if (o.kind == Obstacle::Kind::kDisc) {
-      e << YAML::Key << "disc" << YAML::Value << YAML::Flow << YAML::BeginSeq << o.centre.x()
-        << o.centre.y() << o.radius << YAML::EndSeq;
-    } else {
-      e << YAML::Key << "polygon" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-      for (const auto& v : o.vertices) e << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << YAML::EndSeq;
-      e << YAML::EndSeq;
+namespace {
+
+/// Writes the value of a list key (after YAML::Key and its name).
+void emit_list(YAML::Emitter& e, std::string_view name, const Scenario& s) {
+  if (name == "initial_poses") {
+    e << YAML::BeginSeq;
+    for (const auto& p : s.initial_poses) {
+      e << YAML::Flow << YAML::BeginSeq << shortest(p.x) << shortest(p.y) << shortest(p.theta_rad * 180.0 / kPi)
+        << YAML::EndSeq;
     }
-    e << YAML::EndMap;
-  }
-  e << YAML::EndSeq;
-  e << YAML::Key << "faults" << YAML::Value << YAML::BeginSeq;
-  for (const auto& f : s.faults) e << YAML::Load(f.yaml);
-  e << YAML::EndSeq;
-  e << YAML::Key << "group_betas" << YAML::Value << YAML::Flow << s.group_betas;
-  e << YAML::Key << "radial_preset" << YAML::Value << to_string(s.radial_preset);
-  e << YAML::Key << "radial_betas" << YAML::Value << YAML::Flow << YAML::BeginSeq << s.radial_betas[0]
-    << s.radial_betas[1] << s.radial_betas[2] << YAML::EndSeq;
-  if (s.radial_preset == RadialPreset::kCustom) {
-    e << YAML::Key << "beta_matrix" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    e << YAML::EndSeq;
+  } else if (name == "obstacles") {
+    e << YAML::BeginSeq;
+    for (const auto& o : s.obstacles) {
+      e << YAML::BeginMap;
+      if (o.kind == Obstacle::Kind::kDisc) {
+        e << YAML::Key << "disc" << YAML::Value << YAML::Flow << YAML::BeginSeq << shortest(o.centre.x())
+          << shortest(o.centre.y()) << shortest(o.radius) << YAML::EndSeq;
+      } else {
+        e << YAML::Key << "polygon" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+        for (const auto& v : o.vertices) e << YAML::Flow << YAML::BeginSeq << shortest(v.x()) << shortest(v.y()) << YAML::EndSeq;
+        e << YAML::EndSeq;
+      }
+      e << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+  } else if (name == "faults") {
+    e << YAML::BeginSeq;
+    for (const auto& f : s.faults) e << YAML::Load(f.yaml);
+    e << YAML::EndSeq;
+  } else if (name == "group_betas") {
+    e << YAML::Flow << s.group_betas;
+  } else if (name == "radial_betas") {
+    e << YAML::Flow << YAML::BeginSeq << s.radial_betas[0] << s.radial_betas[1] << s.radial_betas[2] << YAML::EndSeq;
+  } else if (name == "beta_matrix") {
+    e << YAML::Flow << YAML::BeginSeq;
     for (const auto& row : s.beta_matrix) e << YAML::Flow << YAML::BeginSeq << row[0] << row[1] << row[2] << YAML::EndSeq;
     e << YAML::EndSeq;
+  } else if (name == "evolution.genome") {
+    e << YAML::Flow << s.evolution.genome;
+  } else {
+    SWARM_ASSERT(false && "a list key without a writer");
   }
-  e << YAML::Key << "speed_ratio" << YAML::Value << s.speed_ratio;
-  const Evolution& ev = s.evolution;
-  e << YAML::Key << "evolution" << YAML::Value << YAML::BeginMap
-    << YAML::Key << "genome" << YAML::Value << YAML::Flow << ev.genome
-    << YAML::Key << "tf_count" << YAML::Value << ev.tf_count
-    << YAML::Key << "promoter_threshold" << YAML::Value << ev.promoter_threshold
-    << YAML::Key << "max_genes" << YAML::Value << ev.max_genes
-    << YAML::Key << "expression_rate" << YAML::Value << ev.expression_rate
-    << YAML::Key << "decay" << YAML::Value << ev.decay
-    << YAML::Key << "diffusion_threshold" << YAML::Value << ev.diffusion_threshold
-    << YAML::Key << "diffusion_fraction" << YAML::Value << ev.diffusion_fraction
-    << YAML::Key << "switch_threshold" << YAML::Value << ev.switch_threshold
-    << YAML::Key << "speed_step" << YAML::Value << ev.speed_step
-    << YAML::Key << "speed_min" << YAML::Value << ev.speed_min
-    << YAML::Key << "speed_max" << YAML::Value << ev.speed_max
-    << YAML::Key << "beta_step" << YAML::Value << ev.beta_step
-    << YAML::Key << "beta_min" << YAML::Value << ev.beta_min
-    << YAML::Key << "beta_max" << YAML::Value << ev.beta_max << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string to_yaml(const Scenario& s) {
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  std::string open;  // the map being written ("noise"), or empty at the top
+  for (const KeySpec& k : keys()) {
+    if (k.name == "beta_matrix" && s.radial_preset != RadialPreset::kCustom) continue;  // resolved from the preset
+    const auto dot = k.name.find('.');
+    const std::string head(dot == std::string_view::npos ? std::string_view{} : k.name.substr(0, dot));
+    if (head != open) {
+      if (!open.empty()) e << YAML::EndMap;
+      if (!head.empty()) e << YAML::Key << head << YAML::Value << YAML::BeginMap;
+      open = head;
+    }
+    e << YAML::Key << std::string(dot == std::string_view::npos ? k.name : k.name.substr(dot + 1)) << YAML::Value;
+    if (k.type == KeyType::kList) emit_list(e, k.name, s);
+    else emit_scalar(e, k, s);
+  }
+  if (!open.empty()) e << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }
+
+const Scenario& defaults() {
+  static const Scenario d{};
+  return d;
+}
+
+namespace {
+
+/// The first rule of validate() that `s` breaks, as (key, why); empty key: none.
+std::pair<std::string, std::string> first_problem(const Scenario& s) {
+  for (const KeySpec& k : keys()) {
+    if (k.type == KeyType::kList) continue;
+    if (auto why = scalar_problem(k, s)) return {std::string(k.name), *why};
+  }
+  const auto max_beta = static_cast<int>(key_spec("group_betas").hi);
+  auto beta_ok = [&](int b) { return b >= 0 && b <= max_beta; };
+  const std::string beta_range = "out of range [0, " + std::to_string(max_beta) + "]";
+  if (!s.initial_poses.empty() && static_cast<int>(s.initial_poses.size()) != s.robots) {
+    return {"initial_poses", "has " + std::to_string(s.initial_poses.size()) + " poses for " +
+                                 std::to_string(s.robots) + " robots"};
+  }
+  for (const auto& p : s.initial_poses) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta_rad)) return {"initial_poses", "not finite"};
+  }
+  if (s.group_betas.empty() || s.group_betas.size() > 3) return {"group_betas", "expected a list of 1 to 3 betas"};
+  for (int b : s.group_betas) {
+    if (!beta_ok(b)) return {"group_betas", beta_range};
+  }
+  for (int b : s.radial_betas) {
+    if (!beta_ok(b)) return {"radial_betas", beta_range};
+  }
+  for (const auto& row : s.beta_matrix) {
+    for (int b : row) {
+      if (!beta_ok(b)) return {"beta_matrix", beta_range};
+    }
+  }
+  if (s.radial_preset != RadialPreset::kCustom && s.beta_matrix != Scenario::radial_matrix(s.radial_preset, s.radial_betas)) {
+    return {"beta_matrix", std::string("conflicts with radial_preset ") + to_string(s.radial_preset) +
+                               " (set radial_preset: custom, or drop beta_matrix)"};
+  }
+  if (s.evolution.genome.size() > 100000) return {"evolution.genome", "longer than 100000 bases"};
+  for (int g : s.evolution.genome) {
+    if (g < 0 || g > 100) return {"evolution.genome", "expected integers 0..100"};
+  }
+  if (s.ir_range < 2 * s.body_radius) return {"ir_range", "must be at least 2 x body_radius (sensors reach from the body's edge)"};
+  if (s.comm_range <= 2 * s.body_radius) return {"comm_range", "must exceed 2 x body_radius"};
+  if (s.clock.max_steps >= s.cadence) return {"readings.clock_perturbation_steps", "must be below cadence"};
+  if (s.speed_ratio != 0.0 && std::abs(s.speed_ratio) < 1.0) {
+    return {"speed_ratio", "expected 0 or |s| >= 1 (the faster robots move at the nominal speed)"};
+  }
+  const Evolution& e = s.evolution;
+  if (e.speed_min > e.speed_max) return {"evolution.speed_min", "must not exceed evolution.speed_max"};
+  if (e.beta_min > e.beta_max) return {"evolution.beta_min", "must not exceed evolution.beta_max"};
+  // The wheels must stay below the world's 1 unit per step.
+  if (s.algorithm == Algorithm::kEvolution && s.speed * e.speed_max > 1.0) {
+    return {"evolution.speed_max", "speed x speed_max exceeds 1 unit per step"};
+  }
+  if (s.readings.actuator_noise != ActuatorNoise::kPerStep) {
+    return {"readings.actuator_noise", "per_manoeuvre is not implemented yet (the world draws the error per step)"};
+  }
+  if (s.readings.message_loss != MessageLoss::kPerDelivery) {
+    return {"readings.message_loss", "per_broadcast is not implemented yet (the world draws the loss per delivery)"};
+  }
+  return {};
+}
+
+/// The value of a key of `s` as one line of text.
+std::string value_text(const Scenario& s, const std::string& key) {
+  if (const KeySpec* k = find_key(key)) {
+    if (auto text = scalar_text(*k, s)) return *text;
+  }
+  // A list: its written form.
+  YAML::Emitter e;
+  e << YAML::Flow;
+  if (key == "beta_matrix") emit_list(e, key, s);
+  else if (find_key(key) != nullptr) emit_list(e, key, s);
+  return describe(YAML::Load(e.c_str()));
+}
+
+}  // namespace
+
+void validate(const Scenario& s, const std::string& origin) {
+  const auto [key, why] = first_problem(s);
+  if (key.empty()) return;
+  throw ScenarioError(origin + ": key '" + key + "': value '" + value_text(s, key) + "': " + why);
+}
+
+const char* to_string(BackTurn b) { return b == BackTurn::kCcw ? "ccw" : "random"; }
+const char* to_string(ActuatorNoise a) { return a == ActuatorNoise::kPerStep ? "per_step" : "per_manoeuvre"; }
+const char* to_string(MessageLoss m) { return m == MessageLoss::kPerDelivery ? "per_delivery" : "per_broadcast"; }
 
 }  // namespace swarm::scenario

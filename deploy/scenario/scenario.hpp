@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scenario/faults.hpp"
+#include "scenario/keys.hpp"
 
 namespace swarm::scenario {
 
@@ -35,20 +36,20 @@ using BetaMatrix = std::array<std::array<int, 3>, 3>;
 /// value below is [chosen] unless noted.
 struct Evolution {
   std::vector<int> genome;            ///< integers 0..100, the same in every robot
-  int tf_count = 10;                  ///< transcription factors; the first six are structural
-  int promoter_threshold = 10;        ///< a base below this starts a gene
-  int max_genes = 100;                ///< upper limit of genes read (thesis: 100)
-  double expression_rate = 0.1;       ///< a gene adds base#10 / 100 x this to its TF
-  double decay = 0.01;                ///< subtracted from every TF per round (clamped at 0)
-  double diffusion_threshold = 0.1;   ///< TFs above it diffuse (thesis: theta)
-  double diffusion_fraction = 0.2;    ///< share of such a TF given away per round (thesis: gamma)
-  double switch_threshold = 0.05;     ///< pair difference that switches a phenotype (thesis: lambda)
-  double speed_step = 0.1;            ///< speed factor change per round (thesis: delta)
-  double speed_min = 0.1;             ///< speed factor bounds (x speed)
-  double speed_max = 1.0;
-  double beta_step = 1.0;             ///< beta change per round
-  double beta_min = 1.0;              ///< beta bounds; a robot starts at the scenario's beta
-  double beta_max = 10.0;
+  int tf_count = static_cast<int>(key_default("evolution.tf_count"));                  ///< transcription factors; the first six are structural
+  int promoter_threshold = static_cast<int>(key_default("evolution.promoter_threshold"));        ///< a base below this starts a gene
+  int max_genes = static_cast<int>(key_default("evolution.max_genes"));                ///< upper limit of genes read (thesis: 100)
+  double expression_rate = key_default("evolution.expression_rate");       ///< a gene adds base#10 / 100 x this to its TF
+  double decay = key_default("evolution.decay");                ///< subtracted from every TF per round (clamped at 0)
+  double diffusion_threshold = key_default("evolution.diffusion_threshold");   ///< TFs above it diffuse (thesis: theta)
+  double diffusion_fraction = key_default("evolution.diffusion_fraction");    ///< share of such a TF given away per round (thesis: gamma)
+  double switch_threshold = key_default("evolution.switch_threshold");     ///< pair difference that switches a phenotype (thesis: lambda)
+  double speed_step = key_default("evolution.speed_step");            ///< speed factor change per round (thesis: delta)
+  double speed_min = key_default("evolution.speed_min");             ///< speed factor bounds (x speed)
+  double speed_max = key_default("evolution.speed_max");
+  double beta_step = key_default("evolution.beta_step");             ///< beta change per round
+  double beta_min = key_default("evolution.beta_min");              ///< beta bounds; a robot starts at the scenario's beta
+  double beta_max = key_default("evolution.beta_max");
 };
 
 /// A static obstacle. Discs use centre and radius; polygons use vertices
@@ -72,57 +73,87 @@ struct InitialPose {
 /// Noise probabilities after resolution: each is the source's own value if set,
 /// else the level (IR defaults to 0, see SPEC.md 2.3).
 struct Noise {
-  double level = 0.02;
-  double message_loss = 0.02;
-  double ir = 0.0;
-  double light = 0.02;
-  double actuator = 0.02;
+  double level = key_default("noise.level");
+  double message_loss = key_default("noise.message_loss");
+  double ir = key_default("noise.ir");
+  double light = key_default("noise.light");
+  double actuator = key_default("noise.actuator");
 };
 
 struct Beacon {
-  bool enabled = false;
-  double x = 0.0;
-  double y = 1000.0;
+  bool enabled = key_default("beacon.enabled") != 0.0;
+  double x = key_default("beacon.x");
+  double y = key_default("beacon.y");
 };
 
 /// Clock perturbation [chosen]: at the end of each round, with this probability,
 /// the next round is lengthened or shortened by a uniform integer in
 /// [-max_steps, max_steps] (ch. 3.2.4: clocks "periodically randomly altered").
+/// Scenario keys readings.clock_perturbation_share and readings.clock_perturbation_steps.
 struct ClockPerturbation {
-  double probability = 0.1;
-  int max_steps = 10;
+  double probability = key_default("readings.clock_perturbation_share");
+  int max_steps = static_cast<int>(key_default("readings.clock_perturbation_steps"));
+};
+
+/// Direction of the BACK U-turn (readings.back_turn).
+enum class BackTurn { kCcw, kRandom };
+/// How actuator error is drawn (readings.actuator_noise).
+enum class ActuatorNoise { kPerStep, kPerManoeuvre };
+/// How message loss is drawn (readings.message_loss).
+enum class MessageLoss { kPerDelivery, kPerBroadcast };
+
+/// Readings of the thesis where it is silent (scenario map `readings:`); each
+/// default is the behaviour before these keys existed.
+struct Readings {
+  /// ccw: BACK always turns by +180 degrees (counter-clockwise); random: the
+  /// side of the U-turn is drawn at random, one draw per BACK.
+  BackTurn back_turn = key_choice<BackTurn>("readings.back_turn");
+  /// true: a round that ends while the avoidance layer holds the motors loses
+  /// its decision (SPEC.md 2.1); false: the BACK or RANDOM turn is kept, paused,
+  /// and runs once avoidance lets go.
+  bool spin_discards_decision = key_default("readings.spin_discards_decision") != 0.0;
+  /// A neighbour is counted as lost after this many consecutive rounds unheard.
+  int lost_after_rounds = static_cast<int>(key_default("readings.lost_after_rounds"));
+  /// per_step: a fresh error on every step (world); per_manoeuvre: one error per
+  /// command (not implemented: validate() refuses it).
+  ActuatorNoise actuator_noise = key_choice<ActuatorNoise>("readings.actuator_noise");
+  /// per_delivery: one loss draw per receiver; per_broadcast: one draw per
+  /// broadcast, heard by all receivers in range or by none (not implemented:
+  /// validate() refuses it).
+  MessageLoss message_loss = key_choice<MessageLoss>("readings.message_loss");
 };
 
 struct Scenario {
-  int robots = 20;
-  int64_t steps = 100000;
-  uint64_t seed = 1;
-  Mode mode = Mode::kLockstep;
-  double step_ms = 10.0;      ///< realtime: wall milliseconds per step at time_scale 1
-  double time_scale = 1.0;    ///< realtime: >1 runs faster than the wall clock
+  int robots = static_cast<int>(key_default("robots"));
+  int64_t steps = static_cast<int64_t>(key_default("steps"));
+  uint64_t seed = static_cast<uint64_t>(key_default("seed"));
+  Mode mode = key_choice<Mode>("mode");
+  double step_ms = key_default("step_ms");     ///< realtime: wall milliseconds per step at time_scale 1
+  double time_scale = key_default("time_scale");   ///< realtime: >1 runs faster than the wall clock
   /// lockstep: wall seconds the world waits for an agent's answer before it
   /// gives the robot up as hung (robot_hung); frozen agents are excused
-  double answer_timeout = 30.0;
-  Algorithm algorithm = Algorithm::kBeta;
-  int alpha = 6;
-  int beta = 2;
-  int cadence = 100;          ///< steps between two broadcasts of a robot
-  double comm_range = 40.0;   ///< units, centre to centre
-  double ir_range = 8.0;      ///< units, centre to centre
-  double body_radius = 2.0;   ///< units
-  double speed = 0.01;        ///< units per step
-  double turn_rate_deg = 1.0; ///< degrees per step, on the spot
-  int reverse_steps = 50;
-  int coherence_cadences = 10;
-  int64_t sample_interval = 1000;  ///< steps between two metrics rows
-  int64_t check_interval = 100;    ///< steps between two connectivity checks (ground truth)
-  double start_radius = 0.0;       ///< 0: chosen from the swarm size
+  double answer_timeout = key_default("answer_timeout");
+  Algorithm algorithm = key_choice<Algorithm>("algorithm");
+  int alpha = static_cast<int>(key_default("alpha"));
+  int beta = static_cast<int>(key_default("beta"));
+  int cadence = static_cast<int>(key_default("cadence"));        ///< steps between two broadcasts of a robot
+  double comm_range = key_default("comm_range");  ///< units, centre to centre
+  double ir_range = key_default("ir_range");  ///< units, centre to centre
+  double body_radius = key_default("body_radius");  ///< units
+  double speed = key_default("speed");  ///< units per step
+  double turn_rate_deg = key_default("turn_rate"); ///< degrees per step, on the spot
+  int reverse_steps = static_cast<int>(key_default("reverse_steps"));
+  int coherence_cadences = static_cast<int>(key_default("coherence_cadences"));
+  int64_t sample_interval = static_cast<int64_t>(key_default("sample_interval")); ///< steps between two metrics rows
+  int64_t check_interval = static_cast<int64_t>(key_default("check_interval")); ///< steps between two connectivity checks (ground truth)
+  double start_radius = key_default("start_radius"); ///< 0: chosen from the swarm size
   Noise noise;
-  ClockPerturbation clock;
+  ClockPerturbation clock;  ///< readings.clock_perturbation_share / _steps
+  Readings readings;
   std::vector<InitialPose> initial_poses;
   Beacon beacon;
   std::vector<Obstacle> obstacles;
-  bool wake_every_step = false;    ///< lockstep debug: wake every agent at every step
+  bool wake_every_step = key_default("wake_every_step") != 0.0; ///< lockstep debug: wake every agent at every step
   /// The fault timeline (scenario/faults.hpp), in the order given.
   std::vector<Fault> faults;
 
@@ -132,14 +163,14 @@ struct Scenario {
   /// One: every robot.
   std::vector<int> group_betas = {7, 3, 1};
   /// radial: a preset built from radial_betas, or a custom beta_matrix.
-  RadialPreset radial_preset = RadialPreset::kTopologyA;
+  RadialPreset radial_preset = key_choice<RadialPreset>("radial_preset");
   /// radial presets: {own group, preferred group, other group} (thesis ch. 6.1: 7, 2-5, 1).
   std::array<int, 3> radial_betas = {7, 3, 1};
   /// radial: beta_matrix[own group][lost robot's group]; resolved from the preset
   /// unless radial_preset is custom.
   BetaMatrix beta_matrix = radial_matrix(RadialPreset::kTopologyA, {7, 3, 1});
   /// axis: s > 0 red robots move at speed / s; s < 0 the others at speed / |s|; 0 none.
-  double speed_ratio = 10.0;
+  double speed_ratio = key_default("speed_ratio");
   Evolution evolution;
 
   /// The matrix of a preset: A each group prefers the next, cyclically; B a
@@ -152,6 +183,15 @@ struct Scenario {
   /// Start disc radius actually used (start_radius, or a size-based default).
   double effective_start_radius() const;
 };
+
+/// The default scenario (every key at its default), built once.
+const Scenario& defaults();
+
+/// Checks every value against the key table's bounds and the rules that tie
+/// keys together; throws ScenarioError ("ORIGIN: key 'K': value 'V': why").
+/// Called by load() and by every core that takes a Scenario, so that a
+/// Scenario built in code is checked too.
+void validate(const Scenario& s, const std::string& origin = "(scenario)");
 
 /// Loads a scenario file (may be empty: all defaults), then applies overrides
 /// "a.b=value" (value read as YAML), then validates. Throws ScenarioError.
@@ -174,5 +214,8 @@ enum Purpose : std::uint64_t { kPlacement = 1, kRadio = 2, kActuator = 3, kSenso
 const char* to_string(Mode m);
 const char* to_string(Algorithm a);
 const char* to_string(RadialPreset p);
+const char* to_string(BackTurn b);
+const char* to_string(ActuatorNoise a);
+const char* to_string(MessageLoss m);
 
 }  // namespace swarm::scenario

@@ -26,9 +26,17 @@ start_radius: 0         # start disc radius; 0 = chosen from the swarm size
 noise:
   level: 0.02           # sets message_loss, light and actuator unless set apart
   ir: 0                 # IR false readings per sensor per step (SPEC.md 2.3)
-clock:                  # clock perturbation [chosen]: a round is lengthened or
-  probability: 0.1      # shortened by up to max_steps with this probability
-  max_steps: 10
+  # message_loss, light, actuator: each overrides level when set (default: level)
+readings:               # readings of the thesis where it is silent [chosen]; each
+                        # default is the behaviour of earlier versions
+  back_turn: ccw        # ccw: BACK turns by +180 degrees | random: the side drawn per BACK
+  spin_discards_decision: true  # true: a round ending while avoidance holds the motors
+                        # loses its decision | false: its BACK / RANDOM runs once avoidance lets go
+  clock_perturbation_share: 0.1  # share of rounds lengthened or shortened (was clock.probability)
+  clock_perturbation_steps: 10   # by up to this many steps, below cadence (was clock.max_steps)
+  actuator_noise: per_step       # a fresh actuator error each step (per_manoeuvre: not implemented)
+  lost_after_rounds: 1  # a neighbour counts as lost after this many rounds unheard
+  message_loss: per_delivery     # one loss draw per receiver (per_broadcast: not implemented)
 initial_poses: []       # optional [[x, y, theta_degrees], ...], one per robot
 beacon: {enabled: false, x: 0, y: 1000}
 obstacles: []           # [{disc: [x, y, r]}, {polygon: [[x, y], ...]}] or thesis_gaps

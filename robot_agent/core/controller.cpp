@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/assert.hpp"
+#include "common/numbers.hpp"
+
 namespace swarm::agent {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+
+using Traits = AlgorithmTraits;
 
 const char* to_string(State s) {
   switch (s) {
@@ -22,6 +24,7 @@ const char* to_string(State s) {
 }
 
 ControllerParams ControllerParams::from(const scenario::Scenario& s) {
+  scenario::validate(s);
   ControllerParams p;
   p.algorithm = s.algorithm;
   p.alpha = s.alpha;
@@ -36,38 +39,49 @@ ControllerParams ControllerParams::from(const scenario::Scenario& s) {
   p.beta_matrix = s.beta_matrix;
   p.speed_ratio = s.speed_ratio;
   p.evolution = s.evolution;
+  p.readings = s.readings;
   return p;
 }
 
+namespace {
+int mod3(int id) { return ((id % 3) + 3) % 3; }
+}  // namespace
+
 int group_of(const ControllerParams& p, int id) {
-  const int g3 = ((id % 3) + 3) % 3;
-  switch (p.algorithm) {
-    case scenario::Algorithm::kConcentric:
+  switch (traits(p.algorithm).group) {
+    case Traits::Group::kConcentric: {
+      const int g3 = mod3(id);
       if (p.group_betas.size() >= 3) return g3;
       if (p.group_betas.size() == 2) return g3 == 0 ? 0 : 1;
       return 0;
-    case scenario::Algorithm::kRadial: return g3;
-    default: return 0;
+    }
+    case Traits::Group::kIdMod3: return mod3(id);
+    case Traits::Group::kNone: return 0;
   }
+  return 0;
 }
 
-bool uses_red(scenario::Algorithm a) {
-  return a == scenario::Algorithm::kTaxis || a == scenario::Algorithm::kAxis || a == scenario::Algorithm::kEvolution;
-}
+bool uses_red(scenario::Algorithm a) { return traits(a).red != Traits::Red::kNever; }
 
 double beta_for(const ControllerParams& p, const RoundContext& ctx, int lost) {
-  switch (p.algorithm) {
-    case scenario::Algorithm::kConcentric:
+  switch (traits(p.algorithm).beta) {
+    case Traits::Beta::kGroup: {
       if (p.group_betas.empty()) return p.beta;
-      return p.group_betas[static_cast<std::size_t>(group_of(p, ctx.self))];
-    case scenario::Algorithm::kRadial: {
-      const auto own = static_cast<std::size_t>(((ctx.self % 3) + 3) % 3);
-      const auto theirs = static_cast<std::size_t>(((lost % 3) + 3) % 3);
+      const auto g = static_cast<std::size_t>(group_of(p, ctx.self));
+      SWARM_ASSERT(g < p.group_betas.size());
+      return p.group_betas[g];
+    }
+    case Traits::Beta::kMatrix: {
+      const auto own = static_cast<std::size_t>(mod3(ctx.self));
+      const auto theirs = static_cast<std::size_t>(mod3(lost));
+      SWARM_ASSERT(own < 3 && theirs < 3);
       return p.beta_matrix[own][theirs];
     }
-    case scenario::Algorithm::kEvolution: return ctx.beta.value_or(p.beta);
-    default: return p.beta;
+    case Traits::Beta::kPhenotype: return ctx.beta.value_or(p.beta);
+    case Traits::Beta::kNone:
+    case Traits::Beta::kFixed: return p.beta;
   }
+  return p.beta;
 }
 
 Labels localise(int own_degree, const std::map<int, Message>& current) {
@@ -89,26 +103,21 @@ Reaction react(const ControllerParams& p, const std::map<int, Message>& current,
   for (int b : old_ids) {
     if (!current.count(b)) lost.push_back(b);
   }
-  switch (p.algorithm) {
-    case scenario::Algorithm::kBasic: {
+  const Traits& t = traits(p.algorithm);
+  switch (t.rule) {
+    case Traits::Rule::kBasic: {
       if (!lost.empty()) return Reaction::kBack;
       for (const auto& [sender, msg] : current) {
         if (!old_ids.count(sender)) return Reaction::kRandom;
       }
       return Reaction::kNone;
     }
-    case scenario::Algorithm::kAlpha:
+    case Traits::Rule::kAlpha:
       if (k < last_k && k < p.alpha) return Reaction::kBack;
       if (k > last_k) return Reaction::kRandom;
       return Reaction::kNone;
-    case scenario::Algorithm::kBeta:
-    case scenario::Algorithm::kLocalisation:
-    case scenario::Algorithm::kTaxis:
-    case scenario::Algorithm::kConcentric:
-    case scenario::Algorithm::kRadial:
-    case scenario::Algorithm::kAxis:
-    case scenario::Algorithm::kEvolution: {
-      const bool red_rule = uses_red(p.algorithm);
+    case Traits::Rule::kBeta: {
+      const bool red_rule = t.red != Traits::Red::kNever;
       for (int b : lost) {
         // Taxis (fig. 5.4): losing a red neighbour always triggers BACK.
         if (red_rule && ctx.red.count(b)) return Reaction::kBack;
@@ -126,9 +135,12 @@ Reaction react(const ControllerParams& p, const std::map<int, Message>& current,
 }
 
 Controller::Controller(int id, ControllerParams params, std::uint64_t seed)
-    : id_(id), p_(std::move(params)), rng_(seed) {
+    : id_(id), p_(std::move(params)), traits_(&traits(p_.algorithm)), rng_(seed) {
+  SWARM_ASSERT(p_.cadence >= 1);
+  SWARM_ASSERT(p_.turn_rate_rad > 0.0);
+  SWARM_ASSERT(p_.readings.lost_after_rounds >= 1);
   group_ = group_of(p_, id_);
-  if (p_.algorithm == scenario::Algorithm::kEvolution) {
+  if (traits_->evolves) {
     genes_ = evo::parse(p_.evolution.genome, p_.evolution);
     tf_ = evo::uniform(p_.evolution.tf_count);
     phenotype_.speed_factor = std::clamp(1.0, p_.evolution.speed_min, p_.evolution.speed_max);
@@ -138,30 +150,33 @@ Controller::Controller(int id, ControllerParams params, std::uint64_t seed)
 }
 
 double Controller::forward_speed() const {
-  switch (p_.algorithm) {
-    case scenario::Algorithm::kAxis: {
+  switch (traits_->speed) {
+    case Traits::Speed::kAxis: {
       // Speed ratio s (ch. 6.2.2): s > 0 red robots at 1/s, s < 0 the others at 1/|s|.
       const double s = p_.speed_ratio;
       if (s > 0.0 && red_) return p_.speed / s;
       if (s < 0.0 && !red_) return p_.speed / -s;
       return p_.speed;
     }
-    case scenario::Algorithm::kEvolution: return p_.speed * phenotype_.speed_factor;
-    default: return p_.speed;
+    case Traits::Speed::kPhenotype: return p_.speed * phenotype_.speed_factor;
+    case Traits::Speed::kNominal: return p_.speed;
   }
+  return p_.speed;
 }
 
 double Controller::own_beta() const {
-  switch (p_.algorithm) {
-    case scenario::Algorithm::kBasic:
-    case scenario::Algorithm::kAlpha: return 0.0;
-    case scenario::Algorithm::kEvolution: return phenotype_.beta;
-    default: {
+  switch (traits_->beta) {
+    case Traits::Beta::kNone: return 0.0;
+    case Traits::Beta::kPhenotype: return phenotype_.beta;
+    case Traits::Beta::kFixed:
+    case Traits::Beta::kGroup:
+    case Traits::Beta::kMatrix: {
       RoundContext ctx;
       ctx.self = id_;
       return beta_for(p_, ctx, id_);
     }
   }
+  return 0.0;
 }
 
 int Controller::steps_for(double angle_rad) const {
@@ -176,6 +191,7 @@ void Controller::start_turn(std::int64_t now, double angle_rad) {
 }
 
 Wheels Controller::wheels_for(MotionKind kind, int dir) const {
+  SWARM_ASSERT(dir == 1 || dir == -1);
   const double w = p_.turn_rate_rad * p_.wheelbase / 2.0;  // wheel speed for the turn rate
   switch (kind) {
     case MotionKind::kForward: {
@@ -191,6 +207,7 @@ Wheels Controller::wheels_for(MotionKind kind, int dir) const {
 
 Decision Controller::step(const Observation& obs) {
   const std::int64_t now = obs.step;
+  SWARM_ASSERT(!started_ || now >= last_step_);
   if (!started_) {
     started_ = true;
     // A random phase: the first round ends 1..cadence steps after the start.
@@ -198,21 +215,25 @@ Decision Controller::step(const Observation& obs) {
   }
   last_step_ = now;
   // Taxis, axis: red while the light sensor sees the beacon (ch. 5.2).
-  if (p_.algorithm == scenario::Algorithm::kTaxis || p_.algorithm == scenario::Algorithm::kAxis) red_ = obs.lit;
+  if (traits_->red == Traits::Red::kLight) red_ = obs.lit;
   for (const auto& m : obs.heard) {
     if (m.sender != id_) nlist_[m.sender] = m;  // the latest message of a sender counts
   }
-
-  // --- Avoidance layer: decides whether it holds the motors at this step.
   Decision d;
-  const bool all3 = obs.ir_left && obs.ir_right && obs.ir_back;
-  MotionKind avoid_kind = MotionKind::kForward;
-  int avoid_dir = 1;
-  avoid_state_ = State::kForward;
-  if (all3) {
+  const Avoidance a = avoid(obs, now);
+  pace_manoeuvre(now, a.active());
+  if (now >= next_round_end_) end_round(now, a.active(), d);
+  output(now, a, d);
+  return d;
+}
+
+// --- Avoidance layer: decides whether it holds the motors at this step.
+Controller::Avoidance Controller::avoid(const Observation& obs, std::int64_t now) {
+  Avoidance a;
+  if (obs.ir_left && obs.ir_right && obs.ir_back) {
     seq_ = Sequence::kNone;
-    avoid_state_ = State::kStop;
-    avoid_kind = MotionKind::kStop;
+    a.state = State::kStop;
+    a.kind = MotionKind::kStop;
   } else {
     if (seq_ == Sequence::kReverse && now >= seq_end_) {
       // Reversing is over: spin to a random heading.
@@ -227,95 +248,139 @@ Decision Controller::step(const Observation& obs) {
       seq_end_ = now + std::max(1, p_.reverse_steps);
     }
     if (seq_ == Sequence::kReverse) {
-      avoid_state_ = State::kReverse;
-      avoid_kind = MotionKind::kReverse;
+      a.state = State::kReverse;
+      a.kind = MotionKind::kReverse;
     } else if (seq_ == Sequence::kEscape) {
-      avoid_state_ = State::kEscape;
-      avoid_kind = MotionKind::kTurn;
-      avoid_dir = seq_dir_;
+      a.state = State::kEscape;
+      a.kind = MotionKind::kTurn;
+      a.dir = seq_dir_;
     } else if (obs.ir_left != obs.ir_right) {
       // Braitenberg: one step away from the side that sees something, per reading.
-      avoid_state_ = State::kSpin;
-      avoid_kind = MotionKind::kTurn;
-      avoid_dir = obs.ir_left ? -1 : 1;
+      a.state = State::kSpin;
+      a.kind = MotionKind::kTurn;
+      a.dir = obs.ir_left ? -1 : 1;
     }
   }
-  const bool avoiding = avoid_state_ != State::kForward;
+  SWARM_ASSERT(seq_ == Sequence::kNone || seq_end_ > now);
+  avoid_state_ = a.state;
+  return a;
+}
 
-  // --- A communication-layer manoeuvre pauses while avoidance acts, and resumes after.
-  if (comm_state_ != State::kForward) {
-    if (turn_running_ && avoiding) {
-      turn_left_ -= now - turn_mark_;
-      turn_running_ = false;
-    } else if (!turn_running_ && !avoiding) {
-      turn_mark_ = now;
-      turn_running_ = true;
-    }
-    if (turn_running_ && now >= turn_mark_ + turn_left_) comm_state_ = State::kForward;
+// --- A communication-layer manoeuvre pauses while avoidance acts, and resumes after.
+void Controller::pace_manoeuvre(std::int64_t now, bool avoiding) {
+  if (comm_state_ == State::kForward) return;
+  SWARM_ASSERT(comm_state_ == State::kBack || comm_state_ == State::kRandom);
+  if (turn_running_ && avoiding) {
+    turn_left_ -= now - turn_mark_;
+    turn_running_ = false;
+  } else if (!turn_running_ && !avoiding) {
+    turn_mark_ = now;
+    turn_running_ = true;
   }
+  if (turn_running_ && now >= turn_mark_ + turn_left_) comm_state_ = State::kForward;
+}
 
-  // --- The cadence round.
-  if (now >= next_round_end_) {
-    Message b;
-    b.sender = id_;
-    b.round = round_++;
-    b.flags = red_ ? kFlagRed : 0u;
-    for (const auto& [sender, msg] : nlist_) b.neighbours.push_back(sender);
-    const bool evolution = p_.algorithm == scenario::Algorithm::kEvolution;
-    if (evolution) b.tfs.assign(tf_.begin(), tf_.end());
-    d.broadcast = std::move(b);
-
-    RoundContext ctx;
-    ctx.self = id_;
-    ctx.red = old_red_;
-    if (evolution) ctx.beta = phenotype_.beta;
-    const Reaction r = react(p_, nlist_, old_ids_, k_, ctx);
-    last_k_ = k_;
-    k_ = static_cast<int>(nlist_.size());
-    if (p_.algorithm == scenario::Algorithm::kLocalisation) {
-      const Labels l = localise(k_, nlist_);
-      insider_ = l.insider;
-      outsider_ = l.outsider;
-    }
-    if (!avoiding && comm_state_ == State::kForward) {
-      if (r == Reaction::kBack) {
-        comm_state_ = State::kBack;
-        start_turn(now, kPi);
-      } else if (r == Reaction::kRandom) {
-        comm_state_ = State::kRandom;
-        start_turn(now, std::uniform_real_distribution<double>(-kPi, kPi)(rng_));
-      }
-      if (comm_state_ != State::kForward && turn_left_ == 0) comm_state_ = State::kForward;
-    }
-    old_ids_.clear();
-    old_red_.clear();
-    for (const auto& [sender, msg] : nlist_) {
-      old_ids_.insert(sender);
-      if (msg.flags & kFlagRed) old_red_.insert(sender);
-    }
-    if (evolution) {
-      // Diffusion through this round's broadcasts, expression, phenotype (ch. 6.3.1).
-      std::vector<evo::Heard> heard;
-      heard.reserve(nlist_.size());
-      for (const auto& [sender, msg] : nlist_) heard.push_back({&msg.tfs, static_cast<int>(msg.neighbours.size())});
-      evo::diffuse(tf_, k_, heard, p_.evolution);
-      evo::express(tf_, genes_, p_.evolution);
-      evo::apply_phenotype(phenotype_, tf_, p_.evolution);
-      red_ = phenotype_.red;
-    }
-    nlist_.clear();
-
-    int length = p_.cadence;
-    if (p_.clock.max_steps > 0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < p_.clock.probability) {
-      length += std::uniform_int_distribution<int>(-p_.clock.max_steps, p_.clock.max_steps)(rng_);
-    }
-    next_round_end_ = now + std::max(1, length);
+// --- The cadence round.
+void Controller::end_round(std::int64_t now, bool avoiding, Decision& d) {
+  d.broadcast = round_message();
+  RoundContext ctx;
+  ctx.self = id_;
+  ctx.red = old_red_;
+  if (traits_->beta == Traits::Beta::kPhenotype) ctx.beta = phenotype_.beta;
+  const Reaction r = react(p_, nlist_, lost_window(), k_, ctx);
+  last_k_ = k_;
+  k_ = static_cast<int>(nlist_.size());
+  if (traits_->localises) {
+    const Labels l = localise(k_, nlist_);
+    insider_ = l.insider;
+    outsider_ = l.outsider;
   }
+  decide(now, r, avoiding);
+  remember_round();
+  if (traits_->evolves) evolve();
+  nlist_.clear();
+  next_round_end_ = now + next_round_length();
+}
 
-  // --- Output and the next step at which something changes by itself.
+Message Controller::round_message() {
+  Message b;
+  b.sender = id_;
+  b.round = round_++;
+  b.flags = red_ ? kFlagRed : 0u;
+  for (const auto& [sender, msg] : nlist_) b.neighbours.push_back(sender);
+  if (traits_->evolves) b.tfs.assign(tf_.begin(), tf_.end());
+  return b;
+}
+
+// The OldList handed to react(): the known neighbours heard this round, plus
+// those unheard for lost_after_rounds rounds with this one (the lost ones).
+// With lost_after_rounds = 1 it is exactly the previous round's senders.
+std::set<int> Controller::lost_window() const {
+  std::set<int> old;
+  for (const auto& [id, missed] : known_) {
+    if (nlist_.count(id) || missed + 1 >= p_.readings.lost_after_rounds) old.insert(id);
+  }
+  return old;
+}
+
+// The round's reaction becomes a manoeuvre only in FORWARD; while avoidance
+// holds the motors it is dropped, or kept paused (readings.spin_discards_decision).
+void Controller::decide(std::int64_t now, Reaction r, bool avoiding) {
+  if (comm_state_ != State::kForward) return;  // refractory: a turn in progress
+  if (avoiding && p_.readings.spin_discards_decision) return;
+  if (r == Reaction::kBack) {
+    comm_state_ = State::kBack;
+    double angle = kPi;
+    if (p_.readings.back_turn == scenario::BackTurn::kRandom && std::bernoulli_distribution(0.5)(rng_)) angle = -kPi;
+    start_turn(now, angle);
+  } else if (r == Reaction::kRandom) {
+    comm_state_ = State::kRandom;
+    start_turn(now, std::uniform_real_distribution<double>(-kPi, kPi)(rng_));
+  }
+  if (comm_state_ != State::kForward && turn_left_ == 0) comm_state_ = State::kForward;
+  if (comm_state_ != State::kForward && avoiding) turn_running_ = false;  // runs when avoidance lets go
+}
+
+void Controller::remember_round() {
+  for (auto it = known_.begin(); it != known_.end();) {
+    if (!nlist_.count(it->first) && ++it->second >= p_.readings.lost_after_rounds) {
+      old_red_.erase(it->first);
+      it = known_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  for (const auto& [sender, msg] : nlist_) {
+    known_[sender] = 0;
+    if (msg.flags & kFlagRed) old_red_.insert(sender);
+    else old_red_.erase(sender);
+  }
+}
+
+// Diffusion through this round's broadcasts, expression, phenotype (ch. 6.3.1).
+void Controller::evolve() {
+  std::vector<evo::Heard> heard;
+  heard.reserve(nlist_.size());
+  for (const auto& [sender, msg] : nlist_) heard.push_back({&msg.tfs, static_cast<int>(msg.neighbours.size())});
+  evo::diffuse(tf_, k_, heard, p_.evolution);
+  evo::express(tf_, genes_, p_.evolution);
+  evo::apply_phenotype(phenotype_, tf_, p_.evolution);
+  red_ = phenotype_.red;
+}
+
+std::int64_t Controller::next_round_length() {
+  int length = p_.cadence;
+  if (p_.clock.max_steps > 0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < p_.clock.probability) {
+    length += std::uniform_int_distribution<int>(-p_.clock.max_steps, p_.clock.max_steps)(rng_);
+  }
+  return std::max(1, length);
+}
+
+// --- Output and the next step at which something changes by itself.
+void Controller::output(std::int64_t now, const Avoidance& a, Decision& d) const {
   std::int64_t hold = next_round_end_;
-  if (avoiding) {
-    d.wheels = wheels_for(avoid_kind, avoid_dir);
+  if (a.active()) {
+    d.wheels = wheels_for(a.kind, a.dir);
     if (seq_ != Sequence::kNone) hold = std::min(hold, seq_end_);
   } else if (comm_state_ != State::kForward) {
     d.wheels = wheels_for(MotionKind::kTurn, turn_dir_);
@@ -324,10 +389,10 @@ Decision Controller::step(const Observation& obs) {
     d.wheels = wheels_for(MotionKind::kForward, 1);
   }
   d.hold_until = std::max(hold, now + 1);
-  d.wake_mask = kWakeIrLeft | kWakeIrRight | kWakeIrBack;
+  d.wake_mask = wire::kWakeIr;
   // Red follows the light sensor: its changes alter the status, the flags and (axis) the speed.
-  if (p_.algorithm == scenario::Algorithm::kTaxis || p_.algorithm == scenario::Algorithm::kAxis) d.wake_mask |= kWakeLight;
-  return d;
+  if (traits_->red == Traits::Red::kLight) d.wake_mask |= kWakeLight;
+  SWARM_ASSERT(d.hold_until > now);
 }
 
 Status Controller::status() const {

@@ -16,12 +16,20 @@
 #include <set>
 #include <vector>
 
+#include "common/wire_codes.hpp"
 #include "robot_agent/core/evolution.hpp"
+#include "robot_agent/core/traits.hpp"
 #include "scenario/scenario.hpp"
 
 namespace swarm::agent {
 
-enum class MotionKind : std::uint8_t { kForward = 0, kTurn = 1, kReverse = 2, kStop = 3 };
+/// What the wheels do; the values are the wire's (MotionCommand.motion).
+enum class MotionKind : std::uint8_t {
+  kForward = wire::kMotionForward,
+  kTurn = wire::kMotionTurn,
+  kReverse = wire::kMotionReverse,
+  kStop = wire::kMotionStop,
+};
 
 /// What the robot is doing, for the record.
 enum class State : std::uint8_t {
@@ -67,10 +75,11 @@ struct Wheels {
   bool operator==(const Wheels&) const = default;
 };
 
-inline constexpr std::uint8_t kWakeIrLeft = 1u << 0;
-inline constexpr std::uint8_t kWakeIrRight = 1u << 1;
-inline constexpr std::uint8_t kWakeIrBack = 1u << 2;
-inline constexpr std::uint8_t kWakeLight = 1u << 3;
+/// Decision::wake_mask bits (the wire's, MotionCommand.wake_mask).
+inline constexpr std::uint8_t kWakeIrLeft = wire::kWakeIrLeft;
+inline constexpr std::uint8_t kWakeIrRight = wire::kWakeIrRight;
+inline constexpr std::uint8_t kWakeIrBack = wire::kWakeIrBack;
+inline constexpr std::uint8_t kWakeLight = wire::kWakeLight;
 
 struct Decision {
   Wheels wheels;
@@ -89,22 +98,25 @@ struct Status {
   double beta = 0.0;      ///< the beta in force (radial: toward its own group; basic, alpha: 0)
 };
 
-/// Parameters of one robot's controller, taken from the scenario.
+/// Parameters of one robot's controller, taken from the scenario. A default
+/// ControllerParams is `from(Scenario{})`: its defaults are the scenario's.
 struct ControllerParams {
-  scenario::Algorithm algorithm = scenario::Algorithm::kBeta;
-  int alpha = 6;
-  int beta = 2;
-  int cadence = 100;
-  double speed = 0.01;            ///< units per step
-  double turn_rate_rad = 0.0174532925199432957;  ///< radians per step
-  int reverse_steps = 50;
-  double wheelbase = 4.0;         ///< units (2 x body radius)
-  scenario::ClockPerturbation clock;
-  std::vector<int> group_betas = {7, 3, 1};   ///< concentric
-  scenario::BetaMatrix beta_matrix = scenario::Scenario::radial_matrix(scenario::RadialPreset::kTopologyA, {7, 3, 1});
-  double speed_ratio = 10.0;                  ///< axis
-  scenario::Evolution evolution;
+  scenario::Algorithm algorithm = scenario::defaults().algorithm;
+  int alpha = scenario::defaults().alpha;
+  int beta = scenario::defaults().beta;
+  int cadence = scenario::defaults().cadence;
+  double speed = scenario::defaults().speed;                    ///< units per step
+  double turn_rate_rad = scenario::defaults().turn_rate_rad();  ///< radians per step
+  int reverse_steps = scenario::defaults().reverse_steps;
+  double wheelbase = 2.0 * scenario::defaults().body_radius;   ///< units (2 x body radius)
+  scenario::ClockPerturbation clock = scenario::defaults().clock;
+  std::vector<int> group_betas = scenario::defaults().group_betas;          ///< concentric
+  scenario::BetaMatrix beta_matrix = scenario::defaults().beta_matrix;      ///< radial
+  double speed_ratio = scenario::defaults().speed_ratio;                    ///< axis
+  scenario::Evolution evolution = scenario::defaults().evolution;
+  scenario::Readings readings = scenario::defaults().readings;
 
+  /// Validates `s` (scenario::validate, throws ScenarioError) and takes its values.
   static ControllerParams from(const scenario::Scenario& s);
 };
 
@@ -158,6 +170,27 @@ class Controller {
 
  private:
   enum class Sequence { kNone, kReverse, kEscape };
+  /// What the avoidance layer does at one step (state kForward: it lets go).
+  struct Avoidance {
+    State state = State::kForward;
+    MotionKind kind = MotionKind::kForward;
+    int dir = 1;
+    bool active() const { return state != State::kForward; }
+  };
+
+  // The four sections of step(), in order.
+  Avoidance avoid(const Observation& obs, std::int64_t now);
+  void pace_manoeuvre(std::int64_t now, bool avoiding);
+  void end_round(std::int64_t now, bool avoiding, Decision& d);
+  void output(std::int64_t now, const Avoidance& a, Decision& d) const;
+
+  // Pieces of end_round.
+  Message round_message();
+  std::set<int> lost_window() const;
+  void decide(std::int64_t now, Reaction r, bool avoiding);
+  void remember_round();
+  void evolve();
+  std::int64_t next_round_length();
 
   void start_turn(std::int64_t now, double angle_rad);
   int steps_for(double angle_rad) const;
@@ -167,6 +200,7 @@ class Controller {
 
   int id_;
   ControllerParams p_;
+  const AlgorithmTraits* traits_;
   std::mt19937_64 rng_;
   bool started_ = false;
   std::int64_t last_step_ = 0;
@@ -175,8 +209,10 @@ class Controller {
   std::int64_t next_round_end_ = 0;
   int round_ = 0;
   std::map<int, Message> nlist_;  // this round's messages, by sender
-  std::set<int> old_ids_;
-  std::set<int> old_red_;  // previous-round neighbours that said red
+  // Known neighbours -> consecutive rounds unheard (< readings.lost_after_rounds;
+  // with 1, exactly the previous round's senders: OldList).
+  std::map<int, int> known_;
+  std::set<int> old_red_;  // known neighbours whose last message said red
   int k_ = 0;
   int last_k_ = 0;
 

@@ -5,3 +5,8 @@ gtest_discover_tests(agent_controller_test)
 add_executable(agent_algorithms_test algorithms_test.cpp)
 target_link_libraries(agent_algorithms_test PRIVATE swarm_agent_core GTest::gtest_main swarm_warnings)
 gtest_discover_tests(agent_algorithms_test)
+
+# The readings of the thesis as scenario keys (readings.*), as the controller applies them.
+add_executable(agent_readings_test readings_test.cpp)
+target_link_libraries(agent_readings_test PRIVATE swarm_agent_core GTest::gtest_main swarm_warnings)
+gtest_discover_tests(agent_readings_test)

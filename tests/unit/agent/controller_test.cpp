@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/numbers.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -22,8 +24,6 @@ using scenario::Algorithm;
 using test::nlist;
 using test::params;
 using test::steady;
-
-constexpr double kPi = 3.14159265358979323846;
 
 // ---------------------------------------------------------------- helpers
 

@@ -23,3 +23,9 @@ add_executable(yaml_input_test yaml_input_test.cpp)
 target_link_libraries(yaml_input_test PRIVATE swarm_scenario yaml-cpp GTest::gtest_main swarm_warnings)
 target_compile_definitions(yaml_input_test PRIVATE SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
 gtest_discover_tests(yaml_input_test)
+
+# The key table: struct defaults, reader, writer, default.yaml and validate() agree with it.
+add_executable(scenario_keys_test keys_test.cpp)
+target_link_libraries(scenario_keys_test PRIVATE swarm_scenario yaml-cpp GTest::gtest_main swarm_warnings)
+target_compile_definitions(scenario_keys_test PRIVATE SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
+gtest_discover_tests(scenario_keys_test)

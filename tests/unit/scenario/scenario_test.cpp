@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/numbers.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -15,8 +17,6 @@
 
 namespace swarm::scenario {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 Scenario from_set(const std::vector<std::string>& overrides) { return load(std::nullopt, overrides); }
 
