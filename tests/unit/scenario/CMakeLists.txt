@@ -25,3 +25,8 @@ target_link_libraries(provenance_test PRIVATE swarm_provenance GTest::gtest_main
 target_compile_definitions(provenance_test PRIVATE SWARM_PROJECT_VERSION="${PROJECT_VERSION}")
 gtest_discover_tests(provenance_test)
 
+# The key table: struct defaults, reader, writer, default.yaml and validate() agree with it.
+add_executable(scenario_keys_test keys_test.cpp)
+target_link_libraries(scenario_keys_test PRIVATE swarm_scenario yaml-cpp GTest::gtest_main swarm_warnings)
+target_compile_definitions(scenario_keys_test PRIVATE SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
+gtest_discover_tests(scenario_keys_test)
