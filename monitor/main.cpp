@@ -1,5 +1,6 @@
 // monitor: measures the swarm from ground truth and records the run (DESIGN.md 1).
 #include <CLI/CLI.hpp>
+#include <common/cli.hpp>
 #include <spdlog/spdlog.h>
 
 #include <atomic>
@@ -25,11 +26,8 @@ int main(int argc, char** argv) {
   app.add_flag("--resume", opt.resume,
                "carry on the record of --run-dir after a crash: cut it back to the last recorded snapshot, "
                "restore the measures' memory and skip the snapshots already recorded");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // bad arguments: 2, as everywhere in swarm
-  }
+  swarm::cli::add_version(app, "monitor");
+  if (const auto rc = swarm::cli::parse(app, argc, argv, "monitor")) return *rc;  // bad arguments: one line, 2
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
@@ -37,12 +35,12 @@ int main(int argc, char** argv) {
     return swarm::monitor::run_monitor(s, opt, g_stop);
   } catch (const swarm::scenario::ScenarioError& e) {
     spdlog::error("{}", e.what());
-    return 2;
+    return swarm::exit_code::kBadInput;
   } catch (const std::exception& e) {
     spdlog::error("monitor: {}", e.what());
-    return 1;
+    return swarm::exit_code::kFailed;
   } catch (...) {
     std::fputs("monitor: an unexpected error\n", stderr);
-    return 1;
+    return swarm::exit_code::kFailed;
   }
 }

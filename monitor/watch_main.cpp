@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <common/cli.hpp>
 
 #include <atomic>
 #include <cstdio>
@@ -36,11 +37,8 @@ int main(int argc, char** argv) {
   app.add_option("run_dir", opt.run_dir, "the run folder (swarm run --out DIR)")->required();
   app.add_option("--timeout", opt.timeout_s, "seconds to wait for the run's monitor");
   app.add_option("--dds-config", config, "Cyclone DDS configuration (default: RUN_DIR/dds/watch.xml, else agent.xml)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // bad arguments: 2, as everywhere in swarm
-  }
+  swarm::cli::add_version(app, "swarm_watch");
+  if (const auto rc = swarm::cli::parse(app, argc, argv, "swarm_watch")) return *rc;  // bad arguments: one line, 2
 
   // The launcher writes the domain before it starts anything: a watcher started
   // together with its run waits for it.
@@ -53,7 +51,7 @@ int main(int argc, char** argv) {
   if (!(domain_file >> opt.domain)) {
     std::cerr << "swarm_watch: " << opt.run_dir << "/dds/domain: cannot read the run's DDS domain (is '" << opt.run_dir
               << "' a run folder?)\n";
-    return 2;
+    return swarm::exit_code::kBadInput;
   }
   if (config.empty()) {
     // The watcher's own configuration peers with both the world and the monitor;
@@ -68,7 +66,7 @@ int main(int argc, char** argv) {
   }
   if (config.empty() || !fs::exists(config)) {
     std::cerr << "swarm_watch: no Cyclone DDS configuration in " << opt.run_dir << "/dds\n";
-    return 2;
+    return swarm::exit_code::kBadInput;
   }
   setenv("CYCLONEDDS_URI", ("file://" + fs::absolute(config).string()).c_str(), 1);
   opt.refresh = isatty(STDOUT_FILENO) != 0;
@@ -79,9 +77,9 @@ int main(int argc, char** argv) {
     return swarm::monitor::run_watch(opt, g_stop);
   } catch (const std::exception& e) {
     std::cerr << "swarm_watch: " << e.what() << "\n";
-    return 1;
+    return swarm::exit_code::kFailed;
   } catch (...) {
     std::fputs("swarm watch: an unexpected error\n", stderr);
-    return 1;
+    return swarm::exit_code::kFailed;
   }
 }

@@ -1,5 +1,6 @@
 // world_server: owns time and physics and is the radio medium (DESIGN.md 1).
 #include <CLI/CLI.hpp>
+#include <common/cli.hpp>
 #include <spdlog/spdlog.h>
 
 #include <atomic>
@@ -28,11 +29,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"immediate", "at-decision"}));
   app.add_option("--startup-timeout", opt.startup_timeout_s, "seconds to wait for every agent");
   app.add_option("--launch-epoch", opt.launch_epoch_s, "launcher start, seconds since the epoch");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // bad arguments: 2, as everywhere in swarm
-  }
+  swarm::cli::add_version(app, "world_server");
+  if (const auto rc = swarm::cli::parse(app, argc, argv, "world_server")) return *rc;  // bad arguments: one line, 2
   opt.defer_deliveries = delivery == "at-decision";
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -47,12 +45,12 @@ int main(int argc, char** argv) {
     return rc;
   } catch (const swarm::scenario::ScenarioError& e) {
     spdlog::error("{}", e.what());
-    return 2;
+    return swarm::exit_code::kBadInput;
   } catch (const std::exception& e) {
     spdlog::error("world_server: {}", e.what());
-    return 1;
+    return swarm::exit_code::kFailed;
   } catch (...) {
     std::fputs("world_server: an unexpected error\n", stderr);
-    return 1;
+    return swarm::exit_code::kFailed;
   }
 }

@@ -1,6 +1,7 @@
 // swarm: the launcher (DESIGN.md 1). `swarm run` starts a world, a monitor and
 // one agent process per robot, and stops them all.
 #include <CLI/CLI.hpp>
+#include <common/cli.hpp>
 
 #include <unistd.h>
 
@@ -14,8 +15,11 @@
 namespace {
 
 int swarm_main(int argc, char** argv) {
-  CLI::App app{"swarm: a DDS-based multi-process swarm emulator"};
+  CLI::App app{"swarm: a DDS-based multi-process swarm emulator", "swarm"};
   app.require_subcommand(1);
+  app.footer("Run `swarm COMMAND --help` for a command's options. Exit codes: 0 done, 1 a process or the command\n"
+             "failed, 2 bad input (one line says what; nothing started), 130 interrupted.");
+  swarm::cli::add_version(app, "swarm");
   auto* run = app.add_subcommand("run", "run one swarm: a world, a monitor and one process per robot");
   swarm::launcher::RunOptions opt;
   std::string scenario;
@@ -80,18 +84,21 @@ int swarm_main(int argc, char** argv) {
       ->required();
   fault->add_option("--timeout", fault_timeout, "seconds to wait for the world's answer");
   // Tools that live beside the launcher: it hands the command line over to them.
+  // Their own --help shows their options: it is handed over too.
   auto* watch = app.add_subcommand("watch", "follow a running run: its latest measures on one refreshing line");
   watch->allow_extras();
   watch->prefix_command();
+  watch->set_help_flag();
   auto* report = app.add_subcommand("report", "plots, snapshots and index.html for one or several run folders");
   report->allow_extras();
   report->prefix_command();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+  report->set_help_flag();
+  if (argc <= 1) {
+    // `swarm` alone: a usage error (CLI11: a required subcommand is missing), answered with the list of commands.
+    std::cerr << app.help();
+    return swarm::exit_code::kBadInput;
   }
+  if (const auto rc = swarm::cli::parse(app, argc, argv, "swarm")) return *rc;  // bad arguments: one line, 2
   if (*watch || *report) {
     const std::string dir = swarm::launcher::tool_dir();
     std::vector<std::string> args;
@@ -103,7 +110,7 @@ int swarm_main(int argc, char** argv) {
     cargs.push_back(nullptr);
     execv(cargs[0], cargs.data());
     std::cerr << "swarm: cannot run " << args[0] << "\n";
-    return 1;
+    return swarm::exit_code::kFailed;
   }
   if (*agents) {
     agents_opt.bin_dir = swarm::launcher::tool_dir();
@@ -125,7 +132,7 @@ int swarm_main(int argc, char** argv) {
   if (!out.empty()) opt.out = out;
   if (security != "auto") opt.security = security == "on";
   if (*run) return swarm::launcher::run(opt);
-  return 2;
+  return swarm::exit_code::kBadInput;
 }
 
 }  // namespace
@@ -139,5 +146,5 @@ int main(int argc, char** argv) {
   } catch (...) {
     std::cerr << "swarm: an unexpected error\n";
   }
-  return 1;
+  return swarm::exit_code::kFailed;
 }

@@ -464,12 +464,40 @@ def write_index(runs, out_dir, plots, snapshots):
 
 # --------------------------------------------------------------------------
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description="Pictures of swarm runs: measures over time, snapshots, index.html.")
+def version_line():
+    """swarm_report VERSION (commit HASH), from swarm_version.txt beside this script (written by CMake)."""
+    try:
+        with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "swarm_version.txt")) as f:
+            version, commit = (f.read().split() + ["unknown", "unknown"])[:2]
+    except OSError:
+        version, commit = "unknown", "unknown"
+    return f"swarm_report {version} (commit {commit})"
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """Bad arguments: one line on stderr and exit 2, as every swarm binary."""
+
+    def error(self, message):
+        self.exit(2, f"swarm_report: {message} (see swarm report --help)\n")
+
+
+def parse_args(argv=None):
+    parser = OneLineParser(
+        prog="swarm report",
+        description="Pictures of swarm runs: measures over time, snapshots, index.html.",
+        epilog="Exit codes: 0 done, 2 bad input (one line says what).")
     parser.add_argument("runs", nargs="+", metavar="RUN_DIR", help="run folders (swarm run --out DIR)")
-    parser.add_argument("--out", help="output folder (default: RUN_DIR/report, or ./report for several runs)")
-    parser.add_argument("--steps", help="snapshot steps, comma separated (default: first, middle and last sample)")
-    args = parser.parse_args(argv)
+    parser.add_argument("--out", metavar="DIR", help="output folder (default: RUN_DIR/report, or ./report for several runs)")
+    parser.add_argument("--steps", metavar="S1,S2,...",
+                        help="snapshot steps, comma separated; the nearest recorded sample is drawn "
+                             "(default: first, middle and last sample)")
+    parser.add_argument("--version", action="version", version=version_line(),
+                        help="print the version and the commit it was built from, and exit")
+    return parser.parse_args(argv)
+
+
+def main(argv=None):
+    args = parse_args(argv)
     try:
         if yaml is None:
             raise BadInput("needs python3-yaml (apt-get install python3-yaml)")

@@ -13,6 +13,7 @@
 // floor.json (wall_s, stepping_wall_s, monitor_s: the part of it spent recording,
 // steps, robots).
 #include <CLI/CLI.hpp>
+#include <common/cli.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -223,7 +224,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "random seed");
   app.add_option("--set", sets, "set a scenario key: key=value (value read as YAML); repeatable");
   app.add_option("--out", out, "run folder")->required();
-  CLI11_PARSE(app, argc, argv);
+  swarm::cli::add_version(app, "swarm_floor");
+  if (const auto rc = swarm::cli::parse(app, argc, argv, "swarm_floor")) return *rc;  // bad arguments: one line, 2
   // As swarm run: the named options are --set shorthands, applied before the explicit ones.
   std::vector<std::string> overrides{"mode=lockstep"};
   if (robots) overrides.push_back("robots=" + std::to_string(*robots));
