@@ -4,6 +4,15 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/controller.cpp)
   target_link_libraries(swarm_agent_core PUBLIC swarm_scenario PRIVATE swarm_warnings)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-  add_executable(robot_agent main.cpp dds/agent_node.cpp)
-  target_link_libraries(robot_agent PRIVATE swarm_agent_core swarm_dds swarm_scenario CLI11::CLI11 spdlog::spdlog swarm_warnings)
+  # The agent's DDS edge and main, shared by robot_agent and every SDK program.
+  add_library(swarm_agent_edge STATIC dds/agent_node.cpp dds/agent_main.cpp)
+  target_link_libraries(swarm_agent_edge PUBLIC swarm_agent_core swarm_scenario PRIVATE swarm_dds swarm_common CLI11::CLI11 spdlog::spdlog swarm_warnings)
+  add_executable(robot_agent main.cpp)
+  target_link_libraries(robot_agent PRIVATE swarm_agent_edge swarm_warnings)
+  # The SDK: your own controller as one class (robot_agent/README.md).
+  add_library(swarm_sdk STATIC sdk/sdk.cpp)
+  target_link_libraries(swarm_sdk PUBLIC swarm_agent_edge PRIVATE swarm_warnings)
+  # The example robot program (lands in <build>/bin beside robot_agent).
+  add_executable(neighbour_keeper examples/neighbour_keeper.cpp)
+  target_link_libraries(neighbour_keeper PRIVATE swarm_sdk swarm_warnings)
 endif()

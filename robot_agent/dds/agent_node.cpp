@@ -15,7 +15,6 @@
 
 #include "dds/dds.hpp"
 #include "robot_agent/core/answer.hpp"
-#include "robot_agent/core/controller.hpp"
 #include "robot_agent/dds/host_id.hpp"
 
 namespace swarm::agent {
@@ -95,10 +94,7 @@ void write_command(dds_entity_t writer, int id, std::int64_t step, const Decisio
 
 }  // namespace
 
-int run_agent(const scenario::Scenario& s, const AgentOptions& opt, const std::atomic<bool>& stop) {
-  Controller controller(opt.id, ControllerParams::from(s),
-                        scenario::derive_seed(s.seed, scenario::kController, static_cast<std::uint64_t>(opt.id)));
-
+int run_agent(const scenario::Scenario& s, const AgentOptions& opt, Brain& controller, const std::atomic<bool>& stop) {
   Entity pp = wire::make_participant(opt.domain, opt.lease_s);
   Entity t_cmd = wire::make_topic(pp.get(), TopicKind::kCommand);
   Entity t_frame = wire::make_topic(pp.get(), TopicKind::kFrame);

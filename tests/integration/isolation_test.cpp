@@ -51,7 +51,7 @@ pid_t agent_pid(const std::string& run, int id) {
   return 0;
 }
 
-/// The environment variable the agents read for test faults (robot_agent/main.cpp), set while in scope.
+/// The environment variable the agents read for test faults (robot_agent/dds/agent_main.cpp), set while in scope.
 struct TestFault {
   explicit TestFault(const std::string& spec) { setenv("SWARM_TEST_BEFORE_HELLO", spec.c_str(), 1); }
   ~TestFault() { unsetenv("SWARM_TEST_BEFORE_HELLO"); }

@@ -1,0 +1,90 @@
+#include "robot_agent/dds/agent_main.hpp"
+
+#include <CLI/CLI.hpp>
+#include <common/cli.hpp>
+#include <common/exit_codes.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace swarm::agent {
+namespace {
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+
+/// For tests only (tests/integration/isolation_test.cpp): with
+/// SWARM_TEST_BEFORE_HELLO=ID:exit or ID:stop (optionally :FILE, then only while
+/// FILE exists) in its environment, robot ID's agent exits with code 1, or stops
+/// itself (SIGSTOP), before its hello: an agent that crashes or hangs at start-up
+/// or right after a restart. Returns true when it is to exit.
+bool test_fault_before_hello(const std::string& name, int id) {
+  const char* v = std::getenv("SWARM_TEST_BEFORE_HELLO");
+  if (!v || !*v) return false;
+  const std::string spec(v);
+  const auto a = spec.find(':');
+  if (a == std::string::npos || spec.substr(0, a) != std::to_string(id)) return false;
+  const auto b = spec.find(':', a + 1);
+  const std::string action = spec.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
+  if (b != std::string::npos && !std::filesystem::exists(spec.substr(b + 1))) return false;
+  spdlog::error("{} {}: SWARM_TEST_BEFORE_HELLO={}: {} before its hello", name, id, spec, action);
+  if (action == "stop") std::raise(SIGSTOP);
+  return action == "exit";
+}
+
+}  // namespace
+
+int agent_main(int argc, char** argv, const ProgramInfo& info, const BrainFactory& make) {
+  CLI::App app{info.description.empty() ? info.name + ": one robot of a swarm run" : info.description};
+  std::string scenario_path;
+  AgentOptions opt;
+  app.add_option("--scenario", scenario_path, "the run's resolved scenario file (RUN_DIR/scenario.yaml)")->required();
+  app.add_option("--id", opt.id, "robot id, 0 .. robots - 1")->required();
+  app.add_option("--domain", opt.domain, "DDS domain id of the robot's shard");
+  app.add_option("--lease", opt.lease_s, "participant lease, seconds");
+  if (info.own_arguments) {
+    app.allow_extras();
+    app.footer("Other arguments are the program's own (agent_command's after the program).");
+  }
+  cli::add_version(app, info.name);
+  if (const auto rc = cli::parse(app, argc, argv, info.name)) return *rc;  // bad arguments: one line, 2
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    const auto s = scenario::load(scenario_path, {});
+    if (opt.id < 0 || opt.id >= s.robots) {
+      spdlog::error("{}: --id {} is outside the run's robots 0..{}", info.name, opt.id, s.robots - 1);
+      return exit_code::kBadInput;
+    }
+    AgentSetup setup;
+    setup.id = opt.id;
+    setup.scenario = &s;
+    setup.seed = scenario::derive_seed(s.seed, scenario::kController, static_cast<std::uint64_t>(opt.id));
+    if (info.own_arguments) setup.args = app.remaining();
+    std::unique_ptr<Brain> brain;
+    try {
+      brain = make(setup);
+    } catch (const BadArgument& e) {
+      spdlog::error("{}: {}", info.name, e.what());
+      return exit_code::kBadInput;
+    }
+    if (test_fault_before_hello(info.name, opt.id)) return exit_code::kFailed;
+    return run_agent(s, opt, *brain, g_stop);
+  } catch (const scenario::ScenarioError& e) {
+    spdlog::error("{}", e.what());
+    return exit_code::kBadInput;
+  } catch (const std::exception& e) {
+    spdlog::error("{} {}: {}", info.name, opt.id, e.what());
+    return exit_code::kFailed;
+  } catch (...) {
+    std::fprintf(stderr, "%s: an unexpected error\n", info.name.c_str());
+    return exit_code::kFailed;
+  }
+}
+
+}  // namespace swarm::agent
