@@ -151,6 +151,7 @@ int agents(const AgentsOptions& opt) {
     }
     try {
       s = scenario::load((dir / "scenario.yaml").string(), {});
+      check_agent_command(s.agent_command, opt.bin_dir, (dir / "scenario.yaml").string());
     } catch (const scenario::ScenarioError& e) {
       throw InputError(e.what());
     }
@@ -190,6 +191,7 @@ int agents(const AgentsOptions& opt) {
   fs::create_directories(dir / "logs", ec);
   FleetConfig fc;
   fc.bin_dir = opt.bin_dir;
+  fc.agent_command = s.agent_command;
   fc.scenario = fs::absolute(dir / "scenario.yaml").string();
   fc.domain = info.domain;
   fc.shard_size = info.shard_size;

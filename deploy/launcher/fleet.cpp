@@ -1,18 +1,66 @@
 #include "launcher/fleet.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
 namespace swarm::launcher {
+
+namespace {
+bool executable_file(const std::filesystem::path& p) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(p, ec) && access(p.c_str(), X_OK) == 0;
+}
+}  // namespace
+
+std::string find_agent_program(const std::string& program, const std::string& bin_dir) {
+  if (program.empty()) return {};
+  if (program.find('/') != std::string::npos) return executable_file(program) ? program : std::string();
+  if (!bin_dir.empty() && executable_file(std::filesystem::path(bin_dir) / program)) {
+    return (std::filesystem::path(bin_dir) / program).string();
+  }
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string d; std::getline(dirs, d, ':');) {
+    if (d.empty()) continue;  // an empty entry (the current folder) is not searched: too surprising for a launcher
+    const auto p = std::filesystem::path(d) / program;
+    if (executable_file(p)) return p.string();
+  }
+  return {};
+}
+
+void check_agent_command(const std::vector<std::string>& command, const std::string& bin_dir, const std::string& origin) {
+  std::string value;
+  for (const auto& w : command) value += (value.empty() ? "" : " ") + w;
+  if (command.empty()) throw scenario::ScenarioError(origin + ": key 'agent_command': value '': no program");
+  if (find_agent_program(command.front(), bin_dir).empty()) {
+    const std::string& p = command.front();
+    throw scenario::ScenarioError(origin + ": key 'agent_command': value '" + value + "': " +
+                                  (p.find('/') != std::string::npos
+                                       ? "'" + p + "' is not an executable file"
+                                       : "no executable '" + p + "' in " + bin_dir + " or on PATH"));
+  }
+}
 
 AgentFleet::AgentFleet(Children& kids, FleetConfig config) : kids_(kids), config_(std::move(config)) {
   config_.shard_size = std::max(1, config_.shard_size);
 }
 
 std::vector<std::string> AgentFleet::argv(int robot) const {
-  return {config_.bin_dir + "/robot_agent", "--scenario", config_.scenario, "--id", std::to_string(robot),
-          "--domain", std::to_string(config_.domain + shard_of(robot)), "--lease", std::to_string(config_.lease_s)};
+  std::vector<std::string> a = config_.agent_command.empty() ? std::vector<std::string>{"robot_agent"} : config_.agent_command;
+  // Not found (it was checked before the run started): the name as it is, so that the exec fails and the robot is lost.
+  if (std::string exe = find_agent_program(a.front(), config_.bin_dir); !exe.empty()) a.front() = std::move(exe);
+  for (std::string w : {std::string("--scenario"), config_.scenario, std::string("--id"), std::to_string(robot),
+                        std::string("--domain"), std::to_string(config_.domain + shard_of(robot)),
+                        std::string("--lease"), std::to_string(config_.lease_s)}) {
+    a.push_back(std::move(w));
+  }
+  return a;
 }
 
 pid_t AgentFleet::start(int robot) {

@@ -1,6 +1,7 @@
-// The agent processes of a run on this host: one robot_agent per robot, each on
-// its shard's DDS domain with its shard's Cyclone configuration. Shared by
-// `swarm run` and `swarm agents`; (re)starting a robot is start(robot).
+// The agent processes of a run on this host: one robot program per robot (the
+// scenario's agent_command, robot_agent by default), each on its shard's DDS
+// domain with its shard's Cyclone configuration. Shared by `swarm run` and
+// `swarm agents`; (re)starting a robot is start(robot).
 #pragma once
 
 #include <sys/types.h>
@@ -11,11 +12,15 @@
 #include <vector>
 
 #include "launcher/process.hpp"
+#include "scenario/scenario.hpp"
 
 namespace swarm::launcher {
 
 struct FleetConfig {
-  std::string bin_dir;                     ///< holds robot_agent
+  std::string bin_dir;                     ///< holds robot_agent (and programs named without a '/')
+  /// The scenario's agent_command: the program, then its own arguments, which
+  /// come before the launcher's (--scenario, --id, --domain, --lease).
+  std::vector<std::string> agent_command = {"robot_agent"};
   std::string scenario;                    ///< resolved scenario file
   int domain = 0;                          ///< shard k runs on domain + k
   int shard_size = 128;                    ///< robots per shard: robot i is in shard i / shard_size
@@ -24,6 +29,15 @@ struct FleetConfig {
   std::string log;                         ///< every agent's output, appended
   int nice = 0;                            ///< scheduling niceness relative to the launcher
 };
+
+/// The file the fleet executes for `program` (agent_command's first word): a name
+/// without '/' is looked up in `bin_dir`, then in each folder of PATH; a path is
+/// taken as it is. "" when that is no executable regular file.
+std::string find_agent_program(const std::string& program, const std::string& bin_dir);
+
+/// Throws ScenarioError ("ORIGIN: key 'agent_command': value '...': why") when
+/// the program of `command` cannot be started from here, before anything starts.
+void check_agent_command(const std::vector<std::string>& command, const std::string& bin_dir, const std::string& origin);
 
 class AgentFleet {
  public:
@@ -39,7 +53,8 @@ class AgentFleet {
   /// Every PID the fleet started last, one per robot, in robot order.
   std::vector<pid_t> pids() const;
   int shard_of(int robot) const { return robot / config_.shard_size; }
-  /// The command line of robot's agent.
+  /// The command line of robot's agent: agent_command (its program found as
+  /// find_agent_program says), then --scenario, --id, --domain and --lease.
   std::vector<std::string> argv(int robot) const;
   const FleetConfig& config() const { return config_; }
 

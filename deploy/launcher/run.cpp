@@ -218,6 +218,8 @@ int run(const RunOptions& opt) {
   scenario::Scenario s;
   try {
     s = scenario::load(opt.scenario, opt.overrides);
+    // The robot program must be startable here before anything starts (none runs here without local ids).
+    if (!opt.distributed || !opt.local_ids.empty()) check_agent_command(s.agent_command, self_dir(), opt.scenario.value_or("(defaults)"));
   } catch (const scenario::ScenarioError& e) {
     std::cerr << "swarm: " << e.what() << "\n";
     return 2;
@@ -339,6 +341,7 @@ int run(const RunOptions& opt) {
       opt.startup_timeout_s > 0 ? opt.startup_timeout_s : opt.distributed ? 600.0 : 60.0 + 0.1 * s.robots;
   FleetConfig fleet_config;
   fleet_config.bin_dir = bin;
+  fleet_config.agent_command = s.agent_command;
   fleet_config.scenario = scen;
   fleet_config.domain = layout.domain;
   fleet_config.shard_size = shard_size;

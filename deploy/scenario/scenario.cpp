@@ -1,4 +1,5 @@
 #include "scenario/scenario.hpp"
+#include "scenario/agent_command.hpp"
 #include "scenario/yaml_input.hpp"
 #include "scenario/yaml_read.hpp"
 #include "scenario/yaml_text.hpp"
@@ -37,7 +38,7 @@ Scenario Reader::read(const YAML::Node& root) const {
       "cadence", "comm_range", "ir_range", "body_radius", "speed", "turn_rate", "reverse_steps",
       "coherence_cadences", "sample_interval", "check_interval", "start_radius", "noise", "clock",
       "initial_poses", "beacon", "obstacles", "faults", "wake_every_step", "group_betas", "radial_preset",
-      "radial_betas", "beta_matrix", "speed_ratio", "evolution"};
+      "radial_betas", "beta_matrix", "speed_ratio", "evolution", "agent_command"};
   map_keys("", root, kTop);
 
   auto get = [&](const char* k) { return root[k]; };
@@ -80,6 +81,7 @@ Scenario Reader::read(const YAML::Node& root) const {
   if (auto n = get("check_interval")) s.check_interval = integer("check_interval", n, 1, int64_t{1} << 40);
   if (auto n = get("start_radius")) s.start_radius = real("start_radius", n, 0.0, 1e6);
   if (auto n = get("wake_every_step")) s.wake_every_step = boolean("wake_every_step", n);
+  if (auto n = get("agent_command")) s.agent_command = read_agent_command(*this, n);
 
   if (auto n = get("noise")) {
     map_keys("noise", n, {"level", "message_loss", "ir", "light", "actuator"});
@@ -459,6 +461,7 @@ std::string to_yaml(const Scenario& s) {
   e << YAML::Key << "check_interval" << YAML::Value << s.check_interval;
   e << YAML::Key << "start_radius" << YAML::Value << s.start_radius;
   e << YAML::Key << "wake_every_step" << YAML::Value << s.wake_every_step;
+  e << YAML::Key << "agent_command" << YAML::Value << YAML::Flow << s.agent_command;
   e << YAML::Key << "noise" << YAML::Value << YAML::BeginMap
     << YAML::Key << "level" << YAML::Value << s.noise.level
     << YAML::Key << "message_loss" << YAML::Value << s.noise.message_loss

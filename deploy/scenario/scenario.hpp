@@ -123,6 +123,8 @@ struct Scenario {
   Beacon beacon;
   std::vector<Obstacle> obstacles;
   bool wake_every_step = false;    ///< lockstep debug: wake every agent at every step
+  /// The robot program and its own arguments (scenario/agent_command.hpp).
+  std::vector<std::string> agent_command = {"robot_agent"};
   /// The fault timeline (scenario/faults.hpp), in the order given.
   std::vector<Fault> faults;
 

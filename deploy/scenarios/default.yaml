@@ -34,6 +34,7 @@ beacon: {enabled: false, x: 0, y: 1000}
 obstacles: []           # [{disc: [x, y, r]}, {polygon: [[x, y], ...]}] or thesis_gaps
 faults: []              # the fault timeline: see faults.yaml and README "Faults on purpose"
 wake_every_step: false  # lockstep debug: wake every agent at every step
+agent_command: robot_agent  # each robot's program and its arguments (robot_agent/README.md), e.g. [neighbour_keeper, --k, 4]
 # Algorithm-specific keys (SPEC.md 2.2; [chosen] where the thesis is silent).
 group_betas: [7, 3, 1]  # concentric: beta per group, group = id mod 3; [7, 1]:
                         # group 0 (a third) at 7, the other two thirds at 1

@@ -239,6 +239,9 @@ int main(int argc, char** argv) {
     const std::string yaml = scenario::to_yaml(scenario::load(path, overrides));
     s = scenario::load_text(yaml, "scenario.yaml");
     if (s.mode != scenario::Mode::kLockstep) throw scenario::ScenarioError("swarm_floor: key 'mode': only lockstep");
+    if (s.agent_command != std::vector<std::string>{"robot_agent"}) {
+      throw scenario::ScenarioError("swarm_floor: key 'agent_command': only robot_agent (the floor steps the built-in controller)");
+    }
     std::filesystem::create_directories(out);
     write_text(std::filesystem::path(out) / "scenario.yaml", yaml);
   } catch (const scenario::ScenarioError& e) {
