@@ -12,6 +12,7 @@
 //   agent_command: [neighbour_keeper, --k, 4, --wander, 0.2]
 //
 // Options: --k N (default 3; 0 .. robots - 1), --wander P (default 0.1; 0 .. 1).
+// poses.csv shows its count as `degree` and its target as `beta`.
 #pragma once
 
 #include <algorithm>
@@ -87,10 +88,13 @@ class NeighbourKeeper {
     return d;
   }
 
+  /// For the record (poses.csv): spin, back, random or forward; the count of
+  /// the last completed round as `degree`; the target as `beta` (its threshold).
   sdk::Status status() const {
     sdk::Status s;
     s.state = spinning_ ? sdk::State::kSpin : turn_state_;
     s.degree = k_;
+    s.beta = static_cast<double>(target_);
     return s;
   }
 
