@@ -15,6 +15,6 @@ add_subdirectory(bench)
 # Every unit test executable (no processes, no DDS), for the sanitizer build in
 # CI: cmake --build --preset asan-ubsan --target unit_tests
 add_custom_target(unit_tests)
-add_dependencies(unit_tests agent_controller_test agent_algorithms_test monitor_core_test scenario_test
+add_dependencies(unit_tests agent_controller_test agent_algorithms_test agent_sdk_test monitor_core_test scenario_test
                  scenario_algorithms_test evolve_test scenario_faults_test yaml_input_test world_medium_test
                  world_core_test world_faults_test)

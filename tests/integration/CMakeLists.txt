@@ -98,3 +98,22 @@ target_compile_definitions(isolation_integration_test PRIVATE
   SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
 add_dependencies(isolation_integration_test swarm world_server robot_agent monitor)
 gtest_discover_tests(isolation_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 400)
+
+# Your own robot program (robot_agent/sdk, agent_command) over real processes:
+# the example controller supervised, faulted and reproducible like robot_agent.
+add_executable(sdk_integration_test harness.cpp sdk_test.cpp)
+target_link_libraries(sdk_integration_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
+target_compile_definitions(sdk_integration_test PRIVATE
+  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
+add_dependencies(sdk_integration_test swarm world_server robot_agent monitor neighbour_keeper)
+gtest_discover_tests(sdk_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+
+# Every binary's --version, --help and one-line bad arguments (README "Exit codes").
+add_executable(cli_test harness.cpp cli_test.cpp)
+target_link_libraries(cli_test PRIVATE swarm_common GTest::gtest_main swarm_warnings)
+target_compile_definitions(cli_test PRIVATE
+  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
+add_dependencies(cli_test swarm world_server robot_agent monitor swarm_watch swarm_floor neighbour_keeper)
+gtest_discover_tests(cli_test PROPERTIES LABELS integration TIMEOUT 120)

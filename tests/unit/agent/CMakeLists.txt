@@ -5,3 +5,8 @@ gtest_discover_tests(agent_controller_test)
 add_executable(agent_algorithms_test algorithms_test.cpp)
 target_link_libraries(agent_algorithms_test PRIVATE swarm_agent_core GTest::gtest_main swarm_warnings)
 gtest_discover_tests(agent_algorithms_test)
+
+# The robot SDK and its example controller, without DDS.
+add_executable(agent_sdk_test sdk_test.cpp)
+target_link_libraries(agent_sdk_test PRIVATE swarm_sdk GTest::gtest_main swarm_warnings)
+gtest_discover_tests(agent_sdk_test)

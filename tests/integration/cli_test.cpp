@@ -1,0 +1,138 @@
+// The command-line conventions of every binary (README "Exit codes"): --version
+// prints the project version and the commit it was built from, --help the
+// options on stdout with exit 0, a bad argument one line on stderr and exit 2;
+// `swarm` alone lists its commands; swarm watch / swarm report --help show the
+// tools' own options.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "common/version.hpp"
+#include "harness.hpp"
+
+namespace swarm::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::size_t lines_of(const std::string& text) {
+  std::size_t n = 0;
+  for (char c : text) n += c == '\n' ? 1 : 0;
+  return n + (!text.empty() && text.back() != '\n' ? 1 : 0);
+}
+
+/// Every binary a user may start, and one option its --help must show.
+struct Binary {
+  std::string name;
+  std::string option;
+};
+const std::vector<Binary>& binaries() {
+  static const std::vector<Binary> b = {{"swarm", "run"},          {"world_server", "--run-dir"},
+                                        {"monitor", "--resume"},    {"robot_agent", "--scenario"},
+                                        {"swarm_watch", "--timeout"}, {"swarm_floor", "--out"},
+                                        {"neighbour_keeper", "--lease"}};
+  return b;
+}
+
+bool have_python() { return access("/usr/bin/python3", X_OK) == 0; }
+
+TEST(Cli, EveryBinaryPrintsTheVersionAndTheCommitItWasBuiltFrom) {
+  EXPECT_TRUE(std::regex_match(std::string(commit()), std::regex("[0-9a-f]{4,40}|unknown"))) << commit();
+  EXPECT_TRUE(std::regex_match(std::string(version()), std::regex("[0-9]+\\.[0-9]+\\.[0-9]+"))) << version();
+  for (const auto& b : binaries()) {
+    const auto r = run_program(bin_dir() + "/" + b.name, {"--version"}, 30.0);
+    EXPECT_EQ(r.code, 0) << b.name << ": " << r.err;
+    EXPECT_EQ(r.out, b.name + " " + version() + " (commit " + commit() + ")\n") << b.name;
+    EXPECT_EQ(r.err, "") << b.name;
+  }
+  if (have_python()) {
+    const auto r = run_swarm({"report", "--version"}, 30.0);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out, std::string("swarm_report ") + version() + " (commit " + commit() + ")\n");
+  }
+}
+
+TEST(Cli, HelpShowsTheOptionsAndExitsZero) {
+  for (const auto& b : binaries()) {
+    const auto r = run_program(bin_dir() + "/" + b.name, {"--help"}, 30.0);
+    EXPECT_EQ(r.code, 0) << b.name << ": " << r.err;
+    EXPECT_NE(r.out.find(b.option), std::string::npos) << b.name << ":\n" << r.out;
+    EXPECT_NE(r.out.find("--version"), std::string::npos) << b.name << ":\n" << r.out;
+  }
+  // The launcher hands --help over to its tools.
+  const auto watch = run_swarm({"watch", "--help"}, 30.0);
+  EXPECT_EQ(watch.code, 0) << watch.err;
+  for (const char* o : {"run_dir", "--timeout", "--dds-config"}) {
+    EXPECT_NE(watch.out.find(o), std::string::npos) << o << " in:\n" << watch.out;
+  }
+  if (have_python()) {
+    const auto report = run_swarm({"report", "--help"}, 30.0);
+    EXPECT_EQ(report.code, 0) << report.err;
+    for (const char* o : {"usage: swarm report", "RUN_DIR", "--out", "--steps", "--version"}) {
+      EXPECT_NE(report.out.find(o), std::string::npos) << o << " in:\n" << report.out;
+    }
+  }
+  const auto run = run_swarm({"run", "--help"}, 30.0);
+  EXPECT_EQ(run.code, 0);
+  EXPECT_NE(run.out.find("Usage: swarm run"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("--set"), std::string::npos) << run.out;
+}
+
+TEST(Cli, SwarmAloneListsItsCommandsAndExitsTwo) {
+  const auto r = run_swarm({}, 30.0);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "");
+  for (const char* c : {"Usage: swarm", "run", "agents", "fault", "watch", "report", "evolve", "Exit codes"}) {
+    EXPECT_NE(r.err.find(c), std::string::npos) << c << " in:\n" << r.err;
+  }
+}
+
+TEST(Cli, EveryBadArgumentIsOneLineAndExitTwo) {
+  const auto dir = fresh_dir("cli_bad");
+  struct Case {
+    std::string exe;
+    std::vector<std::string> args;
+    std::string needle;
+  };
+  std::vector<Case> cases;
+  for (const auto& b : binaries()) {
+    cases.push_back({b.name, {"--no-such-option"}, b.name + ": "});
+  }
+  const std::vector<Case> more = {
+      {"world_server", {"--scenario", "s.yaml", "--run-dir", dir, "--domain", "x"}, "--domain"},
+      {"world_server", {}, "--scenario is required"},
+      {"monitor", {"--run-dir", dir}, "--scenario is required"},
+      {"robot_agent", {"--scenario", "s.yaml", "--id", "one"}, "--id"},
+      {"robot_agent", {"--scenario", "s.yaml", "--id", "0", "--k", "3"}, "robot_agent: "},
+      {"swarm_watch", {}, "run_dir is required"},
+      {"swarm_floor", {"--robots", "3"}, "--out is required"},
+      {"swarm", {"run", "--robots", "x"}, "--robots"},
+      {"swarm", {"run", "--mode"}, "--mode"},
+      {"swarm", {"agents"}, "swarm: "},
+      {"swarm", {"fault"}, "swarm: "},
+      {"swarm", {"evolve"}, "swarm: "},
+      {"swarm", {"explode"}, "swarm: "},
+      {"swarm", {"watch"}, "run_dir is required"},
+  };
+  cases.insert(cases.end(), more.begin(), more.end());
+  if (have_python()) {
+    cases.push_back({"swarm", {"report"}, "swarm_report: "});
+    cases.push_back({"swarm", {"report", dir, "--bogus"}, "unrecognized arguments: --bogus"});
+  }
+  for (const auto& c : cases) {
+    std::string shown = c.exe;
+    for (const auto& a : c.args) shown += " " + a;
+    const auto r = run_program(bin_dir() + "/" + c.exe, c.args, 30.0);
+    EXPECT_EQ(r.code, 2) << shown << ": " << r.err;
+    EXPECT_EQ(lines_of(r.err), 1u) << shown << ":\n" << r.err;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << shown << ":\n" << r.err;
+    EXPECT_EQ(r.out, "") << shown;
+  }
+}
+
+}  // namespace
+}  // namespace swarm::test
