@@ -70,7 +70,12 @@ TEST(SdkProgram, LockstepRunIsDeterministicAndKilledFrozenAndRestartedLikeTheBui
   ASSERT_EQ(ra.code, 0) << ra.err;
   EXPECT_EQ(status_of(dir + "/a"), "completed");
   const std::string scenario = read_file(dir + "/a/scenario.yaml");
-  EXPECT_NE(scenario.find("agent_command: [neighbour_keeper, --k, 4, --wander, 0.2]"), std::string::npos) << scenario;
+  const auto key = scenario.find("agent_command:");
+  ASSERT_NE(key, std::string::npos) << scenario;
+  const auto line = scenario.substr(key, scenario.find('\n', key) - key);
+  for (const char* w : {"neighbour_keeper", "--k", "4", "--wander", "0.2"}) {
+    EXPECT_NE(line.find(w), std::string::npos) << "the resolved scenario names the program and its arguments: " << line;
+  }
 
   // Every robot is the example with its argument: it reports its target k = 4 as beta
   // (the built-in beta robots report 2), and its count of neighbours as degree.

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
@@ -213,6 +214,35 @@ TEST(NeighbourKeeper, WakingAtEveryStepEqualsWakingOnlyWhenAsked) {
       EXPECT_EQ(a.status().degree, b.status().degree) << "at " << t;
     }
     EXPECT_LT(b_calls, 500) << "B is woken far less often than every step";
+  }
+}
+
+// ---------------------------------------------------------------- the scenario key
+
+TEST(AgentCommand, IsAStringOrAListAndRoundTrips) {
+  EXPECT_EQ(scenario::Scenario{}.agent_command, std::vector<std::string>{"robot_agent"});
+  const auto words = scenario::load_text("agent_command: neighbour_keeper  --k 4\n", "a.yaml");
+  EXPECT_EQ(words.agent_command, (std::vector<std::string>{"neighbour_keeper", "--k", "4"}));
+  const auto list = scenario::load_text("agent_command: [my robot, --name, 'two words', 0.5]\n", "b.yaml");
+  EXPECT_EQ(list.agent_command, (std::vector<std::string>{"my robot", "--name", "two words", "0.5"}));
+  EXPECT_EQ(scenario::load_text(scenario::to_yaml(list), "c.yaml").agent_command, list.agent_command);
+  // A relative path is made absolute against the current folder; a bare name stays a name.
+  const auto rel = scenario::load_text("agent_command: [./bin/../bin/robot, --x]\n", "d.yaml");
+  EXPECT_EQ(rel.agent_command.front(), (std::filesystem::current_path() / "bin/robot").string());
+  EXPECT_EQ(scenario::load_text(scenario::to_yaml(rel), "e.yaml").agent_command, rel.agent_command);
+}
+
+TEST(AgentCommand, BadValuesAreOneLineNamingTheKey) {
+  for (const char* bad : {"agent_command: []\n", "agent_command: ''\n", "agent_command: {a: 1}\n",
+                          "agent_command: [robot, [1]]\n", "agent_command: [robot, '']\n", "agent_command: ~\n"}) {
+    try {
+      scenario::load_text(bad, "bad.yaml");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const scenario::ScenarioError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+      EXPECT_EQ(m.rfind("bad.yaml: key 'agent_command", 0), 0u) << m;
+    }
   }
 }
 
