@@ -58,7 +58,7 @@ int agent_main(int argc, char** argv, const ProgramInfo& info, const BrainFactor
   try {
     const auto s = scenario::load(scenario_path, {});
     if (opt.id < 0 || opt.id >= s.robots) {
-      spdlog::error("{}: --id {} is outside the run's robots 0..{}", info.name, opt.id, s.robots - 1);
+      std::fprintf(stderr, "%s: --id %d is outside the run's robots 0..%d\n", info.name.c_str(), opt.id, s.robots - 1);
       return exit_code::kBadInput;
     }
     AgentSetup setup;
@@ -70,16 +70,16 @@ int agent_main(int argc, char** argv, const ProgramInfo& info, const BrainFactor
     try {
       brain = make(setup);
     } catch (const BadArgument& e) {
-      spdlog::error("{}: {}", info.name, e.what());
+      std::fprintf(stderr, "%s: %s\n", info.name.c_str(), e.what());
       return exit_code::kBadInput;
     }
     if (test_fault_before_hello(info.name, opt.id)) return exit_code::kFailed;
     return run_agent(s, opt, *brain, g_stop);
   } catch (const scenario::ScenarioError& e) {
-    spdlog::error("{}", e.what());
+    std::fprintf(stderr, "%s: %s\n", info.name.c_str(), e.what());
     return exit_code::kBadInput;
   } catch (const std::exception& e) {
-    spdlog::error("{} {}: {}", info.name, opt.id, e.what());
+    std::fprintf(stderr, "%s %d: %s\n", info.name.c_str(), opt.id, e.what());
     return exit_code::kFailed;
   } catch (...) {
     std::fprintf(stderr, "%s: an unexpected error\n", info.name.c_str());

@@ -80,12 +80,14 @@ TEST(SdkProgram, LockstepRunIsDeterministicAndKilledFrozenAndRestartedLikeTheBui
   // Every robot is the example with its argument: it reports its target k = 4 as beta
   // (the built-in beta robots report 2), and its count of neighbours as degree.
   const auto poses = read_csv(dir + "/a/poses.csv");
-  const int cb = poses.column("beta"), cd = poses.column("degree"), cs = poses.column("state");
+  const int cb = poses.column("beta"), cd = poses.column("degree"), cs = poses.column("state"),
+            ca = poses.column("alive");
   ASSERT_GE(cb, 0);
   ASSERT_GT(poses.rows.size(), 100u);
   std::set<std::string> states;
   long long degrees = 0;
   for (const auto& r : poses.rows) {
+    if (r[static_cast<std::size_t>(ca)] != "1") continue;  // a dead robot's status is blank
     EXPECT_EQ(std::stod(r[static_cast<std::size_t>(cb)]), 4.0);
     degrees += std::stoll(r[static_cast<std::size_t>(cd)]);
     states.insert(r[static_cast<std::size_t>(cs)]);
