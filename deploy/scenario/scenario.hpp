@@ -124,7 +124,7 @@ struct Scenario {
   std::vector<Obstacle> obstacles;
   bool wake_every_step = false;    ///< lockstep debug: wake every agent at every step
   /// The robot program and its own arguments (scenario/agent_command.hpp).
-  std::vector<std::string> agent_command = {"robot_agent"};
+  std::vector<std::string> agent_command = std::vector<std::string>(1, "robot_agent");  // (1, ...): GCC 12 warns falsely on an initializer list here
   /// The fault timeline (scenario/faults.hpp), in the order given.
   std::vector<Fault> faults;
 
