@@ -1,5 +1,6 @@
 // monitor: measures the swarm from ground truth and records the run (DESIGN.md 1).
 #include <CLI/CLI.hpp>
+#include <common/cli.hpp>
 #include <spdlog/spdlog.h>
 
 #include <atomic>
@@ -36,11 +37,8 @@ int main(int argc, char** argv) {
                  "no DDS; the record is carried on as --resume does");
   app.add_option("--step", add_step, "with --add-event: the row's step");
   app.add_option("--detail", add_detail, "with --add-event: the row's detail");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // bad arguments: 2, as everywhere in swarm
-  }
+  swarm::cli::add_version(app, "monitor");
+  if (const auto rc = swarm::cli::parse(app, argc, argv, "monitor")) return *rc;  // bad arguments: one line, 2
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
@@ -52,12 +50,12 @@ int main(int argc, char** argv) {
     return swarm::monitor::run_monitor(s, opt, g_stop);
   } catch (const swarm::scenario::ScenarioError& e) {
     spdlog::error("{}", e.what());
-    return 2;
+    return swarm::exit_code::kBadInput;
   } catch (const std::exception& e) {
     spdlog::error("monitor: {}", e.what());
-    return 1;
+    return swarm::exit_code::kFailed;
   } catch (...) {
     std::fputs("monitor: an unexpected error\n", stderr);
-    return 1;
+    return swarm::exit_code::kFailed;
   }
 }

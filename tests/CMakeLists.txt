@@ -31,5 +31,8 @@ add_dependencies(unit_tests
   launcher_supervisor_test
   sweep_core_test
   hosts_test
+  agent_sdk_test
+  agent_readings_test
+  scenario_keys_test
 )
 add_dependencies(unit_tests provenance_test evolve_example_test)  # provenance; deploy/EVOLVE.yaml

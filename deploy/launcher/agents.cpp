@@ -151,6 +151,7 @@ Slice read_slice(const AgentsOptions& opt, const fs::path& dir) {
   if (!fs::exists(dir / "scenario.yaml")) throw InputError((dir / "scenario.yaml").string() + ": no such file");
   try {
     sl.s = scenario::load((dir / "scenario.yaml").string(), {});
+    check_agent_command(sl.s.agent_command, opt.bin_dir, (dir / "scenario.yaml").string());
   } catch (const scenario::ScenarioError& e) {
     throw InputError(e.what());
   }
@@ -238,6 +239,7 @@ int agents(const AgentsOptions& opt) {
   fs::create_directories(dir / "logs", ec);
   FleetConfig fc;
   fc.bin_dir = opt.bin_dir;
+  fc.agent_command = sl.s.agent_command;
   fc.scenario = fs::absolute(dir / "scenario.yaml").string();
   fc.domain = info.domain;
   fc.shard_size = info.shard_size;

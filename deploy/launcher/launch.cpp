@@ -44,6 +44,7 @@ Command add_event_command(const RunPlan& p, long long step, const std::string& k
 FleetConfig fleet_config(const RunPlan& p) {
   FleetConfig c;
   c.bin_dir = p.bin;
+  c.agent_command = p.agent_command;
   c.scenario = p.scenario();
   c.domain = p.domain;
   c.shard_size = p.shard_size;

@@ -36,6 +36,7 @@ struct RunPlan {
   std::string realtime_delivery = "at-decision";
   int monitor_nice = 10;
   int agent_nice = 0;
+  std::vector<std::string> agent_command = {"robot_agent"};  ///< the scenario's robot program and its arguments
 
   /// RUN_DIR/scenario.yaml, the resolved scenario every child reads.
   std::string scenario() const;

@@ -1,6 +1,7 @@
 // swarm: the launcher (README "Running a swarm"). `swarm run` starts a world, a monitor and
 // one agent process per robot, and stops them all.
 #include <CLI/CLI.hpp>
+#include <common/cli.hpp>
 
 #include <unistd.h>
 
@@ -18,8 +19,11 @@
 namespace {
 
 int swarm_main(int argc, char** argv) {
-  CLI::App app{"swarm: a DDS-based multi-process swarm emulator"};
+  CLI::App app{"swarm: a DDS-based multi-process swarm emulator", "swarm"};
   app.require_subcommand(1);
+  app.footer("Run `swarm COMMAND --help` for a command's options. Exit codes: 0 done, 1 a process or the command\n"
+             "failed, 2 bad input (one line says what; nothing started), 130 interrupted.");
+  swarm::cli::add_version(app, "swarm");
   auto* run = app.add_subcommand("run", "run one swarm: a world, a monitor and one process per robot");
   swarm::launcher::RunOptions opt;
   std::string scenario;
@@ -92,9 +96,11 @@ int swarm_main(int argc, char** argv) {
       ->required();
   fault->add_option("--timeout", fault_timeout, "seconds to wait for the world's answer");
   // Tools that live beside the launcher: it hands the command line over to them.
+  // Their own --help shows their options: it is handed over too.
   auto* watch = app.add_subcommand("watch", "follow a running run: its latest measures on one refreshing line");
   watch->allow_extras();
   watch->prefix_command();
+  watch->set_help_flag();
   auto* report = app.add_subcommand("report", "plots, snapshots and index.html for one or several run folders");
   report->allow_extras();
   report->prefix_command();
@@ -102,12 +108,13 @@ int swarm_main(int argc, char** argv) {
   exporter->allow_extras();
   exporter->prefix_command();
   exporter->set_help_flag();  // --help is the exporter's own
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? swarm::exit_code::kOk : swarm::exit_code::kBadInput;
+  report->set_help_flag();
+  if (argc <= 1) {
+    // `swarm` alone: a usage error (CLI11: a required subcommand is missing), answered with the list of commands.
+    std::cerr << app.help();
+    return swarm::exit_code::kBadInput;
   }
+  if (const auto rc = swarm::cli::parse(app, argc, argv, "swarm")) return *rc;  // bad arguments: one line, 2
   if (*watch || *report || *exporter) {
     const std::string dir = swarm::launcher::tool_dir();
     std::vector<std::string> args;

@@ -181,6 +181,7 @@ RunPlan plan_of(const RunOptions& opt, const scenario::Scenario& s, const fs::pa
   p.realtime_delivery = opt.realtime_delivery;
   p.monitor_nice = opt.monitor_nice;
   p.agent_nice = opt.agent_nice;
+  p.agent_command = s.agent_command;
   return p;
 }
 
@@ -196,6 +197,8 @@ int run(const RunOptions& opt) {
   std::optional<RunDir> dir;
   try {
     s = scenario::load(opt.scenario, opt.overrides);
+    // The robot program must be startable here before anything starts (none runs here without local ids).
+    if (!opt.distributed || !opt.local_ids.empty()) check_agent_command(s.agent_command, self_dir(), opt.scenario.value_or("(defaults)"));
     local_ids = local_ids_of(opt, s.robots);
     dir.emplace(opt, s);
   } catch (const scenario::ScenarioError& e) {

@@ -94,6 +94,8 @@ inline constexpr KeySpec kKeys[] = {
     {"beacon.y", SWARM_K::T::kReal, 1000, -1e9, 1e9, "", "beacon position"},
     {"obstacles", SWARM_K::T::kList, 0, 0, 0, "", "[{disc: [x, y, r]}, {polygon: [[x, y], ...]}] or thesis_gaps", "[]"},
     {"faults", SWARM_K::T::kList, 0, 0, 0, "", "the fault timeline (faults.yaml)", "[]"},
+    {"agent_command", SWARM_K::T::kList, 0, 0, 0, "", "each robot's program and its arguments (robot_agent/README.md)",
+     "robot_agent"},
     {"group_betas", SWARM_K::T::kList, 0, 0, SWARM_K::kMaxBeta, "", "concentric: beta per group", "[7, 3, 1]"},
     {"radial_preset", SWARM_K::T::kChoice, 0, 0, 0, "topology_a|topology_b|custom", "radial: the preference matrix"},
     {"radial_betas", SWARM_K::T::kList, 0, 0, SWARM_K::kMaxBeta, "", "radial presets: own, preferred, other group",

@@ -1,4 +1,5 @@
 #include "scenario/scenario.hpp"
+#include "scenario/agent_command.hpp"
 #include "scenario/key_access.hpp"
 #include "scenario/yaml_input.hpp"
 #include "scenario/yaml_read.hpp"
@@ -44,6 +45,7 @@ Scenario Reader::read(const YAML::Node& root) const {
   if (auto n = root["obstacles"]) read_obstacles(n, s);
   read_algorithm_lists(root, s);
   if (auto n = root["faults"]) read_faults(n, s);
+  if (auto n = root["agent_command"]) s.agent_command = read_agent_command(*this, n);
   validate(s, origin_);
   return s;
 }
@@ -361,6 +363,8 @@ void emit_list(YAML::Emitter& e, std::string_view name, const Scenario& s) {
     e << YAML::EndSeq;
   } else if (name == "evolution.genome") {
     e << YAML::Flow << s.evolution.genome;
+  } else if (name == "agent_command") {
+    e << YAML::Flow << s.agent_command;
   } else {
     SWARM_ASSERT(false && "a list key without a writer");
   }

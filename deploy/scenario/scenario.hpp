@@ -154,7 +154,9 @@ struct Scenario {
   Beacon beacon;
   std::vector<Obstacle> obstacles;
   bool wake_every_step = key_default("wake_every_step") != 0.0; ///< lockstep debug: wake every agent at every step
-  bool record_mcap = key_default("record_mcap") != 0.0;  ///< write RUN_DIR/run.mcap (swarm export) when the run ends
+  bool record_mcap = key_default("record_mcap") != 0.0;
+  /// The robot program and its own arguments (scenario/agent_command.hpp).
+  std::vector<std::string> agent_command = std::vector<std::string>(1, "robot_agent");  // (1, ...): GCC 12 warns falsely on an initializer list here  ///< write RUN_DIR/run.mcap (swarm export) when the run ends
   /// The fault timeline (scenario/faults.hpp), in the order given.
   std::vector<Fault> faults;
 

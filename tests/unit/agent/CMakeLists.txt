@@ -10,3 +10,7 @@ gtest_discover_tests(agent_algorithms_test)
 add_executable(agent_readings_test readings_test.cpp)
 target_link_libraries(agent_readings_test PRIVATE swarm_agent_core GTest::gtest_main swarm_warnings)
 gtest_discover_tests(agent_readings_test)
+# The robot SDK and its example controller, without DDS.
+add_executable(agent_sdk_test sdk_test.cpp)
+target_link_libraries(agent_sdk_test PRIVATE swarm_sdk GTest::gtest_main swarm_warnings)
+gtest_discover_tests(agent_sdk_test)
