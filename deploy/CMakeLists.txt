@@ -2,6 +2,7 @@ add_library(swarm_scenario STATIC scenario/scenario.cpp scenario/faults.cpp scen
 target_include_directories(swarm_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarm_scenario PUBLIC Eigen3::Eigen PRIVATE yaml-cpp swarm_warnings)
 add_subdirectory(report)
+add_subdirectory(view)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/launcher/main.cpp)
   add_subdirectory(launcher)
 endif()

@@ -83,6 +83,9 @@ int swarm_main(int argc, char** argv) {
   auto* watch = app.add_subcommand("watch", "follow a running run: its latest measures on one refreshing line");
   watch->allow_extras();
   watch->prefix_command();
+  auto* view = app.add_subcommand("view", "watch runs in a browser: live while they run, replayed after (swarm view [RUN_DIR ...] [--port P])");
+  view->allow_extras();
+  view->prefix_command();
   auto* report = app.add_subcommand("report", "plots, snapshots and index.html for one or several run folders");
   report->allow_extras();
   report->prefix_command();
@@ -92,12 +95,13 @@ int swarm_main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
-  if (*watch || *report) {
+  if (*watch || *report || *view) {
     const std::string dir = swarm::launcher::tool_dir();
     std::vector<std::string> args;
     if (*watch) args = {dir + "/swarm_watch"};
+    else if (*view) args = {dir + "/swarm_view"};
     else args = {"/usr/bin/python3", dir + "/swarm_report.py"};
-    for (const auto& a : (*watch ? watch : report)->remaining()) args.push_back(a);
+    for (const auto& a : (*watch ? watch : *view ? view : report)->remaining()) args.push_back(a);
     std::vector<char*> cargs;
     for (auto& a : args) cargs.push_back(a.data());
     cargs.push_back(nullptr);

@@ -217,6 +217,7 @@ std::string permissions_xml(const Plan& plan, const std::string& identity, const
   if (identity == kWorld) {
     rules = criteria("publish", {"swarm_frame"}, "r*") +
             criteria("publish", {"swarm_snapshot", "swarm_process", "swarm_fault_reply"}, "") +
+            criteria("publish", {"swarm_snapshot"}, "swarm_view") +  // swarm view's poses
             criteria("subscribe", {"swarm_command", "swarm_hello", "swarm_fault"}, "*");
   } else if (identity == kMonitor) {
     lo = hi = plan.domain_min;
@@ -228,7 +229,8 @@ std::string permissions_xml(const Plan& plan, const std::string& identity, const
   } else if (identity == kWatcher) {
     lo = hi = plan.domain_min;
     rules = criteria("publish", {"swarm_fault"}, "") +
-            criteria("subscribe", {"swarm_fault_reply", "swarm_metrics", "swarm_measures", "swarm_run", "swarm_event"}, "");
+            criteria("subscribe", {"swarm_fault_reply", "swarm_metrics", "swarm_measures", "swarm_run", "swarm_event"}, "") +
+            criteria("subscribe", {"swarm_snapshot"}, "swarm_view");
   } else if (identity.rfind("robot-", 0) == 0) {
     const int robot = std::stoi(identity.substr(6));
     lo = hi = plan.domain_min + robot / std::max(1, plan.shard_size);

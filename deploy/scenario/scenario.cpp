@@ -37,7 +37,7 @@ Scenario Reader::read(const YAML::Node& root) const {
       "cadence", "comm_range", "ir_range", "body_radius", "speed", "turn_rate", "reverse_steps",
       "coherence_cadences", "sample_interval", "check_interval", "start_radius", "noise", "clock",
       "initial_poses", "beacon", "obstacles", "faults", "wake_every_step", "group_betas", "radial_preset",
-      "radial_betas", "beta_matrix", "speed_ratio", "evolution"};
+      "radial_betas", "beta_matrix", "speed_ratio", "evolution", "view"};
   map_keys("", root, kTop);
 
   auto get = [&](const char* k) { return root[k]; };
@@ -94,6 +94,10 @@ Scenario Reader::read(const YAML::Node& root) const {
     map_keys("clock", n, {"probability", "max_steps"});
     if (n["probability"]) s.clock.probability = real("clock.probability", n["probability"], 0.0, 1.0);
     if (n["max_steps"]) s.clock.max_steps = static_cast<int>(integer("clock.max_steps", n["max_steps"], 0, 1000000));
+  }
+  if (auto n = get("view")) {  // swarm view's pose stream (world_server/dds/view_stream.hpp)
+    map_keys("view", n, {"pose_interval"});
+    if (n["pose_interval"]) s.view_pose_interval = integer("view.pose_interval", n["pose_interval"], 1, int64_t{1} << 40);
   }
   if (auto n = get("beacon")) {
     map_keys("beacon", n, {"enabled", "x", "y"});
@@ -473,6 +477,8 @@ std::string to_yaml(const Scenario& s) {
     e << YAML::Flow << YAML::BeginSeq << p.x << p.y << p.theta_rad * 180.0 / kPi << YAML::EndSeq;
   }
   e << YAML::EndSeq;
+  e << YAML::Key << "view" << YAML::Value << YAML::BeginMap << YAML::Key << "pose_interval" << YAML::Value
+    << s.view_pose_interval << YAML::EndMap;
   e << YAML::Key << "beacon" << YAML::Value << YAML::BeginMap
     << YAML::Key << "enabled" << YAML::Value << s.beacon.enabled
     << YAML::Key << "x" << YAML::Value << s.beacon.x

@@ -122,6 +122,8 @@ struct Scenario {
   std::vector<InitialPose> initial_poses;
   Beacon beacon;
   std::vector<Obstacle> obstacles;
+  /// steps between two poses on swarm view's stream, sent only while a viewer listens
+  int64_t view_pose_interval = 10;
   bool wake_every_step = false;    ///< lockstep debug: wake every agent at every step
   /// The fault timeline (scenario/faults.hpp), in the order given.
   std::vector<Fault> faults;

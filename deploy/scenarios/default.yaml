@@ -31,6 +31,7 @@ clock:                  # clock perturbation [chosen]: a round is lengthened or
   max_steps: 10
 initial_poses: []       # optional [[x, y, theta_degrees], ...], one per robot
 beacon: {enabled: false, x: 0, y: 1000}
+view: {pose_interval: 10}  # swarm view: steps between two live poses, sent only while a viewer listens
 obstacles: []           # [{disc: [x, y, r]}, {polygon: [[x, y], ...]}] or thesis_gaps
 faults: []              # the fault timeline: see faults.yaml and README "Faults on purpose"
 wake_every_step: false  # lockstep debug: wake every agent at every step

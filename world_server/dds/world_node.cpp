@@ -26,6 +26,7 @@
 #include "robot_agent/dds/host_id.hpp"
 #include "world_server/core/lockstep.hpp"
 #include "world_server/core/world.hpp"
+#include "world_server/dds/view_stream.hpp"
 #include "scenario/yaml_input.hpp"
 
 namespace swarm::world {
@@ -482,6 +483,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
   // tell them from a stray writer of the same topic.
   const std::string mark = wire::world_mark(wire::run_id_from_env());
   Entity snap_writer = wire::make_writer(pp0, t_snap.get(), TopicKind::kSnapshot, "", mark);
+  ViewStream view(pp0, t_snap.get(), s.view_pose_interval, mark);  // swarm view's poses, only while one listens
   // A partition per robot: a frame crosses the wire only to the one agent that reads it.
   std::vector<Entity> frame_writers;
   frame_writers.reserve(static_cast<std::size_t>(n));
@@ -850,6 +852,7 @@ int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::at
       world.count_wake(woken);
     }
     if (snapshot_due(s, step)) write_snapshot(snap_writer.get(), world, world.drain_events(), false, startup_s, wall(), dropped);
+    view.maybe_publish(step, world);
     progress.maybe_write(step, s.steps, world.alive_count());
     world.advance();
     if (!lockstep) {

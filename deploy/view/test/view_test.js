@@ -1,0 +1,181 @@
+#!/usr/bin/env node
+// swarm view in a real browser: Debian's /usr/bin/chromium, headless, driven by
+// puppeteer-core (deploy/view/test/package-lock.json).
+//
+//   node view_test.js --bin BUILD/bin --tmp DIR
+//
+// 1. live: a running 10-robot realtime run; the page draws 10 robots and its step advances;
+// 2. replay: a finished lockstep run; scrubbed to a sampled step, the positions the page
+//    holds equal poses.csv there; a clicked robot's panel names it, its degree and beta;
+// 3. a screenshot (DIR/view-replay.png, DIR/view-live.png) that is not blank.
+// Exits 77 (ctest: skipped) when puppeteer-core or chromium is not installed, 1 on a failure.
+"use strict";
+
+const { spawn } = require("child_process");
+const fs = require("fs");
+const path = require("path");
+
+const args = process.argv.slice(2);
+const opt = (k, d) => { const i = args.indexOf(k); return i >= 0 ? args[i + 1] : d; };
+const bin = path.resolve(opt("--bin", "build/bin"));
+const tmp = path.resolve(opt("--tmp", "/tmp/swarm-view-test"));
+const chromium = opt("--chromium", "/usr/bin/chromium");
+
+let puppeteer;
+try {
+  puppeteer = require("puppeteer-core");
+} catch (e) {
+  console.error("view_test: puppeteer-core missing (deploy/install_deps.sh runs npm ci in deploy/view/test): skipped");
+  process.exit(77);
+}
+if (!fs.existsSync(chromium)) {
+  console.error(`view_test: ${chromium} missing (Debian package chromium): skipped`);
+  process.exit(77);
+}
+
+const failures = [];
+function check(cond, what) {
+  if (!cond) { failures.push(what); console.error("FAIL: " + what); } else console.log("ok: " + what);
+}
+const children = [];
+function start(cmd, argv) {
+  const p = spawn(cmd, argv, { stdio: ["ignore", "pipe", "pipe"] });
+  p.out = "";
+  p.stdout.on("data", (d) => { p.out += d; });
+  p.stderr.on("data", (d) => { p.out += d; });
+  p.done = new Promise((res) => p.on("exit", (code, sig) => res(code === null ? 128 + 1 : code)));
+  children.push(p);
+  return p;
+}
+async function stop(p) {
+  if (p.exitCode === null && p.signalCode === null) p.kill("SIGINT");
+  const t = setTimeout(() => p.kill("SIGKILL"), 60000);
+  await p.done;
+  clearTimeout(t);
+}
+// A free port chosen by the OS: swarm view prints the URL it bound.
+async function viewUrl(p) {
+  for (let i = 0; i < 600; i++) {
+    const m = p.out.match(/http:\/\/127\.0\.0\.1:(\d+)\//);
+    if (m) return m[0];
+    if (p.exitCode !== null) break;
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  throw new Error("swarm view printed no URL: " + p.out);
+}
+function poses(dir) {
+  const lines = fs.readFileSync(path.join(dir, "poses.csv"), "utf8").trim().split("\n");
+  const head = lines[0].split(",");
+  return lines.slice(1).map((l) => Object.fromEntries(l.split(",").map((v, k) => [head[k], Number(v)])));
+}
+async function notBlank(page, file) {
+  await page.screenshot({ path: file });
+  check(fs.statSync(file).size > 10000, `${file} is more than 10 kB`);
+  // The world canvas: many drawn pixels, several colours.
+  const stats = await page.evaluate(() => {
+    const c = document.querySelector("canvas.world");
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let painted = 0;
+    const colours = new Set();
+    for (let i = 0; i < d.length; i += 4) {
+      if (d[i + 3] > 0) { painted++; colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]); }
+    }
+    return { painted, colours: colours.size, total: d.length / 4 };
+  });
+  check(stats.painted > 500 && stats.colours >= 3, `${path.basename(file)}: canvas drawn (${stats.painted} px, ${stats.colours} colours)`);
+}
+
+async function main() {
+  fs.rmSync(tmp, { recursive: true, force: true });
+  fs.mkdirSync(tmp, { recursive: true });
+  const swarm = path.join(bin, "swarm");
+  const browser = await puppeteer.launch({
+    executablePath: chromium,
+    headless: true,
+    args: ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"],
+    protocolTimeout: 180000,
+  });
+  try {
+    // ---- live ----
+    const liveDir = path.join(tmp, "live");
+    const run = start(swarm, ["run", "--robots", "10", "--mode", "realtime", "--steps", "200000", "--out", liveDir, "--quiet"]);
+    const live = start(swarm, ["view", liveDir]);
+    const url = await viewUrl(live);
+    const page = await browser.newPage();
+    await page.setViewport({ width: 1200, height: 800 });
+    page.setDefaultTimeout(180000);
+    await page.goto(url, { waitUntil: "load" });
+    await page.waitForFunction(() => window.swarmView.ready && window.swarmView.runs[0].drawn === 10 && window.swarmView.runs[0].step > 0,
+      { timeout: 240000, polling: 200 });
+    const first = await page.evaluate(() => window.swarmView.runs[0].step);
+    check(true, `live view draws 10 robots at step ${first}`);
+    await page.waitForFunction((s) => window.swarmView.runs[0].step > s, { timeout: 120000, polling: 200 }, first);
+    const later = await page.evaluate(() => window.swarmView.runs[0].step);
+    check(later > first, `live step advances (${first} -> ${later})`);
+    await notBlank(page, path.join(tmp, "view-live.png"));
+    await page.close();
+    await stop(run);
+    await stop(live);
+
+    // ---- replay ----
+    const repDir = path.join(tmp, "replay");
+    const lock = start(swarm, ["run", "--robots", "10", "--steps", "3000", "--set", "sample_interval=500", "--seed", "5", "--out", repDir, "--quiet"]);
+    const rc = await lock.done;
+    check(rc === 0, `lockstep run exits 0 (${rc}) ${rc ? lock.out : ""}`);
+    const rows = poses(repDir);
+    const view = start(swarm, ["view", repDir]);
+    const url2 = await viewUrl(view);
+    const p2 = await browser.newPage();
+    await p2.setViewport({ width: 1200, height: 800 });
+    p2.setDefaultTimeout(180000);
+    await p2.goto(url2, { waitUntil: "load" });
+    await p2.waitForFunction(() => window.swarmView.ready && window.swarmView.mode === "replay", { timeout: 120000 });
+    const target = 1500;
+    // Scrub: the slider, as a user drags it.
+    await p2.evaluate((t) => {
+      const s = document.getElementById("slider");
+      s.value = t;
+      s.dispatchEvent(new Event("input"));
+    }, target);
+    const shown = await p2.evaluate(() => ({ step: window.swarmView.runs[0].step, robots: window.swarmView.runs[0].robots,
+      clock: document.getElementById("clock").textContent }));
+    check(shown.step === target, `replay scrubbed to step ${target} (page at ${shown.step}, "${shown.clock}")`);
+    const at = rows.filter((r) => r.step === target);
+    check(at.length === 10 && shown.robots.length === 10, `10 poses at step ${target} (csv ${at.length}, page ${shown.robots.length})`);
+    let worst = 0;
+    for (const r of at) {
+      const q = shown.robots.find((x) => x[0] === r.robot);
+      if (!q) { worst = Infinity; continue; }
+      worst = Math.max(worst, Math.abs(q[1] - r.x), Math.abs(q[2] - r.y), Math.abs(q[3] - r.theta));
+      check(q[4] === r.state && q[7] === r.degree && q[8] === r.alive, `robot ${r.robot}: state, degree, alive as in poses.csv`);
+    }
+    check(worst <= 1e-5, `positions equal poses.csv at step ${target} within its 6 decimals (worst ${worst})`);
+    // Click robot 3 and read its panel.
+    const pos = await p2.evaluate(() => window.swarmView.screenOf(0, 3));
+    await p2.mouse.click(pos.x, pos.y);
+    const panel = await p2.$eval(".run .panel", (e) => e.textContent);
+    const r3 = at.find((r) => r.robot === 3);
+    check(panel.includes("robot 3"), `panel names robot 3: ${JSON.stringify(panel)}`);
+    check(panel.includes(`degree ${r3.degree} counted`), `panel shows the counted degree ${r3.degree}`);
+    check(/\d+ ground truth/.test(panel), "panel shows the ground-truth degree");
+    check(panel.includes(`beta ${r3.beta}`), `panel shows beta ${r3.beta}`);
+    // Another sampled step through the step button: the next sample.
+    await p2.click("#fwd");
+    check((await p2.evaluate(() => window.swarmView.runs[0].step)) === target + 500, "the step button goes to the next sample");
+    await p2.evaluate((t) => window.swarmView.setStep(t), target);
+    await notBlank(p2, path.join(tmp, "view-replay.png"));
+    await stop(view);
+  } finally {
+    await browser.close();
+    for (const p of children) if (p.exitCode === null && p.signalCode === null) p.kill("SIGKILL");
+  }
+}
+
+main().then(() => {
+  if (failures.length) { console.error(`${failures.length} failure(s)`); process.exit(1); }
+  console.log("view_test: all checks passed");
+}, (e) => {
+  console.error("view_test: " + (e && e.stack || e));
+  for (const p of children) if (p.exitCode === null && p.signalCode === null) p.kill("SIGKILL");
+  process.exit(1);
+});
