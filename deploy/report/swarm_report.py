@@ -16,7 +16,18 @@ several):
   - index.html, which shows them together with each run's summary.
 
 --steps picks the snapshot steps (the nearest recorded sample is drawn);
-by default the first, middle and last samples. Needs Debian's
+by default the first, middle and last samples. --movie also writes
+movie.mp4 (ffmpeg; movie.gif without it): every sample of poses.csv drawn
+as swarm view draws it (swarm_movie.py).
+
+Several run folders are averaged only when their scenarios differ in the seed
+alone; otherwise one line names the first key that differs and the exit code
+is 2. Flags and shares stay within [0, 1] (a flag across runs is drawn as the
+share of runs, without a band), counts and distances at or above 0. A measure
+that does not apply is left out (without a beacon: no taxis figure, no beacon
+distance in the means, no "red" legend). Every figure is subtitled with the
+scenario (algorithm, robots, beta, noise, seeds, number of runs), and a PDF is
+written beside each PNG. Needs Debian's
 python3-matplotlib and python3-yaml. Exit codes: 0 done, 2 bad input.
 """
 
@@ -108,18 +119,71 @@ class Run:
 
 
 # --------------------------------------------------------------------------
+# What the runs are: one scenario, several seeds
+
+# Keys that do not change what a run does: the seed, and how swarm view is fed.
+_NOT_SCENARIO = {"seed", "view"}
+
+
+def check_same_scenario(runs):
+    """Raises BadInput unless the runs' scenarios differ in the seed alone."""
+    first = runs[0]
+    for r in runs[1:]:
+        keys = sorted((set(first.scenario) | set(r.scenario)) - _NOT_SCENARIO)
+        for k in keys:
+            a, b = first.scenario.get(k), r.scenario.get(k)
+            if a != b:
+                raise BadInput(f"{r.path}/scenario.yaml: {k} is {json.dumps(b)}, {json.dumps(a)} in {first.path}: "
+                               "runs are averaged only when their scenarios differ in the seed alone")
+
+
+def beacon_on(runs):
+    return any(bool((r.scenario.get("beacon") or {}).get("enabled", False)) for r in runs)
+
+
+def _seed_text(seeds):
+    seeds = sorted(set(seeds))
+    if len(seeds) > 2 and seeds == list(range(seeds[0], seeds[-1] + 1)):
+        return f"seeds {seeds[0]}-{seeds[-1]}"
+    return ("seed " if len(seeds) == 1 else "seeds ") + ", ".join(str(x) for x in seeds)
+
+
+def subtitle(runs):
+    """One line naming the scenario of the runs: algorithm, robots, beta, noise, seeds, n."""
+    s = runs[0].scenario
+    algorithm = str(s.get("algorithm", "?"))
+    if algorithm == "concentric":
+        beta = f"group betas {s.get('group_betas')}"
+    elif algorithm == "radial":
+        beta = f"radial {s.get('radial_preset')} {s.get('radial_betas')}"
+    elif algorithm == "alpha":
+        beta = f"alpha = {s.get('alpha')}"
+    else:
+        beta = f"beta = {s.get('beta')}"
+    noise = s.get("noise") or {}
+    if isinstance(noise, dict):
+        loss = noise.get("message_loss", noise.get("level", "?"))
+        noise_text = f"message loss {loss:g}" if isinstance(loss, (int, float)) else f"noise {loss}"
+    else:
+        noise_text = f"noise {noise}"
+    seeds = _seed_text([r.scenario.get("seed", "?") for r in runs if isinstance(r.scenario.get("seed"), int)])
+    return f"{algorithm}, {s.get('robots', '?')} robots, {beta}, {noise_text}, {seeds}, n = {len(runs)}"
+
+
+# --------------------------------------------------------------------------
 # Plots of the measures over time
 
 # Families of measures, one figure each: (file name, title, y label, columns).
 # Columns absent from a run are skipped; a column in no family gets its own.
 FAMILIES = [
-    ("connectivity", "Connectivity", "edges / vertices", ["edge_connectivity", "vertex_connectivity"]),
+    ("connectivity", "Connectivity of the communication graph", "links (edge) / robots (vertex)",
+     ["edge_connectivity", "vertex_connectivity"]),
     ("components", "Robots and components", "robots / components", ["robots", "alive", "largest", "components"]),
-    ("coherence", "Coherence", "0 / 1", ["connected", "coherent"]),
-    ("area", "Area covered and its estimators", "units^2", ["area", "area_upper", "area_lower"]),
-    ("area_per_robot", "Area per robot", "units^2", ["area_per_robot"]),
+    ("coherence", "Coherence", "share of samples (0 no, 1 yes)", ["connected", "coherent"]),
+    ("area", "Area covered and its estimators", "units²", ["area", "area_upper", "area_lower"]),
+    ("area_per_robot", "Area per robot", "units²", ["area_per_robot"]),
     ("centroid", "Centroid", "units", ["centroid_x", "centroid_y"]),
-    ("taxis", "Taxis", "units", ["progress", "beacon_distance"]),
+    ("taxis", "Taxis toward the beacon", "units", ["progress", "beacon_distance"]),
     ("axial_ratio", "Axial ratio (> 1: elongated north-south)", "ratio", ["axial_ratio"]),
     ("odometry", "Odometry shares", "share of robot-steps", ["forward", "turn", "reverse", "stop"]),
     ("group_distance", "Distance of each group to the swarm's centroid", "units",
@@ -133,6 +197,50 @@ FAMILIES = [
 
 # Columns drawn in a family only beside the family's own measures.
 REFERENCES = {"swarm_distance"}
+
+# Measures bounded to [0, 1]: flags (0 or 1 per sample) and shares.
+FLAGS = {"connected", "coherent"}
+SHARES = {"forward", "turn", "reverse", "stop", "insider_share", "outsider_share"}
+# Measures that can be negative (all others are counts, areas, distances or ratios: >= 0).
+SIGNED = {"centroid_x", "centroid_y", "progress"}
+# Measures about the beacon: left out when no run has one.
+BEACON = {"progress", "beacon_distance"}
+
+LABELS = {
+    "robots": "robots", "alive": "robots alive", "largest": "largest component (robots)",
+    "components": "components (count)", "connected": "connected", "coherent": "coherent",
+    "edge_connectivity": "edge connectivity (links)", "vertex_connectivity": "vertex connectivity (robots)",
+    "area": "covered area (units²)", "area_upper": "covered area, upper estimate (units²)",
+    "area_lower": "covered area, lower estimate (units²)", "area_per_robot": "covered area per robot (units²)",
+    "centroid_x": "centroid x (units)", "centroid_y": "centroid y (units)",
+    "progress": "progress toward the beacon (units)", "beacon_distance": "distance to the beacon (units)",
+    "axial_ratio": "axial ratio (north-south extent / east-west extent)",
+    "forward": "moving forward", "turn": "turning", "reverse": "reversing", "stop": "stopped",
+    "swarm_distance": "whole swarm (units)", "insider_share": "insiders", "outsider_share": "outsiders",
+    "insider_distance": "insiders (units)", "outsider_distance": "outsiders (units)",
+}
+
+
+def label_of(column):
+    """A measure's name in words, with its unit."""
+    if column in LABELS:
+        return LABELS[column]
+    if column.startswith("group") and column.endswith("_distance") and column[5:-9].isdigit():
+        return f"group {column[5:-9]} (units)"
+    if column.startswith("mindist_"):
+        parts = column.split("_")
+        if len(parts) == 3:
+            return f"group {parts[1]} to group {parts[2]} (units)"
+    return column.replace("_", " ")
+
+
+def _clip(values, column):
+    """Band edges kept within the measure's range."""
+    if column in FLAGS or column in SHARES:
+        return [min(1.0, max(0.0, v)) if math.isfinite(v) else v for v in values]
+    if column in SIGNED:
+        return values
+    return [max(0.0, v) if math.isfinite(v) else v for v in values]
 
 
 def _companion_of(column):
@@ -175,6 +283,9 @@ def plot_measures(runs, out_dir, plt):
     present = [c for c in runs[0].columns if c != "step"]
     for r in runs[1:]:
         present += [c for c in r.columns if c != "step" and c not in present]
+    if not beacon_on(runs):
+        present = [c for c in present if c not in BEACON]
+    sub = subtitle(runs)
     families = []
     for f, t, y, cols in FAMILIES:
         have = [c for c in cols if c in present]
@@ -191,34 +302,58 @@ def plot_measures(runs, out_dir, plt):
     for fname, title, ylabel, cols in families:
         if not cols:
             continue
-        fig, ax = plt.subplots(figsize=(8, 4.2), dpi=110)
+        fig, ax = plt.subplots(figsize=(8, 4.6), dpi=110)
         colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+        bounded = all(c in FLAGS or c in SHARES for c in cols)
         for k, c in enumerate(cols):
             colour = colours[k % len(colours)]
             steps, series = _aligned(runs, c)
             mean, sd = _mean_sd(series)
+            label = label_of(c)
+            style = {}
+            if fname == "connectivity":
+                # Edge and vertex connectivity often coincide: a wide pale line
+                # under a narrow dashed one shows both.
+                if c == "edge_connectivity":
+                    style = {"linewidth": 3.2, "alpha": 0.55}
+                else:
+                    e_steps, e_series = _aligned(runs, "edge_connectivity")
+                    e_mean, _ = _mean_sd(e_series)
+                    same = sum(1 for a, b in zip(mean, e_mean) if math.isfinite(a) and a == b)
+                    n = sum(1 for a in mean if math.isfinite(a))
+                    style = {"linewidth": 1.3, "linestyle": "--"}
+                    if n:
+                        label += f", dashed: equal to edge at {same} of {n} samples"
             if several:
-                for s in series:
-                    ax.plot(steps, s, color=colour, alpha=0.25, linewidth=0.8)
-                lo = [m - d for m, d in zip(mean, sd)]
-                hi = [m + d for m, d in zip(mean, sd)]
+                for s_ in series:
+                    ax.plot(steps, s_, color=colour, alpha=0.25, linewidth=0.8)
+                if c in FLAGS:
+                    # A flag across runs: the share of runs where it holds, no band.
+                    ax.plot(steps, mean, color=colour, linewidth=1.8, label=f"{label} (share of {len(runs)} runs)")
+                    continue
+                lo = _clip([m - d for m, d in zip(mean, sd)], c)
+                hi = _clip([m + d for m, d in zip(mean, sd)], c)
                 ax.fill_between(steps, lo, hi, color=colour, alpha=0.15, linewidth=0)
-                ax.plot(steps, mean, color=colour, linewidth=1.8, label=f"{c} (mean of {len(runs)})")
+                ax.plot(steps, mean, color=colour, **({"linewidth": 1.8} | style),
+                        label=f"{label} (mean of {len(runs)} runs, band: one sd)")
             else:
                 sd_col = c + "_sd"
-                ax.plot(steps, mean, color=colour, linewidth=1.4,
-                        label=c + (" (band: one sd over the robots)" if sd_col in present else ""))
+                ax.plot(steps, mean, color=colour, **({"linewidth": 1.4} | style),
+                        label=label + (" (band: one sd over the robots)" if sd_col in present else ""))
                 if sd_col in present:
                     _, sds = _aligned(runs, sd_col)
-                    lo = [m - d for m, d in zip(mean, sds[0])]
-                    hi = [m + d for m, d in zip(mean, sds[0])]
+                    lo = _clip([m - d for m, d in zip(mean, sds[0])], c)
+                    hi = _clip([m + d for m, d in zip(mean, sds[0])], c)
                     ax.fill_between(steps, lo, hi, color=colour, alpha=0.15, linewidth=0)
             base_col = c + "_baseline"
             if base_col in present:
                 steps_b, base = _aligned(runs, base_col)
                 base_mean, _ = _mean_sd(base)
                 ax.plot(steps_b, base_mean, color=colour, linewidth=1.0, linestyle="--")
-        ax.set_title(title)
+        if bounded:
+            ax.set_ylim(-0.03, 1.03)
+        fig.suptitle(title, fontsize=12)
+        ax.set_title(sub, fontsize=8.5, color="#444")
         ax.set_xlabel("step")
         ax.set_ylabel(ylabel)
         ax.grid(True, alpha=0.3)
@@ -226,6 +361,7 @@ def plot_measures(runs, out_dir, plt):
         fig.tight_layout()
         path = os.path.join(out_dir, fname + ".png")
         fig.savefig(path)
+        fig.savefig(os.path.join(out_dir, fname + ".pdf"))  # vector, for papers
         plt.close(fig)
         written.append((os.path.basename(path), title))
     return written
@@ -253,8 +389,8 @@ def _obstacles(scenario):
     return out
 
 
-def snapshot_svg(run, step, poses, row):
-    """The SVG text of the swarm of `run` at `step`; `row` is its metrics row (dict)."""
+def snapshot_svg(run, step, poses, row, sub=None):
+    """The SVG text of the swarm of `run` at `step`; `row` is its metrics row (dict), `sub` the scenario line."""
     s = run.scenario
     comm = float(s.get("comm_range", 40))
     body = float(s.get("body_radius", 2))
@@ -273,24 +409,25 @@ def snapshot_svg(run, step, poses, row):
     beacon_on = bool(beacon.get("enabled", False))
     bx, by = float(beacon.get("x", 0)), float(beacon.get("y", 1000))
 
-    # The view: the robots with half a radio range around them, and the obstacles near them.
+    # The view: cropped to the swarm (the robots with half a radio range around
+    # them, at least two ranges wide); obstacles are clipped to it, a beacon
+    # outside it is an arrow at its edge.
     xs = [r["x"] for r in robots] or [0.0]
     ys = [r["y"] for r in robots] or [0.0]
     x0, x1 = min(xs) - comm / 2, max(xs) + comm / 2
     y0, y1 = min(ys) - comm / 2, max(ys) + comm / 2
-    reach = 3 * max(x1 - x0, y1 - y0, 4 * comm)
+    if x1 - x0 < 2 * comm:
+        m = (x0 + x1) / 2
+        x0, x1 = m - comm, m + comm
+    if y1 - y0 < 2 * comm:
+        m = (y0 + y1) / 2
+        y0, y1 = m - comm, m + comm
     cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
-    for o in obstacles:
-        pts = [(o[1] - o[3], o[2] - o[3]), (o[1] + o[3], o[2] + o[3])] if o[0] == "disc" else o[1]
-        if all(abs(px - cx) < reach and abs(py - cy) < reach for px, py in pts):
-            x0, x1 = min([x0] + [p[0] for p in pts]), max([x1] + [p[0] for p in pts])
-            y0, y1 = min([y0] + [p[1] for p in pts]), max([y1] + [p[1] for p in pts])
-    beacon_inside = beacon_on and abs(bx - cx) < reach and abs(by - cy) < reach
-    if beacon_inside:
-        x0, x1, y0, y1 = min(x0, bx - 10), max(x1, bx + 10), min(y0, by - 10), max(y1, by + 10)
+    beacon_inside = beacon_on and x0 <= bx <= x1 and y0 <= by <= y1
     width_u, height_u = x1 - x0, y1 - y0
-    scale = 760.0 / max(width_u, height_u)
-    W, H = width_u * scale + 40, height_u * scale + 90
+    scale = 640.0 / max(width_u, height_u)
+    top = 78.0
+    W, H = max(width_u * scale + 40, 600.0), height_u * scale + top + 40
     r_draw = max(body * scale, 5.0)  # a body too small to see is drawn at 5 px
     font = max(7.0, min(11.0, r_draw * 1.3))
 
@@ -298,26 +435,44 @@ def snapshot_svg(run, step, poses, row):
         return 20 + (x - x0) * scale
 
     def Y(y):
-        return 60 + (y1 - y) * scale  # north up
+        return top + (y1 - y) * scale  # north up
 
     out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W:.0f}" height="{H:.0f}" '
            f'viewBox="0 0 {W:.1f} {H:.1f}" font-family="sans-serif">',
-           f'<rect width="100%" height="100%" fill="white"/>']
-    title = f"{html.escape(run.name)}: step {step}"
+           f'<rect width="100%" height="100%" fill="white"/>',
+           f'<clipPath id="view"><rect x="20" y="{top:.1f}" width="{width_u * scale:.1f}" '
+           f'height="{height_u * scale:.1f}"/></clipPath>',
+           f'<rect x="20" y="{top:.1f}" width="{width_u * scale:.1f}" height="{height_u * scale:.1f}" '
+           f'fill="none" stroke="#ddd"/>']
+
+    def fitted(text, size, y):
+        # A line that fits the picture's width: the font shrinks (about 0.55 em per character).
+        size = min(size, (W - 30) / max(1, 0.55 * len(text)))
+        return f'<text x="20" y="{y}" font-size="{size:.1f}">{html.escape(text)}</text>'
+
+    out.append(fitted(f"{run.name}: step {step}", 14, 20))
+    line2 = sub or ""
     if row:
-        title += (f" - {int(row.get('alive', len(robots)))} alive, {int(row.get('components', 0))} component(s), "
-                  f"edge connectivity {int(row.get('edge_connectivity', 0))}")
-    out.append(f'<text x="20" y="22" font-size="14">{title}</text>')
-    legend = [("robot", "#444"), ("red (sees the beacon)", RED)]
+        line2 = (f"{int(row.get('alive', len(robots)))} alive, {int(row.get('components', 0))} component(s), "
+                 f"edge connectivity {int(row.get('edge_connectivity', 0))}, "
+                 f"vertex connectivity {int(row.get('vertex_connectivity', 0))}")
+    out.append(fitted(line2, 11, 37))
+    if sub and row:
+        out.append(fitted(sub, 10, 52))
+    any_red = any(r["red"] for r in robots)
+    legend = [("robot", "#444")]
+    if beacon_on or any_red:
+        legend.append(("red (sees the beacon)" if beacon_on else "red", RED))
     if uses_groups:
         legend += [(f"group {g}", GROUP_COLOURS[g]) for g in range(3)]
     lx = 20
     for label, colour in legend:
-        out.append(f'<circle cx="{lx + 5}" cy="40" r="5" fill="{colour}"/>'
-                   f'<text x="{lx + 14}" y="44" font-size="11">{html.escape(label)}</text>')
+        out.append(f'<circle cx="{lx + 5}" cy="66" r="5" fill="{colour}"/>'
+                   f'<text x="{lx + 14}" y="70" font-size="11">{html.escape(label)}</text>')
         lx += 24 + 6.5 * len(label)
     if algorithm == "localisation":
-        out.append(f'<text x="{lx}" y="44" font-size="11">thick ring: insider, dotted ring: outsider</text>')
+        out.append(f'<text x="{lx}" y="70" font-size="11">thick ring: insider, dotted ring: outsider</text>')
+    out.append('<g clip-path="url(#view)">')
 
     # Obstacles, then links, then robots on top.
     for o in obstacles:
@@ -344,6 +499,7 @@ def snapshot_svg(run, step, poses, row):
                        f'stroke="#b8860b" stroke-width="3"/><circle cx="{X(ex):.1f}" cy="{Y(ey):.1f}" r="6" '
                        f'fill="#ffd700" stroke="#b8860b"/><text x="{X(ex) - 150:.1f}" y="{Y(ey) + 18:.1f}" '
                        f'font-size="11">beacon ({bx:g}, {by:g}), {d:.0f} away</text></g>')
+    out.append("</g>")
     alive = [r for r in robots if r["alive"]]
     for i, a in enumerate(alive):
         for b in alive[i + 1:]:
@@ -404,7 +560,7 @@ def write_snapshots(runs, out_dir, wanted_steps):
             row = {c: run.data[c][i] for c in run.columns}
             name = f"snapshot-{k}-{step}.svg" if len(runs) > 1 else f"snapshot-{step}.svg"
             with open(os.path.join(out_dir, name), "w") as f:
-                f.write(snapshot_svg(run, step, poses[step], row))
+                f.write(snapshot_svg(run, step, poses[step], row, subtitle([run])))
             files.append((name, step))
         written[k] = files
     return written
@@ -413,13 +569,14 @@ def write_snapshots(runs, out_dir, wanted_steps):
 # --------------------------------------------------------------------------
 # index.html
 
-def write_index(runs, out_dir, plots, snapshots):
+def write_index(runs, out_dir, plots, snapshots, movie=None):
     parts = ["<!DOCTYPE html>", "<html><head><meta charset='utf-8'><title>swarm report</title>",
              "<style>body{font-family:sans-serif;margin:1.5em} img{max-width:100%} "
              ".grid{display:flex;flex-wrap:wrap;gap:1em} .grid figure{margin:0;flex:1 1 560px} "
              "table{border-collapse:collapse} td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}"
              "</style></head><body>"]
     parts.append(f"<h1>swarm report: {len(runs)} run{'s' if len(runs) > 1 else ''}</h1>")
+    parts.append(f"<p>{html.escape(subtitle(runs))}</p>")
     parts.append("<table><tr><th>#</th><th>run folder</th><th>algorithm</th><th>robots</th><th>steps</th>"
                  "<th>seed</th><th>status</th><th>successful</th><th>samples</th></tr>")
     for k, r in enumerate(runs):
@@ -429,7 +586,7 @@ def write_index(runs, out_dir, plots, snapshots):
             j.get("status", "?"), j.get("successful", "?"), len(r.steps)]) + "</tr>")
     parts.append("</table>")
     means = [r.summary.get("means", {}) for r in runs]
-    keys = [k for k in (means[0] if means else {}) if k != "rows"]
+    keys = [k for k in (means[0] if means else {}) if k != "rows" and (beacon_on(runs) or k not in BEACON)]
     if keys:
         parts.append("<h2>Run means</h2><table><tr><th>measure</th>" +
                      "".join(f"<th>run {k}</th>" for k in range(len(runs))) + "</tr>")
@@ -445,7 +602,9 @@ def write_index(runs, out_dir, plots, snapshots):
         parts.append("<p>Faint lines: each run; thick line and band: mean and one standard deviation across runs.</p>")
     parts.append("<div class='grid'>")
     for f, title in plots:
-        parts.append(f"<figure><img src='{html.escape(f)}' alt='{html.escape(title)}'></figure>")
+        pdf = f[: -len(".png")] + ".pdf"
+        parts.append(f"<figure><img src='{html.escape(f)}' alt='{html.escape(title)}'>"
+                     f"<figcaption><a href='{html.escape(pdf)}'>PDF</a></figcaption></figure>")
     parts.append("</div><h2>The swarm</h2>")
     for k, files in snapshots.items():
         if len(runs) > 1:
@@ -455,6 +614,9 @@ def write_index(runs, out_dir, plots, snapshots):
             parts.append(f"<figure><img src='{html.escape(f)}' alt='step {step}'><figcaption>step {step}"
                          "</figcaption></figure>")
         parts.append("</div>")
+    if movie:
+        parts.append(f"<h2>Movie</h2><p><a href='{html.escape(os.path.basename(movie))}'>"
+                     f"{html.escape(os.path.basename(movie))}</a></p>")
     parts.append("</body></html>")
     path = os.path.join(out_dir, "index.html")
     with open(path, "w") as f:
@@ -469,6 +631,8 @@ def main(argv=None):
     parser.add_argument("runs", nargs="+", metavar="RUN_DIR", help="run folders (swarm run --out DIR)")
     parser.add_argument("--out", help="output folder (default: RUN_DIR/report, or ./report for several runs)")
     parser.add_argument("--steps", help="snapshot steps, comma separated (default: first, middle and last sample)")
+    parser.add_argument("--movie", action="store_true",
+                        help="also movie.mp4 (ffmpeg) or movie.gif of every sample of poses.csv, drawn as swarm view draws it")
     args = parser.parse_args(argv)
     try:
         if yaml is None:
@@ -486,11 +650,16 @@ def main(argv=None):
             except ValueError:
                 raise BadInput(f"--steps: '{args.steps}': expected steps like 0,5000,10000")
         runs = [Run(p) for p in args.runs]
+        check_same_scenario(runs)
         out_dir = args.out or (os.path.join(runs[0].path, "report") if len(runs) == 1 else "report")
         os.makedirs(out_dir, exist_ok=True)
         plots = plot_measures(runs, out_dir, plt)
         snapshots = write_snapshots(runs, out_dir, wanted)
-        index = write_index(runs, out_dir, plots, snapshots)
+        movie = None
+        if args.movie:
+            import swarm_movie
+            movie = swarm_movie.write_movie(runs[0], out_dir, plt, subtitle([runs[0]]))
+        index = write_index(runs, out_dir, plots, snapshots, movie)
     except BadInput as e:
         print(f"swarm_report: {e}", file=sys.stderr)
         return 2

@@ -98,3 +98,13 @@ target_compile_definitions(isolation_integration_test PRIVATE
   SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
 add_dependencies(isolation_integration_test swarm world_server robot_agent monitor)
 gtest_discover_tests(isolation_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 400)
+
+# The rules of swarm_report.py's pictures (bands within range, refusal of mixed scenarios, no beacon no taxis) and --movie.
+if(SWARM_SYSTEM_PYTHON3)
+  add_test(NAME report_rules_test
+           COMMAND ${SWARM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_rules_test.py
+                   --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   --report ${PROJECT_SOURCE_DIR}/deploy/report/swarm_report.py
+                   --tmp ${CMAKE_BINARY_DIR}/test-runs/report_rules)
+  set_tests_properties(report_rules_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 900 SKIP_RETURN_CODE 77)
+endif()
