@@ -398,7 +398,7 @@ function playLoop(t) {
   if (lastTick !== null) {
     const sc = view.runs[0].scenario;
     // 1x: simulated time at the scenario's realtime pace (step_ms per step)
-    const steps = (t - lastTick) / sc.step_ms * Number($("speed").value) * 10;
+    const steps = (t - lastTick) / sc.step_ms * Number($("speed").value);
     view.fraction = (view.fraction || 0) + steps;
     const whole = Math.floor(view.fraction);
     view.fraction -= whole;

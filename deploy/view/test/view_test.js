@@ -165,6 +165,27 @@ async function main() {
     await p2.evaluate((t) => window.swarmView.setStep(t), target);
     await notBlank(p2, path.join(tmp, "view-replay.png"));
     await stop(view);
+
+    // ---- two runs side by side, time-locked ----
+    const repDir2 = path.join(tmp, "replay2");
+    const lock2 = start(swarm, ["run", "--robots", "10", "--steps", "3000", "--set", "sample_interval=500", "--seed", "6", "--out", repDir2, "--quiet"]);
+    check((await lock2.done) === 0, "second lockstep run exits 0");
+    const both = start(swarm, ["view", repDir, repDir2]);
+    const url3 = await viewUrl(both);
+    const p3 = await browser.newPage();
+    await p3.setViewport({ width: 1600, height: 800 });
+    p3.setDefaultTimeout(180000);
+    await p3.goto(url3, { waitUntil: "load" });
+    await p3.waitForFunction(() => window.swarmView.ready && window.swarmView.runs.length === 2, { timeout: 120000 });
+    await p3.evaluate(() => window.swarmView.setStep(2000));
+    const steps = await p3.evaluate(() => window.swarmView.runs.map((r) => [r.step, r.robots.length]));
+    check(JSON.stringify(steps) === JSON.stringify([[2000, 10], [2000, 10]]), `two runs time-locked at step 2000 (${JSON.stringify(steps)})`);
+    const p2000 = poses(repDir2).filter((r) => r.step === 2000);
+    const shown2 = await p3.evaluate(() => window.swarmView.runs[1].robots);
+    check(p2000.every((r) => shown2.some((q) => q[0] === r.robot && Math.abs(q[1] - r.x) <= 1e-5 && Math.abs(q[2] - r.y) <= 1e-5)),
+      "the second run shows its own poses.csv at step 2000");
+    await p3.screenshot({ path: path.join(tmp, "view-two-runs.png") });
+    await stop(both);
   } finally {
     await browser.close();
     for (const p of children) if (p.exitCode === null && p.signalCode === null) p.kill("SIGKILL");
