@@ -12,14 +12,4 @@ foreach(f index.html view.js view.css)
   configure_file(page/${f} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/swarm_view_page/${f} COPYONLY)
 endforeach()
 
-# The view in a real browser (Debian's chromium, puppeteer-core from npm in
-# test/node_modules, installed by deploy/install_deps.sh); skipped (77) without them.
-if(SWARM_BUILD_TESTS)
-  find_program(SWARM_NODE node)
-  if(SWARM_NODE)
-    add_test(NAME view_browser_test
-             COMMAND ${SWARM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/test/view_test.js
-                     --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} --tmp ${CMAKE_BINARY_DIR}/test-runs/view)
-    set_tests_properties(view_browser_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 900 SKIP_RETURN_CODE 77)
-  endif()
-endif()
+# Its browser test (view_browser_test) is registered in tests/integration/CMakeLists.txt.

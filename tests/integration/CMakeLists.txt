@@ -108,3 +108,13 @@ if(SWARM_SYSTEM_PYTHON3)
                    --tmp ${CMAKE_BINARY_DIR}/test-runs/report_rules)
   set_tests_properties(report_rules_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 900 SKIP_RETURN_CODE 77)
 endif()
+
+# swarm view in a real browser (Debian's chromium, puppeteer-core from npm in
+# deploy/view/test/node_modules, installed by deploy/install_deps.sh); skipped (77) without them.
+find_program(SWARM_NODE node)
+if(SWARM_NODE)
+  add_test(NAME view_browser_test
+           COMMAND ${SWARM_NODE} ${PROJECT_SOURCE_DIR}/deploy/view/test/view_test.js
+                   --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} --tmp ${CMAKE_BINARY_DIR}/test-runs/view)
+  set_tests_properties(view_browser_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 900 SKIP_RETURN_CODE 77)
+endif()
