@@ -7,15 +7,16 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,22 +28,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-httplib::Server* g_server = nullptr;
-void on_signal(int) {
-  if (g_server) g_server->stop();
-}
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
 
 std::string exe_dir() {
   std::error_code ec;
   const auto p = fs::read_symlink("/proc/self/exe", ec);
   return ec ? std::string(".") : p.parent_path().string();
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 /// The newest folder of ./runs that holds a scenario (what `swarm run` made last).
@@ -167,14 +159,25 @@ int main(int argc, char** argv) {
     std::cerr << "swarm view: cannot listen on " << host << ":" << port << "\n";
     return swarm::exit_code::kBadInput;
   }
-  g_server = &server;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  // Ctrl-C: the handler only raises a flag; this thread stops the server.
+  std::atomic<bool> done{false};
+  std::thread stopper([&] {
+    while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    // Again until the server has stopped: a stop before it runs would be lost.
+    while (!done) {
+      server.stop();
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  });
   std::printf("swarm view: http://%s:%d/ (%zu run%s; Ctrl-C stops)\n", host.c_str(), bound, runs.size(),
               runs.size() == 1 ? "" : "s");
   std::fflush(stdout);
   server.listen_after_bind();
-  g_server = nullptr;
+  done = true;
+  g_stop = true;
+  stopper.join();
   runs.clear();  // leaves every live run's domain
   return 0;
 }
