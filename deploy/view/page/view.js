@@ -272,8 +272,8 @@ function drawPlots(run) {
     const pts = run.measures.filter((m) => m[k] !== null).map((m) => [m[stepCol], m[k]]);
     if (!pts.length) continue;
     // Replay: the whole run; live: up to now.
-    const last = pts[pts.length - 1][0];
-    const t1 = run.mode === "live" ? Math.max(1, run.step, last) : Math.max(run.scenario.steps, last);
+    const lastStep = pts[pts.length - 1][0];
+    const t1 = run.mode === "live" ? Math.max(1, run.step, lastStep) : Math.max(run.scenario.steps, lastStep);
     let v0 = Math.min(0, ...pts.map((q) => q[1])), v1 = Math.max(...pts.map((q) => q[1]));
     if (v1 <= v0) v1 = v0 + 1;
     const X = (t) => 4 + (c.width - 8) * t / t1, Y = (v) => c.height - 12 - (c.height - 18) * (v - v0) / (v1 - v0);

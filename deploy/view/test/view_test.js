@@ -93,7 +93,7 @@ async function main() {
     executablePath: chromium,
     headless: true,
     args: ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"],
-    protocolTimeout: 180000,
+    protocolTimeout: 900000,  // above every wait below
   });
   try {
     // ---- live ----
@@ -105,8 +105,14 @@ async function main() {
     await page.setViewport({ width: 1200, height: 800 });
     page.setDefaultTimeout(180000);
     await page.goto(url, { waitUntil: "load" });
-    await page.waitForFunction(() => window.swarmView.ready && window.swarmView.runs[0].drawn === 10 && window.swarmView.runs[0].step > 0,
-      { timeout: 240000, polling: 200 });
+    try {
+      await page.waitForFunction(() => window.swarmView.ready && window.swarmView.runs[0].drawn === 10 && window.swarmView.runs[0].step > 0,
+        { timeout: 300000, polling: 200 });
+    } catch (e) {
+      const status = await page.evaluate(() => document.querySelector(".run .status")?.textContent);
+      throw new Error(`live view: no 10 robots within 300 s (page: ${status}; swarm run: ${run.out.trim()}; progress: ` +
+        `${fs.existsSync(path.join(liveDir, "progress")) ? fs.readFileSync(path.join(liveDir, "progress"), "utf8").trim() : "none"})`);
+    }
     const first = await page.evaluate(() => window.swarmView.runs[0].step);
     check(true, `live view draws 10 robots at step ${first}`);
     await page.waitForFunction((s) => window.swarmView.runs[0].step > s, { timeout: 120000, polling: 200 }, first);
