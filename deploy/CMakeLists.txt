@@ -4,6 +4,7 @@ target_link_libraries(swarm_scenario PUBLIC Eigen3::Eigen swarm_common PRIVATE y
 add_subdirectory(report)
 add_subdirectory(sweep)
 add_subdirectory(export)
+add_subdirectory(view)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/launcher/main.cpp)
   add_subdirectory(launcher)
   add_subdirectory(evolve)

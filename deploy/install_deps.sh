@@ -14,6 +14,7 @@ packages=(
   iproute2 procps nftables
   openssh-client openssh-server
   libssl-dev openssl
+  libcpp-httplib-dev chromium ffmpeg
 )
 
 missing=()
@@ -48,4 +49,13 @@ if ! cmp -s "$export_dir/package-lock.json" "$stamp" 2>/dev/null; then
   echo "[setup] npm ci in deploy/export" >&2
   (cd "$export_dir" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
   cp "$export_dir/package-lock.json" "$stamp"
+fi
+
+# swarm view's browser tests: puppeteer-core (npm, pinned by package-lock.json)
+# into deploy/view/test/node_modules, driving Debian's /usr/bin/chromium.
+view_tests="$(cd "$(dirname "$0")" && pwd)/view/test"
+if ! cmp -s "$view_tests/package-lock.json" "$view_tests/node_modules/.swarm-installed-lock" 2>/dev/null; then
+  echo "[setup] npm ci in deploy/view/test" >&2
+  (cd "$view_tests" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  cp "$view_tests/package-lock.json" "$view_tests/node_modules/.swarm-installed-lock"
 fi

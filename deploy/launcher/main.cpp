@@ -101,6 +101,10 @@ int swarm_main(int argc, char** argv) {
   watch->allow_extras();
   watch->prefix_command();
   watch->set_help_flag();
+  auto* view = app.add_subcommand("view", "watch runs in a browser: live while they run, replayed after (swarm view [RUN_DIR ...] [--port P])");
+  view->allow_extras();
+  view->prefix_command();
+  view->set_help_flag();  // --help is the viewer's own
   auto* report = app.add_subcommand("report", "plots, snapshots and index.html for one or several run folders");
   report->allow_extras();
   report->prefix_command();
@@ -115,13 +119,14 @@ int swarm_main(int argc, char** argv) {
     return swarm::exit_code::kBadInput;
   }
   if (const auto rc = swarm::cli::parse(app, argc, argv, "swarm")) return *rc;  // bad arguments: one line, 2
-  if (*watch || *report || *exporter) {
+  if (*watch || *report || *exporter || *view) {
     const std::string dir = swarm::launcher::tool_dir();
     std::vector<std::string> args;
     if (*watch) args = {dir + "/swarm_watch"};
+    else if (*view) args = {dir + "/swarm_view"};
     else if (*exporter) args = {swarm::launcher::node_exe(), dir + "/swarm_export.js"};
     else args = {"/usr/bin/python3", dir + "/swarm_report.py"};
-    for (const auto& a : (*watch ? watch : *exporter ? exporter : report)->remaining()) args.push_back(a);
+    for (const auto& a : (*watch ? watch : *view ? view : *exporter ? exporter : report)->remaining()) args.push_back(a);
     std::vector<char*> cargs;
     for (auto& a : args) cargs.push_back(a.data());
     cargs.push_back(nullptr);

@@ -2,3 +2,4 @@
 configure_file(swarm_report.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/swarm_report.py COPYONLY)
 # The figures of a swarm sweep folder (swarm_report.py hands such a folder over to it).
 configure_file(sweep_report.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/sweep_report.py COPYONLY)
+configure_file(swarm_movie.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/swarm_movie.py COPYONLY)

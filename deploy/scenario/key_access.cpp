@@ -56,6 +56,7 @@ const std::map<std::string_view, Ref>& bindings() {
       {"start_radius", SWARM_REF(RealRef, start_radius)},
       {"wake_every_step", SWARM_REF(BoolRef, wake_every_step)},
       {"record_mcap", SWARM_REF(BoolRef, record_mcap)},
+      {"view.pose_interval", SWARM_REF(I64Ref, view_pose_interval)},
       {"noise.level", SWARM_REF(RealRef, noise.level)},
       {"noise.message_loss", SWARM_REF(RealRef, noise.message_loss)},
       {"noise.ir", SWARM_REF(RealRef, noise.ir)},

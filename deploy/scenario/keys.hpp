@@ -67,6 +67,7 @@ inline constexpr KeySpec kKeys[] = {
     {"start_radius", SWARM_K::T::kReal, 0, 0, 1e6, "", "start disc radius; 0 = chosen from the swarm size"},
     {"wake_every_step", SWARM_K::T::kBool, 0, 0, 1, "", "lockstep debug: wake every agent at every step"},
     {"record_mcap", SWARM_K::T::kBool, 0, 0, 1, "", "write RUN_DIR/run.mcap (Foxglove) when the run ends"},
+    {"view.pose_interval", SWARM_K::T::kInt, 10, 1, SWARM_K::k2e40, "", "steps between two poses on swarm view's stream (only while a viewer listens)"},
     {"noise.level", SWARM_K::T::kReal, 0.02, 0, 1, "", "sets message_loss, light and actuator unless set apart"},
     {"noise.message_loss", SWARM_K::T::kReal, 0.02, 0, 1, "", "loss probability (see readings.message_loss)", {},
      "noise.level"},

@@ -154,9 +154,11 @@ struct Scenario {
   Beacon beacon;
   std::vector<Obstacle> obstacles;
   bool wake_every_step = key_default("wake_every_step") != 0.0; ///< lockstep debug: wake every agent at every step
-  bool record_mcap = key_default("record_mcap") != 0.0;
+  bool record_mcap = key_default("record_mcap") != 0.0;  ///< write RUN_DIR/run.mcap (swarm export) when the run ends
   /// The robot program and its own arguments (scenario/agent_command.hpp).
-  std::vector<std::string> agent_command = std::vector<std::string>(1, "robot_agent");  // (1, ...): GCC 12 warns falsely on an initializer list here  ///< write RUN_DIR/run.mcap (swarm export) when the run ends
+  std::vector<std::string> agent_command = std::vector<std::string>(1, "robot_agent");  // (1, ...): GCC 12 warns falsely on an initializer list here
+  /// Steps between two poses on swarm view's stream, sent only while a viewer listens.
+  std::int64_t view_pose_interval = static_cast<std::int64_t>(key_default("view.pose_interval"));
   /// The fault timeline (scenario/faults.hpp), in the order given.
   std::vector<Fault> faults;
 

@@ -156,3 +156,23 @@ target_compile_definitions(cli_test PRIVATE
   SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
 add_dependencies(cli_test swarm world_server robot_agent monitor swarm_watch swarm_floor neighbour_keeper)
 gtest_discover_tests(cli_test PROPERTIES LABELS integration TIMEOUT 120)
+
+# The rules of swarm_report.py's pictures (bands within range, refusal of mixed scenarios, no beacon no taxis) and --movie.
+if(SWARM_SYSTEM_PYTHON3)
+  add_test(NAME report_rules_test
+           COMMAND ${SWARM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_rules_test.py
+                   --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   --report ${PROJECT_SOURCE_DIR}/deploy/report/swarm_report.py
+                   --tmp ${CMAKE_BINARY_DIR}/test-runs/report_rules)
+  set_tests_properties(report_rules_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 900 SKIP_RETURN_CODE 77)
+endif()
+
+# swarm view in a real browser (Debian's chromium, puppeteer-core from npm in
+# deploy/view/test/node_modules, installed by deploy/install_deps.sh); skipped (77) without them.
+find_program(SWARM_NODE node)
+if(SWARM_NODE)
+  add_test(NAME view_browser_test
+           COMMAND ${SWARM_NODE} ${PROJECT_SOURCE_DIR}/deploy/view/test/view_test.js
+                   --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} --tmp ${CMAKE_BINARY_DIR}/test-runs/view)
+  set_tests_properties(view_browser_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 900 SKIP_RETURN_CODE 77)
+endif()

@@ -23,6 +23,7 @@
 #include "world_server/dds/fault_desk.hpp"
 #include "world_server/dds/run_files.hpp"
 #include "world_server/dds/shards.hpp"
+#include "world_server/dds/view_stream.hpp"
 
 namespace swarm::world {
 namespace {
@@ -49,6 +50,7 @@ class Node {
         mark_(wire::world_mark(wire::run_id_from_env())),
         t_snap_(wire::make_topic(pp0(), TopicKind::kSnapshot)),
         snap_writer_(wire::make_writer(pp0(), t_snap_.get(), TopicKind::kSnapshot, "", mark_)),
+        view_(pp0(), t_snap_.get(), s.view_pose_interval, mark_),  // swarm view's poses, only while one listens
         frame_writers_(make_frame_writers(shards_, n_, shard_size_, mark_)),
         desk_(pp0(), n_, static_cast<int>(s.faults.size()), mark_),
         waitset_(make_waitset()),
@@ -126,6 +128,7 @@ class Node {
   std::vector<Shard> shards_;
   std::string mark_;
   Entity t_snap_, snap_writer_;
+  ViewStream view_;
   std::vector<Entity> frame_writers_;
   FaultDesk desk_;
   Entity waitset_;
@@ -287,6 +290,7 @@ int Node::run() {
     if (core_.snapshot_due()) {
       write_snapshot(snap_writer_.get(), world_, world_.drain_events(), false, startup_s_, wall(), core_.dropped());
     }
+    view_.maybe_publish(world_.step(), world_);
     progress_.maybe_write(world_.step(), s_.steps, world_.alive_count());
     core_.advance();
     if (!lockstep) between_ticks();
