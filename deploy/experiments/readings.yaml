@@ -9,26 +9,21 @@
 #     round's decision (today) or the decision waits for it;
 #   clock_perturbation_share / _steps: 10 % of rounds by up to 10 steps (today),
 #     none, or half of the rounds by up to 30;
-#   actuator_noise: drawn per step (today) or once per manoeuvre;
 #   lost_after_rounds: a neighbour is lost after 1 missed round (today), or 2;
-#   message_loss: per delivery (today) or the whole broadcast ("loss of the
-#     entire message", thesis ch. 3.2).
-# These keys come from another branch (readings.*); until it is merged this
-# file does not parse, and its parse test is skipped.
+# Two more readings are keys but not yet implemented (the loader refuses their
+# non-default values): readings.actuator_noise: per_manoeuvre (the world draws
+# the actuator error per step) and readings.message_loss: per_broadcast ("loss
+# of the entire message", thesis ch. 3.2; the world draws loss per delivery).
 title: "beta = 2, 20 robots, 2 % noise: successful runs under each reading of the thesis"
 base: ../scenarios/default.yaml
 set: {robots: 20, beta: 2, cadence: 100, noise: {level: 0.02}, sample_interval: 1000}
 zip:
-  label: [today, back_random, spin_keeps_decision, clock_none, clock_half_30, actuator_per_manoeuvre,
-          lost_after_2, loss_per_broadcast]
-  readings.back_turn: [ccw, random, ccw, ccw, ccw, ccw, ccw, ccw]
-  readings.spin_discards_decision: [true, true, false, true, true, true, true, true]
-  readings.clock_perturbation_share: [0.1, 0.1, 0.1, 0, 0.5, 0.1, 0.1, 0.1]
-  readings.clock_perturbation_steps: [10, 10, 10, 10, 30, 10, 10, 10]
-  readings.actuator_noise: [per_step, per_step, per_step, per_step, per_step, per_manoeuvre, per_step, per_step]
-  readings.lost_after_rounds: [1, 1, 1, 1, 1, 1, 2, 1]
-  readings.message_loss: [per_delivery, per_delivery, per_delivery, per_delivery, per_delivery, per_delivery,
-                          per_delivery, per_broadcast]
+  label: [today, back_random, spin_keeps_decision, clock_none, clock_half_30, lost_after_2]
+  readings.back_turn: [ccw, random, ccw, ccw, ccw, ccw]
+  readings.spin_discards_decision: [true, true, false, true, true, true]
+  readings.clock_perturbation_share: [0.1, 0.1, 0.1, 0, 0.5, 0.1]
+  readings.clock_perturbation_steps: [10, 10, 10, 10, 30, 10]
+  readings.lost_after_rounds: [1, 1, 1, 1, 1, 2]
 seeds: 1-30
 steps: 100000
 measures: [edge_connectivity, vertex_connectivity, area_per_robot]

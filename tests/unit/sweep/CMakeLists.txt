@@ -5,17 +5,15 @@ target_compile_definitions(sweep_core_test PRIVATE SWARM_SCENARIOS_DIR="${PROJEC
 gtest_discover_tests(sweep_core_test)
 
 # Every shipped experiment parses, and each of its cells is a valid scenario
-# (swarm sweep --dry-run starts nothing). readings.yaml uses the readings.*
-# keys of another branch: skipped until they exist.
+# (swarm sweep --dry-run starts nothing).
 file(GLOB SWARM_EXPERIMENTS ${PROJECT_SOURCE_DIR}/deploy/experiments/*.yaml)
 foreach(experiment ${SWARM_EXPERIMENTS})
   get_filename_component(name ${experiment} NAME_WE)
   add_test(NAME experiment_parses_${name} COMMAND $<TARGET_FILE:swarm> sweep ${experiment} --dry-run)
-  set_tests_properties(experiment_parses_${name} PROPERTIES LABELS sweep SKIP_REGULAR_EXPRESSION "key 'readings'")
+  set_tests_properties(experiment_parses_${name} PROPERTIES LABELS sweep)
   # Its --quick variant over real runs, and its figures: minutes, so `ctest -L long`.
   set(dir ${CMAKE_BINARY_DIR}/test-runs/experiments/${name})
   add_test(NAME experiment_quick_${name}
            COMMAND sh -c "rm -rf '${dir}' && '$<TARGET_FILE:swarm>' sweep '${experiment}' --quick --out '${dir}' && '$<TARGET_FILE:swarm>' report '${dir}'")
-  set_tests_properties(experiment_quick_${name} PROPERTIES LABELS long RUN_SERIAL TRUE TIMEOUT 900
-                       SKIP_REGULAR_EXPRESSION "key 'readings'")
+  set_tests_properties(experiment_quick_${name} PROPERTIES LABELS long RUN_SERIAL TRUE TIMEOUT 900)
 endforeach()
