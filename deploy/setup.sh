@@ -11,7 +11,8 @@ what=${1:-run}
 shift || true
 
 "$root/deploy/install_deps.sh"
-cmake --preset release >/dev/null
+# SWARM_WERROR=ON (as .ci/run sets it): every warning fails the build.
+cmake --preset release -DSWARM_WERROR="${SWARM_WERROR:-OFF}" >/dev/null
 cmake --build --preset release -j "$(nproc)"
 
 case "$what" in

@@ -63,7 +63,9 @@ std::vector<std::string> sqlite_events(const std::string& path) {
     std::string row;
     for (int i = 0; i < 4; ++i) {
       const auto* t = sqlite3_column_text(st, i);
-      row += (i ? "," : "") + std::string(t ? reinterpret_cast<const char*>(t) : "");
+      // Appended in two steps: GCC 12 warns falsely (-Wrestrict, GCC bug 105329) on "literal" + std::string&&.
+      if (i) row += ',';
+      row += t ? reinterpret_cast<const char*>(t) : "";
     }
     out.push_back(row);
   }
