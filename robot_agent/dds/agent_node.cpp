@@ -7,7 +7,6 @@
 #include <ctime>
 #include <cstdio>
 #include <cmath>
-#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -93,193 +92,263 @@ void write_command(dds_entity_t writer, int id, std::int64_t step, const Decisio
   wire::write(writer, m);
 }
 
-}  // namespace
+/// One agent's run: its DDS entities, its controller's clock and the frames it serves (lockstep: in
+/// Cyclone's receive thread, a listener; realtime: in the run's thread, between the decisions its
+/// clock makes).
+class AgentRun {
+ public:
+  AgentRun(const scenario::Scenario& s, const AgentOptions& opt, Brain& controller)
+      : opt_(opt),
+        controller_(controller),
+        pp_(wire::make_participant(opt.domain, opt.lease_s)),
+        t_cmd_(wire::make_topic(pp_.get(), TopicKind::kCommand)),
+        t_frame_(wire::make_topic(pp_.get(), TopicKind::kFrame)),
+        t_hello_(wire::make_topic(pp_.get(), TopicKind::kHello)),
+        frames_(wire::make_reader(pp_.get(), t_frame_.get(), TopicKind::kFrame, wire::robot_partition(opt.id))),
+        commands_(wire::make_writer(pp_.get(), t_cmd_.get(), TopicKind::kCommand, "")),
+        // In its own partition: the world takes a hello for robot i only from partition r<i>.
+        hello_(wire::make_writer(pp_.get(), t_hello_.get(), TopicKind::kHello, wire::robot_partition(opt.id))),
+        // Frames count only from the run's world.
+        from_world_(frames_.get(), wire::world_mark(wire::run_id_from_env())),
+        lockstep_(s.mode == scenario::Mode::kLockstep),
+        waitset_(dds_create_waitset(pp_.get()), "dds_create_waitset"),
+        wake_(make_wake()),
+        period_s_(s.step_ms / 1000.0 / s.time_scale) {
+    write_hello();
+    decision_.hold_until = 0;
+  }
 
-int run_agent(const scenario::Scenario& s, const AgentOptions& opt, Brain& controller, const std::atomic<bool>& stop) {
-  Entity pp = wire::make_participant(opt.domain, opt.lease_s);
-  Entity t_cmd = wire::make_topic(pp.get(), TopicKind::kCommand);
-  Entity t_frame = wire::make_topic(pp.get(), TopicKind::kFrame);
-  Entity t_hello = wire::make_topic(pp.get(), TopicKind::kHello);
-  Entity frames = wire::make_reader(pp.get(), t_frame.get(), TopicKind::kFrame, wire::robot_partition(opt.id));
-  Entity commands = wire::make_writer(pp.get(), t_cmd.get(), TopicKind::kCommand, "");
-  // In its own partition: the world takes a hello for robot i only from partition r<i>.
-  Entity hello = wire::make_writer(pp.get(), t_hello.get(), TopicKind::kHello, wire::robot_partition(opt.id));
+  ~AgentRun() {
+    // Removed (waiting for a callback under way) before the state it serves goes.
+    if (listening_) dds_set_listener(frames_.get(), nullptr);
+  }
 
-  std::string host = host_id();  // hostname + network namespace
-  swarm_wire_AgentHello h{};
-  h.robot = opt.id;
-  h.pid = static_cast<int32_t>(getpid());
-  h.host = host.data();
-  wire::write(hello.get(), h);
+  AgentRun(const AgentRun&) = delete;
+  AgentRun& operator=(const AgentRun&) = delete;
 
-  // Frames count only from the run's world.
-  wire::SenderCheck from_world(frames.get(), wire::world_mark(wire::run_id_from_env()));
-  const bool lockstep = s.mode == scenario::Mode::kLockstep;
-  Entity waitset(dds_create_waitset(pp.get()), "dds_create_waitset");
-  // Lockstep: frames are served in Cyclone's receive thread (a listener), so a
-  // wake costs no hand-over to this thread; this thread only waits for the end.
-  // Realtime: this thread serves them, between the decisions its clock makes.
-  const dds_entity_t wake = wire::check(
-      lockstep ? dds_create_guardcondition(pp.get()) : dds_create_readcondition(frames.get(), DDS_ANY_STATE), "condition");
-  wire::check(dds_waitset_attach(waitset.get(), wake, 0), "dds_waitset_attach");
-  const double period_s = s.step_ms / 1000.0 / s.time_scale;
-  // Written by the frame listener in lockstep, read here.
-  std::atomic<bool> world_seen{false};
-  std::atomic<bool> done{false};
+  int run(const std::atomic<bool>& stop);
 
-  // Realtime: the agent's own clock, anchored at each frame; it decides at its
-  // own hold_until or when a watched sensor changes.
-  Observation latest;
-  std::vector<Message> heard;
-  std::int64_t anchor_step = 0;
-  Clock::time_point anchor_time = Clock::now();
-  std::int64_t last_step = -1;
-  Decision decision;
-  decision.hold_until = 0;
-  bool have_anchor = false;
-  bool unmatched = false;
-  Clock::time_point unmatched_since{};
-  auto local_step = [&](Clock::time_point t) {
-    return anchor_step + static_cast<std::int64_t>(std::floor(std::chrono::duration<double>(t - anchor_time).count() / period_s));
-  };
-  auto decide = [&](std::int64_t step) {
-    Observation o = latest;
-    o.step = std::max(step, last_step + 1);
-    o.heard.swap(heard);
-    heard.clear();
-    decision = controller.step(o);
-    last_step = o.step;
-    write_command(commands.get(), opt.id, o.step, decision, controller.status());
-  };
+ private:
+  void write_hello() {
+    std::string host = host_id();  // hostname + network namespace
+    swarm_wire_AgentHello h{};
+    h.robot = opt_.id;
+    h.pid = static_cast<int32_t>(getpid());
+    h.host = host.data();
+    wire::write(hello_.get(), h);
+  }
 
-  auto take_frames = [&] {
-    wire::take_each<swarm_wire_SensorFrame>(frames.get(), 16, [&](const swarm_wire_SensorFrame& f, const dds_sample_info_t& info) {
-      if (!info.valid_data || done) return;
-      if (!from_world.accepts(info)) return;
-      world_seen = true;
-      if (f.robot != opt.id) return;  // not ours: partitions should make this impossible
-      if (f.stop) {
-        done = true;
-        return;
-      }
-      Observation o = observation_from(f);
-      if (lockstep) {
-        if (!f.answer) return;
-        if (f.step < last_step) {
-          // A frame of a step already answered, delivered again (seen under a
-          // loaded scheduler: a robot's answers for some 30 old steps reached
-          // the world late, as "unexpected command", and the run's records
-          // differed). Stepping the controller on it would change what it
-          // decides next: ignore it; the world drops the stale answer anyway.
-          spdlog::warn("robot_agent {}: ignored a frame for step {} after step {} (delivered again)", opt.id, f.step,
-                       last_step);
-          return;
-        }
-        if (f.step == last_step) {
-          // The world asks again (its copy of our answer was lost): answer the same, do not step twice.
-          write_command(commands.get(), opt.id, last_step, decision, controller.status());
-          return;
-        }
-        decision = controller.step(o);
-        last_step = o.step;
-        write_command(commands.get(), opt.id, o.step, decision, controller.status());
-        return;
-      }
-      const bool changed = !have_anchor ||
-                           ((decision.wake_mask & kWakeIrLeft) && o.ir_left != latest.ir_left) ||
-                           ((decision.wake_mask & kWakeIrRight) && o.ir_right != latest.ir_right) ||
-                           ((decision.wake_mask & kWakeIrBack) && o.ir_back != latest.ir_back) ||
-                           ((decision.wake_mask & kWakeLight) && o.lit != latest.lit);
-      anchor_step = f.step;
-      anchor_time = Clock::now();
-      have_anchor = true;
-      for (auto& m : o.heard) heard.push_back(std::move(m));
-      o.heard.clear();
-      latest = std::move(o);
-      if (changed) decide(f.step);
-    });
-  };
-  std::mutex serving;
-  std::string listener_error;
-  const std::function<void()> serve_frames = [&] {
-    std::lock_guard<std::mutex> lock(serving);
-    if (!listener_error.empty()) return;
+  /// Lockstep: frames are served in Cyclone's receive thread (a listener), so a
+  /// wake costs no hand-over to this thread; this thread only waits for the end.
+  /// Realtime: this thread serves them, between the decisions its clock makes.
+  dds_entity_t make_wake() {
+    const dds_entity_t wake = wire::check(
+        lockstep_ ? dds_create_guardcondition(pp_.get()) : dds_create_readcondition(frames_.get(), DDS_ANY_STATE),
+        "condition");
+    wire::check(dds_waitset_attach(waitset_.get(), wake, 0), "dds_waitset_attach");
+    return wake;
+  }
+
+  std::int64_t local_step(Clock::time_point t) const {
+    return anchor_step_ +
+           static_cast<std::int64_t>(std::floor(std::chrono::duration<double>(t - anchor_time_).count() / period_s_));
+  }
+
+  void decide(std::int64_t step) {
+    Observation o = latest_;
+    o.step = std::max(step, last_step_ + 1);
+    o.heard.swap(heard_);
+    heard_.clear();
+    decision_ = controller_.step(o);
+    last_step_ = o.step;
+    write_command(commands_.get(), opt_.id, o.step, decision_, controller_.status());
+  }
+
+  void take_frames() {
+    wire::take_each<swarm_wire_SensorFrame>(
+        frames_.get(), 16, [this](const swarm_wire_SensorFrame& f, const dds_sample_info_t& info) { on_frame(f, info); });
+  }
+
+  void on_frame(const swarm_wire_SensorFrame& f, const dds_sample_info_t& info) {
+    if (!info.valid_data || done_) return;
+    if (!from_world_.accepts(info)) return;
+    world_seen_ = true;
+    if (f.robot != opt_.id) return;  // not ours: partitions should make this impossible
+    if (f.stop) {
+      done_ = true;
+      return;
+    }
+    Observation o = observation_from(f);
+    if (lockstep_) {
+      answer_lockstep(f, o);
+    } else {
+      anchor_realtime(f, std::move(o));
+    }
+  }
+
+  void answer_lockstep(const swarm_wire_SensorFrame& f, const Observation& o) {
+    if (!f.answer) return;
+    if (f.step < last_step_) {
+      // A frame of a step already answered, delivered again (seen under a
+      // loaded scheduler: a robot's answers for some 30 old steps reached
+      // the world late, as "unexpected command", and the run's records
+      // differed). Stepping the controller on it would change what it
+      // decides next: ignore it; the world drops the stale answer anyway.
+      spdlog::warn("robot_agent {}: ignored a frame for step {} after step {} (delivered again)", opt_.id, f.step,
+                   last_step_);
+      return;
+    }
+    if (f.step == last_step_) {
+      // The world asks again (its copy of our answer was lost): answer the same, do not step twice.
+      write_command(commands_.get(), opt_.id, last_step_, decision_, controller_.status());
+      return;
+    }
+    decision_ = controller_.step(o);
+    last_step_ = o.step;
+    write_command(commands_.get(), opt_.id, o.step, decision_, controller_.status());
+  }
+
+  /// Realtime: the agent's own clock, anchored at each frame; it decides at its
+  /// own hold_until or when a watched sensor changes.
+  void anchor_realtime(const swarm_wire_SensorFrame& f, Observation o) {
+    const bool changed = !have_anchor_ ||
+                         ((decision_.wake_mask & kWakeIrLeft) && o.ir_left != latest_.ir_left) ||
+                         ((decision_.wake_mask & kWakeIrRight) && o.ir_right != latest_.ir_right) ||
+                         ((decision_.wake_mask & kWakeIrBack) && o.ir_back != latest_.ir_back) ||
+                         ((decision_.wake_mask & kWakeLight) && o.lit != latest_.lit);
+    anchor_step_ = f.step;
+    anchor_time_ = Clock::now();
+    have_anchor_ = true;
+    for (auto& m : o.heard) heard_.push_back(std::move(m));
+    o.heard.clear();
+    latest_ = std::move(o);
+    if (changed) decide(f.step);
+  }
+
+  void serve_frames() {
+    std::lock_guard<std::mutex> lock(serving_);
+    if (!listener_error_.empty()) return;
     try {
       take_frames();
     } catch (const std::exception& e) {
-      listener_error = e.what();  // exceptions never cross the callback
+      listener_error_ = e.what();  // exceptions never cross the callback
     }
-    if (done || !listener_error.empty()) dds_set_guardcondition(wake, true);
-  };
-  struct Listener {
-    static void on_data(dds_entity_t, void* arg) { (*static_cast<const std::function<void()>*>(arg))(); }
-  };
-  // Removed (waiting for a callback under way) before serve_frames goes out of scope.
-  struct ListenerGuard {
-    dds_entity_t reader = 0;
-    ~ListenerGuard() {
-      if (reader > 0) dds_set_listener(reader, nullptr);
-    }
-  } listener_guard;
-  if (lockstep) {
-    std::unique_ptr<dds_listener_t, decltype(&dds_delete_listener)> l(
-        dds_create_listener(const_cast<std::function<void()>*>(&serve_frames)), &dds_delete_listener);
-    dds_lset_data_available(l.get(), &Listener::on_data);
-    wire::check(dds_set_listener(frames.get(), l.get()), "dds_set_listener");
-    listener_guard.reader = frames.get();
+    if (done_ || !listener_error_.empty()) dds_set_guardcondition(wake_, true);
+  }
+
+  static void on_data(dds_entity_t, void* arg) { static_cast<AgentRun*>(arg)->serve_frames(); }
+
+  /// Lockstep: frames are served by a listener on the frame reader.
+  void listen() {
+    std::unique_ptr<dds_listener_t, decltype(&dds_delete_listener)> l(dds_create_listener(this), &dds_delete_listener);
+    dds_lset_data_available(l.get(), &AgentRun::on_data);
+    wire::check(dds_set_listener(frames_.get(), l.get()), "dds_set_listener");
+    listening_ = true;
     serve_frames();  // what arrived before the listener was set
   }
 
-  while (!stop && !done) {
+  dds_duration_t wait_timeout() const {
     dds_duration_t timeout = DDS_SECS(1);
-    if (!lockstep && have_anchor) {
-      const auto due = anchor_time + std::chrono::duration_cast<Clock::duration>(
-                                         std::chrono::duration<double>(static_cast<double>(decision.hold_until - anchor_step) * period_s));
+    if (!lockstep_ && have_anchor_) {
+      const auto due = anchor_time_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                          static_cast<double>(decision_.hold_until - anchor_step_) * period_s_));
       const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(due - Clock::now()).count();
       timeout = std::max<dds_duration_t>(0, std::min<dds_duration_t>(left, DDS_SECS(1)));
     }
+    return timeout;
+  }
+
+  /// True once the world, seen before, has been unmatched for a grace period.
+  bool world_gone() {
+    if (!world_seen_ || done_) return false;
+    dds_subscription_matched_status_t st;
+    wire::check(dds_get_subscription_matched_status(frames_.get(), &st), "matched status");
+    // Gone for good only after a grace period: a lease can lapse on a starved host.
+    if (st.current_count > 0) {
+      unmatched_ = false;
+    } else if (!unmatched_) {
+      unmatched_ = true;
+      unmatched_since_ = Clock::now();
+    }
+    return unmatched_ && Clock::now() - unmatched_since_ > std::chrono::seconds(10);
+  }
+
+  void report() const {
+    if (from_world_.rejected() > 0) {
+      // Read by the launcher into summary.json's rejected_messages.
+      std::fprintf(stderr, "robot_agent %d: rejected_messages swarm_frame %llu\n", opt_.id,
+                   static_cast<unsigned long long>(from_world_.rejected()));
+    }
+    if (!lockstep_ && !latencies_us().empty()) {
+      // One line for the latency benchmark (tests/bench/bench.sh latency).
+      std::string line = "radio_latency_us ";
+      char buf[32];
+      for (float v : latencies_us()) {
+        std::snprintf(buf, sizeof buf, "%.0f,", static_cast<double>(v));
+        line += buf;
+      }
+      std::fprintf(stderr, "robot_agent %d: %s\n", opt_.id, line.c_str());
+    }
+  }
+
+  const AgentOptions& opt_;
+  Brain& controller_;
+  Entity pp_;
+  Entity t_cmd_;
+  Entity t_frame_;
+  Entity t_hello_;
+  Entity frames_;
+  Entity commands_;
+  Entity hello_;
+  wire::SenderCheck from_world_;
+  const bool lockstep_;
+  Entity waitset_;
+  const dds_entity_t wake_;
+  const double period_s_;
+  // Written by the frame listener in lockstep, read here.
+  std::atomic<bool> world_seen_{false};
+  std::atomic<bool> done_{false};
+  Observation latest_;
+  std::vector<Message> heard_;
+  std::int64_t anchor_step_ = 0;
+  Clock::time_point anchor_time_ = Clock::now();
+  std::int64_t last_step_ = -1;
+  Decision decision_;
+  bool have_anchor_ = false;
+  bool unmatched_ = false;
+  Clock::time_point unmatched_since_{};
+  std::mutex serving_;
+  std::string listener_error_;
+  bool listening_ = false;
+};
+
+int AgentRun::run(const std::atomic<bool>& stop) {
+  if (lockstep_) listen();
+  while (!stop && !done_) {
     dds_attach_t xs[1];
-    wire::check(dds_waitset_wait(waitset.get(), xs, 1, timeout), "dds_waitset_wait");
-    std::unique_lock<std::mutex> lock(serving);
-    if (!listener_error.empty()) throw std::runtime_error(listener_error);
-    if (!lockstep) take_frames();
+    wire::check(dds_waitset_wait(waitset_.get(), xs, 1, wait_timeout()), "dds_waitset_wait");
+    std::unique_lock<std::mutex> lock(serving_);
+    if (!listener_error_.empty()) throw std::runtime_error(listener_error_);
+    if (!lockstep_) take_frames();
     lock.unlock();
-    if (!lockstep && have_anchor && !done) {
+    if (!lockstep_ && have_anchor_ && !done_) {
       const auto now_step = local_step(Clock::now());
-      if (now_step >= decision.hold_until) decide(now_step);
+      if (now_step >= decision_.hold_until) decide(now_step);
     }
-    if (world_seen && !done) {
-      dds_subscription_matched_status_t st;
-      wire::check(dds_get_subscription_matched_status(frames.get(), &st), "matched status");
-      // Gone for good only after a grace period: a lease can lapse on a starved host.
-      if (st.current_count > 0) {
-        unmatched = false;
-      } else if (!unmatched) {
-        unmatched = true;
-        unmatched_since = Clock::now();
-      }
-      if (unmatched && Clock::now() - unmatched_since > std::chrono::seconds(10)) {
-        spdlog::warn("robot_agent {}: the world is gone; stopping", opt.id);
-        return 1;
-      }
+    if (world_gone()) {
+      spdlog::warn("robot_agent {}: the world is gone; stopping", opt_.id);
+      return 1;
     }
   }
-  if (from_world.rejected() > 0) {
-    // Read by the launcher into summary.json's rejected_messages.
-    std::fprintf(stderr, "robot_agent %d: rejected_messages swarm_frame %llu\n", opt.id,
-                 static_cast<unsigned long long>(from_world.rejected()));
-  }
-  if (!lockstep && !latencies_us().empty()) {
-    // One line for the latency benchmark (tests/bench/bench.sh latency).
-    std::string line = "radio_latency_us ";
-    char buf[32];
-    for (float v : latencies_us()) {
-      std::snprintf(buf, sizeof buf, "%.0f,", static_cast<double>(v));
-      line += buf;
-    }
-    std::fprintf(stderr, "robot_agent %d: %s\n", opt.id, line.c_str());
-  }
+  report();
   return 0;
+}
+
+}  // namespace
+
+int run_agent(const scenario::Scenario& s, const AgentOptions& opt, Brain& controller, const std::atomic<bool>& stop) {
+  AgentRun agent(s, opt, controller);
+  return agent.run(stop);
 }
 
 }  // namespace swarm::agent
