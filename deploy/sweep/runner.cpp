@@ -70,27 +70,64 @@ struct Task {
   std::string rel;
 };
 
-}  // namespace
+/// One sweep's state, from the checks before anything starts to the outcome.
+struct SweepRun {
+  explicit SweepRun(const Options& o) : opt(o) {}
 
-CLI::App* add_command(CLI::App& app, Options& opt) {
-  auto* c = app.add_subcommand("sweep", "many swarm runs over a grid of scenario values: results.csv, cells.csv, sweep.sqlite");
-  c->add_option("sweep_file", opt.file, "SWEEP.yaml (see deploy/experiments/)")->required();
-  c->add_option("--out", opt.out, "sweep folder (default runs/sweep-<time>-<pid>)");
-  c->add_option("--jobs", opt.jobs, "swarm runs at once (default: the number of cores)");
-  c->add_flag("--resume", opt.resume, "go on in a sweep folder: finished runs are kept, the others run");
-  c->add_flag("--quick", opt.quick, "the file's quick seeds and steps (default: 2 seeds, at most 5000 steps)");
-  c->add_option("--set", opt.set, "set a scenario key for every run: key=value (value read as YAML); repeatable");
-  c->add_flag("--dry-run", opt.dry_run, "check every cell's scenario and print the plan; start nothing");
-  return c;
-}
-
-int sweep(const Options& opt) {
-  // ---- everything checked before anything starts
+  const Options& opt;
   Sweep s;
   std::vector<Cell> cs;
   std::vector<std::map<std::string, std::string>> cell_values;
   std::map<std::string, std::string> fixed;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::size_t total = 0;
+  fs::path dir;
+  fs::path stored;
+  std::string plan;
+  std::vector<RunResult> results;
+  std::vector<Task> todo;
+  std::unique_ptr<Store> store;
+  std::size_t kept = 0;
+  bool tty = false;
+  Clock::time_point t0;
+  Pool pool;
+  std::map<pid_t, Task> running;
+  std::size_t next = 0, failures = 0, done_now = 0;
+  int code = exit_code::kOk;
+  bool changed = false;
+
+  bool check();
+  void print_plan() const;
+  int open_folder();
+  int keep_finished();
+  void start_runs();
+  void reap_runs();
+  int outcome();
+
+  void record(const Task& t, const RunResult& r) {
+    results.push_back(r);
+    const fs::path run = dir / t.rel;
+    store->add(t.run_id, cs[static_cast<std::size_t>(t.cell)], r, cell_values[static_cast<std::size_t>(t.cell)],
+               r.status == "completed" ? read_text(run / "metrics.csv") : std::string());
+  }
+  void write_tables() {
+    write_atomic(dir / "results.csv", results_csv(s, cs, results));
+    write_atomic(dir / "cells.csv", cells_csv(s, cs, results));
+  }
+  void progress() {
+    const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double per_min = el > 0 ? static_cast<double>(done_now) / (el / 60.0) : 0.0;
+    const std::size_t left = total - results.size();
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "sweep: %zu/%zu runs, %.1f runs/min, ETA %s, %zu failed, %zu running", results.size(),
+                  total, per_min, done_now > 0 ? duration(static_cast<double>(left) / per_min * 60.0).c_str() : "?", failures, running.size());
+    if (tty) std::cout << "\r" << buf << "\033[K" << std::flush;
+    else std::cout << buf << "\n" << std::flush;
+  }
+};
+
+/// Everything checked before anything starts; false (the error printed) on bad input.
+bool SweepRun::check() {
   try {
     s = load(opt.file);
     if (opt.quick) apply_quick(s);
@@ -117,24 +154,28 @@ int sweep(const Options& opt) {
     }
   } catch (const ScenarioError& e) {
     std::cerr << "swarm: " << e.what() << "\n";
-    return exit_code::kBadInput;
+    return false;
   }
-  const std::size_t total = cs.size() * s.seeds.size();
-  if (opt.dry_run) {
-    std::cout << "sweep " << opt.file << ": " << cs.size() << " cells x " << s.seeds.size() << " seeds = " << total
-              << " runs, " << (s.steps ? std::to_string(*s.steps) : std::string("the scenario's")) << " steps, "
-              << s.mode << (s.quick ? " (quick)" : "") << "\n";
-    for (const auto& c : cs) {
-      std::cout << "  " << c.name << ":";
-      for (const auto& o : overrides(s, c, s.seeds.front())) {
-        if (o.rfind("seed=", 0) != 0) std::cout << " " << o;
-      }
-      std::cout << "\n";
-    }
-    return exit_code::kOk;
-  }
+  total = cs.size() * s.seeds.size();
+  return true;
+}
 
-  const fs::path dir = opt.out ? fs::path(*opt.out) : fs::path(default_dir());
+void SweepRun::print_plan() const {
+  std::cout << "sweep " << opt.file << ": " << cs.size() << " cells x " << s.seeds.size() << " seeds = " << total
+            << " runs, " << (s.steps ? std::to_string(*s.steps) : std::string("the scenario's")) << " steps, "
+            << s.mode << (s.quick ? " (quick)" : "") << "\n";
+  for (const auto& c : cs) {
+    std::cout << "  " << c.name << ":";
+    for (const auto& o : overrides(s, c, s.seeds.front())) {
+      if (o.rfind("seed=", 0) != 0) std::cout << " " << o;
+    }
+    std::cout << "\n";
+  }
+}
+
+/// The sweep folder: created, locked (one sweep per folder at a time), and holding this sweep or none.
+int SweepRun::open_folder() {
+  dir = opt.out ? fs::path(*opt.out) : fs::path(default_dir());
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
@@ -147,8 +188,8 @@ int sweep(const Options& opt) {
     std::cerr << "swarm: --out: key 'out': value '" << dir.string() << "': another sweep runs in this folder\n";
     return exit_code::kBadInput;
   }
-  const std::string plan = plan_json(s, fixed);
-  const fs::path stored = dir / "sweep.json";
+  plan = plan_json(s, fixed);
+  stored = dir / "sweep.json";
   if (fs::exists(stored)) {
     if (!opt.resume) {
       std::cerr << "swarm: --out: key 'out': value '" << dir.string()
@@ -161,26 +202,17 @@ int sweep(const Options& opt) {
       return exit_code::kBadInput;
     }
   }
+  return exit_code::kOk;
+}
 
+/// The plan and the store written; the runs a former sweep finished kept, the others to do.
+int SweepRun::keep_finished() {
   std::vector<Task> tasks;
   for (const auto& c : cs) {
     for (auto seed : s.seeds) {
       tasks.push_back({static_cast<int>(tasks.size()) + 1, c.index, seed, run_rel_dir(c, seed)});
     }
   }
-  std::vector<RunResult> results;
-  std::vector<Task> todo;
-  std::unique_ptr<Store> store;
-  const auto record = [&](const Task& t, const RunResult& r) {
-    results.push_back(r);
-    const fs::path run = dir / t.rel;
-    store->add(t.run_id, cs[static_cast<std::size_t>(t.cell)], r, cell_values[static_cast<std::size_t>(t.cell)],
-               r.status == "completed" ? read_text(run / "metrics.csv") : std::string());
-  };
-  const auto write_tables = [&] {
-    write_atomic(dir / "results.csv", results_csv(s, cs, results));
-    write_atomic(dir / "cells.csv", cells_csv(s, cs, results));
-  };
   try {
     write_atomic(stored, plan);
     store = std::make_unique<Store>((dir / "sweep.sqlite").string(), s);
@@ -197,85 +229,73 @@ int sweep(const Options& opt) {
     std::cerr << "swarm: " << dir.string() << ": " << e.what() << "\n";
     return exit_code::kFailed;
   }
-  const std::size_t kept = results.size();
+  kept = results.size();
   if (kept > 0) std::cout << "sweep " << dir.string() << ": " << kept << " of " << total << " runs already done\n";
+  return exit_code::kOk;
+}
 
-  catch_stop_signals();
-  const bool tty = isatty(STDOUT_FILENO) != 0;
-  const auto t0 = Clock::now();
-  Pool pool;
-  std::map<pid_t, Task> running;
-  std::size_t next = 0, failures = 0, done_now = 0;
-  const auto progress = [&] {
-    const double el = std::chrono::duration<double>(Clock::now() - t0).count();
-    const double per_min = el > 0 ? static_cast<double>(done_now) / (el / 60.0) : 0.0;
-    const std::size_t left = total - results.size();
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "sweep: %zu/%zu runs, %.1f runs/min, ETA %s, %zu failed, %zu running", results.size(),
-                  total, per_min, done_now > 0 ? duration(static_cast<double>(left) / per_min * 60.0).c_str() : "?", failures, running.size());
-    if (tty) std::cout << "\r" << buf << "\033[K" << std::flush;
-    else std::cout << buf << "\n" << std::flush;
-  };
-  int code = exit_code::kOk;
-  bool changed = false;
-  while ((next < todo.size() || !running.empty()) && stop_requested() == 0) {
-    while (running.size() < static_cast<std::size_t>(jobs) && next < todo.size() && stop_requested() == 0) {
-      const Task& t = todo[next++];
-      const fs::path run = dir / t.rel;
-      fs::remove_all(run, ec);
-      fs::create_directories(run, ec);
-      std::vector<std::string> argv = {opt.swarm_exe, "run"};
-      if (s.base) argv.push_back(*s.base);
-      argv.insert(argv.end(), {"--out", run.string(), "--quiet"});
-      for (const auto& o : overrides(s, cs[static_cast<std::size_t>(t.cell)], t.seed)) {
-        argv.push_back("--set");
-        argv.push_back(o);
-      }
-      try {
-        running[pool.spawn(argv, (run / "sweep.log").string())] = t;
-      } catch (const std::exception& e) {
-        std::cerr << "\nswarm sweep: " << e.what() << "\n";
-        code = exit_code::kFailed;
-        break;
-      }
+/// Starts runs up to `jobs` at once; a run that cannot start sets `code`.
+void SweepRun::start_runs() {
+  std::error_code ec;
+  while (running.size() < static_cast<std::size_t>(jobs) && next < todo.size() && stop_requested() == 0) {
+    const Task& t = todo[next++];
+    const fs::path run = dir / t.rel;
+    fs::remove_all(run, ec);
+    fs::create_directories(run, ec);
+    std::vector<std::string> argv = {opt.swarm_exe, "run"};
+    if (s.base) argv.push_back(*s.base);
+    argv.insert(argv.end(), {"--out", run.string(), "--quiet"});
+    for (const auto& o : overrides(s, cs[static_cast<std::size_t>(t.cell)], t.seed)) {
+      argv.push_back("--set");
+      argv.push_back(o);
     }
-    if (code != exit_code::kOk) break;
-    if (changed) progress();  // after the next runs started: "running" counts them
-    changed = false;
-    for (const auto& e : pool.reap()) {
-      const auto it = running.find(e.pid);
-      if (it == running.end()) continue;
-      const Task t = it->second;
-      running.erase(it);
-      if (stop_requested() != 0) break;  // in flight: redone on --resume
-      const fs::path run = dir / t.rel;
-      const std::string summary = read_text(run / "summary.json");
-      try {
-        if (e.code == exit_code::kOk && finished(summary, t.seed, s.steps)) {
-          record(t, result_from_summary(summary, t.cell, t.seed, t.rel));
-        } else {
-          if (e.code == exit_code::kBadInput) {
-            std::cerr << "\nswarm sweep: " << run.string() << ": swarm run rejected its input (see "
-                      << (run / "sweep.log").string() << ")\n";
-            code = exit_code::kBadInput;
-          } else {
-            std::cerr << (tty ? "\n" : "") << "swarm sweep: " << run.string() << ": swarm run exited with code " << e.code
-                      << " (see " << (run / "sweep.log").string() << ")\n";
-          }
-          ++failures;
-          record(t, failed_result(t.cell, t.seed, t.rel, "failed"));
-        }
-        ++done_now;
-        write_tables();
-      } catch (const std::exception& ex) {
-        std::cerr << "\nswarm sweep: " << ex.what() << "\n";
-        code = exit_code::kFailed;
-      }
-      changed = true;
+    try {
+      running[pool.spawn(argv, (run / "sweep.log").string())] = t;
+    } catch (const std::exception& e) {
+      std::cerr << "\nswarm sweep: " << e.what() << "\n";
+      code = exit_code::kFailed;
+      break;
     }
-    if (code != exit_code::kOk) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
+}
+
+/// Records the runs that exited (a failure of the tables sets `code`).
+void SweepRun::reap_runs() {
+  for (const auto& e : pool.reap()) {
+    const auto it = running.find(e.pid);
+    if (it == running.end()) continue;
+    const Task t = it->second;
+    running.erase(it);
+    if (stop_requested() != 0) break;  // in flight: redone on --resume
+    const fs::path run = dir / t.rel;
+    const std::string summary = read_text(run / "summary.json");
+    try {
+      if (e.code == exit_code::kOk && finished(summary, t.seed, s.steps)) {
+        record(t, result_from_summary(summary, t.cell, t.seed, t.rel));
+      } else {
+        if (e.code == exit_code::kBadInput) {
+          std::cerr << "\nswarm sweep: " << run.string() << ": swarm run rejected its input (see "
+                    << (run / "sweep.log").string() << ")\n";
+          code = exit_code::kBadInput;
+        } else {
+          std::cerr << (tty ? "\n" : "") << "swarm sweep: " << run.string() << ": swarm run exited with code " << e.code
+                    << " (see " << (run / "sweep.log").string() << ")\n";
+        }
+        ++failures;
+        record(t, failed_result(t.cell, t.seed, t.rel, "failed"));
+      }
+      ++done_now;
+      write_tables();
+    } catch (const std::exception& ex) {
+      std::cerr << "\nswarm sweep: " << ex.what() << "\n";
+      code = exit_code::kFailed;
+    }
+    changed = true;
+  }
+}
+
+/// After the loop: interrupted, failed, or done.
+int SweepRun::outcome() {
   if (stop_requested() != 0 || code != exit_code::kOk) {
     pool.stop_all(30.0);
     try {
@@ -294,6 +314,45 @@ int sweep(const Options& opt) {
   std::cout << "sweep " << dir.string() << ": " << total << " runs (" << done_now << " now, " << kept << " kept), "
             << failures << " failed, " << duration(el) << "; results.csv, cells.csv, sweep.sqlite\n";
   return failures > 0 ? exit_code::kFailed : exit_code::kOk;
+}
+
+}  // namespace
+
+CLI::App* add_command(CLI::App& app, Options& opt) {
+  auto* c = app.add_subcommand("sweep", "many swarm runs over a grid of scenario values: results.csv, cells.csv, sweep.sqlite");
+  c->add_option("sweep_file", opt.file, "SWEEP.yaml (see deploy/experiments/)")->required();
+  c->add_option("--out", opt.out, "sweep folder (default runs/sweep-<time>-<pid>)");
+  c->add_option("--jobs", opt.jobs, "swarm runs at once (default: the number of cores)");
+  c->add_flag("--resume", opt.resume, "go on in a sweep folder: finished runs are kept, the others run");
+  c->add_flag("--quick", opt.quick, "the file's quick seeds and steps (default: 2 seeds, at most 5000 steps)");
+  c->add_option("--set", opt.set, "set a scenario key for every run: key=value (value read as YAML); repeatable");
+  c->add_flag("--dry-run", opt.dry_run, "check every cell's scenario and print the plan; start nothing");
+  return c;
+}
+
+int sweep(const Options& opt) {
+  SweepRun r(opt);
+  if (!r.check()) return exit_code::kBadInput;
+  if (opt.dry_run) {
+    r.print_plan();
+    return exit_code::kOk;
+  }
+  if (const int code = r.open_folder(); code != exit_code::kOk) return code;
+  if (const int code = r.keep_finished(); code != exit_code::kOk) return code;
+
+  catch_stop_signals();
+  r.tty = isatty(STDOUT_FILENO) != 0;
+  r.t0 = Clock::now();
+  while ((r.next < r.todo.size() || !r.running.empty()) && stop_requested() == 0) {
+    r.start_runs();
+    if (r.code != exit_code::kOk) break;
+    if (r.changed) r.progress();  // after the next runs started: "running" counts them
+    r.changed = false;
+    r.reap_runs();
+    if (r.code != exit_code::kOk) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return r.outcome();
 }
 
 }  // namespace swarm::sweep
