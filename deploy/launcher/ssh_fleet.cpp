@@ -322,16 +322,104 @@ void stop_on_stdin_eof() {
   }).detach();
 }
 
-int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool allow_missing) {
-  const auto t_launch = Clock::now();
+namespace {
+
+constexpr int kGoOn = -1;               ///< a step's "no exit code yet: go on"
+constexpr double kCheckTimeout = 20.0;  // ssh's ConnectTimeout is 5 s
+
+/// One `swarm run --hosts` run's state, from the hosts file to the outcome.
+struct HostsRun {
+  HostsRun(const RunOptions& o, const std::string& hf, bool am)
+      : opt(o), hosts_file(hf), allow_missing(am), t_launch(Clock::now()) {}
+
+  const RunOptions& opt;
+  const std::string& hosts_file;
+  const bool allow_missing;
+  const Clock::time_point t_launch;
+  std::string self;
+  hosts::HostsFile file;
+  scenario::Scenario s;
+  hosts::Split split;
+  std::string world;
+  std::vector<HostState> hs;
+  std::string dir;
+  bool tty = false;
+  std::unique_ptr<ProbeSocket> probe;
+  hosts::BuildCheck how = hosts::BuildCheck::kVersion;
+  std::string local_version;
+  std::vector<std::string> local_sums;
+  std::ostringstream check_log;
+  double t_checked = 0.0;
+  pid_t child = -1;
+  std::optional<int> child_code;
+  int forwarded = 0;
+  std::ofstream hosts_log;
+  bool failed_start = false;
+  std::string fail_line;
+  bool started = false;
+  bool stopping = false;
+
+  int load();
+  int open_sessions();
+  void run_checks();
+  int judge_checks();
+  int start_world();
+  void copy_and_start();
+  void supervise();
+  void supervise_host(HostState& h);
+  void stop_and_fetch();
+  void fetch_log(HostState& h, Clock::time_point t_end);
+  void write_records();
+  int outcome();
+
+  static bool checked(const HostState& h) { return h.check->out.find("checked\n") != std::string::npos; }
+  void progress(const std::string& tail) {
+    if (!tty) return;
+    std::string line = "\r[swarm]";
+    for (const auto& h : hs) line += " " + h.host.name + ": " + h.phase;
+    std::fprintf(stderr, "%s  %s  %.1f s   ", line.c_str(), tail.c_str(), since(t_launch));
+    std::fflush(stderr);
+  }
+  void take_probes() {
+    for (const auto& d : probe->take()) {
+      for (auto& h : hs) {
+        if (d == h.token) h.probe_arrived = true;
+      }
+    }
+  }
+  bool reap_child() {
+    if (child_code) return true;
+    int st = 0;
+    if (waitpid(child, &st, WNOHANG) == child) child_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+    return child_code.has_value();
+  }
+  void forward_signals() {
+    while (forwarded < stop_signals()) {
+      ++forwarded;
+      if (!child_code) kill(child, stop_signal() == SIGHUP ? SIGTERM : stop_signal());
+    }
+  }
+  // Robots of a missing host: lost at step 0 (the world reads agent_exits at start-up).
+  void report_lost(HostState& h, int code) {
+    if (h.lost_reported) return;
+    h.lost_reported = true;
+    for (int id : h.ids) wire::report_agent_exit(dir, {id, 0, code});
+  }
+  void stop_remote() {
+    for (auto& h : hs) {
+      if (h.agents) h.agents->close_stdin();  // the session's stdin closes: swarm agents there stops
+    }
+  }
+};
+
+/// The hosts file, the scenario and the split of the robots, checked; the hosts given robots.
+int HostsRun::load() {
   if (opt.distributed || !opt.host.empty() || !opt.local_ids.empty()) {
     std::cerr << "swarm: --hosts: value '" << hosts_file
               << "': not with --distributed, --host or --local-ids (the hosts file says where everything runs)\n";
     return 2;
   }
-  const std::string self = tool_dir() + "/swarm";
-  hosts::HostsFile file;
-  scenario::Scenario s;
+  self = tool_dir() + "/swarm";
   try {
     file = hosts::load_hosts(hosts_file, self);
   } catch (const hosts::HostsError& e) {
@@ -344,14 +432,13 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     std::cerr << "swarm: " << e.what() << "\n";
     return 2;
   }
-  hosts::Split split;
   try {
     split = hosts::split_ids(file, s.robots);
   } catch (const hosts::HostsError& e) {
     std::cerr << "swarm: " << e.what() << "\n";
     return 2;
   }
-  std::string world = file.world_address;
+  world = file.world_address;
   if (world.empty()) {
     world = local_address_towards(file.hosts.front().address);
     if (world.empty()) {
@@ -364,7 +451,6 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     std::cerr << "swarm: " << hosts_file << ": key 'ssh_config': value '" << file.ssh_config << "': no such file\n";
     return 2;
   }
-  std::vector<HostState> hs;
   for (std::size_t k = 0; k < file.hosts.size(); ++k) {
     if (split.host_ids[k].empty()) continue;  // a host given no robots is not contacted
     HostState h;
@@ -372,15 +458,16 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     h.ids = split.host_ids[k];
     hs.push_back(std::move(h));
   }
-  const std::string dir = opt.out ? *opt.out : default_run_dir();
-  const bool tty = isatty(STDERR_FILENO) && !opt.quiet;
-  ::signal(SIGPIPE, SIG_IGN);
-  setenv("SWARM_HOSTS_FILE", hosts_file.c_str(), 1);  // the child run: the hosts are taken care of
-  record_stop_signals();
+  dir = opt.out ? *opt.out : default_run_dir();
+  tty = isatty(STDERR_FILENO) && !opt.quiet;
+  return kGoOn;
+}
 
+/// The probe socket, one SSH session per host, and this build's identity.
+int HostsRun::open_sessions() {
   // --- Checks, every host at once: same build, UDP reaches the world's address, clock offset.
-  ProbeSocket probe(world);
-  if (probe.fd < 0) {
+  probe = std::make_unique<ProbeSocket>(world);
+  if (probe->fd < 0) {
     std::cerr << "swarm: " << hosts_file << ": key 'world.address': value '" << world << "': not an address of this host\n";
     return 2;
   }
@@ -390,7 +477,7 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     h.token = "swarm-probe-" + random_hex(8);
     h.remote_dir = hosts::remote_run_dir(h.host, dir);
     h.marker = "swarm-hosts-log-" + random_hex(8);
-    const std::string script = hosts::check_script(h.host, world, probe.port, h.token) +
+    const std::string script = hosts::check_script(h.host, world, probe->port, h.token) +
                                hosts::agents_script(h.host, h.remote_dir, h.ids, world, h.marker);
     h.check = std::make_unique<Session>(hosts::ssh_argv(file, h.host, hosts::remote_sh(script)), "", true);
   }
@@ -399,10 +486,9 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     const Captured c = capture({self, "--version"}, 10.0);
     return c.code == 0 && !hosts::last_line(c.out).empty() ? c.out : std::string();
   }();
-  const hosts::BuildCheck how = local_version_out.empty() ? hosts::BuildCheck::kChecksum : hosts::BuildCheck::kVersion;
-  std::string local_version = local_version_out;
+  how = local_version_out.empty() ? hosts::BuildCheck::kChecksum : hosts::BuildCheck::kVersion;
+  local_version = local_version_out;
   while (!local_version.empty() && local_version.back() == '\n') local_version.pop_back();
-  std::vector<std::string> local_sums;
   if (how == hosts::BuildCheck::kChecksum) {
     local_sums = hosts::parse_sums(capture({"sha256sum", self, tool_dir() + "/robot_agent"}, 30.0).out);
     if (local_sums.size() != 2) {
@@ -410,16 +496,11 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
       return 1;
     }
   }
-  auto checked = [](const HostState& h) { return h.check->out.find("checked\n") != std::string::npos; };
-  auto progress = [&](const std::string& tail) {
-    if (!tty) return;
-    std::string line = "\r[swarm]";
-    for (const auto& h : hs) line += " " + h.host.name + ": " + h.phase;
-    std::fprintf(stderr, "%s  %s  %.1f s   ", line.c_str(), tail.c_str(), since(t_launch));
-    std::fflush(stderr);
-  };
-  constexpr double kCheckTimeout = 20.0;  // ssh's ConnectTimeout is 5 s
-  std::string mismatch;
+  return kGoOn;
+}
+
+/// Every host's check session pumped until all answered (or the timeout, or a stop), then the late probes.
+void HostsRun::run_checks() {
   for (;;) {
     bool all = true;
     for (auto& h : hs) {
@@ -435,11 +516,7 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
       }
       if (!ended && !checked(h)) all = false;
     }
-    for (const auto& d : probe.take()) {
-      for (auto& h : hs) {
-        if (d == h.token) h.probe_arrived = true;
-      }
-    }
+    take_probes();
     if (all || stop_signal() != 0 || since(t_launch) > kCheckTimeout) break;
     progress("");
     // While a clock answer is due, poll closely: its arrival time is half of the offset's estimate.
@@ -453,20 +530,20 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     for (auto& h : hs) {
       if (checked(h) && !h.probe_arrived && hosts::parse_check_output(h.check->out).probe_sent) waiting = true;
     }
-    for (const auto& d : probe.take()) {
-      for (auto& h : hs) {
-        if (d == h.token) h.probe_arrived = true;
-      }
-    }
+    take_probes();
     if (!waiting) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+}
+
+/// Each host's verdict (and the check log); a stop, another build or (unless allowed) a missing host ends here.
+int HostsRun::judge_checks() {
   if (stop_signal() != 0) {
     if (tty) std::fprintf(stderr, "\n");
     std::cerr << "swarm: interrupted while checking the hosts; nothing started\n";
     return 130;
   }
-  std::ostringstream check_log;
+  std::string mismatch;
   for (auto& h : hs) {
     const auto c = hosts::parse_check_output(h.check->out);
     if (!h.check->done() && !checked(h)) {
@@ -484,7 +561,7 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
       } else if (c.probe_nobash) {
         check_log << h.host.name << ": UDP probe skipped (no bash there)\n";
       } else if (!h.probe_arrived) {
-        h.failure = "UDP from there to the world's address " + world + " (port " + std::to_string(probe.port) +
+        h.failure = "UDP from there to the world's address " + world + " (port " + std::to_string(probe->port) +
                     ") does not arrive: a firewall, or the wrong world.address";
       }
     }
@@ -512,9 +589,13 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
   std::cerr << "swarm: " << hs.size() << " hosts checked: build compared by "
             << (how == hosts::BuildCheck::kVersion ? "swarm --version" : "SHA-256 of swarm and robot_agent (this build has no --version)")
             << ", UDP to the world's address " << world << " probed; lockstep needs no synchronised clocks\n";
+  return kGoOn;
+}
 
-  const double t_checked = since(t_launch);
-  // --- The world (and the world's host's agents) here: swarm run --distributed, as a child.
+/// The world (and the world's host's agents) here: swarm run --distributed, as a child; waits for its
+/// distributed.json (the child's code if it ended first).
+int HostsRun::start_world() {
+  t_checked = since(t_launch);
   const auto argv = child_argv(opt, self, dir, world, split.world_ids);
   std::vector<char*> cargs;
   for (const auto& a : argv) cargs.push_back(const_cast<char*>(a.c_str()));
@@ -522,7 +603,7 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
   const fs::path info_path = fs::path(dir) / "dds" / "distributed.json";
   const auto spawned = fs::file_time_type::clock::now();
   const pid_t parent = getpid();
-  const pid_t child = fork();
+  child = fork();
   if (child < 0) {
     std::cerr << "swarm: fork: " << std::strerror(errno) << "\n";
     return 1;
@@ -537,20 +618,6 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     _exit(127);
   }
   setpgid(child, child);
-  std::optional<int> child_code;
-  auto reap_child = [&] {
-    if (child_code) return true;
-    int st = 0;
-    if (waitpid(child, &st, WNOHANG) == child) child_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    return child_code.has_value();
-  };
-  int forwarded = 0;
-  auto forward_signals = [&] {
-    while (forwarded < stop_signals()) {
-      ++forwarded;
-      if (!child_code) kill(child, stop_signal() == SIGHUP ? SIGTERM : stop_signal());
-    }
-  };
   // The run's distributed.json (this run's: written after the child started).
   bool have_info = false;
   while (!have_info) {
@@ -572,20 +639,16 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     progress("");
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+  return kGoOn;
+}
+
+/// Copy each host its files and start its agents, in its SSH session.
+void HostsRun::copy_and_start() {
   const bool secured = security::run_secured(dir);
   auto log_path = fs::path(dir) / "logs" / "hosts.log";
-  std::ofstream hosts_log(log_path, std::ios::app);
+  hosts_log.open(log_path, std::ios::app);
   hosts_log << check_log.str() << "checks done at " << fmt(t_checked) << " s, the world's distributed.json at "
             << fmt(since(t_launch)) << " s\n";
-  // Robots of a missing host: lost at step 0 (the world reads agent_exits at start-up).
-  auto report_lost = [&](HostState& h, int code) {
-    if (h.lost_reported) return;
-    h.lost_reported = true;
-    for (int id : h.ids) wire::report_agent_exit(dir, {id, 0, code});
-  };
-  bool failed_start = false;
-  std::string fail_line;
-  // --- Copy each host its files and start its agents, in one SSH session per host.
   for (auto& h : hs) {
     if (!h.failure.empty()) {
       report_lost(h, 255);
@@ -605,15 +668,46 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     h.agents->send("go " + std::to_string(t.out.size()) + "\n" + t.out);
     h.phase = "copying";
   }
+}
 
-  // --- The run: per-host start-up on the progress line; a host that fails before the start is fatal (or lost).
-  bool started = false;
-  bool stopping = false;
-  auto stop_remote = [&] {
-    for (auto& h : hs) {
-      if (h.agents) h.agents->close_stdin();  // the session's stdin closes: swarm agents there stops
+/// One host's agents session during the run: its phases, and its end.
+void HostsRun::supervise_host(HostState& h) {
+  const bool ended = h.agents->pump();
+  if (h.phase == "copying" && h.agents->out.find("copied\n") != std::string::npos) {
+    h.phase = "starting";
+    h.t_started = since(t_launch);
+    hosts_log << h.host.name << ": files copied at " << fmt(h.t_started) << " s\n";
+  }
+  if (h.phase == "starting" && h.agents->err.find("swarm agents: ") != std::string::npos) {
+    h.phase = "agents up";
+    hosts_log << h.host.name << ": swarm agents started at " << fmt(since(t_launch)) << " s\n";
+  }
+  if (started && h.phase == "agents up") {
+    h.phase = "running";
+    hosts_log << h.host.name << ": running (the world's first step) at " << fmt(since(t_launch)) << " s\n";
+  }
+  if (ended && !h.exit_code) {
+    h.exit_code = h.agents->code();
+    hosts_log << h.host.name << ": the SSH session ended with code " << *h.exit_code << " at "
+              << fmt(since(t_launch)) << " s\n";
+    if (!started && !stopping && *h.exit_code != 0) {
+      const std::string why = ssh_reason(*h.exit_code, h.agents->err);
+      if (allow_missing) {
+        h.failure = why;
+        h.phase = "missing";
+        report_lost(h, *h.exit_code);
+      } else {
+        fail_line = describe(h.host) + ": its agents did not start: " + why;
+        failed_start = true;
+      }
+    } else if (h.phase != "missing") {
+      h.phase = "ended";
     }
-  };
+  }
+}
+
+/// The run: per-host start-up on the progress line; a host that fails before the start is fatal (or lost).
+void HostsRun::supervise() {
   auto last_print = Clock::now() - std::chrono::seconds(1);
   while (!reap_child()) {
     forward_signals();
@@ -633,39 +727,7 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
       started = static_cast<bool>(in >> step >> steps >> alive);
     }
     for (auto& h : hs) {
-      if (!h.agents) continue;
-      const bool ended = h.agents->pump();
-      if (h.phase == "copying" && h.agents->out.find("copied\n") != std::string::npos) {
-        h.phase = "starting";
-        h.t_started = since(t_launch);
-        hosts_log << h.host.name << ": files copied at " << fmt(h.t_started) << " s\n";
-      }
-      if (h.phase == "starting" && h.agents->err.find("swarm agents: ") != std::string::npos) {
-        h.phase = "agents up";
-        hosts_log << h.host.name << ": swarm agents started at " << fmt(since(t_launch)) << " s\n";
-      }
-      if (started && h.phase == "agents up") {
-        h.phase = "running";
-        hosts_log << h.host.name << ": running (the world's first step) at " << fmt(since(t_launch)) << " s\n";
-      }
-      if (ended && !h.exit_code) {
-        h.exit_code = h.agents->code();
-        hosts_log << h.host.name << ": the SSH session ended with code " << *h.exit_code << " at "
-                  << fmt(since(t_launch)) << " s\n";
-        if (!started && !stopping && *h.exit_code != 0) {
-          const std::string why = ssh_reason(*h.exit_code, h.agents->err);
-          if (allow_missing) {
-            h.failure = why;
-            h.phase = "missing";
-            report_lost(h, *h.exit_code);
-          } else {
-            fail_line = describe(h.host) + ": its agents did not start: " + why;
-            failed_start = true;
-          }
-        } else if (h.phase != "missing") {
-          h.phase = "ended";
-        }
-      }
+      if (h.agents) supervise_host(h);
     }
     if (tty && Clock::now() - last_print > std::chrono::milliseconds(200)) {
       last_print = Clock::now();
@@ -683,7 +745,37 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (tty) std::fprintf(stderr, "\n");
-  // --- The end: every remote session ends (its agents stop with it), each host's log comes home.
+}
+
+/// One host's session ended (killed if it does not) and its log brought home.
+void HostsRun::fetch_log(HostState& h, Clock::time_point t_end) {
+  if (!h.agents->wait(std::max(0.5, 20.0 - since(t_end)))) {
+    // Killing the local ssh ends the session: the remote side sees its stdin close.
+    h.agents->signal(SIGKILL);
+    h.agents->wait(5.0);
+    hosts_log << h.host.name << ": the SSH session did not end within 20 s; ssh killed\n";
+  }
+  h.exit_code = h.agents->code();
+  hosts_log << h.host.name << ": the SSH session ended with code " << *h.exit_code << " at " << fmt(since(t_launch))
+            << " s (the run's end: " << fmt(std::chrono::duration<double>(t_end - t_launch).count()) << " s)\n";
+  const std::string& out = h.agents->out;
+  const auto at = out.find(h.marker + "\n");
+  const fs::path agents_log = fs::path(dir) / "logs" / ("agents-" + h.host.name + ".log");
+  {
+    // What swarm agents said there, then its agents' log.
+    std::ofstream log(agents_log);
+    log << "# swarm agents on " << describe(h.host) << ", robots " << format_id_spec(h.ids) << ", in "
+        << h.remote_dir << " (exit " << h.agents->code() << ")\n"
+        << h.agents->err << out.substr(0, at == std::string::npos ? out.size() : at);
+    if (at != std::string::npos) log << "# the agents' log\n" << out.substr(at + h.marker.size() + 1);
+  }
+  hosts_log << h.host.name << ": " << hosts::last_line(out.substr(0, at == std::string::npos ? out.size() : at)) << "\n"
+            << h.host.name << " stderr: " << h.agents->err;
+  if (!h.agents->err.empty() && h.agents->err.back() != '\n') hosts_log << "\n";
+}
+
+/// The end: every remote session ends (its agents stop with it), each host's log comes home.
+void HostsRun::stop_and_fetch() {
   const auto t_end = Clock::now();
   if (!stopping) {
     // A run that ended by itself told its agents to stop: give them a moment to exit on their own.
@@ -693,34 +785,13 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
   }
   stop_remote();
   for (auto& h : hs) {
-    if (!h.agents) continue;
-    if (!h.agents->wait(std::max(0.5, 20.0 - since(t_end)))) {
-      // Killing the local ssh ends the session: the remote side sees its stdin close.
-      h.agents->signal(SIGKILL);
-      h.agents->wait(5.0);
-      hosts_log << h.host.name << ": the SSH session did not end within 20 s; ssh killed\n";
-    }
-    h.exit_code = h.agents->code();
-    hosts_log << h.host.name << ": the SSH session ended with code " << *h.exit_code << " at " << fmt(since(t_launch))
-              << " s (the run's end: " << fmt(std::chrono::duration<double>(t_end - t_launch).count()) << " s)\n";
-    const std::string& out = h.agents->out;
-    const auto at = out.find(h.marker + "\n");
-    const fs::path agents_log = fs::path(dir) / "logs" / ("agents-" + h.host.name + ".log");
-    {
-      // What swarm agents said there, then its agents' log.
-      std::ofstream log(agents_log);
-      log << "# swarm agents on " << describe(h.host) << ", robots " << format_id_spec(h.ids) << ", in "
-          << h.remote_dir << " (exit " << h.agents->code() << ")\n"
-          << h.agents->err << out.substr(0, at == std::string::npos ? out.size() : at);
-      if (at != std::string::npos) log << "# the agents' log\n" << out.substr(at + h.marker.size() + 1);
-    }
-    hosts_log << h.host.name << ": " << hosts::last_line(out.substr(0, at == std::string::npos ? out.size() : at)) << "\n"
-              << h.host.name << " stderr: " << h.agents->err;
-    if (!h.agents->err.empty() && h.agents->err.back() != '\n') hosts_log << "\n";
+    if (h.agents) fetch_log(h, t_end);
   }
   hosts_log.close();
+}
 
-  // hosts.json: the plan and what each host did.
+/// hosts.json: the plan and what each host did; a realtime run's host clock offsets in events.csv.
+void HostsRun::write_records() {
   nlohmann::json j;
   j["hosts_file"] = hosts_file;
   j["world"] = {{"address", world}, {"ids", format_id_spec(split.world_ids)}};
@@ -745,6 +816,9 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
          << fmt(h.offset->offset, "%+.4f") << " s +- " << fmt(h.offset->error, "%.4f") << " s\"\n";
     }
   }
+}
+
+int HostsRun::outcome() {
   if (failed_start) {
     std::cerr << "swarm: " << fail_line << "; everything stopped\n";
     return 1;
@@ -753,6 +827,25 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
     if (!h.failure.empty()) std::cerr << "swarm: " << describe(h.host) << ": missing, its robots " << format_id_spec(h.ids) << " lost at step 0: " << h.failure << "\n";
   }
   return *child_code;
+}
+
+}  // namespace
+
+int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool allow_missing) {
+  HostsRun r(opt, hosts_file, allow_missing);
+  if (const int code = r.load(); code != kGoOn) return code;
+  ::signal(SIGPIPE, SIG_IGN);
+  setenv("SWARM_HOSTS_FILE", hosts_file.c_str(), 1);  // the child run: the hosts are taken care of
+  record_stop_signals();
+  if (const int code = r.open_sessions(); code != kGoOn) return code;
+  r.run_checks();
+  if (const int code = r.judge_checks(); code != kGoOn) return code;
+  if (const int code = r.start_world(); code != kGoOn) return code;
+  r.copy_and_start();
+  r.supervise();
+  r.stop_and_fetch();
+  r.write_records();
+  return r.outcome();
 }
 
 }  // namespace swarm::launcher
