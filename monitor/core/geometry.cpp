@@ -1,6 +1,8 @@
 // Pure geometry and graph measures of a swarm (SPEC.md section 4).
 #include "monitor/core/geometry.hpp"
 
+#include "common/numbers.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -15,7 +17,6 @@ namespace swarm::monitor {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // ---------------------------------------------------------------------------

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <numbers>
 #include <random>
 #include <set>
 
@@ -60,11 +61,10 @@ class NeighbourKeeper {
       k_ = static_cast<int>(heard_.size());
       heard_.clear();
       if (!avoiding && turn_state_ == sdk::State::kForward) {
-        constexpr double kPi = 3.14159265358979323846;
         if (k_ < target_ && k_ < last_k_) {
-          start_turn(now, sdk::State::kBack, kPi);  // too few and losing: back to where they were
+          start_turn(now, sdk::State::kBack, std::numbers::pi);  // too few and losing: back to where they were
         } else if (k_ >= target_ && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < wander_) {
-          start_turn(now, sdk::State::kRandom, std::uniform_real_distribution<double>(-kPi, kPi)(rng_));
+          start_turn(now, sdk::State::kRandom, std::uniform_real_distribution<double>(-std::numbers::pi, std::numbers::pi)(rng_));
         }
       }
       round_end_ = now + ctx_.cadence();

@@ -1,5 +1,7 @@
 #include "world_server/core/world.hpp"
 
+#include "common/wire_codes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -106,10 +108,11 @@ std::vector<int> World::due() const {
 }
 
 bool World::sensors_changed(const Robot& r) const {
+  using namespace swarm::wire;  // the wake bits (common/wire_codes.hpp)
   const std::uint8_t m = r.wake_mask;
-  return ((m & 1) && r.ir.front_left != r.sent_ir.front_left) ||
-         ((m & 2) && r.ir.front_right != r.sent_ir.front_right) ||
-         ((m & 4) && r.ir.back != r.sent_ir.back) || ((m & 8) && r.lit != r.sent_lit);
+  return ((m & kWakeIrLeft) && r.ir.front_left != r.sent_ir.front_left) ||
+         ((m & kWakeIrRight) && r.ir.front_right != r.sent_ir.front_right) ||
+         ((m & kWakeIrBack) && r.ir.back != r.sent_ir.back) || ((m & kWakeLight) && r.lit != r.sent_lit);
 }
 
 bool World::needs_frame(int i, std::int64_t heartbeat, bool defer, std::int64_t margin) const {

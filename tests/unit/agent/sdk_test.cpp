@@ -5,6 +5,7 @@
 // the same decisions as waking it only when it asks to be woken).
 #include "robot_agent/examples/neighbour_keeper.hpp"
 #include "robot_agent/sdk/swarm_sdk.hpp"
+#include "common/numbers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@
 namespace swarm::sdk {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using swarm::kPi;
 
 scenario::Scenario ten() {
   scenario::Scenario s;

@@ -1,6 +1,8 @@
 // Union area and the per-robot area contributions a(k), l(k).
 #include <gtest/gtest.h>
 
+#include "common/numbers.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,7 +14,7 @@
 namespace swarm::monitor {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using swarm::kPi;
 
 double disc(double r) { return kPi * r * r; }
 
