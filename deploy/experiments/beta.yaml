@@ -4,7 +4,7 @@
 # most runs connected (4.18); odometry shares against beta and size (4.19).
 # Thesis values (table 4.15): cadence 100, noise 2 %, 100,000 steps, 10 runs
 # per point. The thesis's exact sizes are not legible in our copy of its
-# figures; we take 10 to 60 (SPEC.md lists 7 to 100).
+# figures; we take 10 to 60 (the thesis spans 7 to 100).
 title: "beta-algorithm: connectivity and success against beta and swarm size"
 base: ../scenarios/default.yaml
 set: {cadence: 100, noise: {level: 0.02}, sample_interval: 1000}

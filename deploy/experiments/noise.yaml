@@ -4,7 +4,7 @@
 # turning rises almost linearly (4.22). 20 robots, cadence 100, 100,000 steps,
 # 10 runs per point. The thesis raises noise "in communication, proximity
 # sensors and actuators simultaneously"; noise.level here sets message loss,
-# actuator and light noise, while IR false readings stay 0 (SPEC.md 2.3: per-
+# actuator and light noise, while IR false readings stay 0 (robot_agent/README.md: per-
 # step IR flips at 2 % alone break coherence, which the thesis never saw).
 # `--set noise.ir=...` adds them.
 title: "beta-algorithm: connectivity, success and odometry against noise (n = 20)"

@@ -1,5 +1,5 @@
 // The table of scenario keys: name, type, default, bounds and doc of every key
-// (SPEC.md section 1). It drives the Scenario struct's defaults (at compile
+// (README "Running a swarm", scenario files). It drives the Scenario struct's defaults (at compile
 // time, key_default), the known-key check, the reader, the writer and
 // validate() (scenario.cpp), and deploy/scenarios/default.yaml is checked
 // against it by scenario_test.
@@ -51,7 +51,7 @@ inline constexpr KeySpec kKeys[] = {
     {"answer_timeout", SWARM_K::T::kReal, 30, 0.1, 1e6, "",
      "lockstep: wall seconds without an answer before an agent is given up as hung"},
     {"algorithm", SWARM_K::T::kChoice, 2, 0, 0, "basic|alpha|beta|localisation|taxis|concentric|radial|axis|evolution",
-     "the algorithm (SPEC.md 2.2)"},
+     "the algorithm (robot_agent/README.md)"},
     {"alpha", SWARM_K::T::kInt, 6, 0, 10000, "", "alpha: the degree threshold"},
     {"beta", SWARM_K::T::kInt, 2, 0, SWARM_K::kMaxBeta, "", "beta: the shared-neighbour threshold"},
     {"cadence", SWARM_K::T::kInt, 100, 1, 1000000, "", "steps between two broadcasts of a robot"},
@@ -71,7 +71,7 @@ inline constexpr KeySpec kKeys[] = {
     {"noise.level", SWARM_K::T::kReal, 0.02, 0, 1, "", "sets message_loss, light and actuator unless set apart"},
     {"noise.message_loss", SWARM_K::T::kReal, 0.02, 0, 1, "", "loss probability (see readings.message_loss)", {},
      "noise.level"},
-    {"noise.ir", SWARM_K::T::kReal, 0, 0, 1, "", "IR false readings per sensor per step (SPEC.md 2.3)"},
+    {"noise.ir", SWARM_K::T::kReal, 0, 0, 1, "", "IR false readings per sensor per step (robot_agent/README.md, noise)"},
     {"noise.light", SWARM_K::T::kReal, 0.02, 0, 1, "", "light sensor false readings per step", {}, "noise.level"},
     {"noise.actuator", SWARM_K::T::kReal, 0.02, 0, 1, "", "relative error on distance and angle travelled", {},
      "noise.level"},

@@ -1,4 +1,4 @@
-# The default scenario: 20 robots, beta = 2, every key of SPEC.md section 1 at
+# The default scenario: 20 robots, beta = 2, every key (deploy/scenario/keys.hpp) at
 # its default. Units: distances in units, time in steps.
 robots: 20
 steps: 100000
@@ -9,7 +9,7 @@ time_scale: 1.0         # realtime: 2 runs twice as fast as the wall clock
 answer_timeout: 30      # lockstep: wall seconds without an answer before an agent is given up
                         # as hung (robot_hung, its process killed); frozen agents are excused
 algorithm: beta         # basic | alpha | beta | localisation | taxis | concentric
-                        # | radial | axis | evolution (SPEC.md 2.2)
+                        # | radial | axis | evolution (robot_agent/README.md)
 alpha: 6
 beta: 2
 cadence: 100            # steps between two broadcasts of a robot
@@ -25,7 +25,7 @@ check_interval: 100     # steps between two connectivity checks
 start_radius: 0         # start disc radius; 0 = chosen from the swarm size
 noise:
   level: 0.02           # sets message_loss, light and actuator unless set apart
-  ir: 0                 # IR false readings per sensor per step (SPEC.md 2.3)
+  ir: 0                 # IR false readings per sensor per step (robot_agent/README.md, noise)
   # message_loss, light, actuator: each overrides level when set (default: level)
 readings:               # readings of the thesis where it is silent [chosen]; each
                         # default is the behaviour of earlier versions
@@ -45,7 +45,7 @@ faults: []              # the fault timeline: see faults.yaml and README "Faults
 wake_every_step: false  # lockstep debug: wake every agent at every step
 record_mcap: false  # write RUN_DIR/run.mcap (Foxglove) when the run ends
 agent_command: robot_agent  # each robot's program and its arguments (robot_agent/README.md), e.g. [neighbour_keeper, --k, 4]
-# Algorithm-specific keys (SPEC.md 2.2; [chosen] where the thesis is silent).
+# Algorithm-specific keys (robot_agent/README.md; [chosen] where the thesis is silent).
 group_betas: [7, 3, 1]  # concentric: beta per group, group = id mod 3; [7, 1]:
                         # group 0 (a third) at 7, the other two thirds at 1
 radial_preset: topology_a  # radial: topology_a (each group prefers the next,
