@@ -10,7 +10,7 @@ file(GLOB SWARM_EXPERIMENTS ${PROJECT_SOURCE_DIR}/deploy/experiments/*.yaml)
 foreach(experiment ${SWARM_EXPERIMENTS})
   get_filename_component(name ${experiment} NAME_WE)
   add_test(NAME experiment_parses_${name} COMMAND $<TARGET_FILE:swarm> sweep ${experiment} --dry-run)
-  set_tests_properties(experiment_parses_${name} PROPERTIES LABELS sweep)
+  set_tests_properties(experiment_parses_${name} PROPERTIES LABELS "sweep;integration")  # runs the swarm binary
   # Its --quick variant over real runs, and its figures: minutes, so `ctest -L long`.
   set(dir ${CMAKE_BINARY_DIR}/test-runs/experiments/${name})
   add_test(NAME experiment_quick_${name}
