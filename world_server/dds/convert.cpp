@@ -69,13 +69,7 @@ void write_frame(dds_entity_t writer, const Frame& f, bool answer, bool stop) {
   wire::write(writer, m);
 }
 
-void write_snapshot(dds_entity_t writer, const World& world, const std::vector<Event>& events, bool final,
-                    double startup_s, double wall_s, std::uint64_t dropped) {
-  const auto truth = world.truth();
-  std::vector<swarm_wire_RobotTruth> rs(truth.size());
-  for (std::size_t i = 0; i < truth.size(); ++i) {
-    const auto& t = truth[i];
-    auto& r = rs[i];
+void robot_truth_to_wire(const RobotTruth& t, swarm_wire_RobotTruth& r) {
     r.robot = t.robot;
     r.x = t.pose.position.x();
     r.y = t.pose.position.y();
@@ -89,6 +83,16 @@ void write_snapshot(dds_entity_t writer, const World& world, const std::vector<E
     r.insider = t.status.insider;
     r.outsider = t.status.outsider;
     r.beta = static_cast<float>(t.status.beta);
+}
+
+void write_snapshot(dds_entity_t writer, const World& world, const std::vector<Event>& events, bool final,
+                    double startup_s, double wall_s, std::uint64_t dropped) {
+  const auto truth = world.truth();
+  std::vector<swarm_wire_RobotTruth> rs(truth.size());
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const auto& t = truth[i];
+    auto& r = rs[i];
+    robot_truth_to_wire(t, r);
     r.steps_forward = t.steps[0];
     r.steps_turn = t.steps[1];
     r.steps_reverse = t.steps[2];

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "world_server/core/world.hpp"
+#include "world_server/dds/convert.hpp"
 
 namespace swarm::world {
 
@@ -28,23 +29,7 @@ void ViewStream::maybe_publish(std::int64_t step, const World& world) {
   if (wire::matched_readers(writer_.get()) == 0) return;
   const auto truth = world.truth();
   std::vector<swarm_wire_RobotTruth> rs(truth.size());
-  for (std::size_t i = 0; i < truth.size(); ++i) {
-    const auto& t = truth[i];
-    auto& r = rs[i];
-    r.robot = t.robot;
-    r.x = t.pose.position.x();
-    r.y = t.pose.position.y();
-    r.theta = t.pose.theta;
-    r.alive = t.alive;
-    r.motion = static_cast<uint8_t>(t.motion);
-    r.state = t.status.state;
-    r.red = t.status.red;
-    r.group = t.status.group;
-    r.degree = static_cast<int16_t>(t.status.degree);
-    r.insider = t.status.insider;
-    r.outsider = t.status.outsider;
-    r.beta = static_cast<float>(t.status.beta);
-  }
+  for (std::size_t i = 0; i < truth.size(); ++i) robot_truth_to_wire(truth[i], rs[i]);
   swarm_wire_WorldSnapshot m{};
   m.step = step;
   m.wakes = world.wakes();
