@@ -28,6 +28,7 @@ add_dependencies(unit_tests
   world_core_test
   world_faults_test
   world_stepper_test
+  world_noise_readings_test
   launcher_supervisor_test
   sweep_core_test
   hosts_test

@@ -450,11 +450,8 @@ std::pair<std::string, std::string> first_problem(const Scenario& s) {
   if (s.algorithm == Algorithm::kEvolution && s.speed * e.speed_max > 1.0) {
     return {"evolution.speed_max", "speed x speed_max exceeds 1 unit per step"};
   }
-  if (s.readings.actuator_noise != ActuatorNoise::kPerStep) {
-    return {"readings.actuator_noise", "per_manoeuvre is not implemented yet (the world draws the error per step)"};
-  }
-  if (s.readings.message_loss != MessageLoss::kPerDelivery) {
-    return {"readings.message_loss", "per_broadcast is not implemented yet (the world draws the loss per delivery)"};
+  if (s.readings.timeout_steps > 0 && s.readings.timeout_steps < s.cadence) {
+    return {"readings.timeout_steps", "expected 0 or at least cadence (a neighbour heard once per cadence)"};
   }
   return {};
 }

@@ -101,6 +101,18 @@ enum class BackTurn { kCcw, kRandom };
 enum class ActuatorNoise { kPerStep, kPerManoeuvre };
 /// How message loss is drawn (readings.message_loss).
 enum class MessageLoss { kPerDelivery, kPerBroadcast };
+/// How IR and light false readings are drawn (readings.sensor_noise).
+enum class SensorNoise { kPerReading, kPerDecision, kFalsePositive };
+/// How the beta test counts (readings.beta_count).
+enum class BetaCount { kShared, kSharedPlusOne };
+/// Over which neighbours shared ones are counted (readings.shared_among).
+enum class SharedAmong { kCurrent, kRemaining };
+/// Whose lists count (readings.neighbour_map).
+enum class NeighbourMap { kRound, kPersistent };
+/// What triggers a RANDOM turn (readings.random_turn).
+enum class RandomTurn { kDegreeRise, kNewId, kReappearingId };
+/// Avoidance SPIN (readings.spin).
+enum class Spin { kOnSpot, kArc };
 
 /// Readings of the thesis where it is silent (scenario map `readings:`); each
 /// default is the behaviour before these keys existed.
@@ -114,13 +126,36 @@ struct Readings {
   bool spin_discards_decision = key_default("readings.spin_discards_decision") != 0.0;
   /// A neighbour is counted as lost after this many consecutive rounds unheard.
   int lost_after_rounds = static_cast<int>(key_default("readings.lost_after_rounds"));
-  /// per_step: a fresh error on every step (world); per_manoeuvre: one error per
-  /// command (not implemented: validate() refuses it).
+  /// per_step: a fresh error on every step (world); per_manoeuvre: one error on
+  /// speed and one on turn rate, drawn when the wheel speeds change and kept
+  /// until they change again ("errors of 10 % on the distance or angle travelled").
   ActuatorNoise actuator_noise = key_choice<ActuatorNoise>("readings.actuator_noise");
   /// per_delivery: one loss draw per receiver; per_broadcast: one draw per
-  /// broadcast, heard by all receivers in range or by none (not implemented:
-  /// validate() refuses it).
+  /// broadcast, heard by all receivers in range or by none ("loss of the entire message").
   MessageLoss message_loss = key_choice<MessageLoss>("readings.message_loss");
+  /// per_reading: each sensor flips with p at each step; per_decision: each sensor
+  /// flips with p / cadence at each step (p per decision period); false_positive:
+  /// an off sensor turns on with p at each step, an on one is never hidden.
+  SensorNoise sensor_noise = key_choice<SensorNoise>("readings.sensor_noise");
+  /// shared: BACK when nShared <= beta (fig. 4.13); shared_plus_one: when
+  /// nShared + 1 <= beta (the lost robot counted, so a cut vertex, one shared
+  /// neighbour, is prevented only for beta >= 2, as ch. 4.2.3's prose says).
+  BetaCount beta_count = key_choice<BetaCount>("readings.beta_count");
+  /// current: nShared over this round's Nlist, newcomers included; remaining:
+  /// only over neighbours in both the last round's list and this one's.
+  SharedAmong shared_among = key_choice<SharedAmong>("readings.shared_among");
+  /// round: only this round's messages give lists; persistent: a neighbour unheard
+  /// this round still gives its last list (until it times out).
+  NeighbourMap neighbour_map = key_choice<NeighbourMap>("readings.neighbour_map");
+  /// degree_rise: RANDOM when k > lastK (fig. 4.13); new_id: when an id never heard
+  /// before is in the list; reappearing_id: when any id not in the last list is.
+  RandomTurn random_turn = key_choice<RandomTurn>("readings.random_turn");
+  /// 0: a neighbour is listed for the round it was heard in (and lost after
+  /// lost_after_rounds rounds unheard); > 0: a per-neighbour timer in steps, listed
+  /// while heard within the last timeout_steps steps (immune to clock jitter).
+  int timeout_steps = static_cast<int>(key_default("readings.timeout_steps"));
+  /// on_spot: SPIN turns on the spot; arc: SPIN turns at the turn rate while going forward.
+  Spin spin = key_choice<Spin>("readings.spin");
 };
 
 struct Scenario {

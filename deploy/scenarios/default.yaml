@@ -34,9 +34,17 @@ readings:               # readings of the thesis where it is silent [chosen]; ea
                         # loses its decision | false: its BACK / RANDOM runs once avoidance lets go
   clock_perturbation_share: 0.1  # share of rounds lengthened or shortened (was clock.probability)
   clock_perturbation_steps: 10   # by up to this many steps, below cadence (was clock.max_steps)
-  actuator_noise: per_step       # a fresh actuator error each step (per_manoeuvre: not implemented)
+  actuator_noise: per_step       # a fresh actuator error each step | per_manoeuvre: one per change of wheel speeds
   lost_after_rounds: 1  # a neighbour counts as lost after this many rounds unheard
-  message_loss: per_delivery     # one loss draw per receiver (per_broadcast: not implemented)
+  message_loss: per_delivery     # one loss draw per receiver | per_broadcast: all receivers or none
+  sensor_noise: per_reading      # IR and light flip with p per step | per_decision: p per cadence
+                        # | false_positive: off turns on with p per step, on is never hidden
+  beta_count: shared    # BACK when nShared <= beta | shared_plus_one: when nShared + 1 <= beta
+  shared_among: current # nShared over this round's list | remaining: over last and this round's
+  neighbour_map: round  # lists of this round's messages | persistent: also unheard neighbours' last
+  random_turn: degree_rise  # RANDOM when k > lastK | new_id: an id never heard | reappearing_id
+  timeout_steps: 0      # 0: neighbours by rounds | N: listed until unheard for N steps (>= cadence)
+  spin: on_spot         # avoidance SPIN on the spot | arc: at the turn rate while going forward
 initial_poses: []       # optional [[x, y, theta_degrees], ...], one per robot
 beacon: {enabled: false, x: 0, y: 1000}
 view: {pose_interval: 10}  # swarm view: steps between two live poses, sent only while a viewer listens

@@ -118,16 +118,41 @@ Reaction react(const ControllerParams& p, const std::map<int, Message>& current,
       return Reaction::kNone;
     case Traits::Rule::kBeta: {
       const bool red_rule = t.red != Traits::Red::kNever;
+      const scenario::Readings& rd = p.readings;
+      const bool remaining_only = rd.shared_among == scenario::SharedAmong::kRemaining;
+      auto lists = [&](int b, const std::map<int, Message>& from) {
+        int n = 0;
+        for (const auto& [sender, msg] : from) {
+          if (sender == b || (remaining_only && !old_ids.count(sender))) continue;
+          if (std::find(msg.neighbours.begin(), msg.neighbours.end(), b) != msg.neighbours.end()) ++n;
+        }
+        return n;
+      };
       for (int b : lost) {
         // Taxis (fig. 5.4): losing a red neighbour always triggers BACK.
         if (red_rule && ctx.red.count(b)) return Reaction::kBack;
-        int shared = 0;
-        for (const auto& [sender, msg] : current) {
-          if (std::find(msg.neighbours.begin(), msg.neighbours.end(), b) != msg.neighbours.end()) ++shared;
+        int shared = lists(b, current);
+        if (rd.neighbour_map == scenario::NeighbourMap::kPersistent && ctx.remembered != nullptr) {
+          shared += lists(b, *ctx.remembered);
         }
+        if (rd.beta_count == scenario::BetaCount::kSharedPlusOne) ++shared;  // the lost robot counted
         if (shared <= beta_for(p, ctx, b)) return Reaction::kBack;
       }
-      if (k > last_k) return Reaction::kRandom;
+      switch (rd.random_turn) {
+        case scenario::RandomTurn::kDegreeRise:
+          if (k > last_k) return Reaction::kRandom;
+          break;
+        case scenario::RandomTurn::kNewId:
+          for (const auto& [sender, msg] : current) {
+            if (ctx.ever_heard == nullptr || !ctx.ever_heard->count(sender)) return Reaction::kRandom;
+          }
+          break;
+        case scenario::RandomTurn::kReappearingId:
+          for (const auto& [sender, msg] : current) {
+            if (!old_ids.count(sender)) return Reaction::kRandom;
+          }
+          break;
+      }
       return Reaction::kNone;
     }
   }
@@ -282,11 +307,23 @@ void Controller::pace_manoeuvre(std::int64_t now, bool avoiding) {
 
 // --- The cadence round.
 void Controller::end_round(std::int64_t now, bool avoiding, Decision& d) {
+  if (p_.readings.timeout_steps > 0) {
+    end_timed_round(now, avoiding, d);
+    return;
+  }
   d.broadcast = round_message();
   RoundContext ctx;
   ctx.self = id_;
   ctx.red = old_red_;
   if (traits_->beta == Traits::Beta::kPhenotype) ctx.beta = phenotype_.beta;
+  std::map<int, Message> remembered;
+  if (p_.readings.neighbour_map == scenario::NeighbourMap::kPersistent) {
+    for (const auto& [id, msg] : last_msg_) {
+      if (!nlist_.count(id)) remembered.emplace(id, msg);
+    }
+    ctx.remembered = &remembered;
+  }
+  ctx.ever_heard = &ever_heard_;
   const Reaction r = react(p_, nlist_, lost_window(), k_, ctx);
   last_k_ = k_;
   k_ = static_cast<int>(nlist_.size());
@@ -345,16 +382,77 @@ void Controller::remember_round() {
   for (auto it = known_.begin(); it != known_.end();) {
     if (!nlist_.count(it->first) && ++it->second >= p_.readings.lost_after_rounds) {
       old_red_.erase(it->first);
+      last_msg_.erase(it->first);
       it = known_.erase(it);
     } else {
       ++it;
     }
   }
+  // Persistent map: a neighbour unheard this round keeps its last list for one
+  // more round, until it has been unheard for lost_after_rounds + 1 rounds.
+  const bool persistent = p_.readings.neighbour_map == scenario::NeighbourMap::kPersistent;
+  for (auto it = last_msg_.begin(); it != last_msg_.end();) {
+    if (!known_.count(it->first) && !nlist_.count(it->first)) it = last_msg_.erase(it);
+    else ++it;
+  }
   for (const auto& [sender, msg] : nlist_) {
     known_[sender] = 0;
+    if (persistent) last_msg_[sender] = msg;
+    ever_heard_.insert(sender);
     if (msg.flags & kFlagRed) old_red_.insert(sender);
     else old_red_.erase(sender);
   }
+}
+
+// readings.timeout_steps > 0: the round's list is every neighbour heard within the
+// last timeout_steps steps (a sliding timer per neighbour, whatever the round
+// lengths); lost = listed at the previous round's end and no longer listed.
+void Controller::end_timed_round(std::int64_t now, bool avoiding, Decision& d) {
+  for (auto& [sender, msg] : nlist_) heard_at_[sender] = {now, std::move(msg)};
+  nlist_.clear();
+  std::map<int, Message> current;
+  for (auto it = heard_at_.begin(); it != heard_at_.end();) {
+    if (now - it->second.first > p_.readings.timeout_steps) {
+      it = heard_at_.erase(it);
+    } else {
+      current.emplace(it->first, it->second.second);
+      ++it;
+    }
+  }
+  Message b;
+  b.sender = id_;
+  b.round = round_++;
+  b.flags = red_ ? kFlagRed : 0u;
+  for (const auto& [sender, msg] : current) b.neighbours.push_back(sender);
+  if (traits_->evolves) b.tfs.assign(tf_.begin(), tf_.end());
+  d.broadcast = std::move(b);
+  RoundContext ctx;
+  ctx.self = id_;
+  ctx.red = old_red_;
+  ctx.ever_heard = &ever_heard_;
+  if (traits_->beta == Traits::Beta::kPhenotype) ctx.beta = phenotype_.beta;
+  const Reaction r = react(p_, current, listed_, k_, ctx);
+  last_k_ = k_;
+  k_ = static_cast<int>(current.size());
+  if (traits_->localises) {
+    const Labels l = localise(k_, current);
+    insider_ = l.insider;
+    outsider_ = l.outsider;
+  }
+  decide(now, r, avoiding);
+  listed_.clear();
+  old_red_.clear();
+  for (const auto& [sender, msg] : current) {
+    listed_.insert(sender);
+    ever_heard_.insert(sender);
+    if (msg.flags & kFlagRed) old_red_.insert(sender);
+  }
+  if (traits_->evolves) {
+    nlist_ = current;  // evolve() diffuses over this round's list
+    evolve();
+    nlist_.clear();
+  }
+  next_round_end_ = now + next_round_length();
 }
 
 // Diffusion through this round's broadcasts, expression, phenotype (ch. 6.3.1).
@@ -379,7 +477,12 @@ std::int64_t Controller::next_round_length() {
 // --- Output and the next step at which something changes by itself.
 void Controller::output(std::int64_t now, const Avoidance& a, Decision& d) const {
   std::int64_t hold = next_round_end_;
-  if (a.active()) {
+  if (a.state == State::kSpin && p_.readings.spin == scenario::Spin::kArc) {
+    // readings.spin arc: the turn rate kept while going forward (the inner wheel slowed).
+    const double v = forward_speed();
+    const double w = p_.turn_rate_rad * p_.wheelbase / 2.0;
+    d.wheels = {v - a.dir * w, v + a.dir * w, MotionKind::kTurn};
+  } else if (a.active()) {
     d.wheels = wheels_for(a.kind, a.dir);
     if (seq_ != Sequence::kNone) hold = std::min(hold, seq_end_);
   } else if (comm_state_ != State::kForward) {

@@ -135,6 +135,11 @@ struct RoundContext {
   int self = 0;                 ///< the robot's id (its group, concentric and radial)
   std::set<int> red;            ///< previous-round neighbours whose last message said red
   std::optional<double> beta;   ///< evolution: the robot's current beta (default: p.beta)
+  /// readings.neighbour_map persistent: the last messages of known neighbours not
+  /// heard this round; their lists count toward nShared too (null: none).
+  const std::map<int, Message>* remembered = nullptr;
+  /// readings.random_turn new_id: every id heard before this round (null: none).
+  const std::set<int>* ever_heard = nullptr;
 };
 
 /// Applies the algorithm's rule. `current` is this round's Nlist (sender -> its message),
@@ -187,6 +192,7 @@ class Controller {
   // Pieces of end_round.
   Message round_message();
   std::set<int> lost_window() const;
+  void end_timed_round(std::int64_t now, bool avoiding, Decision& d);
   void decide(std::int64_t now, Reaction r, bool avoiding);
   void remember_round();
   void evolve();
@@ -212,6 +218,12 @@ class Controller {
   // Known neighbours -> consecutive rounds unheard (< readings.lost_after_rounds;
   // with 1, exactly the previous round's senders: OldList).
   std::map<int, int> known_;
+  std::map<int, Message> last_msg_;  // known neighbours' latest messages (readings.neighbour_map)
+  std::set<int> ever_heard_;         // every id heard in an earlier round (readings.random_turn new_id)
+  // readings.timeout_steps > 0: each neighbour's latest message and the step it came,
+  // and the neighbours listed at the previous round's end.
+  std::map<int, std::pair<std::int64_t, Message>> heard_at_;
+  std::set<int> listed_;
   std::set<int> old_red_;  // known neighbours whose last message said red
   int k_ = 0;
   int last_k_ = 0;

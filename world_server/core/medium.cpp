@@ -124,7 +124,7 @@ std::vector<int> SpatialGrid::within_point(const Point& q, double radius) const 
 
 std::vector<int> radio_receivers(const SpatialGrid& grid, std::span<const Point> positions,
                                  std::span<const std::uint8_t> alive, int sender, double range,
-                                 double loss, std::mt19937_64& rng) {
+                                 double loss, std::mt19937_64& rng, scenario::MessageLoss mode) {
   if (grid.size() != positions.size() || alive.size() != positions.size()) {
     throw std::invalid_argument("radio_receivers: grid, positions and alive sizes differ");
   }
@@ -135,9 +135,11 @@ std::vector<int> radio_receivers(const SpatialGrid& grid, std::span<const Point>
   if (alive[static_cast<std::size_t>(sender)] == 0) return out;
   const bool lossy = loss > 0.0;
   std::uniform_real_distribution<double> uni(0.0, 1.0);
+  const bool per_broadcast = mode == scenario::MessageLoss::kPerBroadcast;
+  if (per_broadcast && lossy && uni(rng) < loss) return out;  // the whole message is lost
   grid.for_each_within(sender, range, [&](int j) {
     if (alive[static_cast<std::size_t>(j)] == 0) return;
-    if (lossy && uni(rng) < loss) return;  // dropped
+    if (!per_broadcast && lossy && uni(rng) < loss) return;  // dropped
     out.push_back(j);
   });
   return out;

@@ -194,12 +194,15 @@ void SpatialGrid::for_each_within(int i, double radius, F&& f) const {
 /// Draw rule: a receiver is dropped when std::uniform_real_distribution<double>(0, 1)
 /// gives a value < loss. No draw at all happens when loss <= 0 (rng untouched);
 /// for loss > 0 exactly one draw per in-range alive receiver (also when loss >= 1).
-/// A dead sender reaches no one (no draws). `grid` must be built over `positions`;
+/// With `mode` per_broadcast (readings.message_loss) there is instead one draw per
+/// broadcast of an alive sender, before the receivers are looked up: all of them
+/// or none hear it. A dead sender reaches no one (no draws). `grid` must be built over `positions`;
 /// `alive` has one entry per robot (non-zero = alive). Throws std::invalid_argument
 /// on size mismatches or a bad sender id.
 std::vector<int> radio_receivers(const SpatialGrid& grid, std::span<const Point> positions,
                                  std::span<const std::uint8_t> alive, int sender, double range,
-                                 double loss, std::mt19937_64& rng);
+                                 double loss, std::mt19937_64& rng,
+                                 scenario::MessageLoss mode = scenario::MessageLoss::kPerDelivery);
 
 struct IrReading {
   bool front_left = false;   ///< bearing in [0, 90] degrees

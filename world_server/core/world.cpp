@@ -168,6 +168,13 @@ std::vector<int> World::apply(const Command& c) {
   Robot& r = robots_[static_cast<std::size_t>(c.robot)];
   if (!r.alive) return {};
   std::vector<int> reached;
+  if (s_.readings.actuator_noise == scenario::ActuatorNoise::kPerManoeuvre && s_.noise.actuator > 0.0 &&
+      (c.left != r.command.left || c.right != r.command.right)) {
+    // A new manoeuvre: one error on its distance and one on its angle, kept until the wheels change.
+    std::uniform_real_distribution<double> err(-s_.noise.actuator, s_.noise.actuator);
+    r.manoeuvre_v_err = err(r.actuator_rng);
+    r.manoeuvre_w_err = err(r.actuator_rng);
+  }
   r.command = c;
   r.hold_until = c.hold_until;
   r.wake_mask = c.wake_mask;
@@ -176,7 +183,7 @@ std::vector<int> World::apply(const Command& c) {
   } else if (c.broadcast) {
     const SpatialGrid& grid = comm_grid();
     const auto receivers = radio_receivers(grid, comm_points_, comm_alive_, c.robot, s_.comm_range,
-                                           s_.noise.message_loss, radio_rng_);
+                                           s_.noise.message_loss, radio_rng_, s_.readings.message_loss);
     for (int j : receivers) robots_[static_cast<std::size_t>(j)].pending.push_back(Delivery{step_, *c.broadcast});
     reached = receivers;
   }
@@ -223,6 +230,7 @@ void World::revive(int i, const std::string& why) {
 void World::advance() {
   const double wheelbase = 2.0 * s_.body_radius;
   const double p = s_.noise.actuator;
+  const bool per_manoeuvre = s_.readings.actuator_noise == scenario::ActuatorNoise::kPerManoeuvre;
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = robots_[i];
     double left = r.command.left;
@@ -231,7 +239,10 @@ void World::advance() {
     double v = (left + right) / 2.0;
     double w = (right - left) / wheelbase;
     if (!r.alive) v = w = 0.0;
-    if (p > 0.0 && r.alive) {
+    if (p > 0.0 && r.alive && per_manoeuvre) {
+      v *= 1.0 + r.manoeuvre_v_err;
+      w *= 1.0 + r.manoeuvre_w_err;
+    } else if (p > 0.0 && r.alive) {
       // Relative error on the distance and on the angle travelled (SPEC.md 2.3).
       std::uniform_real_distribution<double> err(-p, p);
       v *= 1.0 + err(r.actuator_rng);
@@ -260,21 +271,30 @@ void World::read_sensors() {
   const auto pos = positions();
   const SpatialGrid grid(pos, s_.ir_range);
   const Point beacon{s_.beacon.x, s_.beacon.y};
+  // readings.sensor_noise: per_reading flips with p at each step; per_decision with
+  // p / cadence (p per decision period); false_positive turns an off sensor on with p.
+  const auto mode = s_.readings.sensor_noise;
+  const double per = mode == scenario::SensorNoise::kPerDecision ? 1.0 / s_.cadence : 1.0;
+  const double ir_p = s_.noise.ir * per;
+  const double light_p = s_.noise.light * per;
+  const bool only_on = mode == scenario::SensorNoise::kFalsePositive;
+  auto false_reading = [only_on](bool& v, double p, std::mt19937_64& rng) {
+    // One draw per sensor per step whatever the reading, so the stream stays aligned.
+    const bool hit = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < p;
+    if (hit && !(only_on && v)) v = !v;
+  };
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = robots_[i];
     if (!r.alive) continue;
     r.ir = sense_ir(static_cast<int>(i), poses_, grid, s_.ir_range, s_.body_radius, s_.obstacles);
     if (s_.noise.ir > 0.0) {
-      std::uniform_real_distribution<double> u(0.0, 1.0);
-      if (u(r.sensor_rng) < s_.noise.ir) r.ir.front_left = !r.ir.front_left;
-      if (u(r.sensor_rng) < s_.noise.ir) r.ir.front_right = !r.ir.front_right;
-      if (u(r.sensor_rng) < s_.noise.ir) r.ir.back = !r.ir.back;
+      false_reading(r.ir.front_left, ir_p, r.sensor_rng);
+      false_reading(r.ir.front_right, ir_p, r.sensor_rng);
+      false_reading(r.ir.back, ir_p, r.sensor_rng);
     }
     if (s_.beacon.enabled) {
       r.lit = sense_light(static_cast<int>(i), poses_, s_.body_radius, beacon, s_.obstacles);
-      if (s_.noise.light > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(r.sensor_rng) < s_.noise.light) {
-        r.lit = !r.lit;
-      }
+      if (s_.noise.light > 0.0) false_reading(r.lit, light_p, r.sensor_rng);
     }
     r.raw_ir = r.ir;
     r.raw_lit = r.lit;
@@ -474,9 +494,11 @@ std::vector<int> World::broadcast_with_faults(const Command& c) {
   grid.for_each_within(s, faults_.reach(s), [&](int j) {
     if (comm_alive_[static_cast<std::size_t>(j)] != 0) candidates.push_back(j);
   });
+  const bool per_broadcast = s_.readings.message_loss == scenario::MessageLoss::kPerBroadcast;
+  const bool broadcast_lost = per_broadcast && lossy && uni(radio_rng_) < loss;  // the whole message
   for (int j : candidates) {
     if (!faults_.hears(s, j, poses_)) continue;
-    const bool base_lost = lossy && uni(radio_rng_) < loss;
+    const bool base_lost = per_broadcast ? broadcast_lost : lossy && uni(radio_rng_) < loss;
     if (faults_.cut(s, j) || faults_.frozen(j)) continue;
     const bool fault_lost = faults_.lost(s, j);
     if (base_lost || fault_lost) continue;

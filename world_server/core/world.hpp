@@ -179,6 +179,8 @@ class World {
     std::vector<Delivery> pending;
     std::mt19937_64 actuator_rng;
     std::mt19937_64 sensor_rng;
+    double manoeuvre_v_err = 0.0;  // readings.actuator_noise per_manoeuvre: the errors of the
+    double manoeuvre_w_err = 0.0;  // manoeuvre in force (drawn when the wheel speeds change)
   };
 
   void read_sensors();

@@ -224,6 +224,170 @@ TEST(ReadingClockPerturbation, ShareAndStepsShapeTheRoundLengths) {
 
 // ---------------------------------------------------------------- defaults
 
+// ---------------------------------------------------------------- the beta test's count (figs. 4.12, 4.14)
+
+Message listing(int sender, std::vector<int> neighbours) {
+  Message m;
+  m.sender = sender;
+  m.neighbours = std::move(neighbours);
+  return m;
+}
+
+ControllerParams beta_params(int beta, scenario::BetaCount count) {
+  ControllerParams p = steady();
+  p.beta = beta;
+  p.readings.beta_count = count;
+  return p;
+}
+
+TEST(ReadingBetaCount, Figure412TwoSharedNeighbours) {
+  // A (robot 0) loses B (1); C (2) and D (3) still list B: nShared = 2.
+  const auto current = test::nlist({listing(2, {0, 1, 3}), listing(3, {0, 1, 2})});
+  const std::set<int> old{1, 2, 3};
+  for (int beta = 0; beta <= 4; ++beta) {
+    EXPECT_EQ(react(beta_params(beta, scenario::BetaCount::kShared), current, old, 3) == Reaction::kBack, beta >= 2)
+        << "shared, beta " << beta << ": \"turn back only if beta is set equal or greater than two\"";
+    EXPECT_EQ(react(beta_params(beta, scenario::BetaCount::kSharedPlusOne), current, old, 3) == Reaction::kBack,
+              beta >= 3)
+        << "shared_plus_one, beta " << beta;
+  }
+}
+
+TEST(ReadingBetaCount, Figure414ACutVertexAboutToForm) {
+  // A loses B; only C still lists B (C would become a cut vertex): nShared = 1.
+  const auto current = test::nlist({listing(2, {0, 1}), listing(3, {0, 2})});
+  const std::set<int> old{1, 2, 3};
+  for (int beta = 0; beta <= 3; ++beta) {
+    EXPECT_EQ(react(beta_params(beta, scenario::BetaCount::kShared), current, old, 3) == Reaction::kBack, beta >= 1)
+        << "shared, beta " << beta;
+    EXPECT_EQ(react(beta_params(beta, scenario::BetaCount::kSharedPlusOne), current, old, 3) == Reaction::kBack,
+              beta >= 2)
+        << "shared_plus_one, beta " << beta << ": \"a reaction to prevent a cutvertex providing beta >= 2\"";
+  }
+}
+
+// ---------------------------------------------------------------- shared among
+
+TEST(ReadingSharedAmong, RemainingIgnoresNewcomersLists) {
+  // Lost 1; 2 remained and lists it; 4 is new this round and lists it too.
+  const auto current = test::nlist({listing(2, {1}), listing(4, {1})});
+  const std::set<int> old{1, 2};
+  ControllerParams p = steady();
+  p.beta = 1;
+  EXPECT_EQ(react(p, current, old, 2), Reaction::kNone) << "current: nShared 2 > 1 (and k 2 = lastK 2)";
+  p.readings.shared_among = scenario::SharedAmong::kRemaining;
+  EXPECT_EQ(react(p, current, old, 2), Reaction::kBack) << "remaining: nShared 1 <= 1";
+}
+
+// ---------------------------------------------------------------- neighbour map
+
+TEST(ReadingNeighbourMap, PersistentCountsTheListsOfNeighboursUnheardThisRound) {
+  // Last round 5, 6 and 9 all heard each other; this round only 5 is heard (6's and 9's messages lost).
+  const auto current = test::nlist({listing(5, {6, 9})});
+  const auto remembered = test::nlist({listing(6, {5, 9}), listing(9, {5, 6})});
+  const std::set<int> old{5, 6, 9};
+  ControllerParams p = steady();
+  p.beta = 1;
+  RoundContext ctx;
+  ctx.remembered = &remembered;
+  EXPECT_EQ(react(p, current, old, 3, ctx), Reaction::kBack) << "round: 6 and 9 have nShared 1 each";
+  p.readings.neighbour_map = scenario::NeighbourMap::kPersistent;
+  EXPECT_EQ(react(p, current, old, 3, ctx), Reaction::kNone) << "persistent: nShared 2 each";
+}
+
+TEST(ReadingNeighbourMap, TheControllerRemembersTheLastLists) {
+  for (auto map : {scenario::NeighbourMap::kRound, scenario::NeighbourMap::kPersistent}) {
+    ControllerParams p = steady();
+    p.beta = 1;
+    p.readings.neighbour_map = map;
+    Stepper st(p, 3);
+    const std::vector<Message> all{listing(5, {0, 6, 9}), listing(6, {0, 5, 9}), listing(9, {0, 5, 6})};
+    st.round();
+    st.round(all);
+    st.round(all);
+    st.round(all);
+    ASSERT_EQ(st.state(), State::kForward);
+    st.round({listing(5, {0, 6, 9})});
+    EXPECT_EQ(st.state(), map == scenario::NeighbourMap::kRound ? State::kBack : State::kForward);
+  }
+}
+
+// ---------------------------------------------------------------- random turn
+
+TEST(ReadingRandomTurn, DegreeRiseNewIdReappearingId) {
+  // This round: 2 and 3; last round 2 and 4; 3 was heard before (ever_heard), 4 lost but well shared.
+  const auto current = test::nlist({listing(2, {4, 3}), listing(3, {4, 2})});
+  const std::set<int> old{2, 4};
+  std::set<int> ever{2, 3, 4};
+  RoundContext ctx;
+  ctx.ever_heard = &ever;
+  ControllerParams p = steady();
+  p.beta = 1;
+  EXPECT_EQ(react(p, current, old, 2, ctx), Reaction::kNone) << "degree_rise: k 2 = lastK 2";
+  p.readings.random_turn = scenario::RandomTurn::kReappearingId;
+  EXPECT_EQ(react(p, current, old, 2, ctx), Reaction::kRandom) << "3 is not in the last list";
+  p.readings.random_turn = scenario::RandomTurn::kNewId;
+  EXPECT_EQ(react(p, current, old, 2, ctx), Reaction::kNone) << "3 was heard before";
+  ever.erase(3);
+  EXPECT_EQ(react(p, current, old, 2, ctx), Reaction::kRandom) << "3 never heard before";
+}
+
+// ---------------------------------------------------------------- timeout in steps
+
+TEST(ReadingTimeoutSteps, ANeighbourStaysListedUntilUnheardForTheTimeout) {
+  ControllerParams p = steady();
+  p.beta = 1;
+  p.readings.timeout_steps = 150;
+  Stepper st(p, 4);
+  const std::int64_t e0 = st.round();
+  // Heard at the first tick after e0; the rounds end every 100 steps.
+  st.round({msg(5)});  // listed; RANDOM (k rose)
+  st.until(e0 + 1 + 400);
+  // Round ends at e0+100 (heard at e0+1: listed), e0+200 (unheard 199 > 150: lost: BACK).
+  ControllerParams q = p;
+  q.readings.timeout_steps = 0;
+  Stepper ref(q, 4);
+  ref.round();
+  ref.round({msg(5)});
+  // By rounds: lost at the second round end as well, so both reach BACK; the timer matters when
+  // the neighbour is heard late in a round and early in the next but one.
+  Stepper late(p, 4);
+  const std::int64_t l0 = late.round();
+  late.until(l0 + 99);
+  late.tick(false, {msg(5)});  // heard at l0 + 99, just before the round ends at l0 + 100
+  late.until(l0 + 201);
+  late.tick(false, {msg(5)});  // next heard at l0 + 201 (two round ends later: round 2 unheard)
+  late.until(l0 + 260);
+  EXPECT_NE(late.state(), State::kBack) << "heard 101 steps apart: never unheard for 150 steps";
+  Stepper late_r(q, 4);
+  const std::int64_t r0 = late_r.round();
+  late_r.until(r0 + 99);
+  late_r.tick(false, {msg(5)});
+  late_r.until(r0 + 201);
+  late_r.tick(false, {msg(5)});
+  late_r.until(r0 + 202);
+  EXPECT_EQ(late_r.state(), State::kBack) << "by rounds: the round ending at +200 did not hear it";
+}
+
+// ---------------------------------------------------------------- spin
+
+TEST(ReadingSpin, ArcKeepsTheTurnRateWhileGoingForward) {
+  ControllerParams p = steady();
+  Stepper on_spot(p, 1);
+  on_spot.tick();
+  const Wheels a = on_spot.tick(true).wheels;
+  EXPECT_EQ(on_spot.state(), State::kSpin);
+  EXPECT_NEAR(a.left + a.right, 0.0, 1e-12) << "on the spot";
+  p.readings.spin = scenario::Spin::kArc;
+  Stepper arc(p, 1);
+  arc.tick();
+  const Wheels b = arc.tick(true).wheels;
+  EXPECT_EQ(arc.state(), State::kSpin);
+  EXPECT_NEAR((b.left + b.right) / 2.0, p.speed, 1e-12) << "forward at speed";
+  EXPECT_NEAR(b.right - b.left, a.right - a.left, 1e-12) << "the same turn rate, away from the left";
+  EXPECT_LT(b.right, b.left) << "an obstacle on the left turns it right";
+}
+
 TEST(Readings, ControllerParamsDefaultsAreTheScenarioDefaults) {
   const ControllerParams d;
   const ControllerParams f = ControllerParams::from(scenario::Scenario{});

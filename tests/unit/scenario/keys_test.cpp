@@ -139,12 +139,28 @@ TEST(ScenarioKeys, ReadingsAreReadWrittenAndChecked) {
             "t.yaml (with --set): key 'readings.spin_discards_decision': value 'maybe': expected true or false");
   EXPECT_EQ(error_of({"readings.clock_perturbation_steps=100"}),
             "t.yaml (with --set): key 'readings.clock_perturbation_steps': value '100': must be below cadence");
-  EXPECT_EQ(error_of({"readings.actuator_noise=per_manoeuvre"}).find("t.yaml (with --set): key 'readings.actuator_noise': "
-                                                                     "value 'per_manoeuvre': per_manoeuvre is not implemented"),
-            0u);
-  EXPECT_EQ(error_of({"readings.message_loss=per_broadcast"}).find("t.yaml (with --set): key 'readings.message_loss': "
-                                                                   "value 'per_broadcast': per_broadcast is not implemented"),
-            0u);
+  EXPECT_EQ(error_of({"readings.timeout_steps=50"}),
+            "t.yaml (with --set): key 'readings.timeout_steps': value '50': expected 0 or at least cadence (a neighbour "
+            "heard once per cadence)");
+  EXPECT_EQ(error_of({"readings.beta_count=twice"}),
+            "t.yaml (with --set): key 'readings.beta_count': value 'twice': expected shared or shared_plus_one");
+  {
+    const Scenario r = load_text("", "r.yaml",
+                                 {"readings.actuator_noise=per_manoeuvre", "readings.message_loss=per_broadcast",
+                                  "readings.sensor_noise=false_positive", "readings.beta_count=shared_plus_one",
+                                  "readings.shared_among=remaining", "readings.neighbour_map=persistent",
+                                  "readings.random_turn=new_id", "readings.timeout_steps=150", "readings.spin=arc"});
+    EXPECT_EQ(r.readings.actuator_noise, ActuatorNoise::kPerManoeuvre);
+    EXPECT_EQ(r.readings.message_loss, MessageLoss::kPerBroadcast);
+    EXPECT_EQ(r.readings.sensor_noise, SensorNoise::kFalsePositive);
+    EXPECT_EQ(r.readings.beta_count, BetaCount::kSharedPlusOne);
+    EXPECT_EQ(r.readings.shared_among, SharedAmong::kRemaining);
+    EXPECT_EQ(r.readings.neighbour_map, NeighbourMap::kPersistent);
+    EXPECT_EQ(r.readings.random_turn, RandomTurn::kNewId);
+    EXPECT_EQ(r.readings.timeout_steps, 150);
+    EXPECT_EQ(r.readings.spin, Spin::kArc);
+    EXPECT_EQ(to_yaml(load_text(to_yaml(r), "back.yaml")), to_yaml(r));
+  }
   EXPECT_EQ(error_of({"readings.nope=1"}), "t.yaml (with --set): key 'readings.nope': value '1': unknown key");
 }
 

@@ -13,3 +13,7 @@ gtest_discover_tests(world_faults_test)
 add_executable(world_stepper_test stepper_test.cpp)
 target_link_libraries(world_stepper_test PRIVATE swarm_world_core GTest::gtest_main swarm_warnings)
 gtest_discover_tests(world_stepper_test)
+
+add_executable(world_noise_readings_test noise_readings_test.cpp)
+target_link_libraries(world_noise_readings_test PRIVATE swarm_world_core GTest::gtest_main swarm_warnings)
+gtest_discover_tests(world_noise_readings_test)
