@@ -68,7 +68,18 @@ struct Task {
   int cell;
   uint64_t seed;
   std::string rel;
+  bool check = false;  ///< a multi-process cross-check run into DIR/check/<rel>
 };
+
+/// Whole-file equality (false when either is missing).
+bool same_file(const fs::path& a, const fs::path& b) {
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  if (!fa || !fb) return false;
+  std::stringstream sa, sb;
+  sa << fa.rdbuf();
+  sb << fb.rdbuf();
+  return sa.str() == sb.str();
+}
 
 /// One sweep's state, from the checks before anything starts to the outcome.
 struct SweepRun {
@@ -102,7 +113,10 @@ struct SweepRun {
   int keep_finished();
   void start_runs();
   void reap_runs();
+  int cross_check();
   int outcome();
+  bool inprocess() const { return opt.engine == "inprocess"; }
+  std::vector<Task> checks;  ///< inprocess: the runs run again as real processes
 
   void record(const Task& t, const RunResult& r) {
     results.push_back(r);
@@ -137,6 +151,16 @@ bool SweepRun::check() {
         throw ScenarioError("--jobs: key 'jobs': value '" + std::to_string(*opt.jobs) + "': out of range [1, 256]");
       }
       jobs = *opt.jobs;
+    }
+    if (opt.engine != "processes" && opt.engine != "inprocess") {
+      throw ScenarioError("--engine: key 'engine': value '" + opt.engine + "': expected processes or inprocess");
+    }
+    if (opt.engine == "inprocess" && s.mode != "lockstep") {
+      throw ScenarioError(opt.file + ": key 'mode': value '" + s.mode + "': --engine inprocess runs lockstep only");
+    }
+    if (opt.check_per_cell < 0) {
+      throw ScenarioError("--check-per-cell: key 'check_per_cell': value '" + std::to_string(opt.check_per_cell) +
+                          "': expected 0 or more");
     }
     cs = cells(s);
     for (const auto& c : cs) {
@@ -224,6 +248,16 @@ int SweepRun::keep_finished() {
         todo.push_back(t);
       }
     }
+    if (inprocess()) {
+      for (const auto& c : cs) {
+        for (std::size_t k = 0; k < s.seeds.size() && k < static_cast<std::size_t>(opt.check_per_cell); ++k) {
+          Task t{0, c.index, s.seeds[k], "check/" + run_rel_dir(c, s.seeds[k]), true};
+          checks.push_back(t);
+          const std::string summary = read_text(dir / t.rel / "summary.json");
+          if (summary.empty() || !finished(summary, t.seed, s.steps)) todo.push_back(t);
+        }
+      }
+    }
     write_tables();
   } catch (const std::exception& e) {
     std::cerr << "swarm: " << dir.string() << ": " << e.what() << "\n";
@@ -243,8 +277,10 @@ void SweepRun::start_runs() {
     fs::remove_all(run, ec);
     fs::create_directories(run, ec);
     std::vector<std::string> argv = {opt.swarm_exe, "run"};
+    if (inprocess() && !t.check) argv = {fs::path(opt.swarm_exe).parent_path() / "swarm_floor"};
     if (s.base) argv.push_back(*s.base);
-    argv.insert(argv.end(), {"--out", run.string(), "--quiet"});
+    argv.insert(argv.end(), {"--out", run.string()});
+    if (argv.size() > 1 && argv[1] == "run") argv.push_back("--quiet");
     for (const auto& o : overrides(s, cs[static_cast<std::size_t>(t.cell)], t.seed)) {
       argv.push_back("--set");
       argv.push_back(o);
@@ -269,6 +305,15 @@ void SweepRun::reap_runs() {
     if (stop_requested() != 0) break;  // in flight: redone on --resume
     const fs::path run = dir / t.rel;
     const std::string summary = read_text(run / "summary.json");
+    if (t.check) {
+      if (e.code != exit_code::kOk || !finished(summary, t.seed, s.steps)) {
+        std::cerr << (tty ? "\n" : "") << "swarm sweep: " << run.string() << ": cross-check run exited with code "
+                  << e.code << " (see " << (run / "sweep.log").string() << ")\n";
+        code = exit_code::kFailed;
+      }
+      changed = true;
+      continue;
+    }
     try {
       if (e.code == exit_code::kOk && finished(summary, t.seed, s.steps)) {
         record(t, result_from_summary(summary, t.cell, t.seed, t.rel));
@@ -294,6 +339,29 @@ void SweepRun::reap_runs() {
   }
 }
 
+/// inprocess: each cross-check run against its in-process run, byte for byte;
+/// check.csv lists them. Returns kFailed on any difference or missing run.
+int SweepRun::cross_check() {
+  std::string csv = "cell,seed,run_dir,check_dir,metrics_identical,poses_identical\n";
+  int differ = 0;
+  for (const auto& t : checks) {
+    const fs::path a = dir / t.rel.substr(6), b = dir / t.rel;  // "check/" + the run's rel
+    const bool m = same_file(a / "metrics.csv", b / "metrics.csv");
+    const bool p = same_file(a / "poses.csv", b / "poses.csv");
+    csv += cs[static_cast<std::size_t>(t.cell)].name + "," + std::to_string(t.seed) + "," + t.rel.substr(6) + "," + t.rel +
+           "," + (m ? "1" : "0") + "," + (p ? "1" : "0") + "\n";
+    if (!m || !p) {
+      ++differ;
+      std::cerr << "swarm sweep: cross-check: " << a.string() << ": the in-process "
+                << (!m ? "metrics.csv" : "poses.csv") << " differs from the multi-process run's in " << b.string() << "\n";
+    }
+  }
+  write_atomic(dir / "check.csv", csv);
+  std::cout << "sweep " << dir.string() << ": cross-check: " << checks.size() << " runs compared with multi-process runs, "
+            << differ << " differ (check.csv)\n";
+  return differ > 0 ? exit_code::kFailed : exit_code::kOk;
+}
+
 /// After the loop: interrupted, failed, or done.
 int SweepRun::outcome() {
   if (stop_requested() != 0 || code != exit_code::kOk) {
@@ -312,8 +380,10 @@ int SweepRun::outcome() {
   if (tty) std::cout << "\n";
   const double el = std::chrono::duration<double>(Clock::now() - t0).count();
   std::cout << "sweep " << dir.string() << ": " << total << " runs (" << done_now << " now, " << kept << " kept), "
-            << failures << " failed, " << duration(el) << "; results.csv, cells.csv, sweep.sqlite\n";
-  return failures > 0 ? exit_code::kFailed : exit_code::kOk;
+            << failures << " failed, " << duration(el) << ", engine " << opt.engine
+            << "; results.csv, cells.csv, sweep.sqlite\n";
+  const int checked = inprocess() && !checks.empty() ? cross_check() : exit_code::kOk;
+  return failures > 0 || checked != exit_code::kOk ? exit_code::kFailed : exit_code::kOk;
 }
 
 }  // namespace
@@ -327,6 +397,11 @@ CLI::App* add_command(CLI::App& app, Options& opt) {
   c->add_flag("--quick", opt.quick, "the file's quick seeds and steps (default: 2 seeds, at most 5000 steps)");
   c->add_option("--set", opt.set, "set a scenario key for every run: key=value (value read as YAML); repeatable");
   c->add_flag("--dry-run", opt.dry_run, "check every cell's scenario and print the plan; start nothing");
+  c->add_option("--engine", opt.engine,
+                "processes (default: every run a real swarm run) or inprocess (swarm_floor: the same cores in one "
+                "process, cross-checked against real runs)");
+  c->add_option("--check-per-cell", opt.check_per_cell,
+                "inprocess: runs per cell re-run as real multi-process runs and compared byte for byte (default 1; 0: none)");
   return c;
 }
 

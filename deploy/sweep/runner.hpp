@@ -1,6 +1,9 @@
-// `swarm sweep SWEEP.yaml [--out DIR] [--jobs J] [--resume] [--quick] [--set k=v ...] [--dry-run]`:
-// the process part. Every run is a real `swarm run` into DIR/runs/<cell>/<seed>/;
-// results.csv, cells.csv and sweep.sqlite are rewritten as runs finish.
+// `swarm sweep SWEEP.yaml [--out DIR] [--jobs J] [--resume] [--quick] [--set k=v ...] [--dry-run]
+//  [--engine processes|inprocess] [--check-per-cell N]`:
+// the process part. Every run is a real `swarm run` (or, --engine inprocess, a
+// swarm_floor run, cross-checked against real runs in DIR/check/) into
+// DIR/runs/<cell>/<seed>/; results.csv, cells.csv and sweep.sqlite are rewritten
+// as runs finish; check.csv lists the cross-checks.
 #pragma once
 
 #include <optional>
@@ -22,6 +25,13 @@ struct Options {
   bool dry_run = false;             ///< check every cell's scenario, print the plan, start nothing
   std::vector<std::string> set;     ///< --set for every run
   std::string swarm_exe;            ///< the launcher to run
+  /// processes: every run a real `swarm run`; inprocess: every run through
+  /// swarm_floor (the same cores in one process, records byte-identical).
+  std::string engine = "processes";
+  /// inprocess: runs per cell (its first seeds) run again as real multi-process
+  /// runs into DIR/check/, whose metrics.csv and poses.csv must equal the
+  /// in-process ones byte for byte (any difference fails the sweep); 0: none.
+  int check_per_cell = 1;
 };
 
 /// Registers `sweep` on the launcher's command line.

@@ -463,6 +463,7 @@ RunResult result_from_summary(const std::string& summary_json, int cell, uint64_
     }
   }
   r.wall_s = j.value("wall_s", 0.0);
+  r.engine = j.value("engine", std::string("processes"));
   return r;
 }
 
@@ -562,7 +563,7 @@ std::string results_csv(const Sweep& s, const std::vector<Cell>& cs, std::vector
   const auto names = measure_names(rs);
   std::string out = header_start(s) + ",seed,status,successful,coherent,disconnected_at";
   for (const auto& m : names) out += "," + csv_field(m);
-  out += ",run_dir\n";
+  out += ",engine,run_dir\n";
   for (const auto& r : rs) {
     const Cell& c = cs.at(static_cast<std::size_t>(r.cell));
     out += row_start(c) + "," + std::to_string(r.seed) + "," + csv_field(r.status) + "," + (r.successful ? "1" : "0") +
@@ -571,7 +572,7 @@ std::string results_csv(const Sweep& s, const std::vector<Cell>& cs, std::vector
       const auto v = r.status == "completed" ? measure(r, m) : std::nullopt;
       out += "," + (v ? number(*v) : std::string());
     }
-    out += "," + csv_field(r.run_dir) + "\n";
+    out += "," + csv_field(r.engine) + "," + csv_field(r.run_dir) + "\n";
   }
   return out;
 }

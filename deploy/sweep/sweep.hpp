@@ -101,6 +101,7 @@ struct RunResult {
   std::map<std::string, double> means;    ///< summary.json's means (less "rows")
   double wall_s = 0.0;
   std::string run_dir;                    ///< relative to the sweep folder
+  std::string engine = "processes";       ///< summary.json's engine: processes or inprocess
 };
 
 /// A run is finished when its summary.json says completed, for this seed and steps.

@@ -10,4 +10,4 @@ target_link_libraries(sample_bench PRIVATE swarm_monitor_core GTest::gtest_main)
 # The floor: a lockstep run in one process without DDS, records identical to swarm run's.
 # build/bin/swarm_floor [SCENARIO.yaml] [--robots N] [--steps T] [--seed S] [--set k=v ...] --out DIR
 add_executable(swarm_floor floor.cpp)
-target_link_libraries(swarm_floor PRIVATE swarm_world_core swarm_agent_core swarm_monitor_core swarm_scenario swarm_common CLI11::CLI11 swarm_warnings)
+target_link_libraries(swarm_floor PRIVATE swarm_world_core swarm_agent_core swarm_monitor_core swarm_scenario swarm_common CLI11::CLI11 nlohmann_json::nlohmann_json swarm_warnings)

@@ -9,9 +9,10 @@
 //   swarm_floor [SCENARIO.yaml] [--robots N] [--steps T] [--seed S] [--set k=v ...] --out DIR
 //
 // DIR gets scenario.yaml, metrics.csv, poses.csv, events.csv (without the
-// process rows: agent_joined, lease_lapsed), run.sqlite, monitor.state and
-// floor.json (wall_s, stepping_wall_s, monitor_s: the part of it spent recording,
-// steps, robots).
+// process rows: agent_joined, lease_lapsed), run.sqlite, monitor.state,
+// summary.json (the monitor's, with status, wall_s and "engine": "inprocess")
+// and floor.json (wall_s, stepping_wall_s, monitor_s: the part of it spent
+// recording, steps, robots). `swarm sweep --engine inprocess` runs it per run.
 #include <CLI/CLI.hpp>
 #include <common/cli.hpp>
 
@@ -24,7 +25,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "monitor/core/intake.hpp"
+#include "monitor/core/recording.hpp"
 #include "robot_agent/core/answer.hpp"
 #include "robot_agent/core/controller.hpp"
 #include "scenario/scenario.hpp"
@@ -134,33 +138,24 @@ class Agents {
   std::vector<agent::Controller> controllers_;
 };
 
-/// The monitor: the record of the run folder, fed snapshot by snapshot.
+/// The monitor: the record of the run folder, fed snapshot by snapshot, by the
+/// monitor process's own recording rules (monitor/core/recording.hpp).
 class Monitor {
  public:
-  Monitor(const scenario::Scenario& s, const std::string& dir)
-      : s_(s), rec_(options(s, dir)), tracker_(s) {
-    st_.run_id = monitor::run_id_of(dir);
-  }
+  Monitor(const scenario::Scenario& s, const std::string& dir) : rec_(s, monitor::Recording::Options{dir}) {}
   void record(const monitor::Snapshot& snap) {
     const auto t = Clock::now();
-    monitor::record_snapshot(s_, snap, tracker_, rec_, st_);
+    rec_.on_snapshot(snap, 0.0);
     seconds_ += seconds_since(t);
   }
   /// Wall time spent recording (what a real run's monitor process does beside the world).
   double seconds() const { return seconds_; }
+  /// summary.json's text as the monitor writes it, before the launcher adds its facts.
+  std::string summary() const { return rec_.summary(0); }
+  std::string status() const { return rec_.status(false); }
 
  private:
-  static monitor::Recorder::Options options(const scenario::Scenario& s, const std::string& dir) {
-    const auto measures = monitor::measures_for(s);
-    std::string columns;
-    for (const auto& c : monitor::metrics_columns(measures)) columns += (columns.empty() ? "" : ",") + c.name;
-    return {dir, measures, monitor::scenario_rows(s, monitor::run_id_of(dir), columns), false};
-  }
-
-  const scenario::Scenario& s_;
-  monitor::Recorder rec_;
-  monitor::MetricsTracker tracker_;
-  monitor::MonitorState st_;
+  monitor::Recording rec_;
   double seconds_ = 0.0;
 };
 
@@ -177,6 +172,8 @@ void begin_step(world::World& w, Agents& agents) {
 struct Timing {
   double stepping_s = 0.0;  ///< the whole loop, recording included
   double monitor_s = 0.0;   ///< of which recording the snapshots
+  std::string summary;      ///< the monitor's summary.json text
+  std::string status;       ///< completed (or what the monitor's rules say)
 };
 
 /// The lockstep run (world_node.cpp's run_world, lockstep branch).
@@ -200,7 +197,7 @@ Timing run(const scenario::Scenario& s, const std::string& dir) {
   }
   w.add_event(world::run_ended_event(w.step(), false, 0));
   mon.record(snapshot_of(w, true, seconds_since(t0)));
-  return {seconds_since(t0), mon.seconds()};
+  return {seconds_since(t0), mon.seconds(), mon.summary(), mon.status()};
 }
 
 void write_text(const std::filesystem::path& p, const std::string& text) {
@@ -256,6 +253,15 @@ int main(int argc, char** argv) {
                   "{\"wall_s\": %.3f, \"stepping_wall_s\": %.3f, \"monitor_s\": %.3f, \"steps\": %lld, \"robots\": %d}\n",
                   wall, t.stepping_s, t.monitor_s, static_cast<long long>(s.steps), s.robots);
     write_text(std::filesystem::path(out) / "floor.json", buf);
+    // summary.json: the monitor's, plus what the launcher would add that the floor
+    // knows (swarm sweep --engine inprocess reads it as it reads a run's).
+    auto j = nlohmann::json::parse(t.summary);
+    j["status"] = t.status;
+    j["wall_s"] = wall;
+    j["engine"] = "inprocess";
+    j["agent_processes"] = 0;
+    j["seed_determined"] = true;  // one process, no wall clock in any decision
+    write_text(std::filesystem::path(out) / "summary.json", j.dump(2) + "\n");
     std::printf("swarm_floor: %d robots x %lld steps: wall %.3f s (stepping %.3f s, of which recording %.3f s)\n", s.robots,
                 static_cast<long long>(s.steps), wall, t.stepping_s, t.monitor_s);
   } catch (const std::exception& e) {

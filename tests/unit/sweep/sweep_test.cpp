@@ -162,6 +162,8 @@ TEST(SweepRuns, FinishedOnlyWhenCompletedForThisSeedAndSteps) {
   EXPECT_EQ(r.means.size(), 2u);
   EXPECT_EQ(r.means.at("edge_connectivity"), 1.25);
   EXPECT_EQ(r.wall_s, 2.5);
+  EXPECT_EQ(r.engine, "processes");
+  EXPECT_EQ(result_from_summary(R"({"status": "completed", "engine": "inprocess"})", 0, 1, "r").engine, "inprocess");
 }
 
 TEST(SweepStats, MomentsUseNMinusOne) {
@@ -198,11 +200,11 @@ TEST(SweepStats, CellsCountSuccessesAndAverageAllAndSuccessfulRuns) {
   const auto res = table(results_csv(s, cs, rs));
   ASSERT_EQ(res.size(), 6u);
   EXPECT_EQ(res[0], (std::vector<std::string>{"cell", "beta", "seed", "status", "successful", "coherent", "disconnected_at",
-                                              "edge_connectivity", "wall_s", "run_dir"}));
+                                              "edge_connectivity", "wall_s", "engine", "run_dir"}));
   EXPECT_EQ(res[1][2], "1");
   EXPECT_EQ(res[1][4], "0");
   EXPECT_EQ(res[3][2], "3");
-  EXPECT_EQ(res[4], (std::vector<std::string>{"001_beta-2", "2", "1", "failed", "0", "0", "", "", "", "runs/1/1"}));
+  EXPECT_EQ(res[4], (std::vector<std::string>{"001_beta-2", "2", "1", "failed", "0", "0", "", "", "", "processes", "runs/1/1"}));
   const auto cel = table(cells_csv(s, cs, rs));
   ASSERT_EQ(cel.size(), 3u);
   EXPECT_EQ(cel[0][2], "runs");
