@@ -135,7 +135,7 @@ target_link_libraries(sweep_integration_test PRIVATE nlohmann_json::nlohmann_jso
 target_compile_definitions(sweep_integration_test PRIVATE
   SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
-add_dependencies(sweep_integration_test swarm world_server robot_agent monitor)
+add_dependencies(sweep_integration_test swarm world_server robot_agent monitor swarm_floor)
 gtest_discover_tests(sweep_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 600)
 
 # Your own robot program (robot_agent/sdk, agent_command) over real processes:

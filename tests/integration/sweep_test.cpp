@@ -281,6 +281,47 @@ TEST(Sweep, InterruptedBySigintLeavesNoProcessAndResumedEqualsUninterrupted) {
   }
 }
 
+// --engine inprocess: the runs are swarm_floor's, one per cell is re-run as a
+// real multi-process run and must be byte-identical; a planted difference fails
+// the sweep (on --resume the finished runs are kept and compared again).
+TEST(Sweep, InprocessEngineIsCrossCheckedAgainstRealRunsAndAPlantedDifferenceFails) {
+  const auto d = fresh_dir("sweep-inprocess");
+  const auto file = write_sweep(d, "small.yaml",
+                                "set: {robots: 8, sample_interval: 500}\n"
+                                "vary: {beta: [1, 3]}\nzip: {label: [literal, per_broadcast], "
+                                "readings.message_loss: [per_delivery, per_broadcast]}\n"
+                                "seeds: [1, 2]\nsteps: 2000\n");
+  const auto r = run_swarm({"sweep", file, "--out", d + "/s", "--jobs", "2", "--engine", "inprocess"}, 240.0);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  expect_no_process_left(d);
+  const auto results = rows_of(read_csv(d + "/s/results.csv"));
+  ASSERT_EQ(results.size(), 8u);
+  for (const auto& row : results) {
+    EXPECT_EQ(row.at("engine"), "inprocess") << row.at("run_dir");
+    EXPECT_TRUE(fs::exists(d + "/s/" + row.at("run_dir") + "/floor.json")) << row.at("run_dir");
+  }
+  const auto checks = rows_of(read_csv(d + "/s/check.csv"));
+  ASSERT_EQ(checks.size(), 4u) << "one per cell";
+  for (const auto& c : checks) {
+    EXPECT_EQ(c.at("metrics_identical"), "1") << c.at("run_dir");
+    EXPECT_EQ(c.at("poses_identical"), "1") << c.at("run_dir");
+    EXPECT_TRUE(fs::exists(d + "/s/" + c.at("check_dir") + "/logs")) << "a real run: " << c.at("check_dir");
+  }
+  EXPECT_NE(r.out.find("4 runs compared with multi-process runs, 0 differ"), std::string::npos) << r.out;
+
+  // Plant a difference in one in-process run's poses.csv.
+  const std::string poses = d + "/s/" + checks[1].at("run_dir") + "/poses.csv";
+  {
+    std::ofstream out(poses, std::ios::app);
+    out << "2000,0,0,0,0,0,0,0,0,0\n";
+  }
+  const auto again = run_swarm({"sweep", file, "--out", d + "/s", "--resume", "--engine", "inprocess"}, 240.0);
+  EXPECT_EQ(again.code, 1) << again.out << again.err;
+  EXPECT_NE(again.err.find("poses.csv differs from the multi-process run's"), std::string::npos) << again.err;
+  EXPECT_NE(again.out.find("1 differ"), std::string::npos) << again.out;
+  expect_no_process_left(d);
+}
+
 TEST(Sweep, BadSweepFileExitsTwoWithOneLineAndStartsNothing) {
   const auto d = fresh_dir("sweep-bad");
   struct Case {
@@ -295,6 +336,7 @@ TEST(Sweep, BadSweepFileExitsTwoWithOneLineAndStartsNothing) {
       {"base: nowhere.yaml\nseeds: [1]\n", "base", "nowhere.yaml", {}},
       {"vary: {seed: [1, 2]}\nseeds: [1]\n", "vary.seed", "[1, 2]", {}},
       {"vary: {beta: [1, 2]}\nseeds: [1]\n", "beta", "3", {"--set", "beta=3"}},
+      {"vary: {beta: [1, 2]}\nseeds: [1]\n", "engine", "gpu", {"--engine", "gpu"}},
   };
   int i = 0;
   for (const auto& c : cases) {
