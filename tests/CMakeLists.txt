@@ -37,3 +37,12 @@ add_dependencies(unit_tests
   scenario_keys_test
 )
 add_dependencies(unit_tests provenance_test evolve_example_test)  # provenance; deploy/EVOLVE.yaml
+
+# The readings search's analysis (deploy/experiments/readings/analyse.py): success
+# definitions, Fisher's test, and the committed record's tables against its runs.csv.
+find_program(SWARM_ANALYSE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(SWARM_ANALYSE_PYTHON3 python3)
+if(SWARM_ANALYSE_PYTHON3)
+  add_test(NAME readings_record_test COMMAND ${SWARM_ANALYSE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/experiments/analyse_test.py)
+  set_tests_properties(readings_record_test PROPERTIES LABELS record TIMEOUT 60)
+endif()

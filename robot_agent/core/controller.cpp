@@ -242,7 +242,10 @@ Decision Controller::step(const Observation& obs) {
   // Taxis, axis: red while the light sensor sees the beacon (ch. 5.2).
   if (traits_->red == Traits::Red::kLight) red_ = obs.lit;
   for (const auto& m : obs.heard) {
-    if (m.sender != id_) nlist_[m.sender] = m;  // the latest message of a sender counts
+    if (m.sender == id_) continue;
+    // The latest message of a sender counts; with a timer, from the step it arrived.
+    if (p_.readings.timeout_steps > 0) heard_at_[m.sender] = {now, m};
+    else nlist_[m.sender] = m;
   }
   Decision d;
   const Avoidance a = avoid(obs, now);
@@ -408,8 +411,6 @@ void Controller::remember_round() {
 // last timeout_steps steps (a sliding timer per neighbour, whatever the round
 // lengths); lost = listed at the previous round's end and no longer listed.
 void Controller::end_timed_round(std::int64_t now, bool avoiding, Decision& d) {
-  for (auto& [sender, msg] : nlist_) heard_at_[sender] = {now, std::move(msg)};
-  nlist_.clear();
   std::map<int, Message> current;
   for (auto it = heard_at_.begin(); it != heard_at_.end();) {
     if (now - it->second.first > p_.readings.timeout_steps) {

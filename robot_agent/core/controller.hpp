@@ -220,7 +220,7 @@ class Controller {
   std::map<int, int> known_;
   std::map<int, Message> last_msg_;  // known neighbours' latest messages (readings.neighbour_map)
   std::set<int> ever_heard_;         // every id heard in an earlier round (readings.random_turn new_id)
-  // readings.timeout_steps > 0: each neighbour's latest message and the step it came,
+  // readings.timeout_steps > 0: each neighbour's latest message and the step it arrived,
   // and the neighbours listed at the previous round's end.
   std::map<int, std::pair<std::int64_t, Message>> heard_at_;
   std::set<int> listed_;

@@ -338,35 +338,24 @@ TEST(ReadingTimeoutSteps, ANeighbourStaysListedUntilUnheardForTheTimeout) {
   ControllerParams p = steady();
   p.beta = 1;
   p.readings.timeout_steps = 150;
-  Stepper st(p, 4);
-  const std::int64_t e0 = st.round();
-  // Heard at the first tick after e0; the rounds end every 100 steps.
-  st.round({msg(5)});  // listed; RANDOM (k rose)
-  st.until(e0 + 1 + 400);
-  // Round ends at e0+100 (heard at e0+1: listed), e0+200 (unheard 199 > 150: lost: BACK).
-  ControllerParams q = p;
-  q.readings.timeout_steps = 0;
-  Stepper ref(q, 4);
-  ref.round();
-  ref.round({msg(5)});
-  // By rounds: lost at the second round end as well, so both reach BACK; the timer matters when
-  // the neighbour is heard late in a round and early in the next but one.
-  Stepper late(p, 4);
-  const std::int64_t l0 = late.round();
-  late.until(l0 + 99);
-  late.tick(false, {msg(5)});  // heard at l0 + 99, just before the round ends at l0 + 100
-  late.until(l0 + 201);
-  late.tick(false, {msg(5)});  // next heard at l0 + 201 (two round ends later: round 2 unheard)
-  late.until(l0 + 260);
-  EXPECT_NE(late.state(), State::kBack) << "heard 101 steps apart: never unheard for 150 steps";
-  Stepper late_r(q, 4);
-  const std::int64_t r0 = late_r.round();
-  late_r.until(r0 + 99);
-  late_r.tick(false, {msg(5)});
-  late_r.until(r0 + 201);
-  late_r.tick(false, {msg(5)});
-  late_r.until(r0 + 202);
-  EXPECT_EQ(late_r.state(), State::kBack) << "by rounds: the round ending at +200 did not hear it";
+  for (int late : {1, 99}) {
+    Stepper st(p, 4);
+    const std::int64_t e0 = st.round();
+    // Robot 5 heard `late` steps into each of four rounds (ends at e0 + 100, ..., e0 + 400).
+    for (int r = 0; r < 4; ++r) {
+      st.until(e0 + 100 * r + late);
+      st.tick(false, {msg(5)});
+    }
+    const std::int64_t last = e0 + 300 + late;
+    st.until(e0 + 401);
+    EXPECT_EQ(st.state(), State::kForward) << "late " << late << ": listed at e0 + 400, unheard for " << e0 + 400 - last;
+    // The timer counts from the step the message arrived: unheard for more than 150 steps at the
+    // round end at e0 + 500 when it came early in its round (199 steps), not when it came late (101).
+    st.until(e0 + 501);
+    EXPECT_EQ(st.state(), late == 1 ? State::kBack : State::kForward) << "late " << late;
+    st.until(e0 + 601);
+    EXPECT_EQ(st.state(), State::kBack) << "late " << late << ": unheard for " << e0 + 600 - last << " steps";
+  }
 }
 
 // ---------------------------------------------------------------- spin
