@@ -244,7 +244,7 @@ Decision Controller::step(const Observation& obs) {
   for (const auto& m : obs.heard) {
     if (m.sender == id_) continue;
     // The latest message of a sender counts; with a timer, from the step it arrived.
-    if (p_.readings.timeout_steps > 0) heard_at_[m.sender] = {now, m};
+    if (p_.readings.timeout_steps > 0) heard_at_[m.sender] = {m.sent_step >= 0 ? m.sent_step : now, m};
     else nlist_[m.sender] = m;
   }
   Decision d;

@@ -55,6 +55,11 @@ struct Message {
   std::uint32_t flags = 0;
   std::vector<int> neighbours;
   std::vector<float> tfs;
+  /// The step it was broadcast at, as the world stamps each delivery (-1: not
+  /// known, then the step of the observation that brought it). Not on the wire
+  /// of a broadcast; readings.timeout_steps times neighbours by it, so that a
+  /// message counts from when it was sent however late the world hands it over.
+  std::int64_t sent_step = -1;
   bool operator==(const Message&) const = default;
 };
 

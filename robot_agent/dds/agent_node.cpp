@@ -54,6 +54,7 @@ Observation observation_from(const swarm_wire_SensorFrame& f) {
     m.flags = p.flags;
     m.neighbours = wire::copy_sequence<int>(p.neighbours);
     m.tfs = wire::copy_sequence<float>(p.tfs);
+    m.sent_step = f.deliveries._buffer[k].step;
     o.heard.push_back(std::move(m));
   }
   return o;

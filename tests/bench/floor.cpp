@@ -55,7 +55,8 @@ agent::Observation observation_of(const world::Frame& f) {
   o.lit = f.lit;
   o.heard.reserve(f.deliveries.size());
   for (const auto& d : f.deliveries) {
-    o.heard.push_back(agent::Message{d.payload.sender, d.payload.round, d.payload.flags, d.payload.neighbours, d.payload.tfs});
+    o.heard.push_back(
+        agent::Message{d.payload.sender, d.payload.round, d.payload.flags, d.payload.neighbours, d.payload.tfs, d.step});
   }
   return o;
 }

@@ -579,5 +579,34 @@ TEST(AlgorithmsWake, WakingOnEventsEqualsWakingEveryStep) {
   }
 }
 
+TEST(AlgorithmsWake, EveryReadingWakingOnEventsEqualsWakingEveryStep) {
+  // The readings keys (robot_agent/README.md) under the same contract: the timer
+  // counts a message from the step it was sent, whenever the world hands it over.
+  const std::vector<std::vector<std::string>> readings = {
+      {"readings.timeout_steps=150", "readings.random_turn=new_id", "readings.actuator_noise=per_manoeuvre",
+       "readings.message_loss=per_broadcast", "readings.sensor_noise=per_decision", "noise.ir=0.05",
+       "readings.spin=arc"},
+      {"readings.neighbour_map=persistent", "readings.shared_among=remaining", "readings.beta_count=shared_plus_one",
+       "readings.random_turn=reappearing_id", "readings.sensor_noise=false_positive", "noise.ir=0.02",
+       "noise.level=0.05"},
+  };
+  int k = 0;
+  for (const auto& sets : readings) {
+    SCOPED_TRACE(sets.front());
+    const auto a = fresh_dir("wake-readings-events-" + std::to_string(k)), b = fresh_dir("wake-readings-every-" + std::to_string(k));
+    ++k;
+    std::vector<std::string> common = {"run", "--robots", "10", "--steps", "4000", "--seed", "7", "--set",
+                                       "sample_interval=500"};
+    for (const auto& kv : sets) common.insert(common.end(), {"--set", kv});
+    auto args_b = common;
+    args_b.insert(args_b.end(), {"--set", "wake_every_step=true"});
+    run_ok(common, a);
+    run_ok(args_b, b);
+    if (HasFatalFailure()) return;
+    EXPECT_EQ(read_file(a + "/metrics.csv"), read_file(b + "/metrics.csv"));
+    EXPECT_EQ(read_file(a + "/poses.csv"), read_file(b + "/poses.csv"));
+  }
+}
+
 }  // namespace
 }  // namespace swarm::test

@@ -109,7 +109,16 @@ def collect(dirs, out):
             for m in ("edge_connectivity", "turn", "forward", "area_per_robot", "wall_s"):
                 row[m] = r.get(m, "")
             rows.append(row)
-    rows.sort(key=lambda x: (x["label"], int(x["robots"]), int(x["beta"]), float(x["noise"]), int(x["seed"])))
+    # A run in two sweeps (stage 2 repeats stage 1's cells of the same seeds) is one run:
+    # the same scenario and seed give the same record, so the first is kept.
+    seen, unique = set(), []
+    for row in rows:
+        key = (row["label"], int(row["robots"]), int(row["beta"]), float(row["noise"]), int(row["seed"]))
+        if key not in seen:
+            seen.add(key)
+            unique.append(row)
+    rows = sorted(unique, key=lambda x: (x["label"], int(x["robots"]), int(x["beta"]), float(x["noise"]),
+                                         int(x["seed"])))
     with open(out, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=RUN_COLUMNS, lineterminator="\n")
         w.writeheader()

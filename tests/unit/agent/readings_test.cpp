@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <set>
 #include <vector>
@@ -356,6 +357,33 @@ TEST(ReadingTimeoutSteps, ANeighbourStaysListedUntilUnheardForTheTimeout) {
     st.until(e0 + 601);
     EXPECT_EQ(st.state(), State::kBack) << "late " << late << ": unheard for " << e0 + 600 - last << " steps";
   }
+}
+
+TEST(ReadingTimeoutSteps, MessagesCountFromTheirSentStepHoweverLateTheyAreHandedOver) {
+  // Waking at every step or only at round ends gives the same decisions (controller.hpp's
+  // time contract): robot 5's messages, sent 1 step into each round, handed over either
+  // at once or only at the round's end (stamped with their sent step).
+  ControllerParams p = steady();
+  p.beta = 1;
+  p.readings.timeout_steps = 150;
+  std::vector<State> states[2];
+  for (int batched = 0; batched < 2; ++batched) {
+    Stepper st(p, 4);
+    const std::int64_t e0 = st.round();
+    for (int r = 0; r < 4; ++r) {
+      Message m = msg(5);
+      m.sent_step = e0 + 100 * r + 1;
+      st.until(batched ? e0 + 100 * (r + 1) : m.sent_step);
+      st.tick(false, {m});
+    }
+    st.until(e0 + 401);
+    for (std::int64_t t = e0 + 401; t < e0 + 700; ++t) {
+      st.tick();
+      states[batched].push_back(st.state());
+    }
+    EXPECT_NE(std::count(states[batched].begin(), states[batched].end(), State::kBack), 0) << "lost at e0 + 500";
+  }
+  EXPECT_EQ(states[0], states[1]);
 }
 
 // ---------------------------------------------------------------- spin
