@@ -110,7 +110,7 @@ enum class SharedAmong { kCurrent, kRemaining };
 /// Whose lists count (readings.neighbour_map).
 enum class NeighbourMap { kRound, kPersistent };
 /// What triggers a RANDOM turn (readings.random_turn).
-enum class RandomTurn { kDegreeRise, kNewId, kReappearingId };
+enum class RandomTurn { kDegreeRise, kNewId, kReappearingId, kAfterBack };
 /// Avoidance SPIN (readings.spin).
 enum class Spin { kOnSpot, kArc };
 
@@ -148,7 +148,10 @@ struct Readings {
   /// this round still gives its last list (until it times out).
   NeighbourMap neighbour_map = key_choice<NeighbourMap>("readings.neighbour_map");
   /// degree_rise: RANDOM when k > lastK (fig. 4.13); new_id: when an id never heard
-  /// before is in the list; reappearing_id: when any id not in the last list is.
+  /// before is in the list; reappearing_id: when any id not in the last list is;
+  /// after_back: when k > lastK and the robot's last reaction was a BACK (it was
+  /// reconnecting: ch. 4.2.1, "then as soon as it receives a message it chooses a
+  /// new random heading").
   RandomTurn random_turn = key_choice<RandomTurn>("readings.random_turn");
   /// 0: a neighbour is listed for the round it was heard in (and lost after
   /// lost_after_rounds rounds unheard); > 0: a per-neighbour timer in steps, listed

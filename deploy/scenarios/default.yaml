@@ -43,6 +43,7 @@ readings:               # readings of the thesis where it is silent [chosen]; ea
   shared_among: current # nShared over this round's list | remaining: over last and this round's
   neighbour_map: round  # lists of this round's messages | persistent: also unheard neighbours' last
   random_turn: degree_rise  # RANDOM when k > lastK | new_id: an id never heard | reappearing_id
+                        # | after_back: k > lastK after a BACK (reconnecting)
   timeout_steps: 0      # 0: neighbours by rounds | N: listed until unheard for N steps (>= cadence)
   spin: on_spot         # avoidance SPIN on the spot | arc: at the turn rate while going forward
 initial_poses: []       # optional [[x, y, theta_degrees], ...], one per robot

@@ -152,6 +152,9 @@ Reaction react(const ControllerParams& p, const std::map<int, Message>& current,
             if (!old_ids.count(sender)) return Reaction::kRandom;
           }
           break;
+        case scenario::RandomTurn::kAfterBack:
+          if (k > last_k && ctx.reconnecting) return Reaction::kRandom;
+          break;
       }
       return Reaction::kNone;
     }
@@ -327,7 +330,9 @@ void Controller::end_round(std::int64_t now, bool avoiding, Decision& d) {
     ctx.remembered = &remembered;
   }
   ctx.ever_heard = &ever_heard_;
+  ctx.reconnecting = reconnecting_;
   const Reaction r = react(p_, nlist_, lost_window(), k_, ctx);
+  if (r != Reaction::kNone) reconnecting_ = r == Reaction::kBack;
   last_k_ = k_;
   k_ = static_cast<int>(nlist_.size());
   if (traits_->localises) {
@@ -432,7 +437,9 @@ void Controller::end_timed_round(std::int64_t now, bool avoiding, Decision& d) {
   ctx.red = old_red_;
   ctx.ever_heard = &ever_heard_;
   if (traits_->beta == Traits::Beta::kPhenotype) ctx.beta = phenotype_.beta;
+  ctx.reconnecting = reconnecting_;
   const Reaction r = react(p_, current, listed_, k_, ctx);
+  if (r != Reaction::kNone) reconnecting_ = r == Reaction::kBack;
   last_k_ = k_;
   k_ = static_cast<int>(current.size());
   if (traits_->localises) {

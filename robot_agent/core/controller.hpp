@@ -145,6 +145,8 @@ struct RoundContext {
   const std::map<int, Message>* remembered = nullptr;
   /// readings.random_turn new_id: every id heard before this round (null: none).
   const std::set<int>* ever_heard = nullptr;
+  /// readings.random_turn after_back: the robot's last reaction was a BACK.
+  bool reconnecting = false;
 };
 
 /// Applies the algorithm's rule. `current` is this round's Nlist (sender -> its message),
@@ -225,6 +227,7 @@ class Controller {
   std::map<int, int> known_;
   std::map<int, Message> last_msg_;  // known neighbours' latest messages (readings.neighbour_map)
   std::set<int> ever_heard_;         // every id heard in an earlier round (readings.random_turn new_id)
+  bool reconnecting_ = false;        // the last reaction was a BACK (readings.random_turn after_back)
   // readings.timeout_steps > 0: each neighbour's latest message and the step it arrived,
   // and the neighbours listed at the previous round's end.
   std::map<int, std::pair<std::int64_t, Message>> heard_at_;

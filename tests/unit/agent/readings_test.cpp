@@ -333,6 +333,28 @@ TEST(ReadingRandomTurn, DegreeRiseNewIdReappearingId) {
   EXPECT_EQ(react(p, current, old, 2, ctx), Reaction::kRandom) << "3 never heard before";
 }
 
+TEST(ReadingRandomTurn, AfterBackOnlyAReconnectingRobotTurnsAtRandom) {
+  ControllerParams p = steady();
+  p.beta = 1;
+  p.readings.random_turn = scenario::RandomTurn::kAfterBack;
+  const auto current = test::nlist({listing(2, {3}), listing(3, {2})});
+  const std::set<int> old{2};
+  RoundContext ctx;
+  EXPECT_EQ(react(p, current, old, 1, ctx), Reaction::kNone) << "k rose, but no BACK before";
+  ctx.reconnecting = true;
+  EXPECT_EQ(react(p, current, old, 1, ctx), Reaction::kRandom);
+  // Through the controller: a robot heard, then a newcomer, turns only after a BACK.
+  Stepper st(p, 6);
+  st.round();
+  st.round({msg(5)});
+  EXPECT_EQ(st.state(), State::kForward) << "5 appeared without a BACK before: no RANDOM";
+  st.round();  // 5 lost, unshared: BACK
+  EXPECT_EQ(st.state(), State::kBack);
+  st.until(st.now() + 200);  // the U-turn is over
+  st.round({msg(5)});
+  EXPECT_EQ(st.state(), State::kRandom) << "reconnected after a BACK";
+}
+
 // ---------------------------------------------------------------- timeout in steps
 
 TEST(ReadingTimeoutSteps, ANeighbourStaysListedUntilUnheardForTheTimeout) {
