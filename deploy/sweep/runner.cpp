@@ -117,6 +117,7 @@ struct SweepRun {
   int outcome();
   bool inprocess() const { return opt.engine == "inprocess"; }
   std::vector<Task> checks;  ///< inprocess: the runs run again as real processes
+  std::size_t checks_done = 0;
 
   void record(const Task& t, const RunResult& r) {
     results.push_back(r);
@@ -135,8 +136,12 @@ struct SweepRun {
     char buf[256];
     std::snprintf(buf, sizeof buf, "sweep: %zu/%zu runs, %.1f runs/min, ETA %s, %zu failed, %zu running", results.size(),
                   total, per_min, done_now > 0 ? duration(static_cast<double>(left) / per_min * 60.0).c_str() : "?", failures, running.size());
-    if (tty) std::cout << "\r" << buf << "\033[K" << std::flush;
-    else std::cout << buf << "\n" << std::flush;
+    std::string line = buf;
+    if (!checks.empty()) {
+      line += ", cross-check " + std::to_string(checks_done) + "/" + std::to_string(checks.size()) + " (after the runs)";
+    }
+    if (tty) std::cout << "\r" << line << "\033[K" << std::flush;
+    else std::cout << line << "\n" << std::flush;
   }
 };
 
@@ -255,6 +260,7 @@ int SweepRun::keep_finished() {
           checks.push_back(t);
           const std::string summary = read_text(dir / t.rel / "summary.json");
           if (summary.empty() || !finished(summary, t.seed, s.steps)) todo.push_back(t);
+          else ++checks_done;
         }
       }
     }
@@ -311,6 +317,7 @@ void SweepRun::reap_runs() {
                   << e.code << " (see " << (run / "sweep.log").string() << ")\n";
         code = exit_code::kFailed;
       }
+      ++checks_done;
       changed = true;
       continue;
     }
