@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The readings search's tables, from its sweep folders or from its committed runs.csv.
 
-  analyse.py collect SWEEP_DIR... --out runs.csv   one row per run (reads each run's folder)
+  analyse.py collect SWEEP_DIR... --out runs.csv [--exclude LABEL,...]   one row per run (reads each run's folder)
   analyse.py tables runs.csv                       cells.csv beside it, and the Markdown tables
   analyse.py check runs.csv README.md              fails when README.md's generated tables differ
   analyse.py figure runs.csv success.png           successful runs per reading and noise at beta 2
@@ -113,12 +113,15 @@ def _split_off(poses_path, step, comm_range):
     return len(pts) - best
 
 
-def collect(dirs, out):
+def collect(dirs, out, exclude=()):
+    """runs.csv from sweep folders; runs whose label is in `exclude` are left out."""
     rows = []
     for d in dirs:
         with open(os.path.join(d, "results.csv"), newline="") as f:
             results = list(csv.DictReader(f))
         for r in results:
+            if r.get("label", "") in exclude:
+                continue
             run = os.path.join(d, r["run_dir"])
             with open(os.path.join(run, "scenario.yaml")) as f:
                 sc = yaml.safe_load(f)
@@ -327,8 +330,9 @@ END = "<!-- end of generated tables -->"
 def main(argv):
     if len(argv) >= 3 and argv[1] == "collect":
         out = argv[argv.index("--out") + 1]
-        dirs = [a for a in argv[2:] if a not in ("--out", out)]
-        collect(dirs, out)
+        exclude = argv[argv.index("--exclude") + 1].split(",") if "--exclude" in argv else []
+        dirs = [a for a in argv[2:] if a not in ("--out", out, "--exclude", ",".join(exclude))]
+        collect(dirs, out, exclude)
         return 0
     if len(argv) == 3 and argv[1] == "tables":
         runs = read_runs(argv[2])
