@@ -313,17 +313,15 @@ void Controller::pace_manoeuvre(std::int64_t now, bool avoiding) {
 
 // --- The cadence round.
 void Controller::end_round(std::int64_t now, bool avoiding, Decision& d) {
-  if (p_.readings.timeout_steps > 0) {
-    end_timed_round(now, avoiding, d);
-    return;
-  }
+  const bool timed = p_.readings.timeout_steps > 0;
+  if (timed) nlist_ = timed_list(now);
   d.broadcast = round_message();
   RoundContext ctx;
   ctx.self = id_;
   ctx.red = old_red_;
   if (traits_->beta == Traits::Beta::kPhenotype) ctx.beta = phenotype_.beta;
   std::map<int, Message> remembered;
-  if (p_.readings.neighbour_map == scenario::NeighbourMap::kPersistent) {
+  if (!timed && p_.readings.neighbour_map == scenario::NeighbourMap::kPersistent) {
     for (const auto& [id, msg] : last_msg_) {
       if (!nlist_.count(id)) remembered.emplace(id, msg);
     }
@@ -331,7 +329,7 @@ void Controller::end_round(std::int64_t now, bool avoiding, Decision& d) {
   }
   ctx.ever_heard = &ever_heard_;
   ctx.reconnecting = reconnecting_;
-  const Reaction r = react(p_, nlist_, lost_window(), k_, ctx);
+  const Reaction r = react(p_, nlist_, timed ? listed_ : lost_window(), k_, ctx);
   if (r != Reaction::kNone) reconnecting_ = r == Reaction::kBack;
   last_k_ = k_;
   k_ = static_cast<int>(nlist_.size());
@@ -341,7 +339,8 @@ void Controller::end_round(std::int64_t now, bool avoiding, Decision& d) {
     outsider_ = l.outsider;
   }
   decide(now, r, avoiding);
-  remember_round();
+  if (timed) remember_listed();
+  else remember_round();
   if (traits_->evolves) evolve();
   nlist_.clear();
   next_round_end_ = now + next_round_length();
@@ -415,7 +414,7 @@ void Controller::remember_round() {
 // readings.timeout_steps > 0: the round's list is every neighbour heard within the
 // last timeout_steps steps (a sliding timer per neighbour, whatever the round
 // lengths); lost = listed at the previous round's end and no longer listed.
-void Controller::end_timed_round(std::int64_t now, bool avoiding, Decision& d) {
+std::map<int, Message> Controller::timed_list(std::int64_t now) {
   std::map<int, Message> current;
   for (auto it = heard_at_.begin(); it != heard_at_.end();) {
     if (now - it->second.first > p_.readings.timeout_steps) {
@@ -425,42 +424,17 @@ void Controller::end_timed_round(std::int64_t now, bool avoiding, Decision& d) {
       ++it;
     }
   }
-  Message b;
-  b.sender = id_;
-  b.round = round_++;
-  b.flags = red_ ? kFlagRed : 0u;
-  for (const auto& [sender, msg] : current) b.neighbours.push_back(sender);
-  if (traits_->evolves) b.tfs.assign(tf_.begin(), tf_.end());
-  d.broadcast = std::move(b);
-  RoundContext ctx;
-  ctx.self = id_;
-  ctx.red = old_red_;
-  ctx.ever_heard = &ever_heard_;
-  if (traits_->beta == Traits::Beta::kPhenotype) ctx.beta = phenotype_.beta;
-  ctx.reconnecting = reconnecting_;
-  const Reaction r = react(p_, current, listed_, k_, ctx);
-  if (r != Reaction::kNone) reconnecting_ = r == Reaction::kBack;
-  last_k_ = k_;
-  k_ = static_cast<int>(current.size());
-  if (traits_->localises) {
-    const Labels l = localise(k_, current);
-    insider_ = l.insider;
-    outsider_ = l.outsider;
-  }
-  decide(now, r, avoiding);
+  return current;
+}
+
+void Controller::remember_listed() {
   listed_.clear();
   old_red_.clear();
-  for (const auto& [sender, msg] : current) {
+  for (const auto& [sender, msg] : nlist_) {
     listed_.insert(sender);
     ever_heard_.insert(sender);
     if (msg.flags & kFlagRed) old_red_.insert(sender);
   }
-  if (traits_->evolves) {
-    nlist_ = current;  // evolve() diffuses over this round's list
-    evolve();
-    nlist_.clear();
-  }
-  next_round_end_ = now + next_round_length();
 }
 
 // Diffusion through this round's broadcasts, expression, phenotype (ch. 6.3.1).

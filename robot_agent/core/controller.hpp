@@ -199,7 +199,8 @@ class Controller {
   // Pieces of end_round.
   Message round_message();
   std::set<int> lost_window() const;
-  void end_timed_round(std::int64_t now, bool avoiding, Decision& d);
+  std::map<int, Message> timed_list(std::int64_t now);
+  void remember_listed();
   void decide(std::int64_t now, Reaction r, bool avoiding);
   void remember_round();
   void evolve();

@@ -559,6 +559,18 @@ TEST(EvolutionRun, TranscriptionFactorsTravelTheRadioAndDifferentiateTheRobots) 
 
 // ---------------------------------------------------------------- the time contract over the wire
 
+/// Runs `common` twice, waking on events and every step; the records must be equal.
+void expect_waking_every_step_changes_nothing(const std::vector<std::string>& common, const std::string& name) {
+  const auto a = fresh_dir("wake-events-" + name), b = fresh_dir("wake-every-" + name);
+  auto args_b = common;
+  args_b.insert(args_b.end(), {"--set", "wake_every_step=true"});
+  run_ok(common, a);
+  run_ok(args_b, b);
+  if (::testing::Test::HasFatalFailure()) return;
+  EXPECT_EQ(read_file(a + "/metrics.csv"), read_file(b + "/metrics.csv"));
+  EXPECT_EQ(read_file(a + "/poses.csv"), read_file(b + "/poses.csv"));
+}
+
 TEST(AlgorithmsWake, WakingOnEventsEqualsWakingEveryStep) {
   // The light wakes (axis: speed follows the light, with 2 % light noise) and
   // the TF payloads (evolution) keep lockstep records identical to waking
@@ -566,16 +578,10 @@ TEST(AlgorithmsWake, WakingOnEventsEqualsWakingEveryStep) {
   for (const char* file : {"axis.yaml", "evolution.yaml"}) {
     SCOPED_TRACE(file);
     const std::string name = std::string(file).substr(0, std::string(file).find('.'));
-    const auto a = fresh_dir("wake-events-" + name), b = fresh_dir("wake-every-" + name);
-    const std::vector<std::string> common = {"run", scenario_file(file), "--robots", "10", "--steps", "3000",
-                                             "--seed", "5", "--set", "sample_interval=500"};
-    auto args_b = common;
-    args_b.insert(args_b.end(), {"--set", "wake_every_step=true"});
-    run_ok(common, a);
-    run_ok(args_b, b);
+    expect_waking_every_step_changes_nothing({"run", scenario_file(file), "--robots", "10", "--steps", "3000",
+                                              "--seed", "5", "--set", "sample_interval=500"},
+                                             name);
     if (HasFatalFailure()) return;
-    EXPECT_EQ(read_file(a + "/metrics.csv"), read_file(b + "/metrics.csv"));
-    EXPECT_EQ(read_file(a + "/poses.csv"), read_file(b + "/poses.csv"));
   }
 }
 
@@ -593,18 +599,11 @@ TEST(AlgorithmsWake, EveryReadingWakingOnEventsEqualsWakingEveryStep) {
   int k = 0;
   for (const auto& sets : readings) {
     SCOPED_TRACE(sets.front());
-    const auto a = fresh_dir("wake-readings-events-" + std::to_string(k)), b = fresh_dir("wake-readings-every-" + std::to_string(k));
-    ++k;
     std::vector<std::string> common = {"run", "--robots", "10", "--steps", "4000", "--seed", "7", "--set",
                                        "sample_interval=500"};
     for (const auto& kv : sets) common.insert(common.end(), {"--set", kv});
-    auto args_b = common;
-    args_b.insert(args_b.end(), {"--set", "wake_every_step=true"});
-    run_ok(common, a);
-    run_ok(args_b, b);
+    expect_waking_every_step_changes_nothing(common, "readings-" + std::to_string(k++));
     if (HasFatalFailure()) return;
-    EXPECT_EQ(read_file(a + "/metrics.csv"), read_file(b + "/metrics.csv"));
-    EXPECT_EQ(read_file(a + "/poses.csv"), read_file(b + "/poses.csv"));
   }
 }
 
