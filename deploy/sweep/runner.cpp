@@ -71,14 +71,12 @@ struct Task {
   bool check = false;  ///< a multi-process cross-check run into DIR/check/<rel>
 };
 
+/// Where a cross-check run goes: DIR/check/<the run's rel>.
+const std::string kCheckDir = "check/";
+
 /// Whole-file equality (false when either is missing).
 bool same_file(const fs::path& a, const fs::path& b) {
-  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
-  if (!fa || !fb) return false;
-  std::stringstream sa, sb;
-  sa << fa.rdbuf();
-  sb << fb.rdbuf();
-  return sa.str() == sb.str();
+  return fs::exists(a) && fs::exists(b) && read_text(a) == read_text(b);
 }
 
 /// One sweep's state, from the checks before anything starts to the outcome.
@@ -256,7 +254,7 @@ int SweepRun::keep_finished() {
     if (inprocess()) {
       for (const auto& c : cs) {
         for (std::size_t k = 0; k < s.seeds.size() && k < static_cast<std::size_t>(opt.check_per_cell); ++k) {
-          Task t{0, c.index, s.seeds[k], "check/" + run_rel_dir(c, s.seeds[k]), true};
+          Task t{0, c.index, s.seeds[k], kCheckDir + run_rel_dir(c, s.seeds[k]), true};
           checks.push_back(t);
           const std::string summary = read_text(dir / t.rel / "summary.json");
           if (summary.empty() || !finished(summary, t.seed, s.steps)) todo.push_back(t);
@@ -282,11 +280,12 @@ void SweepRun::start_runs() {
     const fs::path run = dir / t.rel;
     fs::remove_all(run, ec);
     fs::create_directories(run, ec);
+    const bool floor = inprocess() && !t.check;
     std::vector<std::string> argv = {opt.swarm_exe, "run"};
-    if (inprocess() && !t.check) argv = {fs::path(opt.swarm_exe).parent_path() / "swarm_floor"};
+    if (floor) argv = {fs::path(opt.swarm_exe).parent_path() / "swarm_floor"};
     if (s.base) argv.push_back(*s.base);
     argv.insert(argv.end(), {"--out", run.string()});
-    if (argv.size() > 1 && argv[1] == "run") argv.push_back("--quiet");
+    if (!floor) argv.push_back("--quiet");
     for (const auto& o : overrides(s, cs[static_cast<std::size_t>(t.cell)], t.seed)) {
       argv.push_back("--set");
       argv.push_back(o);
@@ -352,10 +351,11 @@ int SweepRun::cross_check() {
   std::string csv = "cell,seed,run_dir,check_dir,metrics_identical,poses_identical\n";
   int differ = 0;
   for (const auto& t : checks) {
-    const fs::path a = dir / t.rel.substr(6), b = dir / t.rel;  // "check/" + the run's rel
+    const std::string run_rel = t.rel.substr(kCheckDir.size());
+    const fs::path a = dir / run_rel, b = dir / t.rel;
     const bool m = same_file(a / "metrics.csv", b / "metrics.csv");
     const bool p = same_file(a / "poses.csv", b / "poses.csv");
-    csv += cs[static_cast<std::size_t>(t.cell)].name + "," + std::to_string(t.seed) + "," + t.rel.substr(6) + "," + t.rel +
+    csv += cs[static_cast<std::size_t>(t.cell)].name + "," + std::to_string(t.seed) + "," + run_rel + "," + t.rel +
            "," + (m ? "1" : "0") + "," + (p ? "1" : "0") + "\n";
     if (!m || !p) {
       ++differ;

@@ -395,13 +395,9 @@ void Controller::remember_round() {
       ++it;
     }
   }
-  // Persistent map: a neighbour unheard this round keeps its last list for one
-  // more round, until it has been unheard for lost_after_rounds + 1 rounds.
+  // Persistent map: last_msg_ holds a list for every known neighbour (erased with
+  // it above), so an unheard one still gives its list until it is lost.
   const bool persistent = p_.readings.neighbour_map == scenario::NeighbourMap::kPersistent;
-  for (auto it = last_msg_.begin(); it != last_msg_.end();) {
-    if (!known_.count(it->first) && !nlist_.count(it->first)) it = last_msg_.erase(it);
-    else ++it;
-  }
   for (const auto& [sender, msg] : nlist_) {
     known_[sender] = 0;
     if (persistent) last_msg_[sender] = msg;
