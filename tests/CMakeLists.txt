@@ -45,4 +45,10 @@ find_program(SWARM_ANALYSE_PYTHON3 python3)
 if(SWARM_ANALYSE_PYTHON3)
   add_test(NAME readings_record_test COMMAND ${SWARM_ANALYSE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/experiments/analyse_test.py)
   set_tests_properties(readings_record_test PROPERTIES LABELS record TIMEOUT 60)
+  # The reproduction record (deploy/experiments/record.py): its statistics, the claims'
+  # rules, the sweep files' grids against the thesis's (--dry-run), and README.md's
+  # generated sections against the committed data/*/runs.csv.
+  add_test(NAME experiments_record_test
+           COMMAND ${SWARM_ANALYSE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/experiments/record_test.py $<TARGET_FILE:swarm>)
+  set_tests_properties(experiments_record_test PROPERTIES LABELS record TIMEOUT 120)
 endif()

@@ -117,11 +117,13 @@ struct SweepRun {
   std::vector<Task> checks;  ///< inprocess: the runs run again as real processes
   std::size_t checks_done = 0;
 
-  void record(const Task& t, const RunResult& r) {
-    results.push_back(r);
+  /// A run's result, with the sweep's windowed values of its metrics.csv.
+  void record(const Task& t, RunResult r) {
     const fs::path run = dir / t.rel;
-    store->add(t.run_id, cs[static_cast<std::size_t>(t.cell)], r, cell_values[static_cast<std::size_t>(t.cell)],
-               r.status == "completed" ? read_text(run / "metrics.csv") : std::string());
+    const std::string metrics = r.status == "completed" ? read_text(run / "metrics.csv") : std::string();
+    if (!metrics.empty()) add_windows(s, metrics, r);
+    results.push_back(r);
+    store->add(t.run_id, cs[static_cast<std::size_t>(t.cell)], r, cell_values[static_cast<std::size_t>(t.cell)], metrics);
   }
   void write_tables() {
     write_atomic(dir / "results.csv", results_csv(s, cs, results));

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -205,6 +206,166 @@ std::string pad(int i, int width) {
 
 }  // namespace
 
+// ---------------------------------------------------------------- windows
+
+namespace {
+
+struct WindowName {
+  const char* name;
+  Window::Kind kind;
+  bool takes_k;
+};
+constexpr WindowName kWindowNames[] = {
+    {"whole", Window::Kind::kWhole, false},          {"last", Window::Kind::kLast, true},
+    {"second_half", Window::Kind::kSecondHalf, false}, {"final", Window::Kind::kFinal, false},
+    {"minus_first", Window::Kind::kMinusFirst, true},  {"over_first", Window::Kind::kOverFirst, true},
+};
+constexpr int kMaxWindowSamples = 1000000;
+constexpr std::array<const char*, 4> kOdometry = {"forward", "turn", "reverse", "stop"};
+
+const WindowName& window_name(Window::Kind kind) {
+  for (const auto& n : kWindowNames) {
+    if (n.kind == kind) return n;
+  }
+  throw std::logic_error("window kind without a name");
+}
+
+}  // namespace
+
+Window parse_window(const std::string& text) {
+  const auto colon = text.find(':');
+  const std::string name = text.substr(0, colon);
+  for (const auto& n : kWindowNames) {
+    if (name != n.name) continue;
+    Window w{n.kind, 0};
+    if (!n.takes_k) {
+      if (colon != std::string::npos) throw std::invalid_argument(std::string(n.name) + " takes no sample count");
+      return w;
+    }
+    const std::string k = colon == std::string::npos ? "" : text.substr(colon + 1);
+    const auto res = std::from_chars(k.data(), k.data() + k.size(), w.k);
+    if (k.empty() || res.ec != std::errc() || res.ptr != k.data() + k.size() || w.k < 1 || w.k > kMaxWindowSamples) {
+      throw std::invalid_argument(std::string("expected ") + n.name + ":K with K a sample count from 1 to 1000000");
+    }
+    return w;
+  }
+  throw std::invalid_argument("unknown window (expected whole, last:K, second_half, final, minus_first:K or over_first:K)");
+}
+
+std::string Windowed::window_text() const {
+  const auto& n = window_name(window.kind);
+  return n.takes_k ? std::string(n.name) + ":" + std::to_string(window.k) : std::string(n.name);
+}
+
+std::string Windowed::column() const {
+  const auto& n = window_name(window.kind);
+  return measure + "_" + n.name + (n.takes_k ? std::to_string(window.k) : std::string());
+}
+
+std::map<std::string, double> windowed_values(const std::vector<Windowed>& ws, const std::string& metrics_csv) {
+  std::istringstream in(metrics_csv);
+  std::string line;
+  const auto split = [](const std::string& l) {
+    std::vector<std::string> out;
+    std::string cell;
+    std::istringstream ls(l);
+    while (std::getline(ls, cell, ',')) out.push_back(cell);
+    if (!l.empty() && l.back() == ',') out.emplace_back();
+    return out;
+  };
+  if (!std::getline(in, line)) return {};
+  const auto header = split(line);
+  std::map<std::string, std::size_t> col;
+  for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+  if (!col.count("step")) throw std::runtime_error("metrics.csv: no step column");
+  std::vector<double> steps;
+  std::map<std::string, std::vector<double>> series;  // measure -> values (NaN where empty)
+  for (const auto& w : ws) {
+    if (col.count(w.measure)) series[w.measure];
+  }
+  int row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    if (line.empty()) continue;
+    const auto cells = split(line);
+    if (cells.size() != header.size()) {
+      throw std::runtime_error("metrics.csv: row " + std::to_string(row) + " has " + std::to_string(cells.size()) +
+                               " fields, the header " + std::to_string(header.size()));
+    }
+    const auto value = [&](const std::string& c) {
+      const std::string& t = cells[col.at(c)];
+      if (t.empty()) return std::nan("");
+      double v = 0.0;
+      const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
+      if (res.ec != std::errc() || res.ptr != t.data() + t.size()) {
+        throw std::runtime_error("metrics.csv: row " + std::to_string(row) + ", column " + c + ": '" + t + "' is not a number");
+      }
+      return v;
+    };
+    steps.push_back(value("step"));
+    // The odometry shares of a sample with no wheel time since the last one
+    // (step 0) are written as 0 but are no sample: the monitor's run means skip them too.
+    bool odometry = true;
+    if (std::all_of(kOdometry.begin(), kOdometry.end(), [&](const char* c) { return col.count(c) > 0; })) {
+      double total = 0.0;
+      for (const char* c : kOdometry) total += std::isnan(value(c)) ? 0.0 : value(c);
+      odometry = total > 0.0;
+    }
+    for (auto& [m, v] : series) {
+      const bool share = std::find_if(kOdometry.begin(), kOdometry.end(), [&](const char* c) { return m == c; }) != kOdometry.end();
+      v.push_back(share && !odometry ? std::nan("") : value(m));
+    }
+  }
+  std::map<std::string, double> out;
+  if (steps.empty()) return out;
+  const auto mean = [](const std::vector<double>& v, std::size_t from, std::size_t to) -> std::optional<double> {
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = from; i < to; ++i) {
+      if (std::isnan(v[i])) continue;
+      sum += v[i];
+      ++n;
+    }
+    if (n == 0) return std::nullopt;
+    return sum / n;
+  };
+  const std::size_t n = steps.size();
+  for (const auto& w : ws) {
+    const auto it = series.find(w.measure);
+    if (it == series.end()) continue;
+    const auto& v = it->second;
+    const auto k = static_cast<std::size_t>(w.window.k);
+    std::optional<double> x;
+    switch (w.window.kind) {
+      case Window::Kind::kWhole: x = mean(v, 0, n); break;
+      case Window::Kind::kLast:
+        if (k <= n) x = mean(v, n - k, n);
+        break;
+      case Window::Kind::kSecondHalf: {
+        const double half = steps.back() / 2.0;
+        std::size_t from = 0;
+        while (from < n && steps[from] < half) ++from;
+        x = mean(v, from, n);
+        break;
+      }
+      case Window::Kind::kFinal:
+        if (!std::isnan(v.back())) x = v.back();
+        break;
+      case Window::Kind::kMinusFirst:
+      case Window::Kind::kOverFirst: {
+        if (k >= n || std::isnan(v.back())) break;  // the baseline and at least one sample after it
+        const auto base = mean(v, 0, k);
+        if (!base) break;
+        if (w.window.kind == Window::Kind::kMinusFirst) x = v.back() - *base;
+        else if (*base != 0.0) x = v.back() / *base;
+        break;
+      }
+    }
+    if (x && std::isfinite(*x)) out[w.column()] = *x;
+  }
+  return out;
+}
+
 // ---------------------------------------------------------------- the sweep file
 
 Sweep parse(const std::string& yaml_text, const std::string& origin, const std::string& file_dir) {
@@ -212,8 +373,8 @@ Sweep parse(const std::string& yaml_text, const std::string& origin, const std::
   YAML::Node root = scenario::parse_yaml(yaml_text, origin);
   if (root.IsNull()) r.fail("", root, "an empty sweep file (expected base, vary, seeds, ...)");
   if (!root.IsMap()) r.fail("", root, "expected a map of keys");
-  static const std::set<std::string> known = {"title", "base",  "set",      "vary", "zip",
-                                              "seeds", "steps", "mode",     "measures", "quick"};
+  static const std::set<std::string> known = {"title", "base", "set",      "vary",    "zip",  "seeds",
+                                              "steps", "mode", "measures", "windows", "quick"};
   for (const auto& kv : root) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : value_text(kv.first);
     if (!known.count(key)) r.fail(key, kv.second, "unknown key");
@@ -290,6 +451,31 @@ Sweep parse(const std::string& yaml_text, const std::string& origin, const std::
   if (auto n = root["measures"]) {
     if (!n.IsSequence()) r.fail("measures", n, "expected a list of metric names");
     for (std::size_t i = 0; i < n.size(); ++i) s.measures.push_back(r.text("measures[" + std::to_string(i) + "]", n[i]));
+  }
+  if (auto n = root["windows"]) {
+    if (!n.IsMap()) r.fail("windows", n, "expected a map of measures to a window or a list of windows");
+    std::set<std::string> seen;
+    for (const auto& kv : n) {
+      const std::string m = kv.first.Scalar();
+      const std::string where = "windows." + m;
+      std::vector<std::string> texts;
+      if (kv.second.IsSequence()) {
+        for (std::size_t i = 0; i < kv.second.size(); ++i) texts.push_back(r.text(where + "[" + std::to_string(i) + "]", kv.second[i]));
+      } else {
+        texts.push_back(r.text(where, kv.second));
+      }
+      if (texts.empty()) r.fail(where, kv.second, "expected a window or a list of windows");
+      for (const auto& t : texts) {
+        Windowed w{m, {}};
+        try {
+          w.window = parse_window(t);
+        } catch (const std::invalid_argument& e) {
+          r.fail(where, t, e.what());
+        }
+        if (!seen.insert(w.column()).second) r.fail(where, t, "a window given twice");
+        s.windows.push_back(w);
+      }
+    }
   }
   if (auto n = root["quick"]) {
     if (!n.IsMap()) r.fail("quick", n, "expected {seeds: ..., steps: ...}");
@@ -403,6 +589,8 @@ std::string plan_json(const Sweep& s, const std::map<std::string, std::string>& 
   j["mode"] = s.mode;
   j["quick"] = s.quick;
   j["measures"] = s.measures;
+  j["windows"] = nlohmann::json::array();
+  for (const auto& w : s.windows) j["windows"].push_back({{"measure", w.measure}, {"window", w.window_text()}, {"column", w.column()}});
   j["cells"] = nlohmann::json::array();
   for (const auto& c : cells(s)) {
     nlohmann::json p = nlohmann::json::object();
@@ -465,6 +653,11 @@ RunResult result_from_summary(const std::string& summary_json, int cell, uint64_
   r.wall_s = j.value("wall_s", 0.0);
   r.engine = j.value("engine", std::string("processes"));
   return r;
+}
+
+void add_windows(const Sweep& s, const std::string& metrics_csv, RunResult& r) {
+  if (s.windows.empty()) return;
+  for (const auto& [k, v] : windowed_values(s.windows, metrics_csv)) r.means[k] = v;
 }
 
 RunResult failed_result(int cell, uint64_t seed, const std::string& run_dir, const std::string& status) {

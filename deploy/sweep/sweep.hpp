@@ -15,6 +15,9 @@
 //   steps: 100000                # default: the base scenario's
 //   mode: lockstep               # lockstep (default) | realtime
 //   measures: [edge_connectivity, area]   # what the figures draw first [optional]
+//   windows:                     # per measure, which samples of metrics.csv give the run's value
+//     edge_connectivity: last:10 #   [optional; or a list of windows per measure]
+//     axial_ratio: second_half   #   whole | last:K | second_half | final | minus_first:K | over_first:K
 //   quick: {seeds: 1-2, steps: 5000}      # what --quick runs instead (default: the first 2 seeds,
 //                                         # steps at most 5000)
 // Keys in vary/zip are scenario keys (dotted: noise.level); values are YAML
@@ -43,6 +46,34 @@ struct Axis {
   bool zip = false;
 };
 
+/// A measurement window: which samples of a run's metrics.csv make its value.
+///   whole          the mean of every sample (step 0 included)
+///   last:K         the mean of the last K samples
+///   second_half    the mean of the samples at or after half the last sample's step
+///   final          the last sample
+///   minus_first:K  the last sample minus the mean of the first K samples (a change from a baseline)
+///   over_first:K   the last sample over the mean of the first K samples (a ratio to a baseline)
+struct Window {
+  enum class Kind { kWhole, kLast, kSecondHalf, kFinal, kMinusFirst, kOverFirst };
+  Kind kind = Kind::kWhole;
+  int k = 0;  ///< K of last, minus_first and over_first
+};
+/// One windowed measure: its column in results.csv and cells.csv is
+/// "<measure>_<window>" (edge_connectivity_last10, axial_ratio_second_half).
+struct Windowed {
+  std::string measure;  ///< a metrics.csv column
+  Window window;
+  std::string column() const;
+  std::string window_text() const;  ///< as written in the sweep file: "last:10"
+};
+/// "last:10" -> Window. Throws std::invalid_argument naming what is expected.
+Window parse_window(const std::string& text);
+/// The windowed values of one run from its metrics.csv text (header line,
+/// then one row per sample): column -> value; a measure the file lacks, or a
+/// window it has too few samples for, is left out. Throws std::runtime_error
+/// on a malformed file.
+std::map<std::string, double> windowed_values(const std::vector<Windowed>& ws, const std::string& metrics_csv);
+
 struct Sweep {
   std::string file;                     ///< as given (names it in errors)
   std::string title;
@@ -53,6 +84,7 @@ struct Sweep {
   std::optional<int64_t> steps;
   std::string mode = "lockstep";
   std::vector<std::string> measures;
+  std::vector<Windowed> windows;        ///< the sweep file's windows, in file order
   std::vector<uint64_t> quick_seeds;    ///< empty: the first two seeds
   std::optional<int64_t> quick_steps;   ///< absent: min(steps, 5000)
   bool quick = false;                   ///< apply_quick() was called
@@ -108,6 +140,8 @@ struct RunResult {
 bool finished(const std::string& summary_json, uint64_t seed, std::optional<int64_t> steps);
 /// summary.json text -> RunResult. Throws std::runtime_error on bad JSON.
 RunResult result_from_summary(const std::string& summary_json, int cell, uint64_t seed, const std::string& run_dir);
+/// Adds the sweep's windowed values (windowed_values of the run's metrics.csv) to r.means.
+void add_windows(const Sweep& s, const std::string& metrics_csv, RunResult& r);
 /// A run that did not complete.
 RunResult failed_result(int cell, uint64_t seed, const std::string& run_dir, const std::string& status);
 

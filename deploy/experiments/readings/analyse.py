@@ -17,7 +17,6 @@ Statistics: Fisher's exact test, two-sided (sum of the tables no likelier than t
 written here so that nothing beyond the standard library is needed.
 """
 import csv
-import math
 import os
 import sys
 
@@ -31,22 +30,8 @@ RUN_COLUMNS = ["label", "robots", "beta", "noise", "seed", "engine", "status", "
 
 # ------------------------------------------------------------------ statistics
 
-def _log_choose(n, k):
-    return math.lgamma(n + 1) - math.lgamma(k + 1) - math.lgamma(n - k + 1)
-
-
-def fisher_two_sided(k1, n1, k2, n2):
-    """p of Fisher's exact test that k1/n1 and k2/n2 share one success probability."""
-    total_k = k1 + k2
-    n = n1 + n2
-    lo, hi = max(0, total_k - n2), min(total_k, n1)
-
-    def logp(a):
-        return _log_choose(n1, a) + _log_choose(n2, total_k - a) - _log_choose(n, total_k)
-
-    seen = logp(k1)
-    p = sum(math.exp(logp(a)) for a in range(lo, hi + 1) if logp(a) <= seen + 1e-9)
-    return min(1.0, p)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from stats import fisher_two_sided  # noqa: E402  (deploy/experiments/stats.py)
 
 
 # ------------------------------------------------------------------ collect
