@@ -11,3 +11,10 @@ seeds: 1-10
 steps: 50000
 measures: [edge_connectivity, vertex_connectivity, area_per_robot]
 quick: {seeds: [1], steps: 3000}
+windows:
+  connected: final
+  edge_connectivity: whole
+  vertex_connectivity: whole
+  forward: whole
+  turn: whole
+  area_per_robot: whole

@@ -14,3 +14,10 @@ seeds: 1-10
 steps: 100000
 measures: [edge_connectivity, vertex_connectivity]
 quick: {seeds: [1], steps: 3000}
+windows:
+  connected: final
+  edge_connectivity: whole
+  vertex_connectivity: whole
+  forward: whole
+  turn: whole
+  area_per_robot: whole

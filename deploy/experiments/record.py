@@ -296,12 +296,110 @@ def noise_tables(runs):
     return lines
 
 
+# ------------------------------------------------------------------ alpha (figs. 4.5-4.9)
+
+def successful_only(runs):
+    """The thesis's alpha figures show "only results of successful runs" (ch. 4.2): connected at the end."""
+    return [r for r in runs if r.get("connected_final") == "1"]
+
+
+def alpha_claims(runs):
+    ok = successful_only(runs)
+    out = [trend(ok, "robots", "edge_connectivity_whole", -1, "connectivity drops from 20 to 60 robots (successful runs)",
+                 "4.5", within="alpha"),
+           trend(ok, "alpha", "area_per_robot_whole", -1, "a higher alpha packs the swarm closer (successful runs)", "4.6",
+                 within="robots")]
+    k20, n20 = share(runs, "connected_final", robots=20)
+    k60, n60 = share(runs, "connected_final", robots=60)
+    p = fisher_two_sided(k20, n20, k60, n60) if n20 and n60 else 1.0
+    out.append(Claim("4.7", "the share of finished runs is apparently independent of swarm size",
+                     f"20 and 60 robots (all alphas) not different by Fisher's test (p >= {ALPHA})",
+                     f"20: {k20}/{n20}, 60: {k60}/{n60}, p {pv(p)}", p >= ALPHA))
+    hi = [r for r in runs if float(r["alpha"]) >= 6]
+    k, n = share(hi, "connected_final")
+    out.append(Claim("4.7", "coherence is more or less maintained for alpha = 6 or above",
+                     "alpha >= 6: at least half of the runs connected at the end", f"{k}/{n}", n > 0 and k >= n / 2))
+    return out
+
+
+def alpha_tables(runs):
+    alphas, sizes = levels(runs, "alpha"), levels(runs, "robots")
+    ok = successful_only(runs)
+    lines = ["| alpha | " + " | ".join(f"{g(n)} robots: connected at end; edge connectivity; area per robot (successful runs)"
+                                      for n in sizes) + " |", "|---|" + "---|" * len(sizes)]
+    for a in alphas:
+        cells = []
+        for n in sizes:
+            k, m = share(runs, "connected_final", alpha=a, robots=n)
+            apr = values(ok, "area_per_robot_whole", alpha=a, robots=n)
+            cells.append(f"{k}/{m}; {mean_sd(values(ok, 'edge_connectivity_whole', alpha=a, robots=n))}; "
+                         + (f"{sum(apr) / len(apr):,.0f}" if apr else "-"))
+        lines.append(f"| {g(a)} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def alpha_size_claims(runs):
+    ok = successful_only(runs)
+    return [trend(ok, "robots", "edge_connectivity_whole", -1, "at alpha 6 connectivity falls as the swarm grows", "4.8"),
+            trend(ok, "robots", "area_per_robot_whole", -1, "the area per robot decreases (slightly) with size", "4.9")]
+
+
+def alpha_size_tables(runs):
+    ok = successful_only(runs)
+    lines = ["| robots | connected at the end | edge connectivity (successful runs) | area per robot (successful runs) |",
+             "|---|---|---|---|"]
+    for n in levels(runs, "robots"):
+        k, m = share(runs, "connected_final", robots=n)
+        apr = values(ok, "area_per_robot_whole", robots=n)
+        lines.append(f"| {g(n)} | {k}/{m} | {mean_sd(values(ok, 'edge_connectivity_whole', robots=n))} | "
+                     + (f"{sum(apr) / len(apr):,.0f}" if apr else "-") + " |")
+    return lines
+
+
+# ------------------------------------------------------------------ cadence (figs. 4.23, 4.24)
+
+def cadence_claims(runs):
+    up = [r for r in runs if float(r["cadence"]) <= 150]
+    at = [r for r in runs if float(r["cadence"]) in (150, 200)]
+    late = [r for r in runs if float(r["cadence"]) >= 200]
+    c1 = trend(up, "cadence", "edge_connectivity_whole", +1, "connectivity rises with the cadence up to 150", "4.23",
+               within="beta")
+    c1.rule = c1.rule.replace("Kendall", "over cadence 50-150, Kendall")
+    c2 = trend(at, "cadence", "edge_connectivity_whole", -1, "then drops suddenly at 200, for every beta", "4.23",
+               within="beta")
+    c2.rule = c2.rule.replace("Kendall", "between cadence 150 and 200, Kendall")
+    c3 = trend(up, "cadence", "forward_whole", +1, "the forward share rises with the cadence", "4.24", within="beta")
+    c3.rule = c3.rule.replace("Kendall", "over cadence 50-150, Kendall")
+    c4 = no_trend(late, "cadence", "forward_whole", +1, "then reaches a plateau where connectivity drops", "4.24",
+                  within="beta")
+    c4.rule = c4.rule.replace("no rise:", "no rise over cadence 200-300:")
+    return [c1, c2, c3, c4]
+
+
+def cadence_tables(runs):
+    betas = levels(runs, "beta")
+    lines = ["| cadence | " + " | ".join(f"beta {g(b)}: connected at end; edge connectivity; forward" for b in betas) + " |",
+             "|---|" + "---|" * len(betas)]
+    for c in levels(runs, "cadence"):
+        cells = []
+        for b in betas:
+            k, m = share(runs, "connected_final", beta=b, cadence=c)
+            f = values(runs, "forward_whole", beta=b, cadence=c)
+            cells.append(f"{k}/{m}; {mean_sd(values(runs, 'edge_connectivity_whole', beta=b, cadence=c))}; "
+                         + (f"{sum(f) / len(f):.2f}" if f else "-"))
+        lines.append(f"| {g(c)} | " + " | ".join(cells) + " |")
+    return lines
+
+
 # ------------------------------------------------------------------ the record
 
 EXPERIMENTS = {
     # name: (sweep file, tables, claims, what the figure group is called in the README)
     "beta": ("beta.yaml", beta_tables, beta_claims, "beta x swarm size (figs. 4.16, 4.18, 4.19, 4.45, 4.46)"),
     "noise": ("noise.yaml", noise_tables, noise_claims, "noise (figs. 4.20, 4.21, 4.22)"),
+    "cadence": ("cadence.yaml", cadence_tables, cadence_claims, "cadence (figs. 4.23, 4.24)"),
+    "alpha": ("alpha.yaml", alpha_tables, alpha_claims, "alpha x swarm size (figs. 4.5, 4.6, 4.7)"),
+    "alpha_size": ("alpha_size.yaml", alpha_size_tables, alpha_size_claims, "alpha = 6 x swarm size (figs. 4.8, 4.9)"),
 }
 
 

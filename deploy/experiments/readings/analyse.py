@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The readings search's tables, from its sweep folders or from its committed runs.csv.
 
-  analyse.py collect SWEEP_DIR... --out runs.csv [--exclude LABEL,...]   one row per run (reads each run's folder)
+  analyse.py collect SWEEP_DIR... --out runs.csv [--exclude [FOLDER:]LABEL,...]   one row per run (reads each run's folder)
   analyse.py tables runs.csv                       cells.csv beside it, and the Markdown tables
   analyse.py check runs.csv README.md              fails when README.md's generated tables differ
   analyse.py figure runs.csv success.png           successful runs per reading and noise at beta 2
@@ -98,14 +98,19 @@ def _split_off(poses_path, step, comm_range):
     return len(pts) - best
 
 
+def _excluded(exclude, folder, label):
+    """`exclude` items: LABEL (in every folder) or FOLDER:LABEL (in the sweep folder of that name)."""
+    return label in exclude or f"{os.path.basename(os.path.normpath(folder))}:{label}" in exclude
+
+
 def collect(dirs, out, exclude=()):
-    """runs.csv from sweep folders; runs whose label is in `exclude` are left out."""
+    """runs.csv from sweep folders; runs whose label `exclude` names are left out."""
     rows = []
     for d in dirs:
         with open(os.path.join(d, "results.csv"), newline="") as f:
             results = list(csv.DictReader(f))
         for r in results:
-            if r.get("label", "") in exclude:
+            if _excluded(exclude, d, r.get("label", "")):
                 continue
             run = os.path.join(d, r["run_dir"])
             with open(os.path.join(run, "scenario.yaml")) as f:
