@@ -504,7 +504,7 @@ def main(argv):
             print("record.py: generated from runs.csv, these differ from what is committed: " + ", ".join(differ)
                   + " (run: deploy/experiments/record.py tables)")
             return 1
-        print(("rewrote " if argv[1] == "tables" else "unchanged: ") + (", ".join(differ) if differ else "nothing to rewrite"))
+        print(("rewrote: " + ", ".join(differ)) if differ else "up to date: the generated sections and cells.csv are what runs.csv gives")
         return 0
     print(__doc__)
     return 2
