@@ -57,6 +57,13 @@ if(SWARM_SYSTEM_PYTHON3)
                    --module ${PROJECT_SOURCE_DIR}/deploy/python
                    --tmp ${CMAKE_BINARY_DIR}/test-runs/pandas)
   set_tests_properties(pandas_data_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77)
+  # collect() over a real 3 x 3 swarm sweep: unique run_ids, the varied key as a column, counted samples.
+  add_test(NAME sweep_table_test
+           COMMAND ${SWARM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_table_test.py
+                   --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   --module ${PROJECT_SOURCE_DIR}/deploy/python
+                   --tmp ${CMAKE_BINARY_DIR}/test-runs/sweep_table)
+  set_tests_properties(sweep_table_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
 
 # The algorithm family over real processes (taxis, localisation, axis).
