@@ -102,8 +102,9 @@ void reap(Live& r) {
 }
 
 /// Until the world and the monitor have ended.
-void supervise(Live& r, const scenario::Scenario& s, bool tty) {
-  auto last_print = Clock::now() - std::chrono::seconds(1);
+void supervise(Live& r, const scenario::Scenario& s, bool quiet) {
+  std::optional<RunProgress> progress;
+  if (!quiet) progress.emplace(r.dir, s, isatty(STDERR_FILENO) != 0);
   while (!r.sup.done()) {
     if (stop_signal() != 0) carry_out(r, r.sup.on_stop_signal(stop_signals(), r.now_s()));
     reap(r);
@@ -114,10 +115,7 @@ void supervise(Live& r, const scenario::Scenario& s, bool tty) {
       if (!ec) size = n;
     }
     carry_out(r, r.sup.tick(r.now_s(), size));
-    if (tty && Clock::now() - last_print > std::chrono::milliseconds(200)) {
-      last_print = Clock::now();
-      print_progress(r.dir, s, r.now_s());
-    }
+    if (progress) progress->tick(r.now_s());
     try {
       r.orders->serve(r.fleet, r.kids, r.launcher_log);
     } catch (const std::exception& e) {
@@ -125,7 +123,7 @@ void supervise(Live& r, const scenario::Scenario& s, bool tty) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  if (tty) std::fprintf(stderr, "\n");
+  if (progress) progress->finish(r.now_s());
 }
 
 /// Starts the monitor, the world, the process orders' reader and this host's agents.
@@ -234,7 +232,7 @@ int run(const RunOptions& opt) {
     r.kids.stop_all(2.0);
     return exit_code::kFailed;
   }
-  supervise(r, s, isatty(STDERR_FILENO) && !opt.quiet);
+  supervise(r, s, opt.quiet);
   r.orders->thaw_all(r.kids);
   // Agents got their stop frames; whatever still runs is told to stop, then killed.
   for (const auto& e : r.kids.stop_all(5.0)) r.agents_cpu_s += e.cpu_s;
@@ -242,6 +240,12 @@ int run(const RunOptions& opt) {
   nlohmann::json j = read_monitor_summary(dir->path(), s);
   LauncherFacts f;
   f.outcome = r.sup.finish(j.value("completed", false));
+  f.robot_program = robot_program_name(s);
+  // Agents that failed on their own: the program's first error line, here rather than in agents.log only.
+  if (f.outcome.status == "failed" && r.sup.agents_exited_early() > 0) {
+    const std::string said = first_error_line(dir->path() / "logs" / "agents.log", f.robot_program);
+    f.outcome.message += said.empty() ? " (see " + plan.log("agents.log") + ")" : "; " + f.robot_program + " said: " + said;
+  }
   f.wall_s = std::chrono::duration<double>(Clock::now() - t_launch).count();
   f.domain = dds->layout().domain;
   f.agent_processes = static_cast<int>(r.fleet.pids().size());
@@ -263,7 +267,8 @@ int run(const RunOptions& opt) {
   if (f.outcome.status == "failed") record_run_failed(r, j.value("steps_done", 0LL), f.outcome.message);
   int code = f.outcome.code;
   if (s.record_mcap) code = record_mcap(dir->path().string(), code);
-  print_summary(dir->path(), j);
+  // --quiet: nothing on success (the record says it all); a failure is still told.
+  if (!opt.quiet || code != exit_code::kOk) print_summary(dir->path(), j);
   if (!f.outcome.message.empty()) std::cerr << "swarm: " << f.outcome.message << "\n";
   return code;
 }

@@ -1,5 +1,8 @@
 #include "launcher/run_summary.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -62,15 +65,79 @@ std::optional<nlohmann::json> read_world_stats(const fs::path& dir) {
 
 }  // namespace
 
-void print_progress(const fs::path& dir, const scenario::Scenario& s, double elapsed_s) {
-  long long step = 0, steps = s.steps;
-  int alive = s.robots;
-  if (read_progress(dir / "progress", step, steps, alive)) {
-    std::fprintf(stderr, "\r[swarm] step %lld/%lld (%.0f%%)  alive %d/%d  %.1f s   ", step, steps,
-                 100.0 * static_cast<double>(step) / static_cast<double>(steps), alive, s.robots, elapsed_s);
-  } else {
-    std::fprintf(stderr, "\r[swarm] starting %d agents...  %.1f s   ", s.robots, elapsed_s);
+std::string robot_program_name(const scenario::Scenario& s) {
+  return s.agent_command.empty() ? std::string("robot_agent") : fs::path(s.agent_command.front()).filename().string();
+}
+
+std::string first_error_line(const fs::path& agents_log, const std::string& program) {
+  std::ifstream in(agents_log);
+  std::string fallback;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(program + ": ", 0) == 0 || line.find("[error]") != std::string::npos ||
+        line.find("[critical]") != std::string::npos) {
+      return line;
+    }
+    if (fallback.empty()) {
+      std::string lower = line;
+      for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (lower.find("error") != std::string::npos) fallback = line;
+    }
   }
+  return fallback;
+}
+
+std::string RunProgress::line(double elapsed_s, bool last) {
+  char buf[256];
+  if (!read_) {
+    std::snprintf(buf, sizeof buf, "[swarm] starting %d agents...  %.1f s", s_.robots, elapsed_s);
+    return buf;
+  }
+  // The rate: over the last seconds while the run runs; at the end, over the whole
+  // stepping (the world's own figures, else what this line saw of it).
+  std::optional<double> per_s = rate_.per_s();
+  if (last) {
+    const auto w = read_world_stats(dir_);
+    const double wall = w ? w->value("stepping_wall_s", 0.0) : 0.0;
+    if (wall > 0) per_s = static_cast<double>(w->value("steps", 0LL)) / wall;
+    else if (first_ && elapsed_s - first_->first >= 0.5) {
+      per_s = static_cast<double>(step_ - first_->second) / (elapsed_s - first_->first);
+    }
+  }
+  const std::string rate = per_s ? std::to_string(std::lround(*per_s)) + " steps/s" : std::string("? steps/s");
+  const auto eta = rate_.eta_s(static_cast<double>(steps_));
+  const std::string eta_text = last ? std::string() : "  ETA " + (eta ? progress::duration_text(*eta) : std::string("?"));
+  std::snprintf(buf, sizeof buf, "[swarm] step %lld/%lld (%.0f%%)  alive %d/%d  %s%s  %.1f s", step_, steps_,
+                steps_ > 0 ? 100.0 * static_cast<double>(step_) / static_cast<double>(steps_) : 0.0, alive_, s_.robots,
+                rate.c_str(), eta_text.c_str(), elapsed_s);
+  return buf;
+}
+
+bool RunProgress::read() {
+  long long step = 0, steps = s_.steps;
+  int alive = s_.robots;
+  if (!read_progress(dir_ / "progress", step, steps, alive)) return false;
+  read_ = true;
+  step_ = step;
+  steps_ = steps;
+  alive_ = alive;
+  return true;
+}
+
+void RunProgress::tick(double elapsed_s) {
+  if (read() && step_ > 0) {
+    if (!first_) first_ = std::make_pair(elapsed_s, step_);
+    rate_.add(elapsed_s, static_cast<double>(step_));
+  }
+  if (!due_.due(elapsed_s)) return;
+  if (tty_) std::fprintf(stderr, "\r%s\033[K", line(elapsed_s, false).c_str());
+  else std::fprintf(stderr, "%s\n", line(elapsed_s, false).c_str());
+  std::fflush(stderr);
+}
+
+void RunProgress::finish(double elapsed_s) {
+  read();
+  if (tty_) std::fprintf(stderr, "\r%s\033[K\n", line(elapsed_s, true).c_str());
+  else std::fprintf(stderr, "%s\n", line(elapsed_s, true).c_str());
   std::fflush(stderr);
 }
 
@@ -94,7 +161,30 @@ nlohmann::json read_monitor_summary(const fs::path& dir, const scenario::Scenari
     j["mode"] = scenario::to_string(s.mode);
     j["algorithm"] = scenario::to_string(s.algorithm);
     j["successful"] = false;
+    // The monitor was killed before it wrote its summary (a second stop signal, or
+    // it hung): what it had committed to its record, from its last monitor.state.
+    std::ifstream in(dir / "monitor.state");
+    nlohmann::json st;
+    try {
+      if (in >> st && st.is_object()) {
+        j["steps_done"] = std::max<long long>(0, st.value("last_row_step", 0LL));
+        j["samples"] = st.value("samples", 0);
+        j["startup_s"] = st.value("startup_s", 0.0);
+        j["world_wall_s"] = st.value("wall_s", 0.0);
+        j["dropped_messages"] = st.value("dropped_messages", 0);
+        if (st.contains("tracker")) {
+          j["coherent"] = !st["tracker"].value("declared", false);
+          j["disconnected_at"] = st["tracker"].value("declared_at", nlohmann::json(nullptr));
+        }
+        j["monitor_summary"] = false;  // these keys come from monitor.state; no run means
+      }
+    } catch (const std::exception&) {
+    }
   }
+  // How far the world got (its progress file), beside what the record holds (steps_done).
+  long long step = 0, steps = s.steps;
+  int alive = s.robots;
+  if (read_progress(dir / "progress", step, steps, alive)) j["steps_reached"] = step;
   return j;
 }
 
@@ -102,6 +192,7 @@ void merge_summary(nlohmann::json& j, const fs::path& dir, const LauncherFacts& 
   j["status"] = f.outcome.status;
   j["wall_s"] = f.wall_s;
   j["run_dir"] = dir.string();
+  j["robot_program"] = f.robot_program;
   j["domain"] = f.domain;
   j["agent_processes"] = f.agent_processes;
   j["distributed"] = f.distributed;
@@ -140,8 +231,14 @@ void merge_summary(nlohmann::json& j, const fs::path& dir, const LauncherFacts& 
 
 void print_summary(const fs::path& dir, const nlohmann::json& j) {
   auto num = [&](const char* k) { return j.contains(k) ? j[k].dump() : std::string("?"); };
+  // The robots' program: the algorithm of the built-in one, or the user's own program by name.
+  const std::string program = j.value("robot_program", "robot_agent");
+  const std::string drove = program == "robot_agent" ? j.value("algorithm", "?") : "program " + program;
+  // A record behind the world (its monitor killed mid-queue) says how far the world got.
+  const long long done = j.value("steps_done", -1LL), world = j.value("steps_reached", -1LL);
+  const std::string reached = world > done && done >= 0 ? " recorded (the world reached " + std::to_string(world) + ")" : "";
   std::cout << "run " << dir.string() << ": " << j.value("status", "?") << ", " << num("steps_done") << " of "
-            << num("steps") << " steps, " << num("robots") << " robots, " << j.value("algorithm", "?") << ", "
+            << num("steps") << " steps" << reached << ", " << num("robots") << " robots, " << drove << ", "
             << j.value("mode", "?") << ", seed " << num("seed") << "\n";
   if (j.contains("coherent")) {
     std::cout << "  coherent: " << (j.value("coherent", false) ? "yes" : "no")

@@ -7,9 +7,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "common/progress.hpp"
 #include "launcher/supervisor.hpp"
 #include "scenario/scenario.hpp"
 
@@ -17,8 +20,32 @@ namespace swarm::launcher {
 
 namespace fs = std::filesystem;
 
-/// Prints "[swarm] step k/n ..." (or "starting N agents...") over the last line of stderr.
-void print_progress(const fs::path& dir, const scenario::Scenario& s, double elapsed_s);
+/// swarm run's progress on stderr, from the world's progress file: "[swarm] step
+/// k/n (p%)  alive a/N  r steps/s  ETA t  e s" (or "starting N agents..."),
+/// rewritten in place every 200 ms on a terminal, a plain line every 5 s
+/// otherwise (a log), and a last line when the run has ended.
+class RunProgress {
+ public:
+  RunProgress(fs::path dir, const scenario::Scenario& s, bool tty)
+      : dir_(std::move(dir)), s_(s), tty_(tty), due_(tty ? 0.2 : 5.0) {}
+  /// Called from the supervision loop; prints when a line is due.
+  void tick(double elapsed_s);
+  /// After the run: the last line (the mean rate over the stepping, no ETA).
+  void finish(double elapsed_s);
+
+ private:
+  std::string line(double elapsed_s, bool last);
+  bool read();  ///< the world's progress file into step_, steps_, alive_; false while there is none
+  fs::path dir_;
+  const scenario::Scenario& s_;
+  bool tty_;
+  progress::RateMeter rate_;
+  progress::Every due_;
+  std::optional<std::pair<double, long long>> first_;  ///< the first reading that had stepped: wall s, step
+  long long step_ = 0, steps_ = 0;
+  int alive_ = 0;
+  bool read_ = false;
+};
 
 /// What the launcher adds to the monitor's summary.
 struct LauncherFacts {
@@ -36,7 +63,15 @@ struct LauncherFacts {
   int process_orders = 0;
   std::uint64_t rejected_process_orders = 0;
   double world_cpu_s = 0.0, monitor_cpu_s = 0.0, agents_cpu_s = 0.0;
+  std::string robot_program = "robot_agent";  ///< the program every robot ran (agent_command's first word, its file name)
 };
+
+/// The robot program's name: the file name of agent_command's first word.
+std::string robot_program_name(const scenario::Scenario& s);
+/// The first line of the agents' log that reads as an error: "PROGRAM: ..." (the
+/// one-line convention of a bad argument), an spdlog [error] or [critical]
+/// line, or a line with "error" in it; "" when there is none.
+std::string first_error_line(const fs::path& agents_log, const std::string& program);
 
 /// DIR/summary.json as the monitor left it (an object with the scenario's keys
 /// and successful = false when there is none or it is unreadable).

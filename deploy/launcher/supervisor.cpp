@@ -68,6 +68,7 @@ void Supervisor::on_agent_exit(int code, bool ordered) {
   // A clean exit is an agent told to stop; anything else is a robot failure,
   // which the world records as the robot's loss while the run goes on.
   if (code != 0 && !ordered) ++agents_lost_;
+  if (code == exit_code::kBadInput && !ordered) ++agents_refused_;
 }
 
 std::vector<Order> Supervisor::on_monitor_restart_failed(const std::string& why, double now_s) {
@@ -99,6 +100,13 @@ std::vector<Order> Supervisor::tick(double now_s, std::optional<std::uintmax_t> 
 
 Outcome Supervisor::finish(bool record_completed) const {
   Outcome o = outcome_;
+  if (agents_refused_ > 0 && o.status != "interrupted") {
+    o.status = "failed";
+    o.code = exit_code::kBadInput;
+    o.message = "the robot program refused its input: " + std::to_string(agents_refused_) + " agent" +
+                (agents_refused_ == 1 ? "" : "s") + " exited with code 2";
+    return o;
+  }
   if (o.status == "completed" && !record_completed) {
     o.status = "failed";
     o.code = exit_code::kFailed;

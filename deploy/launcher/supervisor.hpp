@@ -19,6 +19,10 @@
 // - agents' exits do not end the run (the world records a robot's loss); an
 //   agent that exits with an error and was not killed on a process order is
 //   counted as exited early;
+// - an agent that exits with kBadInput (2: the robot program refused its
+//   arguments or scenario) fails the run with exit 2 unless it was
+//   interrupted: the program, not the swarm, is at fault, and a run of the
+//   others would measure the wrong thing;
 // - at the end, a run that was not interrupted or failed is completed only if
 //   the monitor recorded the final step.
 #pragma once
@@ -88,6 +92,7 @@ class Supervisor {
   const Outcome& outcome() const { return outcome_; }
   int monitor_restarts() const { return monitor_restarts_; }
   int agents_exited_early() const { return agents_lost_; }
+  int agents_refused_input() const { return agents_refused_; }
 
  private:
   void ask(std::vector<Order>& out, Child child, double now_s);
@@ -104,6 +109,7 @@ class Supervisor {
   std::uintmax_t record_size_ = 0;
   int monitor_restarts_ = 0;
   int agents_lost_ = 0;
+  int agents_refused_ = 0;
 };
 
 }  // namespace swarm::launcher

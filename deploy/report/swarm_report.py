@@ -148,11 +148,29 @@ def _seed_text(seeds):
     return ("seed " if len(seeds) == 1 else "seeds ") + ", ".join(str(x) for x in seeds)
 
 
+def robot_program(run):
+    """The program the robots ran: summary.json's robot_program, else agent_command's first word's file name."""
+    if run.summary.get("robot_program"):
+        return str(run.summary["robot_program"])
+    command = run.scenario.get("agent_command") or ["robot_agent"]
+    first = command[0] if isinstance(command, list) else str(command).split()[0]
+    return os.path.basename(str(first))
+
+
+def driver(run):
+    """What drove the robots, in words: the built-in algorithm, or "program NAME" (the user's own)."""
+    program = robot_program(run)
+    return str(run.scenario.get("algorithm", "?")) if program == "robot_agent" else f"program {program}"
+
+
 def subtitle(runs):
-    """One line naming the scenario of the runs: algorithm, robots, beta, noise, seeds, n."""
+    """One line naming the scenario of the runs: algorithm (or the robot program), robots, beta, noise, seeds, n."""
     s = runs[0].scenario
     algorithm = str(s.get("algorithm", "?"))
-    if algorithm == "concentric":
+    if robot_program(runs[0]) != "robot_agent":
+        algorithm = driver(runs[0])
+        beta = f"agent_command {json.dumps(s.get('agent_command'))}"
+    elif algorithm == "concentric":
         beta = f"group betas {s.get('group_betas')}"
     elif algorithm == "radial":
         beta = f"radial {s.get('radial_preset')} {s.get('radial_betas')}"
@@ -577,12 +595,12 @@ def write_index(runs, out_dir, plots, snapshots, movie=None):
              "</style></head><body>"]
     parts.append(f"<h1>swarm report: {len(runs)} run{'s' if len(runs) > 1 else ''}</h1>")
     parts.append(f"<p>{html.escape(subtitle(runs))}</p>")
-    parts.append("<table><tr><th>#</th><th>run folder</th><th>algorithm</th><th>robots</th><th>steps</th>"
+    parts.append("<table><tr><th>#</th><th>run folder</th><th>robots driven by</th><th>robots</th><th>steps</th>"
                  "<th>seed</th><th>status</th><th>successful</th><th>samples</th></tr>")
     for k, r in enumerate(runs):
         s, j = r.scenario, r.summary
         parts.append("<tr>" + "".join(f"<td>{html.escape(str(v))}</td>" for v in [
-            k, r.path, s.get("algorithm", "?"), s.get("robots", "?"), s.get("steps", "?"), s.get("seed", "?"),
+            k, r.path, driver(r), s.get("robots", "?"), s.get("steps", "?"), s.get("seed", "?"),
             j.get("status", "?"), j.get("successful", "?"), len(r.steps)]) + "</tr>")
     parts.append("</table>")
     means = [r.summary.get("means", {}) for r in runs]

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "common/exit_codes.hpp"
+#include "common/progress.hpp"
 #include "scenario/scenario.hpp"
 #include "sweep/pool.hpp"
 #include "sweep/store.hpp"
@@ -54,14 +55,7 @@ std::string default_dir() {
   return "runs/sweep-" + std::string(buf) + "-" + std::to_string(getpid());
 }
 
-std::string duration(double s) {
-  char buf[64];
-  if (!std::isfinite(s) || s < 0) return "?";
-  if (s < 90) std::snprintf(buf, sizeof buf, "%.0f s", s);
-  else if (s < 5400) std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
-  else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
-  return buf;
-}
+using progress::duration_text;
 
 struct Task {
   int run_id;  ///< 1-based position in the plan
@@ -133,7 +127,7 @@ struct SweepRun {
     const std::size_t left = total - results.size();
     char buf[256];
     std::snprintf(buf, sizeof buf, "sweep: %zu/%zu runs, %.1f runs/min, ETA %s, %zu failed, %zu running", results.size(),
-                  total, per_min, done_now > 0 ? duration(static_cast<double>(left) / per_min * 60.0).c_str() : "?", failures, running.size());
+                  total, per_min, done_now > 0 ? duration_text(static_cast<double>(left) / per_min * 60.0).c_str() : "?", failures, running.size());
     std::string line = buf;
     if (!checks.empty()) {
       line += ", cross-check " + std::to_string(checks_done) + "/" + std::to_string(checks.size()) + " (after the runs)";
@@ -387,7 +381,7 @@ int SweepRun::outcome() {
   if (tty) std::cout << "\n";
   const double el = std::chrono::duration<double>(Clock::now() - t0).count();
   std::cout << "sweep " << dir.string() << ": " << total << " runs (" << done_now << " now, " << kept << " kept), "
-            << failures << " failed, " << duration(el) << ", engine " << opt.engine
+            << failures << " failed, " << duration_text(el) << ", engine " << opt.engine
             << "; results.csv, cells.csv, sweep.sqlite\n";
   const int checked = inprocess() && !checks.empty() ? cross_check() : exit_code::kOk;
   return failures > 0 || checked != exit_code::kOk ? exit_code::kFailed : exit_code::kOk;

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <thread>
+#include <chrono>
 
 #include "harness.hpp"
 #include "scenario/scenario.hpp"
@@ -68,13 +70,29 @@ std::set<long> check_outputs(const std::string& dir, int robots, long long steps
 
 TEST(EndToEnd, LockstepTwentyRobotsAsTwentyProcesses) {
   const auto dir = fresh_dir("lockstep20");
-  const auto r = run_swarm({"run", "--robots", "20", "--steps", "3000", "--seed", "3", "--out", dir, "--quiet"});
+  const auto r = run_swarm({"run", "--robots", "20", "--steps", "3000", "--seed", "3", "--out", dir});
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   const auto pids = check_outputs(dir, 20, 3000, 1000);
   EXPECT_EQ(pids.size(), 20u) << "20 distinct agent PIDs";
   EXPECT_FALSE(pids.count(static_cast<long>(getpid())));
   EXPECT_NE(r.out.find("coherent"), std::string::npos) << "the launcher prints a summary";
+  // stderr is not a terminal: plain progress lines (no carriage return), the last with the run's rate.
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+  const auto last = r.err.find("[swarm] step 3000/3000 (100%)  alive 20/20  ");
+  ASSERT_NE(last, std::string::npos) << r.err;
+  const std::string line = r.err.substr(last, r.err.find('\n', last) - last);
+  EXPECT_NE(line.find(" steps/s"), std::string::npos) << line;
+  EXPECT_EQ(line.find("? steps/s"), std::string::npos) << line;
   expect_no_process_left(dir);
+}
+
+TEST(EndToEnd, QuietPrintsNothingOnSuccess) {
+  const auto dir = fresh_dir("quiet");
+  const auto r = run_swarm({"run", "--robots", "3", "--steps", "300", "--out", dir, "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(summary(dir)["status"], "completed");
 }
 
 TEST(EndToEnd, RealtimeTwentyRobotsAsTwentyProcesses) {
@@ -119,6 +137,40 @@ TEST(Launcher, SigintStopsEveryProcessAndTheRunFolderSaysSo) {
   const auto j = summary(dir + "/run");
   EXPECT_EQ(j["status"], "interrupted");
   EXPECT_NE(read_file(dir + "/run/events.csv").find("run_interrupted"), std::string::npos);
+}
+
+TEST(Launcher, ATwiceSigtermedRunsSummaryTellsTheStepsReachedAndTheStartUp) {
+  const auto dir = fresh_dir("sigterm");
+  const pid_t pid =
+      start_swarm({"run", "--robots", "4", "--steps", "100000000", "--set", "sample_interval=1", "--out", dir + "/run"}, dir);
+  // Stopped once a few samples are on record.
+  long long seen = 0;
+  ASSERT_TRUE(eventually(
+      [&] {
+        std::ifstream in(dir + "/run/progress");
+        return static_cast<bool>(in >> seen) && seen >= 1000;
+      },
+      120.0));
+  // Twice, as an impatient user or a service manager does: the second kills every child at once,
+  // so the monitor (behind the world with a row per step) may not write its summary; the
+  // launcher's must still say how far the run got. The pause only keeps the two signals apart
+  // (two pending ones are one); either way the summary must tell the truth.
+  kill(pid, SIGTERM);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGTERM);
+  EXPECT_EQ(wait_swarm(pid, 60.0), 130);
+  expect_no_process_left(dir + "/run");
+  const auto j = summary(dir + "/run");
+  EXPECT_EQ(j["status"], "interrupted");
+  ASSERT_TRUE(j.contains("steps_done")) << j.dump();
+  EXPECT_GT(j["steps_done"].get<long long>(), 0) << j.dump();
+  ASSERT_TRUE(j.contains("steps_reached")) << j.dump();
+  EXPECT_GE(j["steps_reached"].get<long long>(), seen);
+  EXPECT_GT(j["startup_s"].get<double>(), 0.0) << j.dump();
+  const std::string out = read_file(dir + "/launcher.out");
+  EXPECT_NE(out.find(" of 100000000 steps"), std::string::npos) << out;
+  EXPECT_EQ(out.find("? of"), std::string::npos) << out;
+  EXPECT_EQ(out.find("start-up 0.00 s"), std::string::npos) << out;
 }
 
 TEST(Launcher, SigkillOfTheLauncherLeavesNoOrphan) {

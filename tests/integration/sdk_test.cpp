@@ -69,6 +69,8 @@ TEST(SdkProgram, LockstepRunIsDeterministicAndKilledFrozenAndRestartedLikeTheBui
   const auto ra = run_swarm(a);
   ASSERT_EQ(ra.code, 0) << ra.err;
   EXPECT_EQ(status_of(dir + "/a"), "completed");
+  EXPECT_EQ(nlohmann::json::parse(read_file(dir + "/a/summary.json")).value("robot_program", "?"), "neighbour_keeper")
+      << "the summary names the program that drove the robots";
   const std::string scenario = read_file(dir + "/a/scenario.yaml");
   const auto key = scenario.find("agent_command:");
   ASSERT_NE(key, std::string::npos) << scenario;
@@ -152,6 +154,26 @@ TEST(SdkProgram, RealtimeProcessesAreTheProgramAndAFreezeStopsThem) {
   EXPECT_TRUE(find(es, "robot_lost").empty()) << "frozen is not lost";
   EXPECT_EQ(status_of(run), "completed");
   EXPECT_TRUE(processes_with(run).empty()) << "no robot program outlives its run";
+}
+
+TEST(SdkProgram, AProgramThatRefusesItsArgumentsEndsTheRunWithItsFirstErrorLineAndExitTwo) {
+  const auto dir = fresh_dir("sdk_refused");
+  const auto r = run_swarm({"run", "--robots", "6", "--steps", "2000", "--set", "agent_command=[neighbour_keeper, --kk, 3]",
+                            "--out", dir + "/run"},
+                           120.0);
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  // The program's own line, on the launcher's stderr (not only in agents.log).
+  EXPECT_NE(r.err.find("swarm: the robot program refused its input: 6 agents exited with code 2; neighbour_keeper said: "
+                       "neighbour_keeper: "),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("--kk"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("6 robots, program neighbour_keeper, lockstep"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(read_file(dir + "/run/summary.json"));
+  EXPECT_EQ(j.value("status", "?"), "failed");
+  EXPECT_EQ(j.value("robot_program", "?"), "neighbour_keeper");
+  EXPECT_NE(j.value("message", "").find("--kk"), std::string::npos) << j.dump();
+  EXPECT_TRUE(processes_with(dir + "/run").empty());
 }
 
 TEST(SdkProgram, BadAgentCommandIsOneLineAndStartsNothing) {

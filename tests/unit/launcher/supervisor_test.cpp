@@ -154,6 +154,27 @@ TEST(Supervisor, AgentsThatExitEarlyAreCountedUnlessOrderedOrClean) {
   EXPECT_FALSE(sup.done());  // agents never end the run
 }
 
+TEST(Supervisor, ARobotProgramThatRefusesItsInputFailsTheRunWithExitTwo) {
+  auto sup = make();
+  sup.on_agent_exit(2, false);  // e.g. an unknown option of the user's program
+  sup.on_agent_exit(2, false);
+  sup.on_agent_exit(2, true);   // killed on an order: not the program's refusal
+  EXPECT_TRUE(sup.on_world_exit(3, 1.0) == Orders{kStopMonitor});  // every agent gone before the start
+  EXPECT_TRUE(sup.on_monitor_exit(0, 2.0).empty());
+  const auto o = sup.finish(false);
+  EXPECT_EQ(o.status, "failed");
+  EXPECT_EQ(o.code, exit_code::kBadInput);
+  EXPECT_EQ(o.message, "the robot program refused its input: 2 agents exited with code 2");
+  EXPECT_EQ(sup.agents_refused_input(), 2);
+  // Interrupted stays interrupted.
+  auto stopped = make();
+  stopped.on_agent_exit(2, false);
+  stopped.on_stop_signal(1, 0.5);
+  stopped.on_world_exit(0, 1.0);
+  stopped.on_monitor_exit(0, 1.5);
+  EXPECT_EQ(stopped.finish(true).code, exit_code::kInterrupted);
+}
+
 TEST(Supervisor, AWorldFailureAfterTheMonitorEndedAsksNothing) {
   auto sup = make();
   EXPECT_TRUE(sup.on_monitor_exit(0, 1.0).empty());  // exit 0: it recorded the final snapshot
