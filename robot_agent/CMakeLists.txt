@@ -12,7 +12,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
   # The SDK: your own controller as one class (robot_agent/README.md).
   add_library(swarm_sdk STATIC sdk/sdk.cpp)
   target_link_libraries(swarm_sdk PUBLIC swarm_agent_edge PRIVATE swarm_warnings)
+  add_library(swarm::sdk ALIAS swarm_sdk)  # the installed package's name for it (sdk/package)
+  add_subdirectory(sdk/package)
   # The example robot program (lands in <build>/bin beside robot_agent).
   add_executable(neighbour_keeper examples/neighbour_keeper.cpp)
-  target_link_libraries(neighbour_keeper PRIVATE swarm_sdk swarm_warnings)
+  target_link_libraries(neighbour_keeper PRIVATE swarm::sdk swarm_warnings)
 endif()

@@ -183,3 +183,10 @@ if(SWARM_NODE)
                    --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} --tmp ${CMAKE_BINARY_DIR}/test-runs/view)
   set_tests_properties(view_browser_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 900 SKIP_RETURN_CODE 77)
 endif()
+
+# The SDK as an installed package: robot_agent/examples copied out of the tree and built
+# there against `cmake --install --component sdk` (find_package(swarm), and pkg-config).
+add_test(NAME sdk_package_test
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sdk_package_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/test-runs/sdk_package)
+set_tests_properties(sdk_package_test PROPERTIES LABELS integration TIMEOUT 900)
