@@ -450,13 +450,29 @@ events.csv, summary.json) as an MCAP file for Foxglove: /scene
 options:
   --mcap FILE   the MCAP file to write (required)
   -h, --help    this text
+  --version     the version and the commit it was built from
 `;
 
+/** "swarm_export VERSION (commit HASH)", from swarm_version.txt beside the started script (written by CMake). */
+function versionLine() {
+  let version = "unknown";
+  let commit = "unknown";
+  try {
+    const words = fs.readFileSync(path.join(path.dirname(process.argv[1] || ""), "swarm_version.txt"), "utf8").split(/\s+/);
+    version = words[0] || version;
+    commit = words[1] || commit;
+  } catch (e) {
+    // no version file: an exporter started from the source tree
+  }
+  return `swarm_export ${version} (commit ${commit})`;
+}
+
 function parseArgs(argv) {
-  const opt = { runDir: null, mcap: null, help: false };
+  const opt = { runDir: null, mcap: null, help: false, version: false };
   for (let i = 0; i < argv.length; i += 1) {
     const a = argv[i];
     if (a === "-h" || a === "--help") opt.help = true;
+    else if (a === "--version") opt.version = true;
     else if (a === "--mcap") {
       if (i + 1 >= argv.length) throw new InputError("--mcap: a file name is needed");
       opt.mcap = argv[++i];
@@ -465,7 +481,7 @@ function parseArgs(argv) {
     else if (opt.runDir === null) opt.runDir = a;
     else throw new InputError(`${a}: one run folder only`);
   }
-  if (opt.help) return opt;
+  if (opt.help || opt.version) return opt;
   if (opt.runDir === null) throw new InputError("RUN_DIR: a run folder is needed (swarm export --help)");
   if (!opt.mcap) throw new InputError("--mcap: a file name is needed (swarm export --help)");
   return opt;
@@ -477,6 +493,10 @@ async function main(argv) {
     opt = parseArgs(argv);
     if (opt.help) {
       process.stdout.write(USAGE);
+      return 0;
+    }
+    if (opt.version) {
+      process.stdout.write(`${versionLine()}\n`);
       return 0;
     }
     const run = readRun(opt.runDir);

@@ -2,10 +2,14 @@
 // one agent process per robot, and stops them all.
 #include <CLI/CLI.hpp>
 #include <common/cli.hpp>
+#include <common/suggest.hpp>
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "common/exit_codes.hpp"
 #include "evolve/evolve.hpp"
@@ -41,14 +45,18 @@ int swarm_main(int argc, char** argv) {
   run->add_option("--out", out, "run folder (default runs/<time>-<pid>)");
   run->add_flag("--force", opt.force, "with --out: overwrite a finished run's folder");
   run->add_option("--lease", opt.lease_s,
-                  "agents' participant lease in seconds: how soon a dead agent is noticed (default 1, or robots/200 above 200)");
-  run->add_option("--shard-size", opt.shard_size, "agents per DDS domain (discovery cost grows with its square); default 32, more above 1,024 robots");
+                  "agents' participant lease in seconds: how soon a dead agent is noticed (default 1, or robots/200 above 200)")
+      ->check(swarm::cli::in_range(0.01, 600));
+  run->add_option("--shard-size", opt.shard_size, "agents per DDS domain (discovery cost grows with its square); default 32, more above 1,024 robots")
+      ->check(swarm::cli::in_range(1, 5000));
   run->add_option("--realtime-delivery", opt.realtime_delivery,
                   "realtime radio: at-decision (deliveries handed over just before the receiver decides) or immediate")
       ->check(CLI::IsMember({"immediate", "at-decision"}));
-  run->add_option("--agent-nice", opt.agent_nice, "scheduling niceness of agents relative to the world");
-  run->add_option("--monitor-nice", opt.monitor_nice, "scheduling niceness of the monitor relative to the world");
-  run->add_flag("--quiet", opt.quiet, "no progress line");
+  run->add_option("--agent-nice", opt.agent_nice, "scheduling niceness of agents relative to the world")
+      ->check(swarm::cli::in_range(-20, 19));
+  run->add_option("--monitor-nice", opt.monitor_nice, "scheduling niceness of the monitor relative to the world")
+      ->check(swarm::cli::in_range(-20, 19));
+  run->add_flag("--quiet", opt.quiet, "no progress line, and no summary when the run completes (failures are still told)");
   run->add_option("--cpu-latency", opt.cpu_latency,
                   "auto: idle cores poll instead of sleeping while the run runs (/dev/cpu_dma_latency, root); off")
       ->check(CLI::IsMember({"auto", "off"}));
@@ -62,7 +70,8 @@ int swarm_main(int argc, char** argv) {
   run->add_option("--host", opt.host, "with --distributed: this host's IPv4 address, the one the other hosts reach");
   run->add_option("--local-ids", opt.local_ids, "with --distributed: ids of the agents run here too, e.g. 0-9,12 (default none)");
   run->add_option("--startup-timeout", opt.startup_timeout_s,
-                  "seconds the world waits for every agent (default 60 + 0.1 N, distributed 600)");
+                  "seconds the world waits for every agent (default 60 + 0.1 N, distributed 600)")
+      ->check(swarm::cli::in_range(0.1, 86400));
   std::string hosts_file;
   bool allow_missing = false;
   run->add_option("--hosts", hosts_file, "HOSTS.yaml: spread the run over these hosts over SSH (world here)");
@@ -75,14 +84,15 @@ int swarm_main(int argc, char** argv) {
       ->required();
   agents->add_option("--host", agents_opt.host, "this host's IPv4 address (default: the one on the route to the world)");
   agents->add_option("--world", agents_opt.world, "the world's address (default: the one in distributed.json)");
-  agents->add_option("--agent-nice", agents_opt.agent_nice, "scheduling niceness of the agents");
+  agents->add_option("--agent-nice", agents_opt.agent_nice, "scheduling niceness of the agents")
+      ->check(swarm::cli::in_range(-20, 19));
   bool stop_on_eof = false;
   agents->add_flag("--stop-on-stdin-eof", stop_on_eof, "stop when stdin closes (an SSH session of swarm run --hosts)");
   auto* evolve = app.add_subcommand("evolve", "the genetic algorithm of evolution-beta: swarm runs per genome, generations.csv");
   swarm::evolve::Options evo;
   evolve->add_option("config", evo.config, "EVOLVE.yaml")->required();
   evolve->add_option("--out", evo.out, "evolution folder (default runs/evolve-<time>-<pid>)");
-  evolve->add_option("--jobs", evo.jobs, "swarm runs at once (overrides the file's jobs)");
+  evolve->add_option("--jobs", evo.jobs, "swarm runs at once (overrides the file's jobs)")->check(swarm::cli::in_range(1, 256));
   evolve->add_flag("--resume", evo.resume, "continue after the folder's last complete generation");
   swarm::sweep::Options sweep_opt;
   auto* sweep = swarm::sweep::add_command(app, sweep_opt);
@@ -94,7 +104,7 @@ int swarm_main(int argc, char** argv) {
   fault->add_option("fault", fault_words,
                     "KIND key=value ... (values read as YAML; at=STEP, default the next step), or one YAML flow map")
       ->required();
-  fault->add_option("--timeout", fault_timeout, "seconds to wait for the world's answer");
+  fault->add_option("--timeout", fault_timeout, "seconds to wait for the world's answer")->check(swarm::cli::in_range(0.1, 3600));
   // Tools that live beside the launcher: it hands the command line over to them.
   // Their own --help shows their options: it is handed over too.
   auto* watch = app.add_subcommand("watch", "follow a running run: its latest measures on one refreshing line");
@@ -117,6 +127,16 @@ int swarm_main(int argc, char** argv) {
     // `swarm` alone: a usage error (CLI11: a required subcommand is missing), answered with the list of commands.
     std::cerr << app.help();
     return swarm::exit_code::kBadInput;
+  }
+  // A misspelt command: one line with the nearest one (CLI11 would say "A subcommand is required").
+  if (const std::string first = argv[1]; !first.empty() && first[0] != '-') {
+    std::vector<std::string> names;
+    for (const auto* c : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(c->get_name());
+    if (std::find(names.begin(), names.end(), first) == names.end()) {
+      std::cerr << "swarm: '" << first << "' is not a command" << swarm::suggest::did_you_mean(first, names)
+                << " (see swarm --help)\n";
+      return swarm::exit_code::kBadInput;
+    }
   }
   if (const auto rc = swarm::cli::parse(app, argc, argv, "swarm")) return *rc;  // bad arguments: one line, 2
   if (*watch || *report || *exporter || *view) {

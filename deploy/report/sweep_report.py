@@ -21,7 +21,6 @@ values common to every run. With more than two varied keys, one set of
 figures per combination of the others. Exit codes: 0 done, 2 bad input.
 """
 
-import argparse
 import csv
 import html
 import json
@@ -343,11 +342,16 @@ table{{border-collapse:collapse;font-size:12px}} td,th{{border:1px solid #ccc;pa
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description="Figures of a swarm sweep folder: measures against parameters.")
+    # Bad arguments: one line and exit 2, --version: as swarm report's own (swarm_report.py beside this file).
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from swarm_report import OneLineParser, version_line
+    parser = OneLineParser(prog="swarm report", description="Figures of a swarm sweep folder: measures against parameters.")
     parser.add_argument("sweep", metavar="SWEEP_DIR", help="a swarm sweep --out folder")
     parser.add_argument("--out", help="output folder (default SWEEP_DIR/report)")
     parser.add_argument("--x", help="the varied key on the x axis (default: the first)")
     parser.add_argument("--lines", help="the varied key drawn as one line per value (default: the second)")
+    parser.add_argument("--version", action="version", version=version_line(),
+                        help="print the version and the commit it was built from, and exit")
     args = parser.parse_args(argv)
     try:
         try:

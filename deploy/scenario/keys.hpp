@@ -36,6 +36,9 @@ namespace keys_detail {
 inline constexpr double k2e40 = 1099511627776.0;           // 2^40
 inline constexpr double k2e62 = 4611686018427387904.0;     // 2^62
 inline constexpr double kMaxBeta = 10000.0;
+// A billion steps: hours of a lockstep run at the best rates measured (README "Performance");
+// beyond it a typo (--steps 100000000000) rather than a plan.
+inline constexpr double kMaxSteps = 1e9;
 using T = KeyType;
 }  // namespace keys_detail
 
@@ -43,7 +46,7 @@ using T = KeyType;
 inline constexpr KeySpec kKeys[] = {
 #define SWARM_K keys_detail
     {"robots", SWARM_K::T::kInt, 20, 1, 5000, "", "number of robots"},
-    {"steps", SWARM_K::T::kInt, 100000, 1, SWARM_K::k2e40, "", "steps of the run"},
+    {"steps", SWARM_K::T::kInt, 100000, 1, SWARM_K::kMaxSteps, "", "steps of the run"},
     {"seed", SWARM_K::T::kInt, 1, 0, SWARM_K::k2e62, "", "fixes every random stream of the run"},
     {"mode", SWARM_K::T::kChoice, 0, 0, 0, "lockstep|realtime", "lockstep (reproducible) or realtime (wall clock)"},
     {"step_ms", SWARM_K::T::kReal, 10, 0.01, 10000, "", "realtime: wall milliseconds per step at time_scale 1"},

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "common/suggest.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/yaml_text.hpp"
 
@@ -60,7 +61,9 @@ class FieldReader {
     if (!n.IsMap()) fail(key, n, "expected a map");
     for (const auto& kv : n) {
       const auto name = kv.first.as<std::string>();
-      if (!known.count(name)) fail(key.empty() ? name : key + "." + name, kv.second, "unknown key");
+      if (!known.count(name)) {
+        fail(key.empty() ? name : key + "." + name, kv.second, "unknown key" + suggest::did_you_mean(name, known));
+      }
     }
   }
 

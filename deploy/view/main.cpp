@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "common/cli.hpp"
 #include "common/exit_codes.hpp"
 #include "view/live.hpp"
 #include "view/replay.hpp"
@@ -63,18 +64,15 @@ struct Run {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"swarm view: watch runs in a browser, live or replayed"};
+  CLI::App app{"swarm view: watch runs in a browser, live or replayed", "swarm view"};
+  swarm::cli::add_version(app, "swarm_view");
   std::vector<std::string> dirs;
   std::string host = "127.0.0.1";
   int port = 0;
   app.add_option("run_dir", dirs, "run folders (default: the newest folder of ./runs)");
   app.add_option("--port", port, "TCP port (default: a free one)")->check(CLI::Range(0, 65535));
   app.add_option("--host", host, "address to listen on (default 127.0.0.1: this machine only)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : swarm::exit_code::kBadInput;
-  }
+  if (const auto rc = swarm::cli::parse(app, argc, argv, "swarm view")) return *rc;
   if (dirs.empty()) {
     const auto d = newest_run();
     if (d.empty()) {

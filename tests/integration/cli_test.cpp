@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -39,6 +41,7 @@ const std::vector<Binary>& binaries() {
 }
 
 bool have_python() { return access("/usr/bin/python3", X_OK) == 0; }
+bool have_node() { return system("node --version > /dev/null 2>&1") == 0; }
 
 TEST(Cli, EveryBinaryPrintsTheVersionAndTheCommitItWasBuiltFrom) {
   EXPECT_TRUE(std::regex_match(std::string(commit()), std::regex("[0-9a-f]{4,40}|unknown"))) << commit();
@@ -53,6 +56,40 @@ TEST(Cli, EveryBinaryPrintsTheVersionAndTheCommitItWasBuiltFrom) {
     const auto r = run_swarm({"report", "--version"}, 30.0);
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.out, std::string("swarm_report ") + version() + " (commit " + commit() + ")\n");
+  }
+  // The tools the launcher hands over to answer for themselves, under the launcher's name too.
+  std::vector<std::pair<std::vector<std::string>, std::string>> tools = {{{"view", "--version"}, "swarm_view"},
+                                                                         {{"watch", "--version"}, "swarm_watch"}};
+  if (have_node()) tools.push_back({{"export", "--version"}, "swarm_export"});
+  for (const auto& [args, name] : tools) {
+    const auto r = run_swarm(args, 30.0);
+    EXPECT_EQ(r.code, 0) << args[0] << ": " << r.err;
+    EXPECT_EQ(r.out, name + " " + version() + " (commit " + commit() + ")\n") << args[0];
+    EXPECT_EQ(r.err, "") << args[0];
+  }
+}
+
+TEST(Cli, HandedOverToolsShowTheirHelpUnderTheirCommandsName) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> tools = {{"view", {"Usage: swarm view", "--port", "--version"}}};
+  if (have_node()) tools.push_back({"export", {"usage: swarm export", "--mcap", "--version"}});
+  for (const auto& [cmd, want] : tools) {
+    const auto r = run_swarm({cmd, "--help"}, 30.0);
+    EXPECT_EQ(r.code, 0) << cmd << ": " << r.err;
+    for (const auto& w : want) EXPECT_NE(r.out.find(w), std::string::npos) << w << " in:\n" << r.out;
+    EXPECT_EQ(r.out.find(bin_dir()), std::string::npos) << "named by its build path:\n" << r.out;
+  }
+  if (have_python()) {
+    const auto dir = fresh_dir("cli_sweep_report");
+    fs::create_directories(dir + "/sweep");
+    std::ofstream(dir + "/sweep/sweep.json") << "{}";
+    // swarm report on a sweep folder: the sweep report's own options, one line on a bad one.
+    const auto h = run_swarm({"report", dir + "/sweep", "--help"}, 30.0);
+    EXPECT_EQ(h.code, 0) << h.err;
+    EXPECT_NE(h.out.find("--lines"), std::string::npos) << h.out;
+    EXPECT_NE(h.out.find("--version"), std::string::npos) << h.out;
+    const auto bad = run_swarm({"report", dir + "/sweep", "--bogus"}, 30.0);
+    EXPECT_EQ(bad.code, 2) << bad.err;
+    EXPECT_EQ(lines_of(bad.err), 1u) << bad.err;
   }
 }
 
@@ -116,6 +153,21 @@ TEST(Cli, EveryBadArgumentIsOneLineAndExitTwo) {
       {"swarm", {"fault"}, "swarm: "},
       {"swarm", {"evolve"}, "swarm: "},
       {"swarm", {"explode"}, "swarm: "},
+      {"swarm", {"run", "--steps", "100000000000"}, "key 'steps': value '100000000000': out of range [1, 1000000000]"},
+      {"swarm", {"run", "--steps", "-5"}, "key 'steps': value '-5': out of range"},
+      {"swarm", {"run", "--steps", "nan"}, "--steps"},
+      {"swarm", {"run", "--robots", "0"}, "key 'robots': value '0': out of range [1, 5000]"},
+      {"swarm", {"run", "--robots", "1e9"}, "robots"},
+      {"swarm", {"run", "--lease", "nan"}, "--lease: value 'nan': out of range [0.01, 600]"},
+      {"swarm", {"run", "--lease", "inf"}, "--lease: value 'inf': out of range"},
+      {"swarm", {"run", "--startup-timeout", "-1"}, "--startup-timeout: value '-1': out of range"},
+      {"swarm", {"run", "--shard-size", "1e12"}, "--shard-size"},
+      {"swarm", {"run", "--set", "comm_range=.nan"}, "key 'comm_range'"},
+      {"swarm", {"fault", "r", "loss", "--timeout", "nan"}, "--timeout: value 'nan'"},
+      {"swarm", {"evolve", "e.yaml", "--jobs", "-3"}, "--jobs: value '-3'"},
+      {"swarm", {"runn"}, "swarm: 'runn' is not a command; did you mean 'run'?"},
+      {"swarm", {"run", "--set", "betta=3"}, "key 'betta': value '3': unknown key; did you mean 'beta'?"},
+      {"swarm", {"run", "--set", "noise.levle=0.1"}, "unknown key; did you mean 'level'?"},
       {"swarm", {"watch"}, "run_dir is required"},
   };
   cases.insert(cases.end(), more.begin(), more.end());

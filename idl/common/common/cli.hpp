@@ -9,7 +9,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
+#include <sstream>
 #include <optional>
 #include <string>
 
@@ -21,6 +23,29 @@ namespace swarm::cli {
 /// Adds --version to `app`.
 inline void add_version(CLI::App& app, const std::string& program) {
   app.set_version_flag("--version", version_line(program), "print the version and the commit it was built from, and exit");
+}
+
+/// A number option's bounds, inclusive: NaN, infinities, negatives where lo >= 0
+/// and huge values are refused with the value and the range ("--lease: value
+/// 'nan': out of range [0.01, 600]"), where CLI::Range would let NaN through.
+inline CLI::Validator in_range(double lo, double hi) {
+  std::ostringstream desc;
+  desc << "[" << lo << ", " << hi << "]";
+  const std::string range = desc.str();
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        std::size_t used = 0;
+        double v = 0.0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != text.size()) return "value '" + text + "': not a number";
+        if (!std::isfinite(v) || v < lo || v > hi) return "value '" + text + "': out of range " + range;
+        return std::string();
+      },
+      range);
 }
 
 /// The one line printed for a parse error.
