@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario_path, "resolved scenario file")->required();
   app.add_option("--run-dir", opt.run_dir, "run folder")->required();
   app.add_option("--domain", opt.domain, "DDS domain id");
-  app.add_option("--lease", opt.lease_s, "participant lease, seconds");
+  app.add_option("--lease", opt.lease_s, "participant lease, seconds")->check(swarm::cli::in_range(0.01, 600));
   app.add_option("--world-timeout", opt.world_timeout_s, "seconds to wait for the world");
   app.add_flag("--resume", opt.resume,
                "carry on the record of --run-dir after a crash: cut it back to the last recorded snapshot, "

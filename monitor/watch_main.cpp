@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   swarm::monitor::WatchOptions opt;
   std::string config;
   app.add_option("run_dir", opt.run_dir, "the run folder (swarm run --out DIR)")->required();
-  app.add_option("--timeout", opt.timeout_s, "seconds to wait for the run's monitor");
+  app.add_option("--timeout", opt.timeout_s, "seconds to wait for the run's monitor")->check(swarm::cli::in_range(0, 86400));
   app.add_option("--dds-config", config, "Cyclone DDS configuration (default: RUN_DIR/dds/watch.xml, else agent.xml)");
   swarm::cli::add_version(app, "swarm_watch");
   if (const auto rc = swarm::cli::parse(app, argc, argv, "swarm_watch")) return *rc;  // bad arguments: one line, 2

@@ -22,12 +22,13 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario_path, "resolved scenario file")->required();
   app.add_option("--run-dir", opt.run_dir, "run folder")->required();
   app.add_option("--domain", opt.domain, "DDS domain id");
-  app.add_option("--lease", opt.lease_s, "participant lease, seconds");
+  app.add_option("--lease", opt.lease_s, "participant lease, seconds")->check(swarm::cli::in_range(0.01, 600));
   app.add_option("--shard-size", opt.shard_size, "agents per DDS domain (shard k on domain + k)");
   std::string delivery = "at-decision";
   app.add_option("--realtime-delivery", delivery, "realtime radio deliveries: immediate or at-decision")
       ->check(CLI::IsMember({"immediate", "at-decision"}));
-  app.add_option("--startup-timeout", opt.startup_timeout_s, "seconds to wait for every agent");
+  app.add_option("--startup-timeout", opt.startup_timeout_s, "seconds to wait for every agent")
+      ->check(swarm::cli::in_range(0.1, 86400));
   app.add_option("--launch-epoch", opt.launch_epoch_s, "launcher start, seconds since the epoch");
   swarm::cli::add_version(app, "world_server");
   if (const auto rc = swarm::cli::parse(app, argc, argv, "world_server")) return *rc;  // bad arguments: one line, 2
