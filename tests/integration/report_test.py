@@ -119,6 +119,15 @@ def main():
     check(r.returncode == 2 and "not a run folder" in r.stderr, f"a missing folder: exit 2 ({r.returncode})")
     r = run([sys.executable, a.report, one, "--steps", "x"])
     check(r.returncode == 2, "bad --steps: exit 2")
+    # The user's own robot program: named instead of the algorithm, in the table and the subtitles.
+    own = os.path.join(a.tmp, "own")
+    make_run(a.bin, own, 3, "agent_command=[neighbour_keeper, --k, 2]")
+    r = run([sys.executable, a.report, own])
+    check(r.returncode == 0, f"report of an own program's run: {r.stderr}")
+    index = os.path.join(own, "report", "index.html")
+    text = open(index).read() if os.path.isfile(index) else ""
+    check("program neighbour_keeper" in text, "index.html names the robot program")
+    check("<td>beta</td>" not in text, "not the algorithm the program did not run")
     print("report_test: " + ("ok" if not failures else f"{len(failures)} failures"))
     return 0 if not failures else 1
 
