@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/number_text.hpp"
 #include "launcher/agents.hpp"
 #include "launcher/ids.hpp"
 
@@ -63,16 +64,10 @@ int get_count(const YAML::Node& n, const std::string& path, const std::string& k
 double get_weight(const YAML::Node& n, const std::string& path, const std::string& key) {
   const std::string v = scalar_text(n);
   if (!n.IsScalar()) bad(path, key, v, "not a number");
-  std::size_t used = 0;
-  double x = 0;
-  try {
-    x = std::stod(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != v.size() || !std::isfinite(x)) bad(path, key, v, "not a number");
-  if (x < 0) bad(path, key, v, "negative");
-  return x;
+  const auto x = number_from_text(v);
+  if (!x || !std::isfinite(*x)) bad(path, key, v, "not a number");
+  if (*x < 0) bad(path, key, v, "negative");
+  return *x;
 }
 
 bool good_name(const std::string& s) {

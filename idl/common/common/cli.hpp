@@ -16,6 +16,7 @@
 #include <string>
 
 #include "common/exit_codes.hpp"
+#include "common/number_text.hpp"
 #include "common/version.hpp"
 
 namespace swarm::cli {
@@ -34,15 +35,9 @@ inline CLI::Validator in_range(double lo, double hi) {
   const std::string range = desc.str();
   return CLI::Validator(
       [lo, hi, range](std::string& text) -> std::string {
-        std::size_t used = 0;
-        double v = 0.0;
-        try {
-          v = std::stod(text, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used == 0 || used != text.size()) return "value '" + text + "': not a number";
-        if (!std::isfinite(v) || v < lo || v > hi) return "value '" + text + "': out of range " + range;
+        const auto v = number_from_text(text);
+        if (!v) return "value '" + text + "': not a number";
+        if (!std::isfinite(*v) || *v < lo || *v > hi) return "value '" + text + "': out of range " + range;
         return std::string();
       },
       range);
