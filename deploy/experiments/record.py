@@ -3,6 +3,10 @@
 
   record.py collect NAME SWEEP_DIR     data/NAME/runs.csv and check.csv from a finished sweep folder
   record.py tables [NAME...]           data/NAME/cells.csv, and the README's generated sections rewritten
+  record.py walltime SWEEP_DIR...      each sweep's wall time with --engine inprocess (the sum of its runs'
+                                       wall_s over its --jobs) and with --engine processes, extrapolated
+                                       from its cross-checked pairs (the median ratio of swarm run to
+                                       swarm_floor of the same run, times the floor's wall)
   record.py check                      exit 1 when a generated section or a cells.csv differs from
                                        what the committed runs.csv give (the default suite runs it)
 
@@ -477,7 +481,36 @@ def render(readme_text):
     return out
 
 
+def walltime(dirs):
+    import json
+    import statistics
+    total_floor, total_proc, lines = 0.0, 0.0, []
+    for d in dirs:
+        with open(os.path.join(d, "results.csv"), newline="") as f:
+            res = {r["run_dir"]: float(r["wall_s"]) for r in csv.DictReader(f) if r["wall_s"]}
+        ratios = []
+        if os.path.exists(os.path.join(d, "check.csv")):
+            with open(os.path.join(d, "check.csv"), newline="") as f:
+                for c in csv.DictReader(f):
+                    with open(os.path.join(d, c["check_dir"], "summary.json")) as g:
+                        proc = json.load(g).get("wall_s")
+                    if proc and res.get(c["run_dir"]):
+                        ratios.append(proc / res[c["run_dir"]])
+        floor = sum(res.values())
+        ratio = statistics.median(ratios) if ratios else float("nan")
+        total_floor += floor
+        total_proc += floor * ratio
+        lines.append(f"{os.path.basename(os.path.normpath(d))}: {len(res)} runs, inprocess {floor / 60:.1f} min of run time, "
+                     f"processes x{ratio:.2f} (median of {len(ratios)} pairs) = {floor * ratio / 60:.1f} min")
+    lines.append(f"all: inprocess {total_floor / 3600:.2f} h, processes {total_proc / 3600:.2f} h of run time "
+                 "(divide by --jobs for the wall time)")
+    return lines
+
+
 def main(argv):
+    if len(argv) >= 3 and argv[1] == "walltime":
+        print("\n".join(walltime(argv[2:])))
+        return 0
     if len(argv) == 4 and argv[1] == "collect":
         print(f"data/{argv[2]}/runs.csv: {collect(argv[2], argv[3])} runs")
         return 0

@@ -1,5 +1,7 @@
 # The readings search, stage 2c (issue 26): the three readings with the
-# per-neighbour timer, over the full grid at 20 robots. Their runs of stage 1
+# per-neighbour timer at 20 robots, beta 1 and 2 (the betas the criterion
+# reads) and noise 0, 2, 5, 10 %; beta 3 was cut to leave the machine to the
+# thesis-grid sweeps of ../README.md. Their runs of stage 1
 # (screen.yaml) were made before the timer counted from the step a message was
 # sent (commit history: "Messages now carry the step they were sent") and were
 # discarded; these runs replace them. Labels and keys as in screen.yaml:
@@ -19,7 +21,7 @@ zip:
     readings.neighbour_map: [round, round, persistent]
     readings.random_turn: [degree_rise, new_id, new_id]
 vary:
-  beta: [2, 1, 3]
+  beta: [2, 1]
   noise.level: [0, 0.02, 0.05, 0.1]
 seeds: 1-30
 steps: 100000
