@@ -7,7 +7,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  cyclonedds-dev cyclonedds-tools
+  cyclonedds-dev cyclonedds-tools  # idlc; ddsperf, the round-trip anchor of tests/bench/bench.sh
   libbox2d-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev
   libgtest-dev libboost-graph-dev libsqlite3-dev nlohmann-json3-dev
   python3 python3-matplotlib python3-yaml python3-pandas

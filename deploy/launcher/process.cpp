@@ -10,6 +10,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
 
@@ -137,6 +139,21 @@ std::vector<Exit> Children::stop_all(double grace_s) {
     for (const auto& e : wait_for(pids, 10.0)) out.push_back(e);
   }
   return out;
+}
+
+double cpu_s_so_far(pid_t pid) {
+  // Each thread's time on a CPU in ns (/proc/PID/task/TID/schedstat, first field):
+  // /proc/PID/stat's utime and stime come in clock ticks (10 ms), too coarse for a
+  // process that costs tens of milliseconds to start.
+  std::error_code ec;
+  const std::string tasks = "/proc/" + std::to_string(pid) + "/task";
+  unsigned long long ns = 0;
+  for (const auto& t : std::filesystem::directory_iterator(tasks, ec)) {
+    std::ifstream in(t.path() / "schedstat");
+    unsigned long long v = 0;
+    if (in >> v) ns += v;
+  }
+  return static_cast<double>(ns) / 1e9;
 }
 
 }  // namespace swarm::launcher

@@ -29,6 +29,10 @@ struct Exit {
   long max_rss_kb = 0;
 };
 
+/// User + system CPU seconds a live (or not yet reaped) process has used so
+/// far, its live threads, from /proc/PID/task/*/schedstat (ns); 0 when it cannot be read.
+double cpu_s_so_far(pid_t pid);
+
 class Children {
  public:
   ~Children();  ///< kills whatever is still running

@@ -58,6 +58,10 @@ struct Live {
   Supervisor sup;
   pid_t world = 0, monitor = 0;
   double world_cpu_s = 0.0, monitor_cpu_s = 0.0, agents_cpu_s = 0.0;
+  // This host's agents' CPU when the world had made its first step (its progress
+  // file appeared) and when it had made its last (world_stats.json appeared), with
+  // this launcher's time of each: start-up and stepping CPU per agent.
+  std::optional<AgentCpu> agents_at_first_step, agents_at_last_step;
   Clock::time_point t_launch;
 
   double now_s() const { return std::chrono::duration<double>(Clock::now() - t_launch).count(); }
@@ -78,6 +82,24 @@ void carry_out(Live& r, const std::vector<Order>& orders) {
         }
         break;
     }
+  }
+}
+
+/// The agents' CPU seconds so far: those reaped (their rusage) and those alive (/proc).
+double agents_cpu_now(const Live& r) {
+  double cpu = r.agents_cpu_s;
+  for (const pid_t p : r.fleet.pids()) {
+    if (r.kids.running(p)) cpu += cpu_s_so_far(p);
+  }
+  return cpu;
+}
+
+void sample_agents_cpu(Live& r) {
+  if (r.fleet.pids().empty()) return;
+  if (!r.agents_at_first_step && fs::exists(r.dir / "progress")) {
+    r.agents_at_first_step = AgentCpu{agents_cpu_now(r), r.now_s()};
+  } else if (r.agents_at_first_step && !r.agents_at_last_step && fs::exists(r.dir / "world_stats.json")) {
+    r.agents_at_last_step = AgentCpu{agents_cpu_now(r), r.now_s()};
   }
 }
 
@@ -107,6 +129,7 @@ void supervise(Live& r, const scenario::Scenario& s, bool tty) {
   while (!r.sup.done()) {
     if (stop_signal() != 0) carry_out(r, r.sup.on_stop_signal(stop_signals(), r.now_s()));
     reap(r);
+    sample_agents_cpu(r);
     std::optional<std::uintmax_t> size;
     if (r.sup.wants_record_size()) {
       std::error_code ec;
@@ -257,6 +280,8 @@ int run(const RunOptions& opt) {
   f.world_cpu_s = r.world_cpu_s;
   f.monitor_cpu_s = r.monitor_cpu_s;
   f.agents_cpu_s = r.agents_cpu_s;
+  f.agents_at_first_step = r.agents_at_first_step;
+  f.agents_at_last_step = r.agents_at_last_step;
   merge_summary(j, dir->path(), f);
   provenance::stamp(j);
   write_file(dir->path() / "summary.json", j.dump(2) + "\n");

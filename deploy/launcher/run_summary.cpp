@@ -128,11 +128,28 @@ void merge_summary(nlohmann::json& j, const fs::path& dir, const LauncherFacts& 
   j["rejected_messages"] = r;
   // CPU seconds each part used over the whole run (start-up and shut-down included).
   j["cpu_s"] = {{"world", f.world_cpu_s}, {"monitor", f.monitor_cpu_s}, {"agents", f.agents_cpu_s}};
+  // Per agent process of this host: CPU from launch to the world's first step, and CPU per
+  // wall second of stepping (the launcher's /proc readings at the first and last step).
+  if (f.agent_processes > 0 && f.agents_at_first_step) {
+    const double n = f.agent_processes;
+    nlohmann::json a = {{"processes", f.agent_processes}, {"startup_s_per_agent", f.agents_at_first_step->cpu_s / n}};
+    if (f.agents_at_last_step && f.agents_at_last_step->at_s > f.agents_at_first_step->at_s) {
+      a["stepping_s_per_agent_per_s"] = (f.agents_at_last_step->cpu_s - f.agents_at_first_step->cpu_s) / n /
+                                        (f.agents_at_last_step->at_s - f.agents_at_first_step->at_s);
+    }
+    j["agent_cpu"] = a;
+  }
   // True when the record is a function of the seed alone: a lockstep run in which
   // the world decided nothing on the wall clock (no robot lost, hung or given up).
   j["seed_determined"] = false;
   if (w) {
     j["world_cpu_share"] = w->value("cpu_share", 0.0);
+    // Lockstep: the world's CPU per agent it woke (a frame out, an answer in).
+    const auto wakes = w->value("agent_wakes", 0.0);
+    j["agent_wakes"] = wakes;
+    if (wakes > 0 && j.value("mode", "") == "lockstep") {
+      j["world_cpu_per_wake_us"] = w->value("stepping_cpu_s", 0.0) / wakes * 1e6;
+    }
     j["seed_determined"] = w->value("seed_determined", false);
   }
   if (!f.outcome.message.empty()) j["message"] = f.outcome.message;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,13 @@ namespace fs = std::filesystem;
 
 /// Prints "[swarm] step k/n ..." (or "starting N agents...") over the last line of stderr.
 void print_progress(const fs::path& dir, const scenario::Scenario& s, double elapsed_s);
+
+/// This host's agents' CPU seconds (all of them, reaped or alive) at a moment
+/// `at_s` seconds after launch.
+struct AgentCpu {
+  double cpu_s = 0.0;
+  double at_s = 0.0;
+};
 
 /// What the launcher adds to the monitor's summary.
 struct LauncherFacts {
@@ -36,6 +44,7 @@ struct LauncherFacts {
   int process_orders = 0;
   std::uint64_t rejected_process_orders = 0;
   double world_cpu_s = 0.0, monitor_cpu_s = 0.0, agents_cpu_s = 0.0;
+  std::optional<AgentCpu> agents_at_first_step, agents_at_last_step;
 };
 
 /// DIR/summary.json as the monitor left it (an object with the scenario's keys
