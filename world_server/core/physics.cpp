@@ -1,8 +1,65 @@
 #include "world_server/core/physics.hpp"
 
 #include <box2d/box2d.h>
+#include <link.h>
+#include <sys/time.h>
+#include <time.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+
+// Box2D 2.4.1 (Debian's build) times every b2World::Step and island solve for
+// its b2Profile with b2Timer, which reads the wall clock (gettimeofday) several
+// times per step; we never read b2Profile, and on this machine kind (a virtual
+// machine) those reads were 10 % of the world's CPU in a lockstep profile
+// (perf, 20 robots). This definition takes the place of libc's gettimeofday in
+// every process that links the physics (world_server, swarm_floor, tests):
+// calls from libbox2d's code get time zero (its profile reads zero), every
+// other caller the wall clock, as libc would give it (from clock_gettime).
+// Nothing Box2D computes depends on its timers: positions are unchanged.
+namespace {
+
+struct TextRange {
+  std::uintptr_t lo = 0, hi = 0;
+};
+
+TextRange box2d_text() {
+  TextRange r;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void* data) -> int {
+        if (info->dlpi_name == nullptr || std::strstr(info->dlpi_name, "libbox2d") == nullptr) return 0;
+        auto* out = static_cast<TextRange*>(data);
+        for (int i = 0; i < info->dlpi_phnum; ++i) {
+          const auto& ph = info->dlpi_phdr[i];
+          if (ph.p_type == PT_LOAD && (ph.p_flags & PF_X)) {
+            out->lo = info->dlpi_addr + ph.p_vaddr;
+            out->hi = out->lo + ph.p_memsz;
+          }
+        }
+        return 1;
+      },
+      &r);
+  return r;
+}
+
+}  // namespace
+
+extern "C" int gettimeofday(struct timeval* __restrict tv, void* __restrict tz) noexcept {
+  static const TextRange box2d = box2d_text();
+  const auto caller = reinterpret_cast<std::uintptr_t>(__builtin_return_address(0));
+  if (caller >= box2d.lo && caller < box2d.hi) {
+    tv->tv_sec = 0;
+    tv->tv_usec = 0;
+    return 0;
+  }
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  tv->tv_sec = ts.tv_sec;
+  tv->tv_usec = static_cast<suseconds_t>(ts.tv_nsec / 1000);
+  if (tz != nullptr) std::memset(tz, 0, sizeof(struct timezone));
+  return 0;
+}
 
 namespace swarm::world {
 
