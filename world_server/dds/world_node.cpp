@@ -68,24 +68,39 @@ class Node {
   double wall() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
 
   /// One waitset over every shard's readers and the fault desk (a waitset
-  /// owned by the library may hold conditions of several domains).
+  /// owned by the library may hold conditions of several domains). Each
+  /// condition's attach argument says what it watches (kind_of, shard_of).
   Entity make_waitset() {
     Entity ws(dds_create_waitset(DDS_CYCLONEDDS_HANDLE), "dds_create_waitset");
-    auto attach = [&](dds_entity_t reader) {
+    auto attach = [&](dds_entity_t reader, dds_attach_t arg) {
       const dds_entity_t cond = wire::check(dds_create_readcondition(reader, DDS_ANY_STATE), "readcondition");
-      wire::check(dds_waitset_attach(ws.get(), cond, 0), "dds_waitset_attach");
+      wire::check(dds_waitset_attach(ws.get(), cond, arg), "dds_waitset_attach");
     };
-    for (auto& sh : shards_) {
-      attach(sh.cmd_reader.get());
-      attach(sh.hello_reader.get());
+    for (std::size_t k = 0; k < shards_.size(); ++k) {
+      attach(shards_[k].cmd_reader.get(), attach_arg(kCommands, k));
+      attach(shards_[k].hello_reader.get(), attach_arg(kHellos, k));
     }
-    attach(desk_.reader());
+    attach(desk_.reader(), attach_arg(kDesk, 0));
     return ws;
   }
+
+  enum Watched : dds_attach_t { kCommands = 0, kHellos = 1, kDesk = 2 };
+  static dds_attach_t attach_arg(Watched w, std::size_t shard) { return static_cast<dds_attach_t>(shard) * 4 + w; }
+  static Watched kind_of(dds_attach_t a) { return static_cast<Watched>(a % 4); }
+  static std::size_t shard_of(dds_attach_t a) { return static_cast<std::size_t>(a / 4); }
 
   void wait_for(dds_duration_t timeout) {
     dds_attach_t xs[1];
     wire::check(dds_waitset_wait(waitset_.get(), xs, 1, timeout), "dds_waitset_wait");
+  }
+
+  /// Waits until a reader holds samples or `timeout` passes; the readers that
+  /// hold samples are ready_ (attach arguments; empty on a timeout).
+  void wait_ready(dds_duration_t timeout) {
+    ready_.resize(2 * shards_.size() + 1);
+    const dds_return_t n = wire::check(
+        dds_waitset_wait(waitset_.get(), ready_.data(), ready_.size(), timeout), "dds_waitset_wait");
+    ready_.resize(std::min(static_cast<std::size_t>(n), ready_.size()));
   }
 
   void send(const Frame& f, bool answer, bool stop = false) {
@@ -97,7 +112,9 @@ class Node {
   }
 
   void poll_hellos();
+  void poll_hellos(std::size_t shard);
   void take_commands();
+  void take_commands(std::size_t shard);
   void take_exits() {
     for (const auto& e : exits_.take()) core_.on_exit(ProcessExit{e.robot, e.pid, e.code});
   }
@@ -135,45 +152,50 @@ class Node {
   wire::AgentExitReader exits_;
   Progress progress_;
   Stepper core_;
+  std::vector<dds_attach_t> ready_;  ///< wait_ready's triggered conditions
 };
 
 void Node::poll_hellos() {
-  for (std::size_t k = 0; k < shards_.size(); ++k) {
-    auto& sh = shards_[k];
-    const dds_entity_t reader = sh.hello_reader.get();
-    wire::take_each<swarm_wire_AgentHello>(reader, 64, [&](const swarm_wire_AgentHello& h, const dds_sample_info_t& info) {
-      if (info.valid_data) {
-        const Hello hello{h.robot, h.pid, h.host ? h.host : "", participant_of(reader, info.publication_handle),
-                          partition_of(reader, info.publication_handle)};
-        const Frame* resend = nullptr;
-        if (core_.on_hello(k, hello, &resend) != Stepper::HelloVerdict::kRejected) sh.instance_robot[info.instance_handle] = h.robot;
-        if (resend) send(*resend, true);
-      } else if (info.instance_state != DDS_IST_ALIVE) {
-        const auto it = sh.instance_robot.find(info.instance_handle);
-        if (it == sh.instance_robot.end()) return;
-        const bool by_other = info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED &&
-                              still_publishes(reader, core_.participant(it->second));
-        core_.on_hello_gone(it->second, by_other, now());
-      }
-    });
-  }
+  for (std::size_t k = 0; k < shards_.size(); ++k) poll_hellos(k);
+}
+
+void Node::poll_hellos(std::size_t k) {
+  auto& sh = shards_[k];
+  const dds_entity_t reader = sh.hello_reader.get();
+  wire::take_each<swarm_wire_AgentHello>(reader, 64, [&](const swarm_wire_AgentHello& h, const dds_sample_info_t& info) {
+    if (info.valid_data) {
+      const Hello hello{h.robot, h.pid, h.host ? h.host : "", participant_of(reader, info.publication_handle),
+                        partition_of(reader, info.publication_handle)};
+      const Frame* resend = nullptr;
+      if (core_.on_hello(k, hello, &resend) != Stepper::HelloVerdict::kRejected) sh.instance_robot[info.instance_handle] = h.robot;
+      if (resend) send(*resend, true);
+    } else if (info.instance_state != DDS_IST_ALIVE) {
+      const auto it = sh.instance_robot.find(info.instance_handle);
+      if (it == sh.instance_robot.end()) return;
+      const bool by_other = info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED &&
+                            still_publishes(reader, core_.participant(it->second));
+      core_.on_hello_gone(it->second, by_other, now());
+    }
+  });
 }
 
 void Node::take_commands() {
-  for (std::size_t k = 0; k < shards_.size(); ++k) {
-    auto& sh = shards_[k];
-    wire::take_each<swarm_wire_MotionCommand>(sh.cmd_reader.get(), 256, [&](const swarm_wire_MotionCommand& m,
-                                                                           const dds_sample_info_t& info) {
-      if (!info.valid_data) return;
-      core_.on_command(k, command_from_wire(m), [&] {
-        auto it = sh.command_writers.find(info.publication_handle);
-        if (it == sh.command_writers.end()) {
-          it = sh.command_writers.emplace(info.publication_handle, participant_of(sh.cmd_reader.get(), info.publication_handle)).first;
-        }
-        return it->second;
-      });
+  for (std::size_t k = 0; k < shards_.size(); ++k) take_commands(k);
+}
+
+void Node::take_commands(std::size_t k) {
+  auto& sh = shards_[k];
+  wire::take_each<swarm_wire_MotionCommand>(sh.cmd_reader.get(), 256, [&](const swarm_wire_MotionCommand& m,
+                                                                         const dds_sample_info_t& info) {
+    if (!info.valid_data) return;
+    core_.on_command(k, command_from_wire(m), [&] {
+      auto it = sh.command_writers.find(info.publication_handle);
+      if (it == sh.command_writers.end()) {
+        it = sh.command_writers.emplace(info.publication_handle, participant_of(sh.cmd_reader.get(), info.publication_handle)).first;
+      }
+      return it->second;
     });
-  }
+  });
 }
 
 /// Start-up: every agent has said hello and reads its frames; the monitor
@@ -212,12 +234,19 @@ bool Node::lockstep_step() {
     if (core_.restarts_pending()) wait_for(DDS_MSECS(20));
   }
   for (int i : core_.wake_due(now())) send(core_.frame(i), true);
-  while (!stop_) {
-    take_commands();
-    if (core_.barrier_done()) break;
-    wait_for(DDS_MSECS(100));
-    poll_hellos();
-    desk_.take(world_);
+  // Until every due robot answered: only the readers that hold samples are
+  // taken from (a step that wakes nobody touches no reader; at 1,000 robots a
+  // wake no longer takes from 32 shards' command and hello readers each).
+  // What a reader holds is taken at the next wake, as before.
+  while (!stop_ && !core_.barrier_done()) {
+    wait_ready(DDS_MSECS(100));
+    for (const dds_attach_t a : ready_) {
+      switch (kind_of(a)) {
+        case kCommands: take_commands(shard_of(a)); break;
+        case kHellos: poll_hellos(shard_of(a)); break;
+        case kDesk: desk_.take(world_); break;
+      }
+    }
     core_.check_lapsed(now());
     publish(core_.check_hung(now()));
   }
