@@ -16,6 +16,7 @@
 #include <iostream>
 #include <thread>
 
+#include "launcher/cyclone_config.hpp"
 #include "monitor/dds/watch_node.hpp"
 
 namespace {
@@ -68,6 +69,19 @@ int main(int argc, char** argv) {
     std::cerr << "swarm_watch: no Cyclone DDS configuration in " << opt.run_dir << "/dds\n";
     return swarm::exit_code::kBadInput;
   }
+  // A participant made before the run's world and monitor listen is heard only
+  // when it resends its discovery message, after most of its lease (4 s): a
+  // lockstep run of a few seconds was over by then and the watcher saw none of
+  // it. As the launcher does, wait until both hold their discovery ports on
+  // this host (a world or monitor on another host: the wait ends at its bound).
+  const auto ports_until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  auto waiting = [&] {
+    const auto now = std::chrono::steady_clock::now();
+    return now < ports_until && now < give_up && !fs::exists(fs::path(opt.run_dir) / "summary.json") &&
+           !(swarm::launcher::udp_port_bound(swarm::launcher::discovery_port(opt.domain, 0)) &&
+             swarm::launcher::udp_port_bound(swarm::launcher::discovery_port(opt.domain, 1)));
+  };
+  while (waiting()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   setenv("CYCLONEDDS_URI", ("file://" + fs::absolute(config).string()).c_str(), 1);
   opt.refresh = isatty(STDOUT_FILENO) != 0;
   opt.width = opt.refresh ? terminal_width() : 0;
