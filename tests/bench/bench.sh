@@ -116,7 +116,7 @@ PY
 startup() {  # robots: launch to first step, and the agents' CPU to it, median of REPEAT runs of 100 steps
   local n=$1 figs=() cpu=()
   anchors
-  for r in $(seq "$repeat"); do
+  for r in $(seq "${REPEAT:-$repeat}"); do  # REPEAT=1 startup 1000: one run
     "$bin/swarm" run --robots "$n" --steps 100 --seed "$r" --out "$out/su-$n-$r" --quiet >/dev/null
     figs+=("$(json "$out/su-$n-$r/summary.json" "round(j['startup_s'], 3)")")
     cpu+=("$(json "$out/su-$n-$r/summary.json" "round(j['agent_cpu']['startup_s_per_agent'] * 1e3, 2)")")
