@@ -47,6 +47,13 @@ class RunProgress {
   bool read_ = false;
 };
 
+/// This host's agents' CPU seconds (all of them, reaped or alive) at a moment
+/// `at_s` seconds after launch.
+struct AgentCpu {
+  double cpu_s = 0.0;
+  double at_s = 0.0;
+};
+
 /// What the launcher adds to the monitor's summary.
 struct LauncherFacts {
   Outcome outcome;
@@ -64,6 +71,7 @@ struct LauncherFacts {
   std::uint64_t rejected_process_orders = 0;
   double world_cpu_s = 0.0, monitor_cpu_s = 0.0, agents_cpu_s = 0.0;
   std::string robot_program = "robot_agent";  ///< the program every robot ran (agent_command's first word, its file name)
+  std::optional<AgentCpu> agents_at_first_step, agents_at_last_step;
 };
 
 /// The robot program's name: the file name of agent_command's first word.
