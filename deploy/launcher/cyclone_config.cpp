@@ -4,9 +4,13 @@
 #include <netinet/in.h>
 #include <sys/file.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -140,11 +144,37 @@ std::string cyclone_xml(const DdsLayout& l, Role role, int shard) {
 
 namespace {
 
-/// Takes the host-wide lock of domain d without waiting; returns its fd, or -1
-/// when another launcher holds it. The fd is close-on-exec: children do not hold it.
-int lock_domain(int d) {
-  const std::string path = "/tmp/swarm-dds-domain-" + std::to_string(d) + ".lock";
-  const int fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+/// True when the folder open as `fd` is a directory of this user that no one else may write.
+bool private_folder(int fd) {
+  struct stat st{};
+  return fstat(fd, &st) == 0 && S_ISDIR(st.st_mode) && st.st_uid == geteuid() && (st.st_mode & 022) == 0;
+}
+
+/// Opens (making it when missing, 0700) the folder of this user's domain locks; throws when
+/// it is a symlink, another user's, or writable by others: the locks are then not ours to trust.
+int open_lock_folder(const std::string& path) {
+  if (mkdir(path.c_str(), 0700) != 0 && errno != EEXIST) {
+    throw std::runtime_error("cannot make the DDS domain lock folder " + path + ": " + std::strerror(errno));
+  }
+  const int fd = open(path.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) {
+    throw std::runtime_error("the DDS domain lock folder " + path + " cannot be opened (" + std::strerror(errno) +
+                             "; a symlink is refused): remove it, or set XDG_RUNTIME_DIR");
+  }
+  if (!private_folder(fd)) {
+    close(fd);
+    throw std::runtime_error("the DDS domain lock folder " + path + " is not this user's own (owner uid " +
+                             std::to_string(geteuid()) + ", not writable by others): remove it, or set XDG_RUNTIME_DIR");
+  }
+  return fd;
+}
+
+/// Takes this user's lock of domain d (a file in the folder `dir_fd`) without
+/// waiting; returns its fd, or -1 when another launcher of this user holds it.
+/// The fd is close-on-exec: children do not hold it.
+int lock_domain(int dir_fd, int d) {
+  const std::string name = "domain-" + std::to_string(d) + ".lock";
+  const int fd = openat(dir_fd, name.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0600);
   if (fd < 0) return -1;
   if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
     close(fd);
@@ -155,16 +185,32 @@ int lock_domain(int d) {
 
 }  // namespace
 
+std::string domain_lock_folder() {
+  // $XDG_RUNTIME_DIR (systemd's /run/user/UID) when it is this user's; else a folder of this uid under /tmp.
+  if (const char* x = std::getenv("XDG_RUNTIME_DIR"); x && x[0] == '/') {
+    const int fd = open(x, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    const bool ours = fd >= 0 && private_folder(fd);
+    if (fd >= 0) close(fd);
+    if (ours) return std::string(x) + "/swarm-locks";
+  }
+  return "/tmp/swarm-locks-" + std::to_string(geteuid());
+}
+
 int pick_free_domain(int hint, int count, std::vector<int>& lock_fds) {
   // Only domains whose fixed ports lie below the kernel's ephemeral range: there
   // no other process's port-0 socket (another run's agents, say) can take them.
   const int max_domain = highest_safe_domain(first_ephemeral_port());
+  const int dir_fd = open_lock_folder(domain_lock_folder());
+  struct CloseDir {
+    int fd;
+    ~CloseDir() { close(fd); }
+  } close_dir{dir_fd};
   for (int k = 0; k < max_domain; ++k) {
     const int d = 1 + (hint + k) % max_domain;
     if (d + count - 1 > max_domain) continue;
     std::vector<int> fds;
     for (int j = 0; j < count; ++j) {
-      const int fd = lock_domain(d + j);
+      const int fd = lock_domain(dir_fd, d + j);
       if (fd < 0) break;
       fds.push_back(fd);
     }
@@ -192,7 +238,7 @@ int pick_free_domain(int hint, int count, std::vector<int>& lock_fds) {
   }
   throw std::runtime_error("no free DDS domain on this host: domains 1-" + std::to_string(max_domain) +
                            " (fixed UDP ports below the ephemeral range from " + std::to_string(first_ephemeral_port()) +
-                           ") are all held by other runs or in use");
+                           ") are all held by this user's other runs or have their ports in use");
 }
 
 }  // namespace swarm::launcher

@@ -48,8 +48,16 @@ std::string cyclone_xml(const DdsLayout& layout, Role role, int shard = 0);
 /// The first of `count` consecutive domain ids whose world ports (and the
 /// monitor's on the first) are free on this host and that no other launcher
 /// holds, so that concurrent runs never hear each other. Starts the search at
-/// `hint`. The domains stay held (a lock file per domain under /tmp, flock)
-/// until `lock_fds` are closed: keep them open for the run. Throws std::runtime_error.
+/// `hint`. The domains stay held (a lock file per domain in domain_lock_folder(),
+/// flock) until `lock_fds` are closed: keep them open for the run. Another
+/// user's runs are kept off by the port check: their world binds the domain's
+/// ports. Throws std::runtime_error (also when the lock folder is not this user's own).
 int pick_free_domain(int hint, int count, std::vector<int>& lock_fds);
+
+/// The folder of this user's domain locks: $XDG_RUNTIME_DIR/swarm-locks when
+/// XDG_RUNTIME_DIR is a folder of this user that no one else may write, else
+/// /tmp/swarm-locks-<euid>. Made 0700 when missing; a symlink, another user's
+/// folder or one that others may write is refused, never followed.
+std::string domain_lock_folder();
 
 }  // namespace swarm::launcher

@@ -176,3 +176,11 @@ if(SWARM_NODE)
                    --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} --tmp ${CMAKE_BINARY_DIR}/test-runs/view)
   set_tests_properties(view_browser_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 900 SKIP_RETURN_CODE 77)
 endif()
+# Two users on one host (a second, unused uid through setpriv): domain locks of one's own; planted lock folders refused.
+add_executable(users_integration_test harness.cpp users_test.cpp)
+target_link_libraries(users_integration_test PRIVATE swarm_launcher_core nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
+target_compile_definitions(users_integration_test PRIVATE
+  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
+add_dependencies(users_integration_test swarm world_server robot_agent monitor)
+gtest_discover_tests(users_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
