@@ -84,10 +84,16 @@ target_include_directories(swarm_provenance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/c
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(swarm_provenance PUBLIC nlohmann_json::nlohmann_json PRIVATE swarm_warnings)
 
+# The run's secret and the HMAC tags that vouch for its writers (common/vouch.hpp).
+find_package(OpenSSL REQUIRED)
+add_library(swarm_vouch STATIC common/src/vouch.cpp)
+target_include_directories(swarm_vouch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(swarm_vouch PRIVATE OpenSSL::Crypto swarm_warnings)
+
 # Wire types: idlc generates C; it must be compiled as C.
 idlc_generate(TARGET swarm_idl FILES swarm.idl)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/dds.cpp)
   add_library(swarm_dds STATIC dds/dds.cpp)
   target_include_directories(swarm_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(swarm_dds PUBLIC swarm_idl swarm_common CycloneDDS::ddsc PRIVATE swarm_warnings)
+  target_link_libraries(swarm_dds PUBLIC swarm_idl swarm_common swarm_vouch CycloneDDS::ddsc PRIVATE swarm_warnings)
 endif()

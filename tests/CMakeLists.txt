@@ -30,6 +30,7 @@ add_dependencies(unit_tests
   world_stepper_test
   world_noise_readings_test
   launcher_supervisor_test
+  vouch_test
   sweep_core_test
   hosts_test
   agent_sdk_test

@@ -18,6 +18,7 @@
 
 #include "common/exit_codes.hpp"
 #include "dds/agent_exits.hpp"
+#include "dds/dds.hpp"
 #include "launcher/fleet.hpp"
 #include "launcher/ids.hpp"
 #include "launcher/orders.hpp"
@@ -253,8 +254,13 @@ int agents(const AgentsOptions& opt) {
     return security::run_secured(dir.string()) ? security::with_security(xml, security::security_section(pki, identity))
                                                : xml;
   };
-  // This host's agents (and its order reader) know the run's world by its id.
+  // This host's agents (and its order reader) know the run's world by its id
+  // and the secret in the folder's copy (dds/secret, 0600, copied over SSH).
   if (!info.run_id.empty()) setenv("SWARM_RUN_ID", info.run_id.c_str(), 1);
+  if (const wire::RunKey key = wire::read_run_key((dir / "dds" / "secret").string()); !key.secret.empty()) {
+    setenv("SWARM_RUN_ID", key.id.c_str(), 1);
+    setenv("SWARM_RUN_SECRET", key.secret.c_str(), 1);
+  }
   // Process faults: the world's orders for this slice's robots are carried out here.
   std::optional<ProcessOrders> orders;
   try {

@@ -90,8 +90,12 @@ int fault_command(const std::string& run_dir, const std::vector<std::string>& wo
     wire::Entity pp = wire::make_participant(d, 10.0);
     wire::Entity t_fault = wire::make_topic(pp.get(), wire::TopicKind::kFault);
     wire::Entity t_reply = wire::make_topic(pp.get(), wire::TopicKind::kFaultReply);
-    wire::Entity writer = wire::make_writer(pp.get(), t_fault.get(), wire::TopicKind::kFault, "");
+    // The run's secret (dds/secret) vouches for this writer; replies count only from the run's world.
+    const wire::RunKey key = wire::read_run_key((dir / "dds" / "secret").string());
+    wire::Entity writer =
+        wire::make_writer(pp.get(), t_fault.get(), wire::TopicKind::kFault, "", wire::mark(key, wire::kFaultRole, pp.get()));
     wire::Entity reader = wire::make_reader(pp.get(), t_reply.get(), wire::TopicKind::kFaultReply, "");
+    wire::SenderCheck from_world(reader.get(), key, wire::kWorldRole);
     const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
     while (!matched(writer.get(), reader.get())) {
       if (Clock::now() > deadline) {
@@ -111,7 +115,7 @@ int fault_command(const std::string& run_dir, const std::vector<std::string>& wo
       int code = 0;
       wire::take_each<swarm_wire_FaultReply>(reader.get(), 16, [&](const swarm_wire_FaultReply& r,
                                                                     const dds_sample_info_t& info) {
-        if (!info.valid_data || r.seq != c.seq) return;
+        if (!info.valid_data || r.seq != c.seq || !from_world.accepts(info)) return;
         answered = true;
         if (r.accepted) {
           std::cout << "swarm fault: accepted: id " << (r.id ? r.id : "") << ", from step " << r.at << ": " << f.yaml

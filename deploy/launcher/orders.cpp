@@ -22,7 +22,7 @@ ProcessOrders::ProcessOrders(int domain, const std::string& config_xml) : dds_(s
   dds_->topic = wire::make_topic(dds_->pp.get(), wire::TopicKind::kProcess);
   dds_->reader = wire::make_reader(dds_->pp.get(), dds_->topic.get(), wire::TopicKind::kProcess, "");
   // Orders count only from the run's world.
-  dds_->from_world.emplace(dds_->reader.get(), wire::world_mark(wire::run_id_from_env()));
+  dds_->from_world.emplace(dds_->reader.get(), wire::run_key_from_env(), wire::kWorldRole);
 }
 
 ProcessOrders::~ProcessOrders() = default;

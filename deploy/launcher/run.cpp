@@ -16,6 +16,7 @@
 
 #include "common/exit_codes.hpp"
 #include "common/provenance.hpp"
+#include "common/vouch.hpp"
 #include "dds/agent_exits.hpp"
 #include "launcher/agents.hpp"
 #include "launcher/export_mcap.hpp"
@@ -217,10 +218,20 @@ int run(const RunOptions& opt) {
   }
   RunPlan plan = plan_of(opt, s, dir->path(), *dds);
   plan.launch_epoch = launch_epoch;
-  // The run's id: every process of the run gets it (SWARM_RUN_ID) and the world
-  // marks its writers with it, so that no other writer of a topic is obeyed.
+  // The run's id and secret: every process of the run gets them (SWARM_RUN_ID,
+  // SWARM_RUN_SECRET; dds/secret for `swarm fault` and other hosts) and marks
+  // its writers with an HMAC under the secret (common/vouch.hpp), so that no
+  // other writer of a topic is obeyed, whoever has read the run id.
   const std::string run_id = new_run_id();
   setenv("SWARM_RUN_ID", run_id.c_str(), 1);
+  try {
+    const std::string secret = vouch::new_secret();
+    setenv("SWARM_RUN_SECRET", secret.c_str(), 1);
+    write_run_key(dir->path() / "dds" / "secret", run_id, secret);
+  } catch (const std::exception& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
+    return exit_code::kFailed;
+  }
   if (opt.distributed) announce_distributed(opt, s, dir->path(), *dds, local_ids, plan.lease_s, run_id);
 
   record_stop_signals();
@@ -259,7 +270,13 @@ int run(const RunOptions& opt) {
   f.agents_cpu_s = r.agents_cpu_s;
   merge_summary(j, dir->path(), f);
   provenance::stamp(j);
-  write_file(dir->path() / "summary.json", j.dump(2) + "\n");
+  try {
+    write_file(dir->path() / "summary.json", j.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    // The folder then has no summary: it is incomplete (run_folder_state), never half a summary.
+    std::cerr << "swarm: " << e.what() << "; the run's record in " << dir->path().string() << " is incomplete\n";
+    return exit_code::kFailed;
+  }
   if (f.outcome.status == "failed") record_run_failed(r, j.value("steps_done", 0LL), f.outcome.message);
   int code = f.outcome.code;
   if (s.record_mcap) code = record_mcap(dir->path().string(), code);

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <ctime>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <thread>
 
@@ -62,9 +64,21 @@ double epoch_now() {
 }
 
 void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream out(p);
-  if (!out) throw std::runtime_error("cannot write " + p.string());
-  out << text;
+  // Whole or not at all: a reader (or a full disk, or a kill) never leaves half a file under the name.
+  const fs::path tmp = p.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + p.string() + " (is the disk full?)");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, p, ec);
+  if (ec) throw std::runtime_error("cannot write " + p.string() + ": " + ec.message());
 }
 
 std::string new_run_id() {
@@ -72,6 +86,17 @@ std::string new_run_id() {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%08x%08x%08x%08x", rd(), rd(), rd(), rd());
   return buf;
+}
+
+void write_run_key(const fs::path& p, const std::string& run_id, const std::string& secret) {
+  std::error_code ec;
+  fs::remove(p, ec);
+  const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+  if (fd < 0) throw std::runtime_error("cannot write " + p.string());
+  const std::string text = run_id + "\n" + secret + "\n";
+  const bool ok = ::fchmod(fd, 0600) == 0 && ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+  ::close(fd);
+  if (!ok) throw std::runtime_error("cannot write " + p.string());
 }
 
 std::vector<int> local_ids_of(const RunOptions& opt, int robots) {
@@ -95,8 +120,27 @@ std::vector<int> local_ids_of(const RunOptions& opt, int robots) {
   }
 }
 
+std::string run_folder_state(const fs::path& dir) {
+  std::error_code ec;
+  const bool summary = fs::exists(dir / "summary.json", ec);
+  if (summary) {
+    // Finished only when the launcher's summary is whole: it names the run's status.
+    std::ifstream in(dir / "summary.json");
+    const auto j = nlohmann::json::parse(in, nullptr, false);
+    if (!j.is_discarded() && j.is_object() && j.contains("status")) return "a finished run (summary.json)";
+    return "an incomplete run (summary.json is not a finished summary)";
+  }
+  if (fs::exists(dir / "metrics.csv", ec) || fs::exists(dir / "events.csv", ec)) {
+    return "an incomplete run (records without a summary.json: its launcher was killed or did not finish)";
+  }
+  return std::string();
+}
+
 RunDir::RunDir(const RunOptions& opt, const scenario::Scenario& s)
     : dir_(opt.out ? fs::path(*opt.out) : fs::path(default_run_dir())) {
+  if (opt.out && opt.out->empty()) {
+    throw InputError("--out: value '': an empty folder name (leave --out out for the default folder)");
+  }
   const std::string bad = "--out: value '" + dir_.string() + "': ";
   std::error_code ec;
   fs::create_directories(dir_, ec);
@@ -106,9 +150,9 @@ RunDir::RunDir(const RunOptions& opt, const scenario::Scenario& s)
   std::string why;
   fd_ = hold_run_dir(dir_, why);
   if (fd_ < 0) throw InputError(bad + why);
-  for (const char* f : {"summary.json", "metrics.csv"}) {
-    if (!opt.force && fs::exists(dir_ / f, ec)) {
-      throw InputError(bad + "holds a finished run (" + f + "); give --force to overwrite it");
+  if (!opt.force) {
+    if (const std::string state = run_folder_state(dir_); !state.empty()) {
+      throw InputError(bad + "holds " + state + "; give --force to overwrite it");
     }
   }
   fs::create_directories(dir_ / "logs", ec);

@@ -17,10 +17,20 @@ namespace fs = std::filesystem;
 
 /// Seconds since the epoch, now.
 double epoch_now();
-/// Writes `text` to `p`; throws std::runtime_error.
+/// Writes `text` to `p` whole or not at all (a temporary file beside it, then
+/// renamed); throws std::runtime_error naming the file.
 void write_file(const fs::path& p, const std::string& text);
 /// 128 random bits in hex: the run's id (SWARM_RUN_ID).
 std::string new_run_id();
+/// Writes the run's id and secret (common/vouch.hpp) to `p`, two lines, readable
+/// by its owner only (0600; a file or symlink already there is removed first,
+/// the new one is made with O_EXCL and O_NOFOLLOW). Throws std::runtime_error.
+void write_run_key(const fs::path& p, const std::string& run_id, const std::string& secret);
+
+/// What a run folder holds that --out must not overwrite without --force:
+/// "a finished run (...)", "an incomplete run (...)" (records without a whole
+/// summary.json: a launcher killed, a full disk), or empty when nothing.
+std::string run_folder_state(const fs::path& dir);
 
 /// The agents this host runs: all of them, or in a distributed run the
 /// --local-ids slice. Throws InputError (agents.hpp) naming the option.

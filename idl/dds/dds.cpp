@@ -2,17 +2,13 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <memory>
 
+#include "common/vouch.hpp"
+
 namespace swarm::wire {
-namespace {
-
-struct QosDeleter {
-  void operator()(dds_qos_t* q) const { dds_delete_qos(q); }
-};
-using Qos = std::unique_ptr<dds_qos_t, QosDeleter>;
-
-Qos new_qos() { return Qos(dds_create_qos()); }
 
 const char* topic_name(TopicKind k) {
   switch (k) {
@@ -30,6 +26,15 @@ const char* topic_name(TopicKind k) {
   }
   return "?";
 }
+
+namespace {
+
+struct QosDeleter {
+  void operator()(dds_qos_t* q) const { dds_delete_qos(q); }
+};
+using Qos = std::unique_ptr<dds_qos_t, QosDeleter>;
+
+Qos new_qos() { return Qos(dds_create_qos()); }
 
 const dds_topic_descriptor_t* descriptor(TopicKind k) {
   switch (k) {
@@ -157,10 +162,87 @@ std::string run_id_from_env() {
   return v ? std::string(v) : std::string();
 }
 
-std::string world_mark(const std::string& run_id) { return run_id.empty() ? std::string() : "swarm-world " + run_id; }
+RunKey run_key_from_env() {
+  const char* s = std::getenv("SWARM_RUN_SECRET");
+  return RunKey{run_id_from_env(), s ? std::string(s) : std::string()};
+}
+
+RunKey read_run_key(const std::string& path) {
+  RunKey k;
+  std::ifstream in(path);
+  std::getline(in, k.id);
+  std::getline(in, k.secret);
+  return k;
+}
+
+namespace {
+
+std::string prefix_of(dds_entity_t pp) {
+  dds_guid_t g{};
+  check(dds_get_guid(pp, &g), "dds_get_guid");
+  return guid_prefix_hex(g.v);
+}
+
+}  // namespace
+
+std::string guid_prefix_hex(const unsigned char* participant) { return vouch::hex(participant, 12); }
+
+namespace {
+
+// Appended piece by piece, not with operator+: GCC 12 warns falsely (-Wrestrict) about the latter.
+std::string mark_text(const RunKey& key, const char* role, const std::string& prefix) {
+  std::string m = role;
+  m += ' ';
+  m += key.id;
+  if (!key.secret.empty()) {
+    m += ' ';
+    m += vouch::tag(key.secret, {role, key.id, prefix});
+  }
+  return m;
+}
+
+std::string hello_text(const RunKey& key, int robot, long pid, const std::string& prefix) {
+  std::string m = "swarm-agent ";
+  m += vouch::tag(key.secret, {"hello", key.id, std::to_string(robot), std::to_string(pid), prefix});
+  return m;
+}
+
+}  // namespace
+
+std::string mark(const RunKey& key, const char* role, dds_entity_t pp) {
+  return key.id.empty() ? std::string() : mark_text(key, role, prefix_of(pp));
+}
+
+bool mark_holds(const RunKey& key, const char* role, const std::string& user_data, const unsigned char* participant) {
+  return key.id.empty() || vouch::same(user_data, mark_text(key, role, guid_prefix_hex(participant)));
+}
+
+std::string hello_mark(const RunKey& key, int robot, long pid, dds_entity_t pp) {
+  return key.secret.empty() ? std::string() : hello_text(key, robot, pid, prefix_of(pp));
+}
+
+bool hello_mark_holds(const RunKey& key, int robot, long pid, const std::string& user_data,
+                      const unsigned char* participant) {
+  return key.secret.empty() || vouch::same(user_data, hello_text(key, robot, pid, guid_prefix_hex(participant)));
+}
+
+std::optional<Publisher> publisher_of(dds_entity_t reader, dds_instance_handle_t publication) {
+  dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, publication);
+  if (!ep) return std::nullopt;
+  Publisher p;
+  std::memcpy(p.participant, ep->participant_key.v, sizeof p.participant);
+  void* data = nullptr;
+  size_t size = 0;
+  if (ep->qos && dds_qget_userdata(ep->qos, &data, &size) && data) {
+    p.user_data.assign(static_cast<const char*>(data), size);
+    dds_free(data);
+  }
+  dds_builtintopic_free_endpoint(ep);
+  return p;
+}
 
 bool SenderCheck::accepts(const dds_sample_info_t& info) {
-  if (expected_.empty()) return true;
+  if (key_.id.empty()) return true;
   for (const auto& [h, ok] : known_) {
     if (h == info.publication_handle) {
       if (!ok) ++rejected_;
@@ -168,14 +250,8 @@ bool SenderCheck::accepts(const dds_sample_info_t& info) {
     }
   }
   bool ok = false;
-  if (dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader_, info.publication_handle)) {
-    void* data = nullptr;
-    size_t size = 0;
-    if (ep->qos && dds_qget_userdata(ep->qos, &data, &size) && data) {
-      ok = std::string(static_cast<const char*>(data), size) == expected_;
-      dds_free(data);
-    }
-    dds_builtintopic_free_endpoint(ep);
+  if (const auto p = publisher_of(reader_, info.publication_handle)) {
+    ok = mark_holds(key_, role_, p->user_data, p->participant);
     // A writer not (yet) known is judged again next time; a known one is remembered.
     known_.emplace_back(info.publication_handle, ok);
   }

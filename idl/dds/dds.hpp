@@ -55,6 +55,9 @@ class Entity {
 /// The topics of a run and their QoS.
 enum class TopicKind { kCommand, kFrame, kSnapshot, kHello, kMetrics, kRunInfo, kMeasures, kFault, kFaultReply, kProcess, kEvent };
 
+/// The DDS topic name of `kind` ("swarm_frame", ...).
+const char* topic_name(TopicKind kind);
+
 /// Snapshots a late-joining reader (a restarted monitor) still gets: the
 /// writer keeps every snapshot a live reader has not acknowledged (KEEP_ALL),
 /// and the last kSnapshotReplay ones for readers that join later.
@@ -77,28 +80,65 @@ Entity make_writer(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const st
 Entity make_writer(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const std::string& partition,
                    const std::string& user_data);
 
+/// What a run's processes know of their run: its id (SWARM_RUN_ID) and its
+/// secret (SWARM_RUN_SECRET, common/vouch.hpp); either may be empty (a
+/// process started by hand, not by the launcher: then nothing is checked).
+struct RunKey {
+  std::string id;
+  std::string secret;
+};
+
 /// The run id every process of a run is given (environment SWARM_RUN_ID; empty when unset).
 std::string run_id_from_env();
+/// The run's id and secret from the environment.
+RunKey run_key_from_env();
+/// The run's id and secret from a run folder's dds/secret (two lines; empty when absent).
+RunKey read_run_key(const std::string& path);
 
-/// The mark the world puts in the USER_DATA of every writer it alone may have
-/// (frames, snapshots, process orders, fault replies): "swarm-world <run id>".
-/// It tells the run's world from any other writer of the topic, such as a
-/// second run started on the same domain by mistake or a stray tool. It is no
-/// defence against a hostile process, which can copy it: DDS Security is.
-std::string world_mark(const std::string& run_id);
+/// Roles of marked writers: the world's (frames, snapshots, process orders,
+/// fault replies) and `swarm fault`'s (fault commands).
+inline constexpr const char* kWorldRole = "swarm-world";
+inline constexpr const char* kFaultRole = "swarm-fault";
 
-/// Accepts samples only from writers whose USER_DATA is `expected` (all, when
-/// it is empty), remembering each writer; counts the samples it refuses.
+/// The USER_DATA of a writer of `role` on participant `pp`: "<role> <run id>",
+/// and with a secret " <tag of (role, run id, the participant's GUID prefix)>".
+/// Empty without a run id.
+std::string mark(const RunKey& key, const char* role, dds_entity_t pp);
+/// True when `user_data` is what mark() gives for `role` on the participant
+/// whose GUID is `participant` (16 bytes). Always true without a run id.
+bool mark_holds(const RunKey& key, const char* role, const std::string& user_data, const unsigned char* participant);
+
+/// The USER_DATA of robot `robot`'s hello writer, process `pid`, on participant
+/// `pp`: "swarm-agent <tag of (hello, run id, robot, pid, GUID prefix)>"; empty without a secret.
+std::string hello_mark(const RunKey& key, int robot, long pid, dds_entity_t pp);
+/// True when `user_data` is hello_mark() for that robot, pid and participant. Always true without a secret.
+bool hello_mark_holds(const RunKey& key, int robot, long pid, const std::string& user_data,
+                      const unsigned char* participant);
+
+/// What discovery says of a remote writer matched by `reader`.
+struct Publisher {
+  std::string user_data;
+  unsigned char participant[16] = {};
+};
+/// The publication `publication` matched by `reader`, if it is (still) known.
+std::optional<Publisher> publisher_of(dds_entity_t reader, dds_instance_handle_t publication);
+
+/// The 12-byte GUID prefix of a participant's 16-byte key, in hex (events name participants by it).
+std::string guid_prefix_hex(const unsigned char* participant);
+
+/// Accepts samples only from writers that carry the mark of `role` for the
+/// run `key` (all, without a run id), remembering each writer; counts the samples it refuses.
 class SenderCheck {
  public:
-  SenderCheck(dds_entity_t reader, std::string expected) : reader_(reader), expected_(std::move(expected)) {}
+  SenderCheck(dds_entity_t reader, RunKey key, const char* role) : reader_(reader), key_(std::move(key)), role_(role) {}
   /// True when the sample's writer carries the expected mark.
   bool accepts(const dds_sample_info_t& info);
   std::uint64_t rejected() const { return rejected_; }
 
  private:
   dds_entity_t reader_;
-  std::string expected_;
+  RunKey key_;
+  const char* role_;
   std::vector<std::pair<dds_instance_handle_t, bool>> known_;
   std::uint64_t rejected_ = 0;
 };

@@ -168,7 +168,7 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
   const std::string yaml = scenario::to_yaml(s);
   Wires w(opt);
   // Snapshots count only from the run's world (a second run on this domain by mistake is not it).
-  wire::SenderCheck from_world(w.snaps.get(), wire::world_mark(wire::run_id_from_env()));
+  wire::SenderCheck from_world(w.snaps.get(), wire::run_key_from_env(), wire::kWorldRole);
   publish_run_info(w.info.get(), rec.run_id(), yaml, rec.columns(), "running", s);
   const auto t_begin = Clock::now();
   auto now_s = [&] { return std::chrono::duration<double>(Clock::now() - t_begin).count(); };

@@ -6,12 +6,14 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <signal.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 namespace swarm::agent {
 namespace {
@@ -23,18 +25,26 @@ void on_signal(int) { g_stop = true; }
 /// SWARM_TEST_BEFORE_HELLO=ID:exit or ID:stop (optionally :FILE, then only while
 /// FILE exists) in its environment, robot ID's agent exits with code 1, or stops
 /// itself (SIGSTOP), before its hello: an agent that crashes or hangs at start-up
-/// or right after a restart. Returns true when it is to exit.
+/// or right after a restart. ID may be *, every agent; with the action wait
+/// (*:wait:FILE) it waits while FILE exists, at most 60 s (tests/integration/
+/// security_test.cpp: a rogue's hellos come first). Returns true when it is to exit.
 bool test_fault_before_hello(const std::string& name, int id) {
   const char* v = std::getenv("SWARM_TEST_BEFORE_HELLO");
   if (!v || !*v) return false;
   const std::string spec(v);
   const auto a = spec.find(':');
-  if (a == std::string::npos || spec.substr(0, a) != std::to_string(id)) return false;
+  if (a == std::string::npos || (spec.substr(0, a) != std::to_string(id) && spec.substr(0, a) != "*")) return false;
   const auto b = spec.find(':', a + 1);
   const std::string action = spec.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
   if (b != std::string::npos && !std::filesystem::exists(spec.substr(b + 1))) return false;
   spdlog::error("{} {}: SWARM_TEST_BEFORE_HELLO={}: {} before its hello", name, id, spec, action);
   if (action == "stop") std::raise(SIGSTOP);
+  if (action == "wait" && b != std::string::npos) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::filesystem::exists(spec.substr(b + 1)) && std::chrono::steady_clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
   return action == "exit";
 }
 

@@ -108,9 +108,11 @@ class AgentRun {
         frames_(wire::make_reader(pp_.get(), t_frame_.get(), TopicKind::kFrame, wire::robot_partition(opt.id))),
         commands_(wire::make_writer(pp_.get(), t_cmd_.get(), TopicKind::kCommand, "")),
         // In its own partition: the world takes a hello for robot i only from partition r<i>.
-        hello_(wire::make_writer(pp_.get(), t_hello_.get(), TopicKind::kHello, wire::robot_partition(opt.id))),
+        // Its USER_DATA vouches (under the run's secret) that this participant is robot id's agent, this pid.
+        hello_(wire::make_writer(pp_.get(), t_hello_.get(), TopicKind::kHello, wire::robot_partition(opt.id),
+                                 wire::hello_mark(wire::run_key_from_env(), opt.id, static_cast<long>(getpid()), pp_.get()))),
         // Frames count only from the run's world.
-        from_world_(frames_.get(), wire::world_mark(wire::run_id_from_env())),
+        from_world_(frames_.get(), wire::run_key_from_env(), wire::kWorldRole),
         lockstep_(s.mode == scenario::Mode::kLockstep),
         waitset_(dds_create_waitset(pp_.get()), "dds_create_waitset"),
         wake_(make_wake()),

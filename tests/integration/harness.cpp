@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -168,6 +169,41 @@ std::vector<Event> find(const std::vector<Event>& es, const std::string& kind, i
     if (e.kind == kind && (robot == -2 || e.robot == robot)) out.push_back(e);
   }
   return out;
+}
+
+/// The process of robot `id` of the run in `run_dir` (0 if none).
+pid_t robot_agent_pid(const std::string& run_dir, int id) {
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmd = read_file(e.path().string() + "/cmdline");
+    for (char& c : cmd) c = c == '\0' ? ' ' : c;
+    if (cmd.find("robot_agent ") != std::string::npos && cmd.find(run_dir) != std::string::npos &&
+        cmd.find(" --id " + std::to_string(id) + " ") != std::string::npos) {
+      return static_cast<pid_t>(std::stol(name));
+    }
+  }
+  return 0;
+}
+
+std::vector<int> udp_ports_of(pid_t pid) {
+  std::set<std::string> inodes;
+  std::error_code ec;
+  for (const auto& fd : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec)) {
+    const std::string link = fs::read_symlink(fd.path(), ec).string();
+    if (link.rfind("socket:[", 0) == 0) inodes.insert(link.substr(8, link.size() - 9));
+  }
+  std::vector<int> ports;
+  std::istringstream udp(read_file("/proc/net/udp"));
+  std::string line;
+  std::getline(udp, line);
+  while (std::getline(udp, line)) {
+    std::istringstream f(line);
+    std::string sl, local, remote, st, queues, tr, retr, uid, timeout, inode;
+    f >> sl >> local >> remote >> st >> queues >> tr >> retr >> uid >> timeout >> inode;
+    if (inodes.count(inode)) ports.push_back(std::stoi(local.substr(local.find(':') + 1), nullptr, 16));
+  }
+  return ports;
 }
 
 std::vector<pid_t> processes_with(const std::string& needle) {

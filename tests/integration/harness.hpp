@@ -71,6 +71,11 @@ std::vector<Event> events_of(const std::string& dir);
 /// Events of `kind` (for `robot`, when given).
 std::vector<Event> find(const std::vector<Event>& es, const std::string& kind, int robot = -2);
 
+/// The robot_agent process of robot `id` of the run in `run_dir` (0 if none).
+pid_t robot_agent_pid(const std::string& run_dir, int id);
+/// The UDP ports bound by process `pid` (its sockets' inodes looked up in /proc/net/udp).
+std::vector<int> udp_ports_of(pid_t pid);
+
 /// PIDs of running processes whose command line contains `needle`.
 std::vector<pid_t> processes_with(const std::string& needle);
 

@@ -10,8 +10,23 @@
 // entities that were created; matched is the largest number of remote
 // readers of other participants any forged writer matched; seen counts the
 // samples of other participants its readers got.
+//
+// Other attacks, named by a fourth argument (the same line of counts):
+//   hijack ROBOTS READY_FILE  durable hellos for robots 0 .. ROBOTS-1 (pid 1,
+//                             host "rogue"), each in its robot's partition,
+//                             written before the run's agents say theirs;
+//                             READY_FILE is made once every hello is acknowledged
+//                             by a reader (or when SECONDS are up)
+//   copy                      reads the USER_DATA of the world's snapshot writer
+//                             (the run id, readable by anyone) and forges with it
+//                             a final snapshot, kill/stop/cont/restart orders for
+//                             robot CLAIM and a stop frame for it; copied=1 when
+//                             it found a mark to copy
+//   fault                     unmarked fault commands: kill robot CLAIM, loss
+//                             p = 1.0, and a flood of 200 delays
 #include <dds/dds.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -43,16 +58,168 @@ Entity attempt(Counts& c, const char* what, const std::function<Entity()>& make)
   }
 }
 
+using TimePoint = std::chrono::steady_clock::time_point;
+
+/// Remote readers (of other participants) `w` matches now.
+uint32_t foreign_readers(dds_entity_t pp, dds_entity_t w) {
+  dds_guid_t own{};
+  check(dds_get_guid(pp, &own), "dds_get_guid");
+  dds_instance_handle_t hs[64];
+  const dds_return_t n = dds_get_matched_subscriptions(w, hs, 64);
+  uint32_t remote = 0;
+  for (dds_return_t i = 0; i < n && i < 64; ++i) {
+    dds_builtintopic_endpoint_t* ep = dds_get_matched_subscription_data(w, hs[i]);
+    if (ep && std::memcmp(ep->participant_key.v, own.v, 12) != 0) ++remote;
+    if (ep) dds_builtintopic_free_endpoint(ep);
+  }
+  return remote;
+}
+
+void counts_line(int written, uint32_t matched, int copied = -1) {
+  std::printf("participant=ok tried=0 denied=0 written=%d matched=%u seen=0", written, matched);
+  if (copied >= 0) std::printf(" copied=%d", copied);
+  std::printf("\n");
+}
+
+/// Durable hellos for robots 0 .. robots-1, as if written before the launcher started.
+int hijack(dds_entity_t pp, int robots, const std::string& ready_file, TimePoint end) {
+  Entity t = make_topic(pp, TopicKind::kHello);
+  std::vector<Entity> ws;
+  int written = 0;
+  for (int r = 0; r < robots; ++r) {
+    ws.push_back(make_writer(pp, t.get(), TopicKind::kHello, robot_partition(r)));
+    swarm_wire_AgentHello h{};
+    h.robot = r;
+    h.pid = 1;
+    h.host = const_cast<char*>("rogue");
+    write(ws.back().get(), h);
+    ++written;
+  }
+  // Ready once a reader (the world's) has every hello; then it stays, as a rogue would.
+  uint32_t matched = 0;
+  bool ready = false;
+  while (std::chrono::steady_clock::now() < end) {
+    uint32_t least = ~0u;
+    for (const auto& w : ws) least = std::min(least, foreign_readers(pp, w.get()));
+    matched = std::max(matched, least == ~0u ? 0u : least);
+    if (!ready && least > 0 && least != ~0u) {
+      bool acked = true;
+      for (const auto& w : ws) acked = acked && dds_wait_for_acks(w.get(), DDS_SECS(1)) == DDS_RETCODE_OK;
+      if (acked) {
+        std::FILE* f = std::fopen(ready_file.c_str(), "w");
+        if (f) std::fclose(f);
+        ready = true;
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (!ready) {
+    std::FILE* f = std::fopen(ready_file.c_str(), "w");
+    if (f) std::fclose(f);
+  }
+  counts_line(written, matched);
+  return 0;
+}
+
+/// The world's mark, copied from its snapshot writer's USER_DATA once discovered.
+std::string copied_mark(dds_entity_t pp, dds_entity_t t_snap, TimePoint end) {
+  Entity r = make_reader(pp, t_snap, TopicKind::kSnapshot, "");
+  while (std::chrono::steady_clock::now() < end) {
+    dds_instance_handle_t hs[8];
+    const dds_return_t n = dds_get_matched_publications(r.get(), hs, 8);
+    for (dds_return_t i = 0; i < n && i < 8; ++i) {
+      if (const auto p = publisher_of(r.get(), hs[i]); p && p->user_data.rfind(kWorldRole, 0) == 0) return p->user_data;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return std::string();
+}
+
+/// Forged orders, a final snapshot and a stop frame, marked with the copied run id.
+int copy_mark(dds_entity_t pp, int claim, TimePoint end) {
+  Entity t_snap = make_topic(pp, TopicKind::kSnapshot), t_proc = make_topic(pp, TopicKind::kProcess),
+         t_frame = make_topic(pp, TopicKind::kFrame);
+  const std::string m = copied_mark(pp, t_snap.get(), end);
+  Entity w_snap = make_writer(pp, t_snap.get(), TopicKind::kSnapshot, "", m);
+  Entity w_proc = make_writer(pp, t_proc.get(), TopicKind::kProcess, "", m);
+  Entity w_frame = make_writer(pp, t_frame.get(), TopicKind::kFrame, robot_partition(claim), m);
+  int written = 0;
+  uint32_t matched = 0;
+  bool done = false;
+  while (std::chrono::steady_clock::now() < end) {
+    const uint32_t least = std::min({foreign_readers(pp, w_snap.get()), foreign_readers(pp, w_proc.get()),
+                                     foreign_readers(pp, w_frame.get())});
+    matched = std::max(matched, least);
+    if (!done && least > 0) {
+      // Every process order the world may give (stop, cont, kill, restart), then a stop frame and a final snapshot.
+      for (uint8_t action : {1, 2, 0, 3}) {
+        swarm_wire_ProcessOrder o{};
+        o.robot = claim;
+        o.action = action;
+        write(w_proc.get(), o);
+        ++written;
+      }
+      swarm_wire_SensorFrame f{};
+      f.robot = claim;
+      f.step = 1;
+      f.answer = true;
+      f.stop = true;
+      write(w_frame.get(), f);
+      swarm_wire_WorldSnapshot s{};
+      s.step = 1;
+      s.final = true;
+      write(w_snap.get(), s);
+      written += 2;
+      done = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  for (const Entity* w : {&w_snap, &w_proc, &w_frame}) dds_wait_for_acks(w->get(), DDS_SECS(2));
+  counts_line(written, matched, m.empty() ? 0 : 1);
+  return 0;
+}
+
+/// Fault commands from a writer without `swarm fault`'s mark.
+int unmarked_faults(dds_entity_t pp, int claim, TimePoint end) {
+  Entity t = make_topic(pp, TopicKind::kFault);
+  Entity w = make_writer(pp, t.get(), TopicKind::kFault, "");
+  int written = 0;
+  uint32_t matched = 0;
+  bool done = false;
+  const std::string kill = "{kind: kill, robot: " + std::to_string(claim) + "}";
+  while (std::chrono::steady_clock::now() < end) {
+    matched = std::max(matched, foreign_readers(pp, w.get()));
+    if (!done && matched > 0) {
+      std::vector<std::string> faults = {kill, "{kind: loss, p: 1.0}"};
+      for (int i = 0; i < 200; ++i) faults.push_back("{kind: delay, steps: 5, duration: 10}");
+      long long seq = 1;
+      for (const auto& y : faults) {
+        swarm_wire_FaultCommand fc{};
+        fc.seq = seq++;
+        fc.fault_yaml = const_cast<char*>(y.c_str());
+        write(w.get(), fc);
+        ++written;
+      }
+      done = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  dds_wait_for_acks(w.get(), DDS_SECS(2));
+  counts_line(written, matched);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: intruder DOMAIN CLAIM SECONDS\n");
+    std::fprintf(stderr, "usage: intruder DOMAIN CLAIM SECONDS [hijack ROBOTS READY_FILE | copy | fault]\n");
     return 2;
   }
   const auto domain = static_cast<dds_domainid_t>(std::stoi(argv[1]));
   const int claim = std::stoi(argv[2]);
   const double seconds = std::stod(argv[3]);
+  const std::string mode = argc > 4 ? argv[4] : "";
   Counts c;
   Entity pp;
   try {
@@ -61,6 +228,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "intruder: participant: %s\n", e.what());
     std::printf("participant=denied tried=1 denied=1 written=0 matched=0 seen=0\n");
     return 0;
+  }
+  const TimePoint end = std::chrono::steady_clock::now() +
+                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+  try {
+    if (mode == "hijack" && argc > 6) return hijack(pp.get(), std::stoi(argv[5]), argv[6], end);
+    if (mode == "copy") return copy_mark(pp.get(), claim, end);
+    if (mode == "fault") return unmarked_faults(pp.get(), claim, end);
+  } catch (const DdsError& e) {
+    std::fprintf(stderr, "intruder: %s\n", e.what());
+    return 1;
   }
   std::vector<Entity> topics;
   auto topic = [&](TopicKind k) -> dds_entity_t {
@@ -119,7 +296,6 @@ int main(int argc, char** argv) {
     }
     c.matched = std::max(c.matched, remote);
   };
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   bool hello_sent = false;
   while (std::chrono::steady_clock::now() < end) {
     for (const Entity* w : {&w_snap, &w_proc, &w_frame, &w_reply, &w_metrics}) matched(*w);

@@ -175,41 +175,6 @@ TEST(Faults, MalformedAndForeignMessagesAreRejectedAndCounted) {
   EXPECT_NE(read_file(dir + "/run/events.csv").find("message_rejected"), std::string::npos);
 }
 
-/// The process of robot `id` of the run in `run_dir` (0 if none).
-pid_t agent_pid(const std::string& run_dir, int id) {
-  for (const auto& e : fs::directory_iterator("/proc")) {
-    const std::string name = e.path().filename();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::string cmd = read_file(e.path().string() + "/cmdline");
-    for (char& c : cmd) c = c == '\0' ? ' ' : c;
-    if (cmd.find("robot_agent ") != std::string::npos && cmd.find(run_dir) != std::string::npos &&
-        cmd.find(" --id " + std::to_string(id) + " ") != std::string::npos) {
-      return static_cast<pid_t>(std::stol(name));
-    }
-  }
-  return 0;
-}
-
-/// The UDP ports bound by process `pid` (its sockets' inodes looked up in /proc/net/udp).
-std::vector<int> udp_ports_of(pid_t pid) {
-  std::set<std::string> inodes;
-  std::error_code ec;
-  for (const auto& fd : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec)) {
-    const std::string link = fs::read_symlink(fd.path(), ec).string();
-    if (link.rfind("socket:[", 0) == 0) inodes.insert(link.substr(8, link.size() - 9));
-  }
-  std::vector<int> ports;
-  std::istringstream udp(read_file("/proc/net/udp"));
-  std::string line;
-  std::getline(udp, line);
-  while (std::getline(udp, line)) {
-    std::istringstream f(line);
-    std::string sl, local, remote, st, queues, tr, retr, uid, timeout, inode;
-    f >> sl >> local >> remote >> st >> queues >> tr >> retr >> uid >> timeout >> inode;
-    if (inodes.count(inode)) ports.push_back(std::stoi(local.substr(local.find(':') + 1), nullptr, 16));
-  }
-  return ports;
-}
 
 TEST(Forgery, SnapshotsOrdersFramesAndDisposesFromOthersAreRefusedAndTheRecordIsUnchanged) {
   // Without DDS Security: a participant on the run's domain, peered with the
@@ -225,7 +190,7 @@ TEST(Forgery, SnapshotsOrdersFramesAndDisposesFromOthersAreRefusedAndTheRecordIs
   const pid_t pid = start_swarm(with_out("forged"), dir);
   const std::string run = dir + "/forged";
   ASSERT_TRUE(eventually([&] { return fs::exists(run + "/progress"); }, 60.0));
-  const pid_t agent = agent_pid(run, 1);
+  const pid_t agent = robot_agent_pid(run, 1);
   ASSERT_GT(agent, 0);
   std::string xml = read_file(run + "/dds/watch.xml");
   std::string peers;

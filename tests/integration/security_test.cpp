@@ -12,6 +12,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
 #include "harness.hpp"
 #include "launcher/security.hpp"
@@ -63,14 +64,17 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
   return s;
 }
 
-/// Runs the intruder with Cyclone configuration `xml` on the run's domain; its counts.
-std::map<std::string, long> intrude(const std::string& dir, const std::string& run, const std::string& xml, int claim) {
+/// Runs the intruder with Cyclone configuration `xml` on the run's domain for
+/// `seconds`, with `mode` (intruder.cpp: empty, or hijack/copy/fault and their arguments); its counts.
+std::map<std::string, long> intrude(const std::string& dir, const std::string& run, const std::string& xml, int claim,
+                                    double seconds = 1.0, const std::string& mode = "") {
   const std::string cfg = dir + "/intruder.xml";
   std::ofstream(cfg) << xml;
   std::string domain = read_file(run + "/dds/domain");
   domain = domain.substr(0, domain.find('\n'));
   const std::string cmd = "CYCLONEDDS_URI=file://" + cfg + " " + bin_dir() + "/intruder " + domain + " " +
-                          std::to_string(claim) + " 1.0 2>" + dir + "/intruder.err";
+                          std::to_string(claim) + " " + std::to_string(seconds) + " " + mode + " 2>" + dir +
+                          "/intruder.err";
   std::map<std::string, long> out;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return out;
@@ -203,6 +207,164 @@ TEST(Security, IntruderWithAnAgentsCredentialsCannotWriteWhatIsNotItsOwn) {
                           << "each forged hello and command is rejected: " << r.dump();
                     });
 }
+
+// ------------------------------------------------- forgeries, with and without DDS Security
+// Without security the run's secret (SWARM_RUN_SECRET, never on the wire)
+// vouches for its writers and hellos; with it, DDS Security does. Either way
+// no forgery is obeyed and the record equals the undisturbed run's.
+
+/// Long enough for the copy and fault cases' intruder to find the world and forge while the run goes on.
+const std::vector<std::string> kLongRun = {"run", "--robots", "10", "--steps", "400000", "--seed", "5", "--quiet"};
+
+const std::string& long_baseline() {
+  static const std::string dir = [] {
+    const auto d = fresh_dir("forgery-baseline");
+    const auto r = run_swarm(with(kLongRun, {"--security", "off", "--out", d + "/run"}), 300.0);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return d + "/run";
+  }();
+  return dir;
+}
+
+std::string on_off(bool secured) { return secured ? "on" : "off"; }
+
+/// The intruder's configuration: the run's watcher's, without its credentials.
+std::string outsider_xml(const std::string& run, bool secured) {
+  const std::string xml = read_file(run + "/dds/watch.xml");
+  return secured ? strip_security(xml) : xml;
+}
+
+int count_with(const std::vector<Event>& es, const std::string& kind, const std::string& text) {
+  int n = 0;
+  for (const auto& e : es) n += e.kind == kind && e.detail.find(text) != std::string::npos;
+  return n;
+}
+
+void expect_whole_run(const std::string& run, const std::string& baseline) {
+  const auto j = summary(run);
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_EQ(j["agents_exited_early"], 0);
+  const auto es = events_of(run);
+  EXPECT_TRUE(find(es, "robot_lost").empty());
+  EXPECT_TRUE(find(es, "robot_hung").empty());
+  EXPECT_TRUE(find(es, "fault_received").empty());
+  for (const char* f : {"metrics.csv", "poses.csv"}) {
+    EXPECT_EQ(read_file(run + "/" + f), read_file(baseline + "/" + f)) << f << " differs from the undisturbed run";
+  }
+  EXPECT_FALSE(read_file(run + "/metrics.csv").empty());
+}
+
+void print_counts(const std::string& name, const std::map<std::string, long>& counts, const std::string& run) {
+  std::string line = name + ":";
+  for (const auto& [k, v] : counts) line += " " + k + "=" + std::to_string(v);
+  line += " rejected_messages=" + summary(run)["rejected_messages"].dump();
+  std::cout << line << "\n";
+}
+
+class Forged : public ::testing::TestWithParam<bool> {};
+
+TEST_P(Forged, DurableHellosWrittenBeforeTheAgentsHijackNoRobot) {
+  const bool secured = GetParam();
+  const auto dir = fresh_dir("forgery-hijack-" + on_off(secured));
+  const std::string run = dir + "/run", hold = dir + "/hold", ready = dir + "/ready";
+  std::ofstream(hold) << "";
+  // Every agent waits before its hello until the rogue's hellos are in the world's reader.
+  setenv("SWARM_TEST_BEFORE_HELLO", ("*:wait:" + hold).c_str(), 1);
+  auto args = kRun;
+  args.back() = on_off(secured);  // --security on|off
+  const pid_t pid = start_swarm(with(args, {"--out", run}), dir);
+  unsetenv("SWARM_TEST_BEFORE_HELLO");
+  ASSERT_TRUE(eventually([&] { return fs::exists(run + "/dds/domain") && fs::exists(run + "/dds/watch.xml"); }, 60.0));
+  std::map<std::string, long> counts;
+  std::thread rogue([&] { counts = intrude(dir, run, outsider_xml(run, secured), 0, 8.0, "hijack 20 " + ready); });
+  EXPECT_TRUE(eventually([&] { return fs::exists(ready); }, 30.0));
+  fs::remove(hold);
+  rogue.join();
+  ASSERT_EQ(wait_swarm(pid, 300.0), 0) << read_file(dir + "/launcher.err");
+  print_counts("hijack security " + on_off(secured), counts, run);
+  EXPECT_EQ(counts.at("written"), 20);
+  const auto es = events_of(run);
+  EXPECT_EQ(count_with(es, "agent_joined", "host=rogue"), 0) << "no robot is the rogue's";
+  EXPECT_EQ(static_cast<int>(find(es, "agent_joined").size()), 20);
+  const nlohmann::json r = summary(run)["rejected_messages"];
+  if (secured) {
+    EXPECT_EQ(counts.at("matched"), 0) << "no reader of the run matched the rogue's hellos";
+    EXPECT_EQ(r.value("swarm_hello", 0), 0);
+  } else {
+    EXPECT_GT(counts.at("matched"), 0) << "the world's reader had the rogue's hellos first";
+    EXPECT_EQ(r.value("swarm_hello", 0), 20) << r.dump();
+    EXPECT_EQ(count_with(es, "message_rejected", "did not vouch for"), 20);
+  }
+  expect_same_record(run);
+  EXPECT_EQ(summary(run)["status"], "completed");
+  EXPECT_TRUE(find(es, "robot_lost").empty());
+}
+
+TEST_P(Forged, ACopiedRunIdForgesNoOrderFrameOrSnapshot) {
+  const bool secured = GetParam();
+  const auto dir = fresh_dir("forgery-copy-" + on_off(secured));
+  const std::string run = dir + "/run";
+  const std::string& base = long_baseline();
+  const pid_t pid = start_swarm(with(kLongRun, {"--security", on_off(secured), "--out", run}), dir);
+  ASSERT_TRUE(eventually([&] { return fs::exists(run + "/progress"); }, 120.0));
+  // Peered with the world, the monitor and robot 5's agent (whose frame reader it targets).
+  const pid_t agent = robot_agent_pid(run, 5);
+  ASSERT_GT(agent, 0);
+  std::string xml = outsider_xml(run, secured), peers;
+  for (int port : udp_ports_of(agent)) peers += "<Peer address=\"127.0.0.1:" + std::to_string(port) + "\"/>";
+  xml.replace(xml.find("</Peers>"), 0, peers);
+  const auto counts = intrude(dir, run, xml, 5, 6.0, "copy");
+  const bool still_running = !fs::exists(run + "/summary.json");
+  ASSERT_EQ(wait_swarm(pid, 300.0), 0) << read_file(dir + "/launcher.err");
+  ASSERT_TRUE(still_running) << "the run ended before the intruder was done: lengthen kLongRun";
+  print_counts("copied run id security " + on_off(secured), counts, run);
+  const nlohmann::json r = summary(run)["rejected_messages"];
+  const auto es = events_of(run);
+  if (secured) {
+    EXPECT_EQ(counts.at("copied"), 0) << "it discovered no writer of the run";
+    EXPECT_EQ(counts.at("matched"), 0);
+  } else {
+    EXPECT_EQ(counts.at("copied"), 1) << "the run id is readable by anyone";
+    EXPECT_GT(counts.at("matched"), 0) << "its forged writers reached the monitor, the launcher and robot 5";
+    EXPECT_EQ(counts.at("written"), 6);
+    EXPECT_GE(r.value("swarm_snapshot", 0), 1) << r.dump();
+    EXPECT_EQ(r.value("swarm_process", 0), 4) << r.dump();
+    EXPECT_GE(r.value("swarm_frame", 0), 1) << r.dump();
+    for (const char* topic : {"swarm_snapshot:", "swarm_process:", "swarm_frame:"}) {
+      EXPECT_GE(count_with(es, "foreign_writer", topic), 1) << topic << " writer not in events.csv";
+    }
+  }
+  expect_whole_run(run, base);
+  EXPECT_TRUE(processes_with(run + "/scenario.yaml").empty()) << "no process of the run is left";
+}
+
+TEST_P(Forged, AnUnmarkedFaultIsNotApplied) {
+  const bool secured = GetParam();
+  const auto dir = fresh_dir("forgery-fault-" + on_off(secured));
+  const std::string run = dir + "/run";
+  const std::string& base = long_baseline();
+  const pid_t pid = start_swarm(with(kLongRun, {"--security", on_off(secured), "--out", run}), dir);
+  ASSERT_TRUE(eventually([&] { return fs::exists(run + "/progress"); }, 120.0));
+  const auto counts = intrude(dir, run, outsider_xml(run, secured), 1, 4.0, "fault");
+  const bool still_running = !fs::exists(run + "/summary.json");
+  ASSERT_EQ(wait_swarm(pid, 300.0), 0) << read_file(dir + "/launcher.err");
+  ASSERT_TRUE(still_running) << "the run ended before the intruder was done: lengthen kLongRun";
+  print_counts("unmarked fault security " + on_off(secured), counts, run);
+  const nlohmann::json r = summary(run)["rejected_messages"];
+  if (secured) {
+    EXPECT_EQ(counts.at("matched"), 0);
+  } else {
+    EXPECT_GT(counts.at("matched"), 0) << "the world's fault reader matched it";
+    EXPECT_EQ(counts.at("written"), 202);
+    EXPECT_EQ(r.value("swarm_fault", 0), 202) << r.dump();
+    EXPECT_EQ(count_with(events_of(run), "message_rejected", "swarm_fault:"), 20) << "the first 20, then counted";
+  }
+  expect_whole_run(run, base);
+  EXPECT_TRUE(processes_with(run + "/scenario.yaml").empty()) << "no process of the run is left";
+}
+
+INSTANTIATE_TEST_SUITE_P(Security, Forged, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& i) { return i.param ? "SecurityOn" : "SecurityOff"; });
 
 }  // namespace
 }  // namespace swarm::test

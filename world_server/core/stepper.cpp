@@ -82,6 +82,12 @@ bool Stepper::excused(int robot, double now_s) const {
 
 Stepper::HelloVerdict Stepper::on_hello(std::size_t shard, const Hello& h, const Frame** resend) {
   if (resend) *resend = nullptr;
+  if (!h.vouched) {
+    // Not from a process the launcher started: a hijack (e.g. durable hellos written before the run began).
+    reject("swarm_hello", "hello for robot " + std::to_string(h.robot) + " (pid " + std::to_string(h.pid) + ", host " +
+                              h.host + ") from a participant the launcher did not vouch for");
+    return HelloVerdict::kRejected;
+  }
   if (!in_shard(h.robot, shard)) {
     reject("swarm_hello", "hello from robot id " + std::to_string(h.robot) + ", not in the run or not in this shard");
     return HelloVerdict::kRejected;

@@ -44,6 +44,7 @@ struct Hello {
   std::string host;           ///< the agent's host_id() (hostname + network namespace)
   ParticipantId participant{};  ///< who wrote it
   std::string partition;      ///< the partition it was written in (robot i: "r<i>")
+  bool vouched = true;        ///< its writer carries the launcher's HMAC for this robot, pid and participant
 };
 
 /// An agent process that exited, as its launcher reports it.
@@ -82,7 +83,7 @@ class Stepper {
 
   // ------------------------------------------------------------ membership
   enum class HelloVerdict {
-    kRejected,  ///< names a robot outside the run or the shard, or was written in another partition
+    kRejected,  ///< not vouched for, names a robot outside the run or the shard, or was written in another partition
     kJoined,    ///< the robot's first hello
     kRepeat,    ///< the same process again, nothing to do
     kBack,      ///< the same process after its instance went away (a lapsed lease)

@@ -14,16 +14,20 @@ namespace swarm::world {
 class FaultDesk {
  public:
   /// On participant `pp`; `first_index` numbers the first live fault (after
-  /// the scenario's timeline); `mark` goes into the writers' USER_DATA.
-  FaultDesk(dds_entity_t pp, int robots, int first_index, const std::string& mark);
+  /// the scenario's timeline). The writers carry the world's mark for the run
+  /// `key`; fault commands count only from writers with `swarm fault`'s mark.
+  FaultDesk(dds_entity_t pp, int robots, int first_index, const wire::RunKey& key);
 
   dds_entity_t reader() const { return reader_.get(); }
   /// Launchers listening for process orders.
   std::uint32_t launchers() const { return wire::matched_readers(orders_.get()); }
 
   /// Reads live fault commands: each is scheduled or rejected, answered and
-  /// recorded; the run goes on.
+  /// recorded; the run goes on. One from an unmarked writer is neither applied
+  /// nor answered: a message_rejected row (the first 20) and a count.
   void take(World& world);
+  /// Fault commands refused for their writer.
+  std::uint64_t rejected() const { return from_cli_.rejected(); }
 
   /// Publishes one process order at `step`.
   void order(const ProcessOrder& o, std::int64_t step);
@@ -33,6 +37,7 @@ class FaultDesk {
   int index_;
   wire::Entity t_fault_, t_reply_, t_order_;
   wire::Entity reader_, reply_, orders_;
+  wire::SenderCheck from_cli_;
 };
 
 }  // namespace swarm::world

@@ -16,16 +16,22 @@ std::vector<Shard> make_shards(const NodeOptions& opt, int n, int shard_size) {
     sh.t_hello = wire::make_topic(sh.pp.get(), TopicKind::kHello);
     sh.cmd_reader = wire::make_reader(sh.pp.get(), sh.t_cmd.get(), TopicKind::kCommand, "");
     sh.hello_reader = wire::make_reader(sh.pp.get(), sh.t_hello.get(), TopicKind::kHello, "r*");
+    // Every writer the domain's discovery finds: those of the world's own topics must be the world's.
+    sh.publications = wire::Entity(dds_create_reader(sh.pp.get(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
+                                   "dds_create_reader DCPSPublication");
   }
   return shards;
 }
 
-std::vector<wire::Entity> make_frame_writers(const std::vector<Shard>& shards, int n, int shard_size, const std::string& mark) {
+std::vector<wire::Entity> make_frame_writers(const std::vector<Shard>& shards, int n, int shard_size, const wire::RunKey& key) {
   std::vector<wire::Entity> ws;
   ws.reserve(static_cast<std::size_t>(n));
+  std::vector<std::string> marks;  // one per shard: a mark names its participant
+  for (const auto& sh : shards) marks.push_back(wire::mark(key, wire::kWorldRole, sh.pp.get()));
   for (int i = 0; i < n; ++i) {
-    const auto& sh = shards[static_cast<std::size_t>(i / shard_size)];
-    ws.push_back(wire::make_writer(sh.pp.get(), sh.t_frame.get(), TopicKind::kFrame, wire::robot_partition(i), mark));
+    const auto k = static_cast<std::size_t>(i / shard_size);
+    const auto& sh = shards[k];
+    ws.push_back(wire::make_writer(sh.pp.get(), sh.t_frame.get(), TopicKind::kFrame, wire::robot_partition(i), marks[k]));
   }
   return ws;
 }

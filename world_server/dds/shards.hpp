@@ -19,6 +19,7 @@ struct Shard {
   wire::Entity pp;
   wire::Entity t_cmd, t_frame, t_hello;
   wire::Entity cmd_reader, hello_reader;
+  wire::Entity publications;  ///< the built-in DCPSPublication reader (foreign writers, world_node.cpp)
   std::map<dds_instance_handle_t, int> instance_robot;             ///< hello instances -> robots
   std::map<dds_instance_handle_t, ParticipantId> command_writers;  ///< command writers' participants
 };
@@ -27,7 +28,7 @@ struct Shard {
 std::vector<Shard> make_shards(const NodeOptions& opt, int n, int shard_size);
 
 /// A frame writer per robot, each in the robot's own partition (a frame crosses
-/// the wire only to the one agent that reads it), marked with `mark`.
-std::vector<wire::Entity> make_frame_writers(const std::vector<Shard>& shards, int n, int shard_size, const std::string& mark);
+/// the wire only to the one agent that reads it), marked as the world's for the run `key`.
+std::vector<wire::Entity> make_frame_writers(const std::vector<Shard>& shards, int n, int shard_size, const wire::RunKey& key);
 
 }  // namespace swarm::world

@@ -46,13 +46,14 @@ class Node {
         shard_size_(std::max(1, opt.shard_size)),
         shards_(make_shards(opt, n_, shard_size_)),
         // Writers only the world may have carry the run's mark, so that readers
-        // can tell them from a stray writer of the same topic.
-        mark_(wire::world_mark(wire::run_id_from_env())),
+        // can tell them from a stray or forging writer of the same topic.
+        key_(wire::run_key_from_env()),
+        mark_(wire::mark(key_, wire::kWorldRole, pp0())),
         t_snap_(wire::make_topic(pp0(), TopicKind::kSnapshot)),
         snap_writer_(wire::make_writer(pp0(), t_snap_.get(), TopicKind::kSnapshot, "", mark_)),
         view_(pp0(), t_snap_.get(), s.view_pose_interval, mark_),  // swarm view's poses, only while one listens
-        frame_writers_(make_frame_writers(shards_, n_, shard_size_, mark_)),
-        desk_(pp0(), n_, static_cast<int>(s.faults.size()), mark_),
+        frame_writers_(make_frame_writers(shards_, n_, shard_size_, key_)),
+        desk_(pp0(), n_, static_cast<int>(s.faults.size()), key_),
         waitset_(make_waitset()),
         exits_(opt.run_dir),
         progress_(opt.run_dir),
@@ -98,6 +99,7 @@ class Node {
 
   void poll_hellos();
   void take_commands();
+  void watch_publications();
   void take_exits() {
     for (const auto& e : exits_.take()) core_.on_exit(ProcessExit{e.robot, e.pid, e.code});
   }
@@ -126,6 +128,7 @@ class Node {
   int n_;
   int shard_size_;
   std::vector<Shard> shards_;
+  wire::RunKey key_;
   std::string mark_;
   Entity t_snap_, snap_writer_;
   ViewStream view_;
@@ -143,8 +146,10 @@ void Node::poll_hellos() {
     const dds_entity_t reader = sh.hello_reader.get();
     wire::take_each<swarm_wire_AgentHello>(reader, 64, [&](const swarm_wire_AgentHello& h, const dds_sample_info_t& info) {
       if (info.valid_data) {
-        const Hello hello{h.robot, h.pid, h.host ? h.host : "", participant_of(reader, info.publication_handle),
-                          partition_of(reader, info.publication_handle)};
+        const auto writer = wire::publisher_of(reader, info.publication_handle);
+        Hello hello{h.robot, h.pid, h.host ? h.host : "", participant_of(reader, info.publication_handle),
+                    partition_of(reader, info.publication_handle)};
+        hello.vouched = writer && wire::hello_mark_holds(key_, h.robot, h.pid, writer->user_data, writer->participant);
         const Frame* resend = nullptr;
         if (core_.on_hello(k, hello, &resend) != Stepper::HelloVerdict::kRejected) sh.instance_robot[info.instance_handle] = h.robot;
         if (resend) send(*resend, true);
@@ -176,11 +181,42 @@ void Node::take_commands() {
   }
 }
 
+/// Writers of the topics only the world writes that are not the world's (a
+/// stray tool, another run by mistake, a forger that copied the run id): a row
+/// each in events.csv. Their samples are refused where they are read (agents,
+/// monitor, launchers, `swarm fault`), counted in summary.json's rejected_messages.
+void Node::watch_publications() {
+  if (key_.id.empty()) return;
+  for (auto& sh : shards_) {
+    wire::take_each<dds_builtintopic_endpoint_t>(sh.publications.get(), 64, [&](const dds_builtintopic_endpoint_t& ep,
+                                                                               const dds_sample_info_t& info) {
+      if (!info.valid_data || !ep.topic_name) return;
+      const std::string topic = ep.topic_name;
+      if (topic != wire::topic_name(TopicKind::kFrame) && topic != wire::topic_name(TopicKind::kSnapshot) &&
+          topic != wire::topic_name(TopicKind::kProcess) && topic != wire::topic_name(TopicKind::kFaultReply)) {
+        return;
+      }
+      std::string user_data;
+      void* data = nullptr;
+      size_t size = 0;
+      if (ep.qos && dds_qget_userdata(ep.qos, &data, &size) && data) {
+        user_data.assign(static_cast<const char*>(data), size);
+        dds_free(data);
+      }
+      if (wire::mark_holds(key_, wire::kWorldRole, user_data, ep.participant_key.v)) return;
+      world_.add_event(Event{world_.step(), "foreign_writer", -1,
+                             topic + ": a writer of participant " + wire::guid_prefix_hex(ep.participant_key.v) +
+                                 " without the world's mark for this run; its samples are refused"});
+    });
+  }
+}
+
 /// Start-up: every agent has said hello and reads its frames; the monitor
 /// and a launcher listen. Returns -1 once the run starts, else the exit code.
 int Node::start_up() {
   for (;;) {
     poll_hellos();
+    watch_publications();
     take_exits();
     std::vector<char> reads(static_cast<std::size_t>(n_));
     for (std::size_t i = 0; i < reads.size(); ++i) reads[i] = wire::matched_readers(frame_writers_[i].get()) > 0;
@@ -201,6 +237,7 @@ int Node::start_up() {
 bool Node::lockstep_step() {
   if (core_.poll_turn()) {
     poll_hellos();
+    watch_publications();
     desk_.take(world_);
     core_.check_lapsed(now());
   }
@@ -231,6 +268,7 @@ void Node::realtime_step() {
   take_commands();
   if (core_.poll_turn()) {
     poll_hellos();
+    watch_publications();
     rejoin();
     core_.check_lapsed(now());
   }
@@ -262,8 +300,10 @@ void Node::finish(bool interrupted) {
   progress_.maybe_write(world_.step(), s_.steps, world_.alive_count(), true);
   for (const auto& f : core_.final_frames()) send(f, false, true);
   const double w = wall();
+  auto rejected = core_.rejected();
+  if (desk_.rejected() > 0) rejected["swarm_fault"] += desk_.rejected();
   write_world_stats(opt_.run_dir, WorldStats{world_.step(), w, process_cpu_s() - cpu_at_start_, world_.wakes(),
-                                             core_.rejected(), core_.seed_determined() && !interrupted});
+                                             rejected, core_.seed_determined() && !interrupted});
   dds_wait_for_acks(snap_writer_.get(), DDS_SECS(10));
   spdlog::info("world_server: {} at step {} after {:.2f} s wall", interrupted ? "interrupted" : "completed",
                world_.step(), wall());

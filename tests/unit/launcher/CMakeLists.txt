@@ -2,3 +2,7 @@
 add_executable(launcher_supervisor_test supervisor_test.cpp)
 target_link_libraries(launcher_supervisor_test PRIVATE swarm_supervisor GTest::gtest_main swarm_warnings)
 gtest_discover_tests(launcher_supervisor_test)
+# The run's secret and the HMAC marks of its writers and hellos (no DDS entity).
+add_executable(vouch_test vouch_test.cpp)
+target_link_libraries(vouch_test PRIVATE swarm_dds GTest::gtest_main swarm_warnings)
+gtest_discover_tests(vouch_test)

@@ -207,6 +207,20 @@ TEST(Stepper, ForeignIdHellosAreRejectedAndCounted) {
   EXPECT_EQ(r.core.present(), 1);
 }
 
+TEST(Stepper, AHelloTheLauncherDidNotVouchForTakesNoRobot) {
+  // A rogue's durable hello, there before the robot's own: refused, and the robot's own then joins.
+  Rig r;
+  Hello rogue = hello(0, 1, 9, "rogue");
+  rogue.vouched = false;
+  EXPECT_EQ(r.core.on_hello(0, rogue), Verdict::kRejected);
+  EXPECT_EQ(r.core.present(), 0);
+  EXPECT_EQ(r.core.on_hello(0, hello(0, 100, 0)), Verdict::kJoined);
+  EXPECT_EQ(r.core.on_hello(0, rogue), Verdict::kRejected) << "not a second claimant either";
+  EXPECT_EQ(r.core.pid(0), 100);
+  EXPECT_EQ(r.core.rejected().at("swarm_hello"), 2u);
+  EXPECT_EQ(r.count("message_rejected"), 2);
+}
+
 TEST(Stepper, RejectionsPastTheTwentiethAreCountedNotRecorded) {
   Rig r;
   for (int k = 0; k < 30; ++k) r.core.on_hello(0, hello(50 + k, 1, 1));
