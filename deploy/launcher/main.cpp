@@ -38,7 +38,7 @@ int swarm_main(int argc, char** argv) {
   run->add_option("--seed", seed, "random seed");
   run->add_option("--mode", mode, "lockstep or realtime");
   run->add_option("--set", opt.overrides, "set a scenario key: key=value (value read as YAML); repeatable");
-  run->add_option("--out", out, "run folder (default runs/<time>-<pid>)");
+  auto* out_option = run->add_option("--out", out, "run folder (default runs/<time>-<pid>)");
   run->add_flag("--force", opt.force, "with --out: overwrite a finished run's folder");
   run->add_option("--lease", opt.lease_s,
                   "agents' participant lease in seconds: how soon a dead agent is noticed (default 1, or robots/200 above 200)");
@@ -156,7 +156,8 @@ int swarm_main(int argc, char** argv) {
   if (seed) named.push_back("seed=" + std::to_string(*seed));
   if (mode) named.push_back("mode=" + *mode);
   opt.overrides.insert(opt.overrides.begin(), named.begin(), named.end());
-  if (!out.empty()) opt.out = out;
+  // Given, even empty: an empty --out is refused (run_setup.cpp), never taken for the default.
+  if (out_option->count() > 0) opt.out = out;
   if (security != "auto") opt.security = security == "on";
   if (allow_missing && hosts_file.empty()) return std::cerr << "swarm: --allow-missing: only with --hosts\n", 2;
   if (*run && !hosts_file.empty()) return swarm::launcher::run_with_hosts(opt, hosts_file, allow_missing);

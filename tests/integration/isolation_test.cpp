@@ -105,6 +105,39 @@ TEST(RunFolder, HeldByItsLauncherAndAFinishedRunOverwrittenOnlyWithForce) {
   EXPECT_EQ(summary_of(run).value("robots", 0), 3);
 }
 
+TEST(RunFolder, AKilledLaunchersFolderIsIncompleteAndAnEmptyOutIsRefused) {
+  const auto dir = fresh_dir("iso-incomplete");
+  const std::string run = dir + "/run";
+  const pid_t launcher = start_swarm({"run", "--robots", "3", "--steps", "100000000", "--out", run, "--quiet"}, dir);
+  ASSERT_TRUE(eventually([&] { return progress_step(run) >= 0 && fs::exists(run + "/metrics.csv"); }, 120.0))
+      << read_file(dir + "/launcher.err");
+  ASSERT_EQ(kill(launcher, SIGKILL), 0);
+  EXPECT_EQ(wait_swarm(launcher, 30.0), 128 + SIGKILL);
+  // Its children go with it (they watch their parent); then the folder is free but not finished.
+  EXPECT_TRUE(eventually([&] { return processes_with(run + "/").empty(); }, 60.0));
+  for (pid_t p : processes_with(run + "/")) kill(p, SIGKILL);
+  EXPECT_FALSE(fs::exists(run + "/summary.json"));
+  const auto again = run_swarm({"run", "--robots", "3", "--steps", "300", "--out", run, "--quiet"}, 60.0);
+  EXPECT_EQ(again.code, 2) << again.err;
+  EXPECT_EQ(lines(again.err), 1) << again.err;
+  EXPECT_NE(again.err.find("incomplete run"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
+  // A summary.json that is not a launcher's finished one (e.g. cut short by a full disk): incomplete too.
+  std::ofstream(run + "/summary.json") << "{\"robots\": 3";
+  const auto cut = run_swarm({"run", "--robots", "3", "--steps", "300", "--out", run, "--quiet"}, 60.0);
+  EXPECT_EQ(cut.code, 2) << cut.err;
+  EXPECT_NE(cut.err.find("incomplete run (summary.json"), std::string::npos) << cut.err;
+  const auto forced = run_swarm({"run", "--robots", "3", "--steps", "300", "--out", run, "--force", "--quiet"}, 120.0);
+  ASSERT_EQ(forced.code, 0) << forced.err;
+  EXPECT_EQ(summary_of(run).value("status", ""), "completed");
+  EXPECT_FALSE(fs::exists(run + "/summary.json.tmp"));
+
+  const auto empty = run_swarm({"run", "--robots", "3", "--steps", "300", "--out", "", "--quiet"}, 60.0);
+  EXPECT_EQ(empty.code, 2) << empty.err;
+  EXPECT_EQ(lines(empty.err), 1) << empty.err;
+  EXPECT_NE(empty.err.find("--out: value '': "), std::string::npos) << empty.err;
+}
+
 // ------------------------------------------------------------------ start-up
 
 TEST(Startup, AnAgentDeadBeforeItsHelloIsLostAtStepZeroWithoutWaitingTheTimeout) {

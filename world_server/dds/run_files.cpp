@@ -29,7 +29,9 @@ void Progress::maybe_write(std::int64_t step, std::int64_t steps, int alive, boo
 }
 
 void write_world_stats(const std::string& run_dir, const WorldStats& st) {
-  std::ofstream out(run_dir + "/world_stats.json");
+  // Whole or absent (the launcher reads it into summary.json): written beside, then renamed.
+  const std::string path = run_dir + "/world_stats.json", tmp = path + ".tmp";
+  std::ofstream out(tmp, std::ios::trunc);
   out << "{\"steps\": " << st.steps << ", \"stepping_wall_s\": " << st.wall_s << ", \"stepping_cpu_s\": " << st.cpu_s
       << ", \"cpu_share\": " << (st.wall_s > 0 ? st.cpu_s / st.wall_s : 0.0) << ", \"agent_wakes\": " << st.agent_wakes
       << ", \"rejected_messages\": {";
@@ -39,6 +41,8 @@ void write_world_stats(const std::string& run_dir, const WorldStats& st) {
     sep = ", ";
   }
   out << "}, \"seed_determined\": " << (st.seed_determined ? "true" : "false") << "}\n";
+  out.close();
+  if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) std::remove(tmp.c_str());
 }
 
 }  // namespace swarm::world
