@@ -11,6 +11,8 @@
 #include <sstream>
 
 #include "launcher/agents.hpp"
+#include "scenario/scenario.hpp"
+#include "scenario/yaml_input.hpp"
 #include "launcher/ids.hpp"
 
 namespace swarm::launcher::hosts {
@@ -87,10 +89,10 @@ bool good_name(const std::string& s) {
 HostsFile parse_hosts(const std::string& text, const std::string& path, const std::string& default_swarm) {
   YAML::Node root;
   try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw HostsError(path + ": key '(file)': value '(unreadable)': not YAML (" + e.msg + ", line " +
-                     std::to_string(e.mark.line + 1) + ")");
+    // The one checked path of every YAML input: no complex or duplicate keys, one document, bounded.
+    root = scenario::parse_yaml(text, path, "(file)");
+  } catch (const scenario::ScenarioError& e) {
+    throw HostsError(e.what());
   }
   if (!root.IsMap()) bad(path, "(file)", root.IsNull() ? "" : scalar_text(root), "not a map with a 'hosts' list");
   HostsFile f;
@@ -183,11 +185,14 @@ HostsFile parse_hosts(const std::string& text, const std::string& path, const st
 }
 
 HostsFile load_hosts(const std::string& path, const std::string& default_swarm) {
-  std::ifstream in(path);
-  if (!in) throw HostsError(path + ": key '(file)': value '" + path + "': no such file or not readable");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_hosts(ss.str(), path, default_swarm);
+  std::string text;
+  try {
+    // A regular file of bounded size only (not /dev/zero, not a FIFO).
+    text = scenario::read_input_file(path, "(file)");
+  } catch (const scenario::ScenarioError& e) {
+    throw HostsError(e.what());
+  }
+  return parse_hosts(text, path, default_swarm);
 }
 
 Split split_ids(const HostsFile& f, int robots) {

@@ -1,8 +1,10 @@
 #include "scenario/yaml_input.hpp"
 
 #include <sys/stat.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "scenario/scenario.hpp"
@@ -22,6 +24,20 @@ std::string excerpt(const std::string& text) {
   return out;
 }
 
+/// Remembers where the last document began; ignores everything else.
+struct DocumentStarts : YAML::EventHandler {
+  int line = -1;
+  void OnDocumentStart(const YAML::Mark& m) override { line = m.line; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 struct TreeCheck {
   const std::string& origin;
   std::size_t nodes = 0;
@@ -37,11 +53,18 @@ struct TreeCheck {
       std::size_t i = 0;
       for (const auto& item : n) walk(item, path + "[" + std::to_string(i++) + "]", depth + 1);
     } else if (n.IsMap()) {
+      std::map<std::string, int> lines;  // key -> the line it was first given on
       for (const auto& kv : n) {
         if (!kv.first.IsScalar()) {
           fail(path.empty() ? "?" : path + ".?", describe(kv.first).substr(0, 80), "a key must be a plain name, not a list or a map");
         }
         const std::string name = kv.first.Scalar();
+        const int line = kv.first.Mark().line + 1;
+        if (const auto [it, fresh] = lines.emplace(name, line); !fresh) {
+          // yaml-cpp keeps both; which one a reader sees depends on the reader: refuse.
+          fail(path.empty() ? name : path + "." + name, describe(kv.second).substr(0, 80),
+               "given twice (lines " + std::to_string(it->second) + " and " + std::to_string(line) + ")");
+        }
         walk(kv.second, path.empty() ? name : path + "." + name, depth + 1);
       }
     }
@@ -61,6 +84,15 @@ YAML::Node parse_yaml(const std::string& text, const std::string& origin, const 
   YAML::Node root;
   try {
     root = YAML::Load(text);
+    // A second document would be ignored without a word: refused. Events only, two
+    // documents at most (YAML::LoadAll's loop does not end on some malformed texts).
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    if (parser.HandleNextDocument(starts) && parser.HandleNextDocument(starts)) {
+      throw ScenarioError(origin + ": key '" + key + "': value '" + excerpt(text) +
+                          "': more than one YAML document (the second from line " + std::to_string(starts.line + 1) + ")");
+    }
   } catch (const YAML::Exception& e) {
     throw ScenarioError(origin + ": key '" + key + "': value '" + excerpt(text) + "': not valid YAML (line " +
                         std::to_string(e.mark.line + 1) + ")");

@@ -89,6 +89,9 @@ TEST(HostsFile, BadInputIsOneLineNamingFileKeyAndValue) {
       {"world: {agents: 2}", "hosts", ""},
       {"host: [{address: 10.0.0.2}]", "host", "[{address: 10.0.0.2}]"},
       {"- 1", "(file)", "[1]"},
+      {"? [a]\n: 1\nhosts: [{address: 10.0.0.2}]", "(file).?", "[a]"},
+      {"hosts: [{address: 10.0.0.2}]\nhosts: [{address: 10.0.0.3}]", "(file).hosts", "[{address: 10.0.0.3}]"},
+      {"hosts: [{address: 10.0.0.2, agents: 1, agents: 2}]", "(file).hosts[0].agents", "2"},
   };
   for (const auto& c : cases) {
     const std::string e = error_of(c.text);
@@ -98,6 +101,25 @@ TEST(HostsFile, BadInputIsOneLineNamingFileKeyAndValue) {
   }
   EXPECT_NE(error_of("hosts: [{address: 10.0.0.2\n").find("h.yaml: key '(file)'"), std::string::npos);
   EXPECT_EQ(error_of("hosts: [{address: 10.0.0.2}]"), "");
+}
+
+TEST(HostsFile, DuplicateKeysAndSecondDocumentsNameTheirLines) {
+  EXPECT_NE(error_of("hosts: [{address: 10.0.0.2}]\nworld: {}\nhosts: []\n").find("given twice (lines 1 and 3)"),
+            std::string::npos);
+  EXPECT_NE(error_of("hosts: [{address: 10.0.0.2}]\n---\nhosts: []\n").find("more than one YAML document (the second from line 2)"),
+            std::string::npos);
+}
+
+TEST(HostsFile, OnlyARegularFileOfBoundedSizeIsRead) {
+  // /dev/zero would grow the launcher without bound, a FIFO would hang it.
+  for (const char* path : {"/dev/zero", "/tmp"}) {
+    try {
+      load_hosts(path, "/s/swarm");
+      FAIL() << path;
+    } catch (const HostsError& e) {
+      EXPECT_EQ(std::string(e.what()), std::string(path) + ": key '(file)': value '" + path + "': not a regular file");
+    }
+  }
 }
 
 TEST(HostsFile, MissingFileNamesIt) {

@@ -41,6 +41,19 @@ TEST(YamlInput, ComplexKeysAreRejectedWithTheirPlace) {
   EXPECT_NE(nested.find("f.yaml: key 'a.b.?'"), std::string::npos) << nested;
 }
 
+TEST(YamlInput, DuplicateKeysAndExtraDocumentsAreRefusedWithTheirLines) {
+  const auto dup = error_of([] { parse_yaml("robots: 5\nsteps: 10\nrobots: 6\n", "s.yaml"); });
+  EXPECT_EQ(dup, "s.yaml: key 'robots': value '6': given twice (lines 1 and 3)");
+  const auto nested = error_of([] { parse_yaml("noise:\n  level: 0.1\n  level: 0.2\n", "s.yaml"); });
+  EXPECT_EQ(nested, "s.yaml: key 'noise.level': value '0.2': given twice (lines 2 and 3)");
+  const auto docs = error_of([] { parse_yaml("robots: 5\n---\nrobots: 6\n", "s.yaml"); });
+  EXPECT_NE(docs.find("s.yaml: key '': "), std::string::npos) << docs;
+  EXPECT_NE(docs.find("more than one YAML document (the second from line 2)"), std::string::npos) << docs;
+  EXPECT_EQ(parse_yaml("---\nrobots: 5\n", "s.yaml")["robots"].as<int>(), 5) << "one document with its marker";
+  // Through a scenario file too.
+  EXPECT_NE(error_of([] { load_text("robots: 5\nrobots: 6\n", "t.yaml", {}); }).find("given twice"), std::string::npos);
+}
+
 TEST(YamlInput, DepthSizeAndBinaryAreBounded) {
   std::string deep(kMaxYamlDepth + 5, '[');
   deep += std::string(kMaxYamlDepth + 5, ']');
