@@ -31,6 +31,7 @@ add_dependencies(unit_tests
   world_noise_readings_test
   launcher_supervisor_test
   vouch_test
+  view_host_test
   sweep_core_test
   hosts_test
   agent_sdk_test

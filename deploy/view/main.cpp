@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "common/exit_codes.hpp"
+#include "view/host_check.hpp"
 #include "view/live.hpp"
 #include "view/replay.hpp"
 
@@ -59,6 +60,13 @@ struct Run {
   std::mutex mu;
   std::unique_ptr<swarm::view::LiveRun> live;  // joined on the first live request
 };
+
+/// A run folder as the API shows it: as given when relative, else its name (no absolute paths of this machine).
+std::string shown(const std::string& dir) {
+  const fs::path p = fs::path(dir).lexically_normal();
+  if (p.is_relative()) return p.string();
+  return p.has_filename() ? p.filename().string() : p.parent_path().filename().string();
+}
 
 }  // namespace
 
@@ -107,6 +115,14 @@ int main(int argc, char** argv) {
 
   httplib::Server server;
   server.set_mount_point("/", page.string());
+  // Only requests for this view's own address and port (DNS rebinding: host_check.hpp).
+  std::atomic<int> bound_port{0};
+  server.set_pre_routing_handler([&](const httplib::Request& req, httplib::Response& res) {
+    if (swarm::view::host_allowed(req.get_header_value("Host"), bound_port)) return httplib::Server::HandlerResponse::Unhandled;
+    res.status = 403;
+    res.set_content("swarm view: Host '" + req.get_header_value("Host") + "' is not this view's address\n", "text/plain");
+    return httplib::Server::HandlerResponse::Handled;
+  });
   auto run_of = [&](const httplib::Request& req, httplib::Response& res) -> Run* {
     const auto k = std::stoul(req.matches[1]);
     if (k >= runs.size()) {
@@ -124,7 +140,7 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const auto& r = *runs[k];
       list.push_back({{"index", k},
-                      {"dir", r.dir},
+                      {"dir", shown(r.dir)},
                       {"name", fs::path(r.dir).filename().string()},
                       {"finished", swarm::view::finished(r.dir)},
                       {"scenario", r.scenario}});
@@ -138,7 +154,12 @@ int main(int argc, char** argv) {
       send(res, swarm::view::replay_json(r->dir));
     } catch (const std::exception& e) {
       res.status = 404;
-      send(res, {{"error", e.what()}});
+      std::string why = e.what();
+      const std::string name = shown(r->dir);
+      for (auto at = why.find(r->dir); at != std::string::npos; at = why.find(r->dir, at + name.size())) {
+        why.replace(at, r->dir.size(), name);
+      }
+      send(res, {{"error", why}});
     }
   });
   server.Get(R"(/api/run/(\d+)/live)", [&](const httplib::Request& req, httplib::Response& res) {
@@ -159,6 +180,7 @@ int main(int argc, char** argv) {
     std::cerr << "swarm view: cannot listen on " << host << ":" << port << "\n";
     return swarm::exit_code::kBadInput;
   }
+  bound_port = bound;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   // Ctrl-C: the handler only raises a flag; this thread stops the server.

@@ -63,6 +63,18 @@ async function viewUrl(p) {
   }
   throw new Error("swarm view printed no URL: " + p.out);
 }
+// A GET with the Host header a DNS-rebound page would send (a browser does not let a page set it).
+function getWithHost(port, host, pathname) {
+  return new Promise((resolve, reject) => {
+    const req = require("http").request({ host: "127.0.0.1", port, path: pathname, headers: { Host: host } }, (res) => {
+      let body = "";
+      res.on("data", (d) => { body += d; });
+      res.on("end", () => resolve({ status: res.statusCode, body }));
+    });
+    req.on("error", reject);
+    req.end();
+  });
+}
 function poses(dir) {
   const lines = fs.readFileSync(path.join(dir, "poses.csv"), "utf8").trim().split("\n");
   const head = lines[0].split(",");
@@ -131,6 +143,15 @@ async function main() {
     const rows = poses(repDir);
     const view = start(swarm, ["view", repDir]);
     const url2 = await viewUrl(view);
+    // The Host check (DNS rebinding) and no absolute path of this machine in the API.
+    const port = Number(new URL(url2).port);
+    const own = await getWithHost(port, `127.0.0.1:${port}`, "/api/runs");
+    check(own.status === 200, `/api/runs for Host 127.0.0.1:${port} answers 200 (${own.status})`);
+    check(!own.body.includes(tmp) && !/"dir":"\//.test(own.body), `/api/runs names no absolute path (${own.body.slice(0, 120)})`);
+    const rebound = await getWithHost(port, `evil.example:${port}`, "/api/runs");
+    check(rebound.status === 403 && !rebound.body.includes("scenario"), `/api/runs for Host evil.example is refused (${rebound.status})`);
+    const page403 = await getWithHost(port, `evil.example:${port}`, "/");
+    check(page403.status === 403, `the page for Host evil.example is refused (${page403.status})`);
     const p2 = await browser.newPage();
     await p2.setViewport({ width: 1200, height: 800 });
     p2.setDefaultTimeout(180000);

@@ -6,3 +6,8 @@ gtest_discover_tests(launcher_supervisor_test)
 add_executable(vouch_test vouch_test.cpp)
 target_link_libraries(vouch_test PRIVATE swarm_dds GTest::gtest_main swarm_warnings)
 gtest_discover_tests(vouch_test)
+# swarm view's Host header check against DNS rebinding (header-only, deploy/view/host_check.hpp).
+add_executable(view_host_test view_host_test.cpp)
+target_include_directories(view_host_test PRIVATE ${PROJECT_SOURCE_DIR}/deploy)
+target_link_libraries(view_host_test PRIVATE GTest::gtest_main swarm_warnings)
+gtest_discover_tests(view_host_test)
