@@ -115,7 +115,7 @@ std::string compare_build(BuildCheck how, const std::string& local_version, cons
 std::string remote_run_dir(const Host& h, const std::string& local_run_dir);
 
 /// The files of the run folder a host with robots `ids` needs, relative to the
-/// folder: scenario.yaml, dds/distributed.json and, when the run is secured, the
+/// folder: scenario.yaml, dds/distributed.json, dds/secret and, when the run is secured, the
 /// CA certificate, the governance, the launcher's identity and robot-<i>'s only.
 std::vector<std::string> files_for(const std::vector<int>& ids, bool secured);
 

@@ -240,7 +240,7 @@ TEST(Ssh, ScriptsNameWhatTheyUse) {
 }
 
 TEST(Ssh, FilesForAHostCarryOnlyItsRobotsCredentials) {
-  EXPECT_EQ(files_for({3}, false), (std::vector<std::string>{"scenario.yaml", "dds/distributed.json"}));
+  EXPECT_EQ(files_for({3}, false), (std::vector<std::string>{"scenario.yaml", "dds/distributed.json", "dds/secret"}));
   const auto f = files_for({3, 4}, true);
   auto has = [&](const std::string& p) { return std::find(f.begin(), f.end(), p) != f.end(); };
   EXPECT_TRUE(has("security/ca.cert.pem"));
@@ -250,7 +250,7 @@ TEST(Ssh, FilesForAHostCarryOnlyItsRobotsCredentials) {
   EXPECT_TRUE(has("security/robot-4.perm.p7s"));
   EXPECT_FALSE(has("security/robot-5.key.pem"));
   EXPECT_FALSE(has("security/world.key.pem"));
-  EXPECT_EQ(f.size(), 2u + 5u + 6u);
+  EXPECT_EQ(f.size(), 3u + 5u + 6u);
 }
 
 TEST(Ssh, ClockOffsetFromARoundTrip) {
