@@ -22,6 +22,7 @@
 
 #include "common/cli.hpp"
 #include "common/exit_codes.hpp"
+#include "view/host_check.hpp"
 #include "view/live.hpp"
 #include "view/replay.hpp"
 
@@ -60,6 +61,13 @@ struct Run {
   std::mutex mu;
   std::unique_ptr<swarm::view::LiveRun> live;  // joined on the first live request
 };
+
+/// A run folder as the API shows it: as given when relative, else its name (no absolute paths of this machine).
+std::string shown(const std::string& dir) {
+  const fs::path p = fs::path(dir).lexically_normal();
+  if (p.is_relative()) return p.string();
+  return p.has_filename() ? p.filename().string() : p.parent_path().filename().string();
+}
 
 }  // namespace
 
@@ -105,6 +113,14 @@ int main(int argc, char** argv) {
 
   httplib::Server server;
   server.set_mount_point("/", page.string());
+  // Only requests for this view's own address and port (DNS rebinding: host_check.hpp).
+  std::atomic<int> bound_port{0};
+  server.set_pre_routing_handler([&](const httplib::Request& req, httplib::Response& res) {
+    if (swarm::view::host_allowed(req.get_header_value("Host"), bound_port)) return httplib::Server::HandlerResponse::Unhandled;
+    res.status = 403;
+    res.set_content("swarm view: Host '" + req.get_header_value("Host") + "' is not this view's address\n", "text/plain");
+    return httplib::Server::HandlerResponse::Handled;
+  });
   auto run_of = [&](const httplib::Request& req, httplib::Response& res) -> Run* {
     const auto k = std::stoul(req.matches[1]);
     if (k >= runs.size()) {
@@ -122,7 +138,7 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const auto& r = *runs[k];
       list.push_back({{"index", k},
-                      {"dir", r.dir},
+                      {"dir", shown(r.dir)},
                       {"name", fs::path(r.dir).filename().string()},
                       {"finished", swarm::view::finished(r.dir)},
                       {"scenario", r.scenario}});
@@ -136,7 +152,12 @@ int main(int argc, char** argv) {
       send(res, swarm::view::replay_json(r->dir));
     } catch (const std::exception& e) {
       res.status = 404;
-      send(res, {{"error", e.what()}});
+      std::string why = e.what();
+      const std::string name = shown(r->dir);
+      for (auto at = why.find(r->dir); at != std::string::npos; at = why.find(r->dir, at + name.size())) {
+        why.replace(at, r->dir.size(), name);
+      }
+      send(res, {{"error", why}});
     }
   });
   server.Get(R"(/api/run/(\d+)/live)", [&](const httplib::Request& req, httplib::Response& res) {
@@ -157,6 +178,7 @@ int main(int argc, char** argv) {
     std::cerr << "swarm view: cannot listen on " << host << ":" << port << "\n";
     return swarm::exit_code::kBadInput;
   }
+  bound_port = bound;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   // Ctrl-C: the handler only raises a flag; this thread stops the server.

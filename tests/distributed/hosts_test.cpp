@@ -89,6 +89,9 @@ TEST(HostsFile, BadInputIsOneLineNamingFileKeyAndValue) {
       {"world: {agents: 2}", "hosts", ""},
       {"host: [{address: 10.0.0.2}]", "host", "[{address: 10.0.0.2}]"},
       {"- 1", "(file)", "[1]"},
+      {"? [a]\n: 1\nhosts: [{address: 10.0.0.2}]", "(file).?", "[a]"},
+      {"hosts: [{address: 10.0.0.2}]\nhosts: [{address: 10.0.0.3}]", "(file).hosts", "[{address: 10.0.0.3}]"},
+      {"hosts: [{address: 10.0.0.2, agents: 1, agents: 2}]", "(file).hosts[0].agents", "2"},
   };
   for (const auto& c : cases) {
     const std::string e = error_of(c.text);
@@ -98,6 +101,25 @@ TEST(HostsFile, BadInputIsOneLineNamingFileKeyAndValue) {
   }
   EXPECT_NE(error_of("hosts: [{address: 10.0.0.2\n").find("h.yaml: key '(file)'"), std::string::npos);
   EXPECT_EQ(error_of("hosts: [{address: 10.0.0.2}]"), "");
+}
+
+TEST(HostsFile, DuplicateKeysAndSecondDocumentsNameTheirLines) {
+  EXPECT_NE(error_of("hosts: [{address: 10.0.0.2}]\nworld: {}\nhosts: []\n").find("given twice (lines 1 and 3)"),
+            std::string::npos);
+  EXPECT_NE(error_of("hosts: [{address: 10.0.0.2}]\n---\nhosts: []\n").find("more than one YAML document (the second from line 2)"),
+            std::string::npos);
+}
+
+TEST(HostsFile, OnlyARegularFileOfBoundedSizeIsRead) {
+  // /dev/zero would grow the launcher without bound, a FIFO would hang it.
+  for (const char* path : {"/dev/zero", "/tmp"}) {
+    try {
+      load_hosts(path, "/s/swarm");
+      FAIL() << path;
+    } catch (const HostsError& e) {
+      EXPECT_EQ(std::string(e.what()), std::string(path) + ": key '(file)': value '" + path + "': not a regular file");
+    }
+  }
 }
 
 TEST(HostsFile, MissingFileNamesIt) {
@@ -218,7 +240,7 @@ TEST(Ssh, ScriptsNameWhatTheyUse) {
 }
 
 TEST(Ssh, FilesForAHostCarryOnlyItsRobotsCredentials) {
-  EXPECT_EQ(files_for({3}, false), (std::vector<std::string>{"scenario.yaml", "dds/distributed.json"}));
+  EXPECT_EQ(files_for({3}, false), (std::vector<std::string>{"scenario.yaml", "dds/distributed.json", "dds/secret"}));
   const auto f = files_for({3, 4}, true);
   auto has = [&](const std::string& p) { return std::find(f.begin(), f.end(), p) != f.end(); };
   EXPECT_TRUE(has("security/ca.cert.pem"));
@@ -228,7 +250,7 @@ TEST(Ssh, FilesForAHostCarryOnlyItsRobotsCredentials) {
   EXPECT_TRUE(has("security/robot-4.perm.p7s"));
   EXPECT_FALSE(has("security/robot-5.key.pem"));
   EXPECT_FALSE(has("security/world.key.pem"));
-  EXPECT_EQ(f.size(), 2u + 5u + 6u);
+  EXPECT_EQ(f.size(), 3u + 5u + 6u);
 }
 
 TEST(Ssh, ClockOffsetFromARoundTrip) {
