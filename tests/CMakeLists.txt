@@ -32,6 +32,8 @@ add_dependencies(unit_tests
   launcher_supervisor_test
   vouch_test
   view_host_test
+  progress_test
+  suggest_test
   sweep_core_test
   hosts_test
   agent_sdk_test

@@ -113,8 +113,8 @@ class Claims(unittest.TestCase):
 
 class Grids(unittest.TestCase):
     def test_the_sweep_files_run_the_thesis_grids(self):
-        if not SWARM:
-            self.skipTest("no swarm binary given")
+        if not SWARM or not os.path.exists(SWARM):
+            self.skipTest(f"no swarm binary ({SWARM}): a build without it (the sanitizer build of unit tests only)")
         for file, want in THESIS_GRIDS.items():
             out = subprocess.run([SWARM, "sweep", os.path.join(EXPERIMENTS, file), "--dry-run"], capture_output=True,
                                  text=True, check=True).stdout
