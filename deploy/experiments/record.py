@@ -106,6 +106,11 @@ def pv(p):
     return f"{p:.2g}"
 
 
+def mean_text(v, spec):
+    """The mean of v in the format spec, or "-" when v is empty."""
+    return format(sum(v) / len(v), spec) if v else "-"
+
+
 def mean_sd(v):
     if not v:
         return "-"
@@ -156,21 +161,26 @@ def _rule_words(x, y, within, where):
     return f"Kendall tau of {y} against {x}" + (f" ({'; '.join(scope)})" if scope else "")
 
 
-def trend(runs, x, y, sign, claim_words, figure, within=None, **where):
-    """Holds when Kendall's tau of y against x (within strata) has the sign and p < ALPHA."""
+def _kendall_claim(runs, x, y, sign, within, where):
+    """Kendall's test of y against x within strata: (tau, p, runs counted, the rule's words)."""
     st = _strata(runs, x, y, within, where)
     tau, p = kendall_strata(st)
-    n = sum(len(a) for a, _ in st)
-    rule = f"{_rule_words(x, y, within, where)} {'> 0' if sign > 0 else '< 0'}, p < {ALPHA}"
+    words = f"{_rule_words(x, y, within, where)} {'> 0' if sign > 0 else '< 0'}"
+    return tau, p, sum(len(a) for a, _ in st), words
+
+
+def trend(runs, x, y, sign, claim_words, figure, within=None, over="", **where):
+    """Holds when Kendall's tau of y against x (within strata) has the sign and p < ALPHA.
+    `over` names the subset of runs given, when it is one ("over cadence 50-150")."""
+    tau, p, n, words = _kendall_claim(runs, x, y, sign, within, where)
+    rule = f"{over + ', ' if over else ''}{words}, p < {ALPHA}"
     return Claim(figure, claim_words, rule, f"tau {tau:+.2f}, p {pv(p)}, {n} runs", tau * sign > 0 and p < ALPHA)
 
 
-def no_trend(runs, x, y, sign, claim_words, figure, within=None, **where):
+def no_trend(runs, x, y, sign, claim_words, figure, within=None, over="", **where):
     """Holds when there is no trend of the sign: not (tau has the sign and p < ALPHA)."""
-    st = _strata(runs, x, y, within, where)
-    tau, p = kendall_strata(st)
-    n = sum(len(a) for a, _ in st)
-    rule = f"no {'rise' if sign > 0 else 'fall'}: not ({_rule_words(x, y, within, where)} {'> 0' if sign > 0 else '< 0'} with p < {ALPHA})"
+    tau, p, n, words = _kendall_claim(runs, x, y, sign, within, where)
+    rule = f"no {'rise' if sign > 0 else 'fall'}{' ' + over if over else ''}: not ({words} with p < {ALPHA})"
     return Claim(figure, claim_words, rule, f"tau {tau:+.2f}, p {pv(p)}, {n} runs", not (tau * sign > 0 and p < ALPHA))
 
 
@@ -191,10 +201,8 @@ def beta_claims(runs):
     out = []
     out.append(trend(runs, "beta", "edge_connectivity_whole", +1, "edge connectivity rises with beta", "4.16", within="robots"))
     high = [r for r in runs if float(r["beta"]) >= 10]
-    c = no_trend(high, "beta", "edge_connectivity_whole", +1, "connectivity levels out at beta between 5 and 10", "4.16",
-                 within="robots")
-    c.rule = c.rule.replace("no rise:", "no rise over beta 10, 20, 40:")
-    out.append(c)
+    out.append(no_trend(high, "beta", "edge_connectivity_whole", +1, "connectivity levels out at beta between 5 and 10",
+                        "4.16", within="robots", over="over beta 10, 20, 40"))
     spread = []
     for b in (2, 3, 4, 5):
         ms = [sum(v) / len(v) for v in (values(runs, "edge_connectivity_whole", beta=b, robots=n) for n in sizes if n >= 10) if v]
@@ -247,8 +255,8 @@ def beta_tables(runs):
         apr = []
         for n in sizes:
             v = values(runs, "area_per_robot_whole", beta=b, robots=n)
-            apr.append(f"{sum(v) / len(v):,.0f}" if v else "-")
-        lines.append(f"| {g(b)} | {sum(f) / len(f):.2f} | {sum(t) / len(t):.2f} | {' / '.join(apr)} |")
+            apr.append(mean_text(v, ",.0f"))
+        lines.append(f"| {g(b)} | {mean_text(f, '.2f')} | {mean_text(t, '.2f')} | {' / '.join(apr)} |")
     return lines
 
 
@@ -294,8 +302,7 @@ def noise_tables(runs):
             k, n = share(runs, "connected_final", **w)
             s, _ = share(runs, "successful", **w)
             f = values(runs, "forward_whole", **w)
-            cells.append(f"{k}/{n} / {s}; {mean_sd(values(runs, 'edge_connectivity_whole', **w))}; "
-                         f"{sum(f) / len(f):.2f}" if f else "-")
+            cells.append(f"{k}/{n} / {s}; {mean_sd(values(runs, 'edge_connectivity_whole', **w))}; {mean_text(f, '.2f')}")
         lines.append(f"| {g(100 * x)} % | " + " | ".join(cells) + " |")
     return lines
 
@@ -337,7 +344,7 @@ def alpha_tables(runs):
             k, m = share(runs, "connected_final", alpha=a, robots=n)
             apr = values(ok, "area_per_robot_whole", alpha=a, robots=n)
             cells.append(f"{k}/{m}; {mean_sd(values(ok, 'edge_connectivity_whole', alpha=a, robots=n))}; "
-                         + (f"{sum(apr) / len(apr):,.0f}" if apr else "-"))
+                         f"{mean_text(apr, ',.0f')}")
         lines.append(f"| {g(a)} | " + " | ".join(cells) + " |")
     return lines
 
@@ -356,7 +363,7 @@ def alpha_size_tables(runs):
         k, m = share(runs, "connected_final", robots=n)
         apr = values(ok, "area_per_robot_whole", robots=n)
         lines.append(f"| {g(n)} | {k}/{m} | {mean_sd(values(ok, 'edge_connectivity_whole', robots=n))} | "
-                     + (f"{sum(apr) / len(apr):,.0f}" if apr else "-") + " |")
+                     f"{mean_text(apr, ',.0f')} |")
     return lines
 
 
@@ -367,16 +374,13 @@ def cadence_claims(runs):
     at = [r for r in runs if float(r["cadence"]) in (150, 200)]
     late = [r for r in runs if float(r["cadence"]) >= 200]
     c1 = trend(up, "cadence", "edge_connectivity_whole", +1, "connectivity rises with the cadence up to 150", "4.23",
-               within="beta")
-    c1.rule = c1.rule.replace("Kendall", "over cadence 50-150, Kendall")
+               within="beta", over="over cadence 50-150")
     c2 = trend(at, "cadence", "edge_connectivity_whole", -1, "then drops suddenly at 200, for every beta", "4.23",
-               within="beta")
-    c2.rule = c2.rule.replace("Kendall", "between cadence 150 and 200, Kendall")
-    c3 = trend(up, "cadence", "forward_whole", +1, "the forward share rises with the cadence", "4.24", within="beta")
-    c3.rule = c3.rule.replace("Kendall", "over cadence 50-150, Kendall")
+               within="beta", over="between cadence 150 and 200")
+    c3 = trend(up, "cadence", "forward_whole", +1, "the forward share rises with the cadence", "4.24", within="beta",
+               over="over cadence 50-150")
     c4 = no_trend(late, "cadence", "forward_whole", +1, "then reaches a plateau where connectivity drops", "4.24",
-                  within="beta")
-    c4.rule = c4.rule.replace("no rise:", "no rise over cadence 200-300:")
+                  within="beta", over="over cadence 200-300")
     return [c1, c2, c3, c4]
 
 
@@ -390,7 +394,7 @@ def cadence_tables(runs):
             k, m = share(runs, "connected_final", beta=b, cadence=c)
             f = values(runs, "forward_whole", beta=b, cadence=c)
             cells.append(f"{k}/{m}; {mean_sd(values(runs, 'edge_connectivity_whole', beta=b, cadence=c))}; "
-                         + (f"{sum(f) / len(f):.2f}" if f else "-"))
+                         f"{mean_text(f, '.2f')}")
         lines.append(f"| {g(c)} | " + " | ".join(cells) + " |")
     return lines
 

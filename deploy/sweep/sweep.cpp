@@ -283,6 +283,9 @@ std::map<std::string, double> windowed_values(const std::vector<Windowed>& ws, c
   for (const auto& w : ws) {
     if (col.count(w.measure)) series[w.measure];
   }
+  const bool has_odometry =
+      std::all_of(kOdometry.begin(), kOdometry.end(), [&](const char* c) { return col.count(c) > 0; });
+  const std::set<std::string> shares(kOdometry.begin(), kOdometry.end());
   int row = 1;
   while (std::getline(in, line)) {
     ++row;
@@ -306,15 +309,15 @@ std::map<std::string, double> windowed_values(const std::vector<Windowed>& ws, c
     // The odometry shares of a sample with no wheel time since the last one
     // (step 0) are written as 0 but are no sample: the monitor's run means skip them too.
     bool odometry = true;
-    if (std::all_of(kOdometry.begin(), kOdometry.end(), [&](const char* c) { return col.count(c) > 0; })) {
+    if (has_odometry) {
       double total = 0.0;
-      for (const char* c : kOdometry) total += std::isnan(value(c)) ? 0.0 : value(c);
+      for (const char* c : kOdometry) {
+        const double x = value(c);
+        total += std::isnan(x) ? 0.0 : x;
+      }
       odometry = total > 0.0;
     }
-    for (auto& [m, v] : series) {
-      const bool share = std::find_if(kOdometry.begin(), kOdometry.end(), [&](const char* c) { return m == c; }) != kOdometry.end();
-      v.push_back(share && !odometry ? std::nan("") : value(m));
-    }
+    for (auto& [m, v] : series) v.push_back(!odometry && shares.count(m) ? std::nan("") : value(m));
   }
   std::map<std::string, double> out;
   if (steps.empty()) return out;
