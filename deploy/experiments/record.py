@@ -23,19 +23,60 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from stats import fisher_two_sided, kendall_strata  # noqa: E402
+from claims import *  # noqa: E402,F401,F403  (the rules and helpers of every claim)
+from stats import fisher_two_sided  # noqa: E402
 
 README = os.path.join(HERE, "README.md")
 DATA = os.path.join(HERE, "data")
-ALPHA = 0.05
-HIGH = 0.8  # "most runs": at least 24 of 30 (or 8 of 10), as in readings/README.md
 RUN_FIXED = ["seed", "engine", "status", "successful", "disconnected_at"]
 
 
 # ------------------------------------------------------------------ data
 
+def _metrics_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def _share(rows, test):
+    return sum(1 for r in rows if test(r)) / len(rows) if rows else None
+
+
+def _sd(v):
+    if len(v) < 2:
+        return None
+    m = sum(v) / len(v)
+    return math.sqrt(sum((a - m) ** 2 for a in v) / (len(v) - 1))
+
+
+def _connected_rows(rows):
+    return [r for r in rows if r.get("connected") == "1" and r.get("edge_connectivity", "") != ""]
+
+
+def derive_brittleness(rows):
+    """4.17's "dynamicity": over the samples where the swarm is connected, the share with a bridge
+    (edge connectivity 1) and the standard deviation of edge connectivity."""
+    c = _connected_rows(rows)
+    return {"bridge_share": _share(c, lambda r: float(r["edge_connectivity"]) <= 1),
+            "edge_connectivity_sd": _sd([float(r["edge_connectivity"]) for r in c])}
+
+
+def derive_area_bounds(rows):
+    """4.56: the share of samples (after step 0) where the area is above the upper estimate or
+    below the lower one."""
+    rs = [r for r in rows if r["step"] != "0" and r.get("area_upper", "") != "" and r.get("area_lower", "") != ""]
+    return {"area_above_upper_share": _share(rs, lambda r: float(r["area"]) > float(r["area_upper"])),
+            "area_below_lower_share": _share(rs, lambda r: float(r["area"]) < float(r["area_lower"]))}
+
+
+# Per experiment, columns computed from each run's metrics.csv when it is collected (beside the
+# sweep's windowed measures): name -> [function(metrics rows) -> {column: value}].
+DERIVED = {"beta": [derive_brittleness], "area_estimators": [derive_area_bounds], "area_noise": [derive_area_bounds]}
+
+
 def collect(name, sweep_dir):
-    """data/NAME/runs.csv from SWEEP_DIR/results.csv and sweep.json; check.csv copied."""
+    """data/NAME/runs.csv from SWEEP_DIR/results.csv and sweep.json (and each run's metrics.csv for
+    DERIVED columns); check.csv copied."""
     import json
     with open(os.path.join(sweep_dir, "sweep.json")) as f:
         plan = json.load(f)
@@ -43,9 +84,20 @@ def collect(name, sweep_dir):
     windowed = [w["column"] for w in plan.get("windows", [])]
     with open(os.path.join(sweep_dir, "results.csv"), newline="") as f:
         results = list(csv.DictReader(f))
+    derived = []
+    for r in results:
+        extra = {}
+        metrics = os.path.join(sweep_dir, r["run_dir"], "metrics.csv")
+        for fn in DERIVED.get(name, []):
+            if r.get("status") == "completed" and os.path.exists(metrics):
+                extra.update({k: ("" if v is None else repr(round(v, 12))) for k, v in fn(_metrics_rows(metrics)).items()})
+            else:
+                extra.update({k: "" for k in fn([]).keys()})
+        r.update(extra)
+        derived = list(extra) if extra else derived
     out_dir = os.path.join(DATA, name)
     os.makedirs(out_dir, exist_ok=True)
-    columns = keys + RUN_FIXED + windowed
+    columns = keys + RUN_FIXED + windowed + derived
     with open(os.path.join(out_dir, "runs.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=columns, lineterminator="\n", extrasaction="ignore")
         w.writeheader()
@@ -61,137 +113,6 @@ def collect(name, sweep_dir):
 def read_runs(name):
     with open(os.path.join(DATA, name, "runs.csv"), newline="") as f:
         return [r for r in csv.DictReader(f) if r["status"] == "completed"]
-
-
-def num(r, c):
-    v = r.get(c, "")
-    return float(v) if v not in ("", None) else None
-
-
-def values(runs, column, **where):
-    out = []
-    for r in runs:
-        if all(float(r[k]) == v for k, v in where.items()):
-            v = num(r, column)
-            if v is not None:
-                out.append(v)
-    return out
-
-
-def pairs(runs, x, y, **where):
-    xs, ys = [], []
-    for r in runs:
-        if all(float(r[k]) == v for k, v in where.items()):
-            v = num(r, y)
-            if v is not None:
-                xs.append(float(r[x]))
-                ys.append(v)
-    return xs, ys
-
-
-def levels(runs, key):
-    return sorted({float(r[key]) for r in runs})
-
-
-def g(v):
-    """A value as the tables print it."""
-    if v is None:
-        return "-"
-    if v == int(v) and abs(v) < 1e6:
-        return str(int(v))
-    return f"{v:.3g}" if abs(v) < 1000 else f"{v:,.0f}"
-
-
-def pv(p):
-    return f"{p:.2g}"
-
-
-def mean_text(v, spec):
-    """The mean of v in the format spec, or "-" when v is empty."""
-    return format(sum(v) / len(v), spec) if v else "-"
-
-
-def mean_sd(v):
-    if not v:
-        return "-"
-    m = sum(v) / len(v)
-    if len(v) < 2:
-        return f"{m:.2f}"
-    sd = math.sqrt(sum((a - m) ** 2 for a in v) / (len(v) - 1))
-    return f"{m:.2f} ± {sd:.2f}"
-
-
-def share(runs, column, **where):
-    v = values(runs, column, **where)
-    return int(sum(v)), len(v)
-
-
-# ------------------------------------------------------------------ tests as claims
-
-class Claim:
-    """One statement of the thesis, the rule that decides it, and what the data gave."""
-
-    def __init__(self, figure, words, rule, ours, holds):
-        self.figure, self.words, self.rule, self.ours, self.holds = figure, words, rule, ours, holds
-
-    def row(self):
-        return f"| {self.figure} | {self.words} | {self.rule} | {self.ours} | {'holds' if self.holds else '**no**'} |"
-
-
-def _strata(runs, x, y, within, where):
-    """(x, y) pairs per level of `within` (one stratum when None)."""
-    keys = levels(runs, within) if within else [None]
-    out = []
-    for k in keys:
-        w = dict(where)
-        if within:
-            w[within] = k
-        out.append(pairs(runs, x, y, **w))
-    return out
-
-
-NAMES = {"robots": "swarm size", "noise.level": "noise"}
-
-
-def _rule_words(x, y, within, where):
-    cond = ", ".join(f"{k} {g(v)}" for k, v in where.items())
-    scope = [f"within each {NAMES.get(within, within)}"] if within else []
-    if cond:
-        scope.append(cond)
-    return f"Kendall tau of {y} against {x}" + (f" ({'; '.join(scope)})" if scope else "")
-
-
-def _kendall_claim(runs, x, y, sign, within, where):
-    """Kendall's test of y against x within strata: (tau, p, runs counted, the rule's words)."""
-    st = _strata(runs, x, y, within, where)
-    tau, p = kendall_strata(st)
-    words = f"{_rule_words(x, y, within, where)} {'> 0' if sign > 0 else '< 0'}"
-    return tau, p, sum(len(a) for a, _ in st), words
-
-
-def trend(runs, x, y, sign, claim_words, figure, within=None, over="", **where):
-    """Holds when Kendall's tau of y against x (within strata) has the sign and p < ALPHA.
-    `over` names the subset of runs given, when it is one ("over cadence 50-150")."""
-    tau, p, n, words = _kendall_claim(runs, x, y, sign, within, where)
-    rule = f"{over + ', ' if over else ''}{words}, p < {ALPHA}"
-    return Claim(figure, claim_words, rule, f"tau {tau:+.2f}, p {pv(p)}, {n} runs", tau * sign > 0 and p < ALPHA)
-
-
-def no_trend(runs, x, y, sign, claim_words, figure, within=None, over="", **where):
-    """Holds when there is no trend of the sign: not (tau has the sign and p < ALPHA)."""
-    tau, p, n, words = _kendall_claim(runs, x, y, sign, within, where)
-    rule = f"no {'rise' if sign > 0 else 'fall'}{' ' + over if over else ''}: not ({words} with p < {ALPHA})"
-    return Claim(figure, claim_words, rule, f"tau {tau:+.2f}, p {pv(p)}, {n} runs", not (tau * sign > 0 and p < ALPHA))
-
-
-def verdict(claims):
-    held = sum(c.holds for c in claims)
-    return "reproduced" if held == len(claims) else "not reproduced" if held == 0 else "partly"
-
-
-def claims_table(claims):
-    lines = ["| figure | the thesis says | holds when | ours | |", "|---|---|---|---|---|"]
-    return lines + [c.row() for c in claims]
 
 
 # ------------------------------------------------------------------ beta (figs. 4.16, 4.18, 4.19, 4.45, 4.46)
@@ -221,6 +142,11 @@ def beta_claims(runs):
     out.append(Claim("4.18", "beta = 2 is already very good: most runs end connected",
                      f"beta 2 connected at the end in at least {HIGH:.0%} of its runs (all sizes)",
                      f"{k2}/{n2}", n2 > 0 and k2 >= HIGH * n2))
+    brittle = [r for r in runs if float(r["beta"]) >= 2]
+    out.append(trend(brittle, "robots", "bridge_share", -1,
+                     "smaller swarms are more dynamic and so more brittle (fewer of their samples 2-edge-connected)",
+                     "4.16, 4.17", within="beta",
+                     over="beta 2-40; bridge_share = share of the connected samples with edge connectivity 1"))
     out.append(trend(runs, "beta", "forward_whole", -1, "the forward share falls with beta", "4.19", within="robots"))
     out.append(trend(runs, "beta", "turn_whole", +1, "the turning share rises with beta", "4.19", within="robots"))
     out.append(trend(runs, "beta", "area_whole", -1, "the area falls as beta rises", "4.45", within="robots"))
@@ -401,13 +327,60 @@ def cadence_tables(runs):
 
 # ------------------------------------------------------------------ the record
 
+from record_ch4 import (area_estimators_claims, area_estimators_tables, area_noise_claims,  # noqa: E402
+                        area_noise_tables, localisation_claims, localisation_noise_claims, localisation_noise_tables,
+                        localisation_tables, real_robots_claims, real_robots_tables, real_robots_turn_claims,
+                        real_robots_turn_tables, transition_claims, transition_tables)
+from record_ch5 import (taxis_claims, taxis_noise_claims, taxis_noise_tables, taxis_obstacles_claims,  # noqa: E402
+                        taxis_obstacles_tables, taxis_tables)
+import record_ch6 as ch6  # noqa: E402
+
 EXPERIMENTS = {
     # name: (sweep file, tables, claims, what the figure group is called in the README)
-    "beta": ("beta.yaml", beta_tables, beta_claims, "beta x swarm size (figs. 4.16, 4.18, 4.19, 4.45, 4.46)"),
+    "beta": ("beta.yaml", beta_tables, beta_claims, "beta x swarm size (figs. 4.16-4.19, 4.45, 4.46)"),
     "noise": ("noise.yaml", noise_tables, noise_claims, "noise (figs. 4.20, 4.21, 4.22)"),
     "cadence": ("cadence.yaml", cadence_tables, cadence_claims, "cadence (figs. 4.23, 4.24)"),
     "alpha": ("alpha.yaml", alpha_tables, alpha_claims, "alpha x swarm size (figs. 4.5, 4.6, 4.7)"),
     "alpha_size": ("alpha_size.yaml", alpha_size_tables, alpha_size_claims, "alpha = 6 x swarm size (figs. 4.8, 4.9)"),
+    "real_robots": ("real_robots.yaml", real_robots_tables, lambda runs: real_robots_claims(runs, read_runs("beta")),
+                    "the real-robot chapter, emulated (figs. 4.26-4.36)"),
+    "real_robots_turn": ("real_robots_turn.yaml", real_robots_turn_tables, real_robots_turn_claims,
+                         "the real robots' turning speed (ch. 4.3.4's hypothesis)"),
+    "transition": ("transition.py", transition_tables, transition_claims,
+                   "the beta transition 1 -> 20 -> 1 during a run (figs. 4.43, 4.44)"),
+    "area_estimators": ("area_estimators.yaml", area_estimators_tables, area_estimators_claims,
+                        "area estimators x swarm size and beta (figs. 4.53-4.56)"),
+    "area_noise": ("area_noise.yaml", area_noise_tables, area_noise_claims, "area estimators x noise (fig. 4.57)"),
+    "localisation": ("localisation.yaml", localisation_tables, localisation_claims,
+                     "spatial selection x swarm size and beta (figs. 4.58-4.61)"),
+    "localisation_noise": ("localisation_noise.yaml", localisation_noise_tables, localisation_noise_claims,
+                           "spatial selection x noise (figs. 4.62, 4.63)"),
+    "taxis": ("taxis.yaml", taxis_tables, taxis_claims, "taxis x beta and swarm size (figs. 5.7, 5.8, 5.12, 5.13)"),
+    "taxis_obstacles": ("taxis_obstacles.yaml", taxis_obstacles_tables,
+                        lambda runs: taxis_obstacles_claims(runs, read_runs("taxis")),
+                        "taxis through obstacles (figs. 5.9-5.14)"),
+    "taxis_noise": ("taxis_noise.yaml", taxis_noise_tables, taxis_noise_claims, "taxis x noise, two steps (figs. 5.15-5.20)"),
+    "concentric": ("concentric.yaml", ch6.concentric_tables, ch6.concentric_claims,
+                   "concentric segregation, two groups (figs. 6.8, 6.9)"),
+    "concentric_noise": ("concentric_noise.yaml", ch6.concentric_noise_tables, ch6.concentric_noise_claims,
+                         "concentric segregation, two groups, x noise (fig. 6.10)"),
+    "concentric3": ("concentric3.yaml", ch6.concentric3_tables, ch6.concentric3_claims,
+                    "concentric segregation, three groups (figs. 6.11, 6.12)"),
+    "concentric3_noise": ("concentric3_noise.yaml", ch6.concentric3_noise_tables, ch6.concentric3_noise_claims,
+                          "concentric segregation, three groups, x noise (fig. 6.13)"),
+    "radial": ("radial.yaml", ch6.radial_tables, ch6.radial_claims, "radial segregation (figs. 6.15, 6.18)"),
+    "radial_size": ("radial_size.yaml", ch6.radial_size_tables,
+                    lambda runs: ch6.radial_size_claims(runs, read_runs("radial")),
+                    "radial segregation x swarm size (figs. 6.16, 6.19)"),
+    "radial_noise": ("radial_noise.yaml", ch6.radial_noise_tables, ch6.radial_noise_claims,
+                     "radial segregation x noise (figs. 6.17, 6.20)"),
+    "axis": ("axis.yaml", ch6.axis_tables, ch6.axis_claims, "axis formation x speed ratio, N = 20 (figs. 6.32-6.35)"),
+    "axis60": ("axis60.yaml", ch6.axis60_tables, lambda runs: ch6.axis60_claims(runs, read_runs("axis")),
+               "axis formation x speed ratio, N = 60 (figs. 6.32-6.34)"),
+    "axis_size_beta": ("axis_size_beta.yaml", ch6.axis_size_beta_tables, ch6.axis_size_beta_claims,
+                       "axis formation x swarm size and beta (figs. 6.25-6.31)"),
+    "axis_noise": ("axis_noise.yaml", ch6.axis_noise_tables, ch6.axis_noise_claims,
+                   "axis formation x noise (figs. 6.36-6.39)"),
 }
 
 
@@ -444,6 +417,14 @@ def end(name):
     return f"<!-- end record {name} -->"
 
 
+def _order(v):
+    """A cell key's sort order: numbers as numbers, before text (labels, lists as written)."""
+    try:
+        return (0, float(v), "")
+    except ValueError:
+        return (1, 0.0, v)
+
+
 def cells_csv(name):
     runs = read_runs(name)
     file, *_ = EXPERIMENTS[name]
@@ -454,17 +435,20 @@ def cells_csv(name):
     groups = {}
     for r in runs:
         groups.setdefault(tuple(r[k] for k in keys), []).append(r)
-    lines = [",".join(keys + ["n", "successful"] + [f"{m}_{s}" for m in measures for s in ("mean", "sd")])]
-    for key in sorted(groups, key=lambda t: tuple(float(v) for v in t)):
+    import io
+    out = io.StringIO()
+    w = csv.writer(out, lineterminator="\n")
+    w.writerow(keys + ["n", "successful"] + [f"{m}_{s}" for m in measures for s in ("mean", "sd")])
+    for key in sorted(groups, key=lambda t: tuple(_order(v) for v in t)):
         rs = groups[key]
         row = list(key) + [str(len(rs)), str(sum(int(r["successful"]) for r in rs))]
         for m in measures:
             v = [num(r, m) for r in rs if num(r, m) is not None]
-            mean = sum(v) / len(v) if v else None
-            sd = math.sqrt(sum((a - mean) ** 2 for a in v) / (len(v) - 1)) if len(v) > 1 else None
-            row += [repr(round(mean, 12)) if mean is not None else "", repr(round(sd, 12)) if sd is not None else ""]
-        lines.append(",".join(row))
-    return "\n".join(lines) + "\n"
+            m_ = sum(v) / len(v) if v else None
+            sd = math.sqrt(sum((a - m_) ** 2 for a in v) / (len(v) - 1)) if len(v) > 1 else None
+            row += [repr(round(m_, 12)) if m_ is not None else "", repr(round(sd, 12)) if sd is not None else ""]
+        w.writerow(row)
+    return out.getvalue()
 
 
 def present():

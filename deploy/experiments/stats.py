@@ -84,3 +84,13 @@ def kendall_strata(strata):
     if var_sum <= 0 or w == 0:
         return 0.0, 1.0
     return tau_w / w, math.erfc(abs(s_sum / math.sqrt(var_sum)) / math.sqrt(2))
+
+
+def sign_test(k, n):
+    """Two-sided exact sign test: p of k or a count as far from n/2 among n fair coin tosses
+    (1.0 when n = 0)."""
+    if n == 0:
+        return 1.0
+    probs = [math.exp(_log_choose(n, a) - n * math.log(2)) for a in range(n + 1)]
+    seen = probs[k]
+    return min(1.0, sum(q for q in probs if q <= seen * (1 + 1e-9)))
