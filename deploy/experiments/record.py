@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """The reproduction record's data and its generated tables (deploy/experiments/README.md).
 
-  record.py collect NAME SWEEP_DIR     data/NAME/runs.csv and check.csv from a finished sweep folder
+  record.py collect NAME SWEEP_DIR [CHECK_DIR...]
+                                       data/NAME/runs.csv and check.csv from a finished sweep folder;
+                                       check.csv from the cross-check sweeps CHECK_DIR (checks/NAME.yaml)
+                                       when given, each run also compared with SWEEP_DIR's of its scenario
   record.py tables [NAME...]           data/NAME/cells.csv, and the README's generated sections rewritten
   record.py walltime SWEEP_DIR...      each sweep's wall time with --engine inprocess (the sum of its runs'
                                        wall_s over its --jobs) and with --engine processes, extrapolated
@@ -74,7 +77,7 @@ def derive_area_bounds(rows):
 DERIVED = {"beta": [derive_brittleness], "area_estimators": [derive_area_bounds], "area_noise": [derive_area_bounds]}
 
 
-def collect(name, sweep_dir):
+def collect(name, sweep_dir, check_dirs=()):
     """data/NAME/runs.csv from SWEEP_DIR/results.csv and sweep.json (and each run's metrics.csv for
     DERIVED columns); check.csv copied."""
     import json
@@ -107,7 +110,39 @@ def collect(name, sweep_dir):
     if os.path.exists(check):
         with open(check) as src, open(os.path.join(out_dir, "check.csv"), "w") as dst:
             dst.write(src.read())
+    if check_dirs:
+        write_checks(out_dir, sweep_dir, results, check_dirs)
     return len(results)
+
+
+def write_checks(out_dir, sweep_dir, results, check_dirs):
+    """data/NAME/check.csv from cross-check sweeps (checks/NAME.yaml run with --engine inprocess):
+    each of their in-process runs against its multi-process twin (their check.csv), and against the
+    main sweep's run of the same scenario (scenario.yaml byte for byte equal), metrics.csv and
+    poses.csv compared byte for byte."""
+    import filecmp
+    by_scenario = {}
+    for r in results:
+        path = os.path.join(sweep_dir, r["run_dir"], "scenario.yaml")
+        if os.path.exists(path):
+            with open(path) as f:
+                by_scenario[f.read()] = r["run_dir"]
+    rows = []
+    for d in check_dirs:
+        with open(os.path.join(d, "check.csv"), newline="") as f:
+            for c in csv.DictReader(f):
+                with open(os.path.join(d, c["run_dir"], "scenario.yaml")) as g:
+                    main = by_scenario.get(g.read())
+                same = main is not None and all(
+                    filecmp.cmp(os.path.join(d, c["run_dir"], n), os.path.join(sweep_dir, main, n), shallow=False)
+                    for n in ("metrics.csv", "poses.csv"))
+                rows.append([c["cell"], c["seed"], main or "", os.path.join(os.path.basename(os.path.normpath(d)),
+                                                                          c["check_dir"]),
+                             c["metrics_identical"], c["poses_identical"], int(same)])
+    with open(os.path.join(out_dir, "check.csv"), "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(["cell", "seed", "run_dir", "check_dir", "metrics_identical", "poses_identical", "main_run_identical"])
+        w.writerows(rows)
 
 
 def read_runs(name):
@@ -499,8 +534,8 @@ def main(argv):
     if len(argv) >= 3 and argv[1] == "walltime":
         print("\n".join(walltime(argv[2:])))
         return 0
-    if len(argv) == 4 and argv[1] == "collect":
-        print(f"data/{argv[2]}/runs.csv: {collect(argv[2], argv[3])} runs")
+    if len(argv) >= 4 and argv[1] == "collect":
+        print(f"data/{argv[2]}/runs.csv: {collect(argv[2], argv[3], argv[4:])} runs")
         return 0
     if len(argv) >= 2 and argv[1] in ("tables", "check"):
         with open(README) as f:
