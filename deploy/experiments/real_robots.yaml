@@ -17,7 +17,9 @@
 # 4.36). Claims: a much lower performance than the simulation at 7 robots
 # (the beta grid's 7-robot cells); the forward share falls with size (4.31);
 # beta still tunes connectivity (4.32); run length falls with cadence
-# (4.35). 20 runs per point (the thesis: 8-15).
+# (4.35); the area per robot falls with size (4.49) and with beta (4.50) and
+# shows no sensitivity to the cadence (4.51). 20 runs per point (the thesis:
+# 8-15).
 title: "the real-robot chapter, emulated: run length and odometry against size, beta and cadence"
 base: ../scenarios/default.yaml
 set: {ir_range: 16, turn_rate: 4.2, noise: {level: 0.1}, sample_interval: 1000}
@@ -34,4 +36,5 @@ windows:
   edge_connectivity: whole
   forward: whole
   turn: whole
+  area_per_robot: whole
 quick: {seeds: [1], steps: 3000}

@@ -128,14 +128,20 @@ def real_robots_claims(runs, simulated):
             trend(beta, "beta", "edge_connectivity_whole", +1, "beta still tunes the connectivity", "4.32",
                   over="7 robots, beta 0-6"),
             trend(cad, "cadence", "split_step", -1, "the runs get shorter as the cadence rises", "4.35",
-                  over="7 robots, beta 2, cadence 50-200; split_step = disconnected_at, or the run's end without one")]
+                  over="7 robots, beta 2, cadence 50-200; split_step = disconnected_at, or the run's end without one"),
+            trend(size, "robots", "area_per_robot_whole", -1, "the normalised area falls as the swarm grows", "4.49",
+                  over="2-7 robots, beta 2"),
+            trend(beta, "beta", "area_per_robot_whole", -1, "a decrease of the normalised area as beta rises", "4.50",
+                  over="7 robots, beta 0-6"),
+            no_difference(cad, "cadence", "area_per_robot_whole", "the area shows no sensitivity to the cadence", "4.51",
+                          over="7 robots, beta 2, cadence 50-200")]
 
 
 def real_robots_tables(runs):
     rs = with_column(runs, "split_step", _split)
     return cell_table(rs, ["label", "robots", "beta", "cadence"], ["split_step", "edge_connectivity_whole",
-                                                                   "forward_whole", "turn_whole"],
-                      ["first split (step)", "edge connectivity", "forward", "turn"], connected=False)
+                                                                   "forward_whole", "turn_whole", "area_per_robot_whole"],
+                      ["first split (step)", "edge connectivity", "forward", "turn", "area per robot"], connected=False)
 
 
 def real_robots_turn_claims(runs):
@@ -173,3 +179,33 @@ def transition_tables(runs):
     lines += ["", f"Steps to go 90 % of the way to the new area: after the raise {mean_sd(values(runs, 'aggregation_steps'))}, "
               f"after the return {mean_sd(values(runs, 'spreading_steps'))} (mean ± sd over {len(runs)} chains)."]
     return lines
+
+
+# ------------------------------------------------------------------ the area against noise and cadence (4.47, 4.48)
+
+def area_vs_noise_claims(runs):
+    """noise.yaml's runs (every source together)."""
+    return [no_difference(runs, "noise.level", "area_per_robot_whole",
+                          "the normalised area stays quite constant with noise at beta 2", "4.47", beta=2.0),
+            trend(runs, "noise.level", "area_per_robot_whole", +1, "... and increases slightly at beta 5", "4.47",
+                  beta=5.0)]
+
+
+def area_vs_noise_tables(runs):
+    return cell_table(runs, ["beta", "noise.level"], ["area_per_robot_whole", "edge_connectivity_whole", "turn_whole"],
+                      ["area per robot", "edge connectivity", "turn"], connected=False)
+
+
+def area_vs_cadence_claims(runs):
+    """cadence.yaml's runs."""
+    low = [r for r in runs if float(r["cadence"]) <= 150]
+    step = [r for r in runs if float(r["cadence"]) in (150.0, 200.0)]
+    return [no_difference(low, "cadence", "area_per_robot_whole", "the area barely moves with the cadence up to 150",
+                          "4.48", within="beta", over="cadence 50-150"),
+            trend(step, "cadence", "area_per_robot_whole", +1, "a very slight increase of the area at cadence 200",
+                  "4.48", within="beta", over="cadence 150 against 200")]
+
+
+def area_vs_cadence_tables(runs):
+    return cell_table(runs, ["beta", "cadence"], ["area_per_robot_whole", "edge_connectivity_whole"],
+                      ["area per robot", "edge connectivity"], connected=False)

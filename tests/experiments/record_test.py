@@ -257,7 +257,7 @@ class CommittedRecord(unittest.TestCase):
         with open(record.README) as f:
             text = f.read()
         self.assertEqual(record.render(text), text, "deploy/experiments/README.md: run deploy/experiments/record.py tables")
-        for name in record.present():
+        for name in record.own_data():
             with open(os.path.join(record.DATA, name, "cells.csv")) as f:
                 self.assertEqual(f.read(), record.cells_csv(name), f"data/{name}/cells.csv")
 

@@ -19,7 +19,7 @@ zip:
 seeds: [1]
 steps: 100000
 measures: [edge_connectivity, forward, turn]
-windows: {connected: final, edge_connectivity: whole, forward: whole, turn: whole}
+windows: {connected: final, edge_connectivity: whole, forward: whole, turn: whole, area_per_robot: whole}
 quick:
   seeds: [1]
   steps: 3000
