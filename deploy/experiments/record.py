@@ -81,6 +81,8 @@ def collect(name, sweep_dir, check_dirs=()):
     """data/NAME/runs.csv from SWEEP_DIR/results.csv and sweep.json (and each run's metrics.csv for
     DERIVED columns); check.csv copied."""
     import json
+    if os.path.exists(os.path.join(sweep_dir, "generations.csv")):
+        return collect_evolution(name, sweep_dir)
     with open(os.path.join(sweep_dir, "sweep.json")) as f:
         plan = json.load(f)
     keys = [k for a in plan["axes"] for k in a["keys"]]
@@ -113,6 +115,25 @@ def collect(name, sweep_dir, check_dirs=()):
     if check_dirs:
         write_checks(out_dir, sweep_dir, results, check_dirs)
     return len(results)
+
+
+def collect_evolution(name, evolve_dir):
+    """data/NAME/runs.csv from a `swarm evolve` folder: one row per generation of generations.csv
+    (the genome itself left out), with the fixed columns (seed: the GA's seed; successful empty)."""
+    import json
+    with open(os.path.join(evolve_dir, "evolve.json")) as f:
+        seed = json.load(f).get("seed", "")
+    with open(os.path.join(evolve_dir, "generations.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    measures = [c for c in rows[0] if c not in ("generation", "best_genome")] if rows else []
+    out_dir = os.path.join(DATA, name)
+    os.makedirs(out_dir, exist_ok=True)
+    with open(os.path.join(out_dir, "runs.csv"), "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(["generation"] + RUN_FIXED + measures)
+        for r in rows:
+            w.writerow([r["generation"], seed, "processes", "completed", "", ""] + [r[m] for m in measures])
+    return len(rows)
 
 
 def write_checks(out_dir, sweep_dir, results, check_dirs):
@@ -421,6 +442,8 @@ EXPERIMENTS = {
                        "axis formation x swarm size and beta (figs. 6.25-6.31)"),
     "axis_noise": ("axis_noise.yaml", ch6.axis_noise_tables, ch6.axis_noise_claims,
                    "axis formation x noise (figs. 6.36-6.39)"),
+    "evolution": ("evolution/evolve.yaml", ch6.evolution_tables, ch6.evolution_claims,
+                  "evolution, reduced (fig. 6.42)"),
 }
 
 
@@ -482,7 +505,7 @@ def cells_csv(name):
     w.writerow(keys + ["n", "successful"] + [f"{m}_{s}" for m in measures for s in ("mean", "sd")])
     for key in sorted(groups, key=lambda t: tuple(_order(v) for v in t)):
         rs = groups[key]
-        row = list(key) + [str(len(rs)), str(sum(int(r["successful"]) for r in rs))]
+        row = list(key) + [str(len(rs)), str(sum(int(r["successful"]) for r in rs if r["successful"] != ""))]
         for m in measures:
             v = [num(r, m) for r in rs if num(r, m) is not None]
             m_ = sum(v) / len(v) if v else None

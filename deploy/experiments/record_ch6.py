@@ -318,3 +318,26 @@ def axis_noise_claims(runs):
 
 def axis_noise_tables(runs):
     return cell_table(runs, ["speed_ratio", "noise.level"], AXIS_COLS, AXIS_HEADS)
+
+
+# ------------------------------------------------------------------ evolution (6.42), reduced
+
+def evolution_claims(runs):
+    return [no_trend(runs, "generation", "best", +1, "despite many generations the fitness does not increase (best)",
+                     "6.42", over="one row per generation"),
+            no_trend(runs, "generation", "mean", +1, "... nor the population's mean fitness", "6.42",
+                     over="one row per generation"),
+            trend(runs, "generation", "mean_genes", -1, "the population's number of genes falls (40 toward 20)", "6.42",
+                  over="one row per generation")]
+
+
+def evolution_tables(runs):
+    lines = ["| generation | best fitness | mean fitness | mean genes | best's genes | mean persistence |",
+             "|---|---|---|---|---|---|"]
+    gens = levels(runs, "generation")
+    shown = [x for i, x in enumerate(gens) if i % 5 == 0 or i == len(gens) - 1]
+    for x in shown:
+        r = next(r for r in runs if float(r["generation"]) == x)
+        lines.append(f"| {g(x)} | {g(float(r['best']))} | {g(float(r['mean']))} | {g(float(r['mean_genes']))} | "
+                     f"{r['best_genes']} | {g(float(r['persistence']))} |")
+    return lines + ["", "(every 5th generation and the last; all of them in runs.csv.)"]
