@@ -7,6 +7,7 @@ from stats import fisher_two_sided, kendall, kendall_strata, sign_test
 
 ALPHA = 0.05
 HIGH = 0.8  # "most runs": at least 24 of 30 (or 8 of 10), as in readings/README.md
+MIN_RUNS = 3  # "no trend" and "no change" do not hold on fewer runs than this (no data is no evidence)
 
 
 def num(r, c):
@@ -137,7 +138,8 @@ def no_trend(runs, x, y, sign, claim_words, figure, within=None, over="", **wher
     """Holds when there is no trend of the sign: not (tau has the sign and p < ALPHA)."""
     tau, p, n, words = _kendall_claim(runs, x, y, sign, within, where)
     rule = f"no {'rise' if sign > 0 else 'fall'}{' ' + over if over else ''}: not ({words} with p < {ALPHA})"
-    return Claim(figure, claim_words, rule, f"tau {tau:+.2f}, p {pv(p)}, {n} runs", not (tau * sign > 0 and p < ALPHA))
+    return Claim(figure, claim_words, rule, f"tau {tau:+.2f}, p {pv(p)}, {n} runs",
+                 n >= MIN_RUNS and not (tau * sign > 0 and p < ALPHA))
 
 
 def verdict(claims):
@@ -156,7 +158,7 @@ def no_difference(runs, x, y, claim_words, figure, within=None, over="", **where
     tau, p = kendall_strata(st)
     n = sum(len(a) for a, _ in st)
     rule = f"{over + ', ' if over else ''}no change: {_rule_words(x, y, within, where)} with p >= {ALPHA}"
-    return Claim(figure, claim_words, rule, f"tau {tau:+.2f}, p {pv(p)}, {n} runs", p >= ALPHA)
+    return Claim(figure, claim_words, rule, f"tau {tau:+.2f}, p {pv(p)}, {n} runs", n >= MIN_RUNS and p >= ALPHA)
 
 
 def below(runs, a, b, claim_words, figure, over="", **where):
@@ -234,7 +236,7 @@ def cell_table(runs, keys, measures, heads=None, connected=True):
     connected is False). heads: the measures' column titles."""
     import itertools
     heads = heads or measures
-    which = "runs connected at the end" if connected else "all runs"
+    which = "runs connected at the end" if connected else "runs"
     lines = ["| " + " | ".join(NAMES.get(k, k) for k in keys) + " | connected at the end | " + " | ".join(heads) + " |",
              "|" + "---|" * (len(keys) + 1 + len(measures))]
     for combo in itertools.product(*(levels(runs, k) for k in keys)):

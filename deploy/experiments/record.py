@@ -6,7 +6,8 @@
                                        check.csv from the cross-check sweeps CHECK_DIR (checks/NAME.yaml)
                                        when given, each run also compared with SWEEP_DIR's of its scenario
   record.py tables [NAME...]           data/NAME/cells.csv, and the README's generated sections rewritten
-  record.py walltime SWEEP_DIR...      each sweep's wall time with --engine inprocess (the sum of its runs'
+  record.py walltime SWEEP_DIR[:CHECK_DIR]...
+                                       each sweep's wall time with --engine inprocess (the sum of its runs'
                                        wall_s over its --jobs) and with --engine processes, extrapolated
                                        from its cross-checked pairs (the median ratio of swarm run to
                                        swarm_floor of the same run, times the floor's wall)
@@ -544,27 +545,38 @@ def render(readme_text):
     return out
 
 
-def walltime(dirs):
+def _wall_s(d):
+    with open(os.path.join(d, "results.csv"), newline="") as f:
+        return {r["run_dir"]: float(r["wall_s"]) for r in csv.DictReader(f) if r["wall_s"]}
+
+
+def _ratios(d):
+    """swarm run's wall over swarm_floor's for each cross-checked pair of sweep folder d."""
     import json
+    res, ratios = _wall_s(d), []
+    if os.path.exists(os.path.join(d, "check.csv")):
+        with open(os.path.join(d, "check.csv"), newline="") as f:
+            for c in csv.DictReader(f):
+                with open(os.path.join(d, c["check_dir"], "summary.json")) as g:
+                    proc = json.load(g).get("wall_s")
+                if proc and res.get(c["run_dir"]):
+                    ratios.append(proc / res[c["run_dir"]])
+    return ratios
+
+
+def walltime(dirs):
+    """DIR or DIR:CHECK_DIR (the ratio taken from the cross-check sweep CHECK_DIR)."""
     import statistics
     total_floor, total_proc, lines = 0.0, 0.0, []
-    for d in dirs:
-        with open(os.path.join(d, "results.csv"), newline="") as f:
-            res = {r["run_dir"]: float(r["wall_s"]) for r in csv.DictReader(f) if r["wall_s"]}
-        ratios = []
-        if os.path.exists(os.path.join(d, "check.csv")):
-            with open(os.path.join(d, "check.csv"), newline="") as f:
-                for c in csv.DictReader(f):
-                    with open(os.path.join(d, c["check_dir"], "summary.json")) as g:
-                        proc = json.load(g).get("wall_s")
-                    if proc and res.get(c["run_dir"]):
-                        ratios.append(proc / res[c["run_dir"]])
-        floor = sum(res.values())
+    for arg in dirs:
+        d, _, check = arg.partition(":")
+        floor = sum(_wall_s(d).values())
+        ratios = _ratios(check or d)
         ratio = statistics.median(ratios) if ratios else float("nan")
         total_floor += floor
         total_proc += floor * ratio
-        lines.append(f"{os.path.basename(os.path.normpath(d))}: {len(res)} runs, inprocess {floor / 60:.1f} min of run time, "
-                     f"processes x{ratio:.2f} (median of {len(ratios)} pairs) = {floor * ratio / 60:.1f} min")
+        lines.append(f"{os.path.basename(os.path.normpath(d))}: {len(_wall_s(d))} runs, inprocess {floor / 60:.1f} min of run "
+                     f"time, processes x{ratio:.2f} (median of {len(ratios)} pairs) = {floor * ratio / 60:.1f} min")
     lines.append(f"all: inprocess {total_floor / 3600:.2f} h, processes {total_proc / 3600:.2f} h of run time "
                  "(divide by --jobs for the wall time)")
     return lines

@@ -1,0 +1,156 @@
+#!/usr/bin/env python3
+"""The record's figures, drawn from the committed runs.csv alone (deploy/experiments/README.md).
+
+  figures.py [NAME...]    figures/NAME.png for each experiment of FIGURES with committed data
+
+One figure per figure group: its main measure (left) and its share of runs connected at the
+end (right) against the varied value on the x axis, a line per value of the second key, mean
+and standard deviation over the runs (the runs connected at the end, when the thesis counts
+only those). One size, one resolution and the same words for every figure.
+"""
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import record  # noqa: E402
+from claims import levels, matches, mean, values, with_column  # noqa: E402
+
+SIZE = (10, 4)
+DPI = 110
+
+# name: (x key, series key or None, y column, y words, connected runs only, derive) where derive adds columns
+FIGURES = {
+    "taxis": ("robots", "beta", "progress_final", "progress toward the beacon (final)", True, None),
+    "taxis_obstacles": ("robots", "beta", "progress_final", "progress toward the beacon (final)", True, None),
+    "taxis_noise": ("noise.level", "label", "progress_final", "progress toward the beacon (final)", True, None),
+    "localisation": ("robots", "beta", "separation", "outsiders' minus insiders' distance to the centroid", True,
+                     "separation"),
+    "localisation_noise": ("noise.level", None, "separation", "outsiders' minus insiders' distance to the centroid",
+                           True, "separation"),
+    "area_estimators": ("robots", "beta", "area_upper_whole", "upper estimate of the area", False, None),
+    "area_noise": ("noise.level", None, "area_whole", "area", False, None),
+    "real_robots_turn": ("turn_rate", None, "split_step", "first split (step)", False, "split"),
+    "concentric": ("low_beta", "robots", "gap", "group 1's minus group 0's distance to the centroid", True, "gap2"),
+    "concentric3": ("mid_beta", "robots", "gap", "group 1's minus group 0's distance to the centroid", True, "gap3"),
+    "radial": ("pref_beta", "radial_preset", "mindist_0_2_last_10", "mean minimum distance, groups 0-2", True, "pref"),
+    "axis": ("speed_ratio", None, "axial_ratio_second_half", "axial ratio (second half)", True, None),
+    "axis60": ("speed_ratio", None, "axial_ratio_second_half", "axial ratio (second half)", True, None),
+    "axis_noise": ("noise.level", "speed_ratio", "axial_ratio_second_half", "axial ratio (second half)", True, None),
+    "transition": None,
+    "evolution": None,
+}
+WORDS = {"robots": "swarm size", "noise.level": "noise", "beta": "beta", "label": "noise on", "low_beta": "lower beta",
+         "mid_beta": "middle beta", "pref_beta": "preferred beta", "radial_preset": "topology",
+         "speed_ratio": "speed ratio", "turn_rate": "turn rate (degrees a step)"}
+
+
+def derived(runs, how):
+    import record_ch4
+    import record_ch6
+    if how == "separation":
+        return with_column(runs, "separation", record_ch4._sep)
+    if how == "split":
+        return with_column(runs, "split_step", record_ch4._split)
+    if how == "gap2":
+        return record_ch6._two(runs) + [r for r in runs if r.get("connected_final") != "1"]
+    if how == "gap3":
+        return record_ch6._three(runs) + [r for r in runs if r.get("connected_final") != "1"]
+    if how == "pref":
+        return with_column(runs, "pref_beta", record_ch6._second("radial_betas", 1))
+    return runs
+
+
+def draw(name, plt):
+    spec = FIGURES[name]
+    runs = record.read_runs(record.data_of(name))
+    if spec is None:
+        return draw_series(name, runs, plt)
+    x, series, y, words, connected, how = spec
+    runs = derived(runs, how) if how else runs
+    fig, (a, b) = plt.subplots(1, 2, figsize=SIZE, dpi=DPI)
+    xs = levels(runs, x)
+    for sv in (levels(runs, series) if series else [None]):
+        sel = [r for r in runs if series is None or matches(r, {series: sv})]
+        pool = [r for r in sel if r.get("connected_final") == "1"] if connected else sel
+        label = f"{WORDS.get(series, series)} {sv if isinstance(sv, str) else record.g(sv)}" if series else None
+        m = [mean(values(pool, y, **{x: v})) for v in xs]
+        sd = []
+        for v in xs:
+            vs = values(pool, y, **{x: v})
+            mu = mean(vs)
+            sd.append((sum((q - mu) ** 2 for q in vs) / (len(vs) - 1)) ** 0.5 if len(vs) > 1 else 0)
+        pts = [(i, mm, s) for i, (mm, s) in enumerate(zip(m, sd)) if mm is not None]
+        a.errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts], marker="o", capsize=3, label=label)
+        share = []
+        for v in xs:
+            c = [r for r in sel if matches(r, {x: v})]
+            share.append(sum(1 for r in c if r.get("connected_final") == "1") / len(c) if c else None)
+        b.plot([i for i, s in enumerate(share) if s is not None], [s for s in share if s is not None], marker="o",
+               label=label)
+    for ax in (a, b):
+        ax.set_xticks(range(len(xs)))
+        ax.set_xticklabels([record.g(v) if not isinstance(v, str) else v for v in xs])
+        ax.set_xlabel(WORDS.get(x, x))
+        if series:
+            ax.legend(fontsize=8)
+    a.set_ylabel(words + (" (runs connected at the end)" if connected else ""))
+    b.set_ylabel("share of runs connected at the end")
+    b.set_ylim(-0.05, 1.05)
+    fig.suptitle(record.EXPERIMENTS[name][3])
+    fig.tight_layout()
+    return fig
+
+
+def draw_series(name, runs, plt):
+    fig, (a, b) = plt.subplots(1, 2, figsize=SIZE, dpi=DPI)
+    if name == "transition":
+        import csv
+        with open(os.path.join(record.DATA, "transition", "series.csv"), newline="") as f:
+            rows = list(csv.DictReader(f))
+        steps = sorted({int(r["step"]) for r in rows})
+        for col, ax, words in (("area", a, "area"), ("edge_connectivity", b, "edge connectivity")):
+            by = {}
+            for r in rows:
+                if r[col] != "":
+                    by.setdefault(int(r["step"]), []).append(float(r[col]))
+            ax.plot(steps, [mean(by.get(s, [])) for s in steps])
+            for t in (100000, 300000):
+                ax.axvline(t, color="grey", linestyle=":")
+            ax.set_xlabel("step (beta 1, then 20 from 100,000, then 1 from 300,000)")
+            ax.set_ylabel(f"{words}, mean over the chains")
+    else:  # evolution
+        gens = [float(r["generation"]) for r in runs]
+        a.plot(gens, [float(r["best"]) for r in runs], label="best")
+        a.plot(gens, [float(r["mean"]) for r in runs], label="mean")
+        a.set_ylabel("fitness")
+        a.legend(fontsize=8)
+        b.plot(gens, [float(r["mean_genes"]) for r in runs], label="mean genes")
+        b.plot(gens, [float(r["persistence"]) for r in runs], label="mean persistence")
+        b.legend(fontsize=8)
+        for ax in (a, b):
+            ax.set_xlabel("generation")
+    fig.suptitle(record.EXPERIMENTS[name][3])
+    fig.tight_layout()
+    return fig
+
+
+def main(names):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    done = []
+    for name in names or FIGURES:
+        if name not in record.present():
+            continue
+        fig = draw(name, plt)
+        path = os.path.join(HERE, "figures", f"{name}.png")
+        fig.savefig(path)
+        plt.close(fig)
+        done.append(path)
+    print("\n".join(done) if done else "figures.py: no experiment with committed data")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
