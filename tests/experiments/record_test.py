@@ -34,6 +34,15 @@ THESIS_GRIDS = {
                   "fixed": {"cadence": "100", "noise.level": "0.02", "steps": "100000"}, "seeds": 10},
     "noise.yaml": {"beta": ["2", "5"], "noise.level": ["0", "0.02", "0.04", "0.06", "0.08", "0.1"],
                    "fixed": {"robots": "20", "cadence": "100", "steps": "100000"}, "seeds": 30},
+    # Figs. 4.5, 4.6: swarms of 20 and 60 robots over alpha (lines 2753-2757); table 4.4 (line 2749);
+    # fig. 4.8: "increasing swarm size" at alpha 6 (line 2784); alpha's runs are 50,000 steps.
+    "alpha.yaml": {"alpha": ["2", "4", "6", "8", "10", "12"], "robots": ["20", "60"],
+                   "fixed": {"cadence": "100", "noise.level": "0.02", "steps": "50000"}, "seeds": 10},
+    "alpha_size.yaml": {"robots": ["7", "10", "20", "40", "60", "80", "100"],
+                        "fixed": {"alpha": "6", "cadence": "100", "noise.level": "0.02", "steps": "50000"}, "seeds": 10},
+    # Figs. 4.23, 4.24: cadence at n = 20 (lines 3078-3095), beta 2 and 5 as fig. 4.20.
+    "cadence.yaml": {"cadence": ["50", "100", "150", "200", "250", "300"], "beta": ["2", "5"],
+                     "fixed": {"robots": "20", "noise.level": "0.02", "steps": "100000"}, "seeds": 10},
     # Table 5.6 (lines 4198-4206: cadence 100, noise 2 %, 1,000,000 steps, 5 runs); sizes named
     # at lines 4219-4300 (N = 7 ... 60, fig. 5.10's 60 robots); beta 1-3 (lines 4222-4228).
     "taxis.yaml": {"beta": ["1", "2", "3"], "robots": L,
