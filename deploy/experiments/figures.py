@@ -94,8 +94,8 @@ def draw(name, plt):
         ax.set_xlabel(WORDS.get(x, x))
         if series:
             ax.legend(fontsize=8)
-    a.set_ylabel(words + (" (runs connected at the end)" if connected else ""))
-    b.set_ylabel("share of runs connected at the end")
+    a.set_ylabel(words + ("\n(runs connected at the end)" if connected else ""), fontsize=9)
+    b.set_ylabel("share of runs connected at the end", fontsize=9)
     b.set_ylim(-0.05, 1.05)
     fig.suptitle(record.EXPERIMENTS[name][3])
     fig.tight_layout()
