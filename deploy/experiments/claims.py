@@ -107,7 +107,9 @@ def _strata(runs, x, y, within, where):
     return out
 
 
-NAMES = {"robots": "swarm size", "noise.level": "noise"}
+NAMES = {"robots": "swarm size", "noise.level": "noise", "low_beta": "lower beta", "mid_beta": "middle beta",
+         "pref_beta": "preferred beta", "radial_preset": "topology", "speed_ratio": "speed ratio",
+         "turn_rate": "turn rate"}
 
 
 def _rule_words(x, y, within, where):

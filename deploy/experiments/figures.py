@@ -33,7 +33,7 @@ FIGURES = {
     "real_robots_turn": ("turn_rate", None, "split_step", "first split (step)", False, "split"),
     "concentric": ("low_beta", "robots", "gap", "group 1's minus group 0's distance to the centroid", True, "gap2"),
     "concentric3": ("mid_beta", "robots", "gap", "group 1's minus group 0's distance to the centroid", True, "gap3"),
-    "radial": ("pref_beta", "radial_preset", "mindist_0_2_last_10", "mean minimum distance, groups 0-2", True, "pref"),
+    "radial": ("pref_beta", "radial_preset", "mindist_0_2_last10", "mean minimum distance, groups 0-2", True, "pref"),
     "axis": ("speed_ratio", None, "axial_ratio_second_half", "axial ratio (second half)", True, None),
     "axis60": ("speed_ratio", None, "axial_ratio_second_half", "axial ratio (second half)", True, None),
     "axis_noise": ("noise.level", "speed_ratio", "axial_ratio_second_half", "axial ratio (second half)", True, None),

@@ -44,39 +44,39 @@ def _cells_order(runs, keys, columns):
 def _two(runs):
     ok = connected_only(runs)
     ok = with_column(ok, "low_beta", _second("group_betas", 1))
-    return with_column(ok, "gap", _diff("group1_distance_last_10", "group0_distance_last_10"))
+    return with_column(ok, "gap", _diff("group1_distance_last10", "group0_distance_last10"))
 
 
 def concentric_claims(runs):
     ok = _two(runs)
-    return [below(ok, "group0_distance_last_10", "group1_distance_last_10",
+    return [below(ok, "group0_distance_last10", "group1_distance_last10",
                   "the beta-7 group ends nearer the centre of mass (n = 60)", "6.8", over="connected at the end",
                   robots=60.0),
             trend(ok, "low_beta", "gap", -1, "the difference levels down as the betas get closer (n = 60)", "6.8",
                   over="gap = group 1's distance minus group 0's, connected at the end", robots=60.0),
-            ordered(_cells_order(ok, ["robots", "low_beta"], ["group0_distance_last_10", "group1_distance_last_10"]),
+            ordered(_cells_order(ok, ["robots", "low_beta"], ["group0_distance_last10", "group1_distance_last10"]),
                     "the difference is observable over the whole parameter space", "6.9",
                     "in every cell (size x lower beta), group 0's mean distance below group 1's")]
 
 
 def concentric_tables(runs):
     rs = with_column(runs, "low_beta", _second("group_betas", 1))
-    return cell_table(rs, ["robots", "low_beta"], ["group0_distance_last_10", "group1_distance_last_10",
-                                                   "swarm_distance_last_10"],
+    return cell_table(rs, ["robots", "low_beta"], ["group0_distance_last10", "group1_distance_last10",
+                                                   "swarm_distance_last10"],
                       ["group 0 (beta 7)", "group 1 (the lower beta)", "whole swarm"])
 
 
 def concentric_noise_claims(runs):
     ok = _two(runs)
-    return [ordered(_cells_order(ok, ["noise.level"], ["group0_distance_last_10", "group1_distance_last_10"]),
+    return [ordered(_cells_order(ok, ["noise.level"], ["group0_distance_last10", "group1_distance_last10"]),
                     "the influence of noise on the segregation is limited (n = 60)", "6.10",
                     "at every noise level, group 0's mean distance below group 1's (connected at the end)"),
-            below(ok, "group0_distance_last_10", "group1_distance_last_10", "... in the runs, over every noise level",
+            below(ok, "group0_distance_last10", "group1_distance_last10", "... in the runs, over every noise level",
                   "6.10", over="connected at the end")]
 
 
 def concentric_noise_tables(runs):
-    return cell_table(runs, ["noise.level"], ["group0_distance_last_10", "group1_distance_last_10"],
+    return cell_table(runs, ["noise.level"], ["group0_distance_last10", "group1_distance_last10"],
                       ["group 0 (beta 7)", "group 1 (beta 1)"])
 
 
@@ -84,12 +84,12 @@ def concentric_noise_tables(runs):
 
 def _three(runs):
     ok = with_column(connected_only(runs), "mid_beta", _second("group_betas", 1))
-    return with_column(ok, "gap", _diff("group1_distance_last_10", "group0_distance_last_10"))
+    return with_column(ok, "gap", _diff("group1_distance_last10", "group0_distance_last10"))
 
 
 def concentric3_claims(runs):
     ok = _three(runs)
-    cols = ["group0_distance_last_10", "group1_distance_last_10", "group2_distance_last_10"]
+    cols = ["group0_distance_last10", "group1_distance_last10", "group2_distance_last10"]
     return [below(ok, cols[0], cols[1], "group 0 (beta 7) nearer than the intermediate group", "6.11",
                   over="connected at the end", robots=20.0),
             below(ok, cols[1], cols[2], "the intermediate group nearer than group 2 (beta 1)", "6.11",
@@ -102,21 +102,21 @@ def concentric3_claims(runs):
 
 def concentric3_tables(runs):
     rs = with_column(runs, "mid_beta", _second("group_betas", 1))
-    return cell_table(rs, ["robots", "mid_beta"], ["group0_distance_last_10", "group1_distance_last_10",
-                                                   "group2_distance_last_10"],
+    return cell_table(rs, ["robots", "mid_beta"], ["group0_distance_last10", "group1_distance_last10",
+                                                   "group2_distance_last10"],
                       ["group 0 (beta 7)", "group 1 (the middle beta)", "group 2 (beta 1)"])
 
 
 def concentric3_noise_claims(runs):
     ok = connected_only(runs)
-    cols = ["group0_distance_last_10", "group1_distance_last_10", "group2_distance_last_10"]
+    cols = ["group0_distance_last10", "group1_distance_last10", "group2_distance_last10"]
     return [ordered(_cells_order(ok, ["noise.level"], cols), "with noise, on average the general character is conserved",
                     "6.13", "at every noise level, mean distances group 0 < group 1 < group 2 (connected at the end)")]
 
 
 def concentric3_noise_tables(runs):
-    return cell_table(runs, ["noise.level"], ["group0_distance_last_10", "group1_distance_last_10",
-                                              "group2_distance_last_10"],
+    return cell_table(runs, ["noise.level"], ["group0_distance_last10", "group1_distance_last10",
+                                              "group2_distance_last10"],
                       ["group 0 (beta 7)", "group 1 (beta 3)", "group 2 (beta 1)"])
 
 
@@ -141,17 +141,17 @@ def radial_claims(runs):
     ok = _radial(runs)
     a = [r for r in ok if r["radial_preset"] == "topology_a"]
     b = [r for r in ok if r["radial_preset"] == "topology_b"]
-    return [_above_start(a, "mindist_0_1_over_first_10", "topology A: distances between groups differ from the "
+    return [_above_start(a, "mindist_0_1_over_first10", "topology A: distances between groups differ from the "
                          "non-segregated case", "6.15", "topology A, pair 0-1, connected at the end"),
             _similar_pairs(a),
-            trend(a, "pref_beta", "mindist_0_1_over_first_10", -1,
+            trend(a, "pref_beta", "mindist_0_1_over_first10", -1,
                   "topology A: the segregation diminishes toward the default as the intermediate beta rises", "6.15",
                   over="topology A, connected at the end"),
-            below(b, "mindist_0_1_last_10", "mindist_0_2_last_10", "topology B: pair 0-2 farther apart than pair 0-1",
+            below(b, "mindist_0_1_last10", "mindist_0_2_last10", "topology B: pair 0-2 farther apart than pair 0-1",
                   "6.18", over="topology B, connected at the end"),
-            below(b, "mindist_1_2_last_10", "mindist_0_2_last_10", "topology B: pair 0-2 farther apart than pair 1-2",
+            below(b, "mindist_1_2_last10", "mindist_0_2_last10", "topology B: pair 0-2 farther apart than pair 1-2",
                   "6.18", over="topology B, connected at the end"),
-            no_trend(b, "pref_beta", "mindist_0_2_over_first_10", -1,
+            no_trend(b, "pref_beta", "mindist_0_2_over_first10", -1,
                      "topology B: pair 0-2 does not level down with the intermediate beta", "6.18",
                      over="topology B, connected at the end")]
 
@@ -163,7 +163,7 @@ def _similar_pairs(a):
     for x, y in (("0_1", "1_2"), ("1_2", "0_2"), ("0_1", "0_2")):
         lo = hi = 0
         for r in a:
-            va, vb = r.get(f"mindist_{x}_last_10", ""), r.get(f"mindist_{y}_last_10", "")
+            va, vb = r.get(f"mindist_{x}_last10", ""), r.get(f"mindist_{y}_last10", "")
             if va in ("", None) or vb in ("", None) or float(va) == float(vb):
                 continue
             lo, hi = lo + (float(va) < float(vb)), hi + (float(va) > float(vb))
@@ -177,7 +177,7 @@ def _similar_pairs(a):
 
 def radial_tables(runs):
     rs = with_column(runs, "pref_beta", _second("radial_betas", 1))
-    cols = [f"mindist_{p}_last_10" for p in PAIRS] + [f"mindist_{p}_over_first_10" for p in PAIRS]
+    cols = [f"mindist_{p}_last10" for p in PAIRS] + [f"mindist_{p}_over_first10" for p in PAIRS]
     return cell_table(rs, ["radial_preset", "pref_beta"], cols,
                       [f"{p.replace('_', '-')} (last 10)" for p in PAIRS] + [f"{p.replace('_', '-')} / start" for p in PAIRS])
 
@@ -187,21 +187,21 @@ def radial_size_claims(runs, at60):
     ok = _radial(runs) + [r for r in _radial(at60) if float(r["pref_beta"]) == 3]
     a = [r for r in ok if r["radial_preset"] == "topology_a"]
     b = [r for r in ok if r["radial_preset"] == "topology_b"]
-    cells_a = _cells_order(a, ["robots"], ["mindist_0_1_over_first_10"])
+    cells_a = _cells_order(a, ["robots"], ["mindist_0_1_over_first10"])
     ok_a = [n for n, (m,) in cells_a if m is not None and m > 1]
     return [Claim("6.16", "topology A: the behaviour is similar for all swarm sizes",
-                  "at every size, the mean of mindist_0_1_over_first_10 above 1 (segregated; connected at the end)",
+                  "at every size, the mean of mindist_0_1_over_first10 above 1 (segregated; connected at the end)",
                   f"{len(ok_a)} of {len(cells_a)} sizes: " + ", ".join(f"{n}: {g(m) if m is not None else '-'}"
                                                                     for n, (m,) in cells_a), len(ok_a) == len(cells_a) > 0),
-            ordered([(n, [m[0], m[1]]) for n, m in _cells_order(b, ["robots"], ["mindist_0_1_last_10", "mindist_0_2_last_10"])]
-                    + [(n + " (1-2)", [m[0], m[1]]) for n, m in _cells_order(b, ["robots"], ["mindist_1_2_last_10",
-                                                                                         "mindist_0_2_last_10"])],
+            ordered([(n, [m[0], m[1]]) for n, m in _cells_order(b, ["robots"], ["mindist_0_1_last10", "mindist_0_2_last10"])]
+                    + [(n + " (1-2)", [m[0], m[1]]) for n, m in _cells_order(b, ["robots"], ["mindist_1_2_last10",
+                                                                                         "mindist_0_2_last10"])],
                     "topology B scales: pair 0-2 farthest apart at every size", "6.19",
                     "at every size (20, 40, 60), mean 0-2 distance above 0-1's and 1-2's (connected at the end)")]
 
 
 def radial_size_tables(runs):
-    cols = [f"mindist_{p}_last_10" for p in PAIRS] + ["mindist_0_1_over_first_10"]
+    cols = [f"mindist_{p}_last10" for p in PAIRS] + ["mindist_0_1_over_first10"]
     return cell_table(runs, ["radial_preset", "robots"], cols,
                       [f"{p.replace('_', '-')} (last 10)" for p in PAIRS] + ["0-1 / start"])
 
@@ -210,18 +210,18 @@ def radial_noise_claims(runs):
     ok = connected_only(runs)
     a = [r for r in ok if r["radial_preset"] == "topology_a"]
     b = [r for r in ok if r["radial_preset"] == "topology_b"]
-    return [trend(a, "noise.level", "mindist_0_1_over_first_10", -1,
+    return [trend(a, "noise.level", "mindist_0_1_over_first10", -1,
                   "topology A: noise diminishes the segregation toward the non-segregated case", "6.17",
                   over="topology A, connected at the end"),
-            ordered([(n, m) for n, m in _cells_order(b, ["noise.level"], ["mindist_0_1_last_10", "mindist_0_2_last_10"])]
-                    + [(n + " (1-2)", m) for n, m in _cells_order(b, ["noise.level"], ["mindist_1_2_last_10",
-                                                                                       "mindist_0_2_last_10"])],
+            ordered([(n, m) for n, m in _cells_order(b, ["noise.level"], ["mindist_0_1_last10", "mindist_0_2_last10"])]
+                    + [(n + " (1-2)", m) for n, m in _cells_order(b, ["noise.level"], ["mindist_1_2_last10",
+                                                                                       "mindist_0_2_last10"])],
                     "topology B: pair 0-2 always stays above the others with noise", "6.20",
                     "at every noise level, mean 0-2 distance above 0-1's and 1-2's (connected at the end)")]
 
 
 def radial_noise_tables(runs):
-    cols = [f"mindist_{p}_last_10" for p in PAIRS] + ["mindist_0_1_over_first_10"]
+    cols = [f"mindist_{p}_last10" for p in PAIRS] + ["mindist_0_1_over_first10"]
     return cell_table(runs, ["radial_preset", "noise.level"], cols,
                       [f"{p.replace('_', '-')} (last 10)" for p in PAIRS] + ["0-1 / start"])
 
