@@ -52,10 +52,9 @@ def derived(runs, how):
         return with_column(runs, "separation", record_ch4._sep)
     if how == "split":
         return with_column(runs, "split_step", record_ch4._split)
-    if how == "gap2":
-        return record_ch6._two(runs) + [r for r in runs if r.get("connected_final") != "1"]
-    if how == "gap3":
-        return record_ch6._three(runs) + [r for r in runs if r.get("connected_final") != "1"]
+    if how in ("gap2", "gap3"):
+        rs = with_column(runs, "low_beta" if how == "gap2" else "mid_beta", record_ch6._second("group_betas", 1))
+        return with_column(rs, "gap", record_ch6._diff("group1_distance_last10", "group0_distance_last10"))
     if how == "pref":
         return with_column(runs, "pref_beta", record_ch6._second("radial_betas", 1))
     return runs
