@@ -27,24 +27,27 @@ def _diff(a, b):
 
 
 def _cells_order(runs, keys, columns):
-    """[(cell name, [mean of each column over the cell's runs])] for every combination of keys."""
+    """[(cell name, [mean of each column over the cell's runs connected at the end])] for every
+    combination of the keys' levels among all runs: a cell without a connected run has None means
+    (so a rule over "every cell" fails on it rather than skipping it)."""
     import itertools
     out = []
     for combo in itertools.product(*(levels(runs, k) for k in keys)):
         where = dict(zip(keys, combo))
         rs = [r for r in runs if matches(r, where)]
         if rs:
+            ok = connected_only(rs)
             out.append((" ".join(f"{k} {v if isinstance(v, str) else g(v)}" for k, v in where.items()),
-                        [mean(values(rs, c)) for c in columns]))
+                        [mean(values(ok, c)) for c in columns]))
     return out
 
 
 # ------------------------------------------------------------------ concentric, two groups (6.8-6.10)
 
-def _two(runs):
-    ok = connected_only(runs)
-    ok = with_column(ok, "low_beta", _second("group_betas", 1))
-    return with_column(ok, "gap", _diff("group1_distance_last10", "group0_distance_last10"))
+def _two(runs, connected=True):
+    rs = connected_only(runs) if connected else runs
+    rs = with_column(rs, "low_beta", _second("group_betas", 1))
+    return with_column(rs, "gap", _diff("group1_distance_last10", "group0_distance_last10"))
 
 
 def concentric_claims(runs):
@@ -54,7 +57,8 @@ def concentric_claims(runs):
                   robots=60.0),
             trend(ok, "low_beta", "gap", -1, "the difference levels down as the betas get closer (n = 60)", "6.8",
                   over="gap = group 1's distance minus group 0's, connected at the end", robots=60.0),
-            ordered(_cells_order(ok, ["robots", "low_beta"], ["group0_distance_last10", "group1_distance_last10"]),
+            ordered(_cells_order(_two(runs, False), ["robots", "low_beta"],
+                                 ["group0_distance_last10", "group1_distance_last10"]),
                     "the difference is observable over the whole parameter space", "6.9",
                     "in every cell (size x lower beta), group 0's mean distance below group 1's")]
 
@@ -68,7 +72,7 @@ def concentric_tables(runs):
 
 def concentric_noise_claims(runs):
     ok = _two(runs)
-    return [ordered(_cells_order(ok, ["noise.level"], ["group0_distance_last10", "group1_distance_last10"]),
+    return [ordered(_cells_order(runs, ["noise.level"], ["group0_distance_last10", "group1_distance_last10"]),
                     "the influence of noise on the segregation is limited (n = 60)", "6.10",
                     "at every noise level, group 0's mean distance below group 1's (connected at the end)"),
             below(ok, "group0_distance_last10", "group1_distance_last10", "... in the runs, over every noise level",
@@ -82,9 +86,9 @@ def concentric_noise_tables(runs):
 
 # ------------------------------------------------------------------ concentric, three groups (6.11-6.13)
 
-def _three(runs):
-    ok = with_column(connected_only(runs), "mid_beta", _second("group_betas", 1))
-    return with_column(ok, "gap", _diff("group1_distance_last10", "group0_distance_last10"))
+def _three(runs, connected=True):
+    rs = with_column(connected_only(runs) if connected else runs, "mid_beta", _second("group_betas", 1))
+    return with_column(rs, "gap", _diff("group1_distance_last10", "group0_distance_last10"))
 
 
 def concentric3_claims(runs):
@@ -96,7 +100,8 @@ def concentric3_claims(runs):
                   over="connected at the end", robots=20.0),
             trend(ok, "mid_beta", "gap", +1, "the difference between the intermediate and the beta-7 group levels down",
                   "6.11", over="gap = group 1's distance minus group 0's, connected at the end", robots=20.0),
-            ordered(_cells_order(ok, ["robots", "mid_beta"], cols), "the order is independent of swarm size", "6.12",
+            ordered(_cells_order(_three(runs, False), ["robots", "mid_beta"], cols),
+                    "the order is independent of swarm size", "6.12",
                     "in every cell (size x middle beta), mean distances group 0 < group 1 < group 2")]
 
 
@@ -108,9 +113,8 @@ def concentric3_tables(runs):
 
 
 def concentric3_noise_claims(runs):
-    ok = connected_only(runs)
     cols = ["group0_distance_last10", "group1_distance_last10", "group2_distance_last10"]
-    return [ordered(_cells_order(ok, ["noise.level"], cols), "with noise, on average the general character is conserved",
+    return [ordered(_cells_order(runs, ["noise.level"], cols), "with noise, on average the general character is conserved",
                     "6.13", "at every noise level, mean distances group 0 < group 1 < group 2 (connected at the end)")]
 
 
@@ -184,18 +188,20 @@ def radial_tables(runs):
 
 def radial_size_claims(runs, at60):
     """at60: radial.yaml's runs (60 robots), whose preferred beta 3 cells complete the sizes."""
-    ok = _radial(runs) + [r for r in _radial(at60) if float(r["pref_beta"]) == 3]
-    a = [r for r in ok if r["radial_preset"] == "topology_a"]
-    b = [r for r in ok if r["radial_preset"] == "topology_b"]
+    pref = _second("radial_betas", 1)
+    every = with_column(runs, "pref_beta", pref) + [r for r in with_column(at60, "pref_beta", pref)
+                                                     if float(r["pref_beta"]) == 3]
+    a = [r for r in every if r["radial_preset"] == "topology_a"]
+    b = [r for r in every if r["radial_preset"] == "topology_b"]
     cells_a = _cells_order(a, ["robots"], ["mindist_0_1_over_first10"])
     ok_a = [n for n, (m,) in cells_a if m is not None and m > 1]
     return [Claim("6.16", "topology A: the behaviour is similar for all swarm sizes",
                   "at every size, the mean of mindist_0_1_over_first10 above 1 (segregated; connected at the end)",
                   f"{len(ok_a)} of {len(cells_a)} sizes: " + ", ".join(f"{n}: {g(m) if m is not None else '-'}"
                                                                     for n, (m,) in cells_a), len(ok_a) == len(cells_a) > 0),
-            ordered([(n, [m[0], m[1]]) for n, m in _cells_order(b, ["robots"], ["mindist_0_1_last10", "mindist_0_2_last10"])]
-                    + [(n + " (1-2)", [m[0], m[1]]) for n, m in _cells_order(b, ["robots"], ["mindist_1_2_last10",
-                                                                                         "mindist_0_2_last10"])],
+            ordered(_cells_order(b, ["robots"], ["mindist_0_1_last10", "mindist_0_2_last10"])
+                    + [(n + " (1-2)", m) for n, m in _cells_order(b, ["robots"], ["mindist_1_2_last10",
+                                                                                  "mindist_0_2_last10"])],
                     "topology B scales: pair 0-2 farthest apart at every size", "6.19",
                     "at every size (20, 40, 60), mean 0-2 distance above 0-1's and 1-2's (connected at the end)")]
 
@@ -207,15 +213,14 @@ def radial_size_tables(runs):
 
 
 def radial_noise_claims(runs):
-    ok = connected_only(runs)
-    a = [r for r in ok if r["radial_preset"] == "topology_a"]
-    b = [r for r in ok if r["radial_preset"] == "topology_b"]
+    a = [r for r in connected_only(runs) if r["radial_preset"] == "topology_a"]
+    b_all = [r for r in runs if r["radial_preset"] == "topology_b"]
     return [trend(a, "noise.level", "mindist_0_1_over_first10", -1,
                   "topology A: noise diminishes the segregation toward the non-segregated case", "6.17",
                   over="topology A, connected at the end"),
-            ordered([(n, m) for n, m in _cells_order(b, ["noise.level"], ["mindist_0_1_last10", "mindist_0_2_last10"])]
-                    + [(n + " (1-2)", m) for n, m in _cells_order(b, ["noise.level"], ["mindist_1_2_last10",
-                                                                                       "mindist_0_2_last10"])],
+            ordered(_cells_order(b_all, ["noise.level"], ["mindist_0_1_last10", "mindist_0_2_last10"])
+                    + [(n + " (1-2)", m) for n, m in _cells_order(b_all, ["noise.level"], ["mindist_1_2_last10",
+                                                                                            "mindist_0_2_last10"])],
                     "topology B: pair 0-2 always stays above the others with noise", "6.20",
                     "at every noise level, mean 0-2 distance above 0-1's and 1-2's (connected at the end)")]
 
