@@ -567,11 +567,12 @@ def _ratios(d):
 def walltime(dirs):
     """DIR or DIR:CHECK_DIR (the ratio taken from the cross-check sweep CHECK_DIR)."""
     import statistics
-    total_floor, total_proc, lines = 0.0, 0.0, []
+    total_floor, total_proc, lines, pooled = 0.0, 0.0, [], []
     for arg in dirs:
         d, _, check = arg.partition(":")
         floor = sum(_wall_s(d).values())
         ratios = _ratios(check or d)
+        pooled += ratios
         ratio = statistics.median(ratios) if ratios else float("nan")
         total_floor += floor
         total_proc += floor * ratio
@@ -579,6 +580,11 @@ def walltime(dirs):
                      f"time, processes x{ratio:.2f} (median of {len(ratios)} pairs) = {floor * ratio / 60:.1f} min")
     lines.append(f"all: inprocess {total_floor / 3600:.2f} h, processes {total_proc / 3600:.2f} h of run time "
                  "(divide by --jobs for the wall time)")
+    if pooled:
+        q = sorted(pooled)
+        med = statistics.median(q)
+        lines.append(f"pooled: processes / inprocess median x{med:.2f} over {len(q)} pairs (quartiles x{q[len(q) // 4]:.2f}"
+                     f"-x{q[(3 * len(q)) // 4]:.2f}): processes {total_floor * med / 3600:.2f} h of run time")
     return lines
 
 
