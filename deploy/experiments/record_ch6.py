@@ -322,7 +322,8 @@ def axis_noise_claims(runs):
 
 
 def axis_noise_tables(runs):
-    return cell_table(runs, ["speed_ratio", "noise.level"], AXIS_COLS, AXIS_HEADS)
+    cols = [c for c in AXIS_COLS if c != "area_per_robot_whole"]  # axis_noise.yaml has no area window
+    return cell_table(runs, ["speed_ratio", "noise.level"], cols, [h for c, h in zip(AXIS_COLS, AXIS_HEADS) if c in cols])
 
 
 # ------------------------------------------------------------------ evolution (6.42), reduced
