@@ -1,6 +1,6 @@
 // `swarm run --hosts HOSTS.yaml`, its pure part: the hosts file, the split of
 // the robot ids over the hosts, and the SSH command lines and remote scripts
-// the fleet edge (ssh_fleet.cpp) runs. No processes, no sockets here.
+// the placement edge (deploy/placement/remote.cpp) runs. No processes, no sockets here.
 //
 // A hosts file:
 //

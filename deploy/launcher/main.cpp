@@ -18,7 +18,7 @@
 #include "launcher/fault_cli.hpp"
 #include "launcher/run.hpp"
 #include "sweep/runner.hpp"
-#include "launcher/ssh_fleet.hpp"
+#include "placement/placement.hpp"
 
 namespace {
 
@@ -76,6 +76,10 @@ int swarm_main(int argc, char** argv) {
   bool allow_missing = false;
   run->add_option("--hosts", hosts_file, "HOSTS.yaml: spread the run over these hosts over SSH (world here)");
   run->add_flag("--allow-missing", allow_missing, "with --hosts: a host that cannot be reached loses its robots at step 0");
+  bool slurm = false;
+  run->add_flag("--slurm", slurm,
+                "inside a Slurm allocation (sbatch, salloc): world and monitor on its first node, the robots over all its "
+                "nodes, one swarm agents step (srun) per node");
   auto* agents = app.add_subcommand("agents", "run a slice of a distributed run's agents on this host");
   swarm::launcher::AgentsOptions agents_opt;
   agents->add_option("run_dir", agents_opt.run_dir, "the run folder of `swarm run --distributed` (or a copy of it)")
@@ -155,7 +159,7 @@ int swarm_main(int argc, char** argv) {
     return swarm::exit_code::kFailed;
   }
   if (*agents) {
-    if (stop_on_eof) swarm::launcher::stop_on_stdin_eof();
+    if (stop_on_eof) swarm::placement::stop_on_stdin_eof();
     agents_opt.bin_dir = swarm::launcher::tool_dir();
     return swarm::launcher::agents(agents_opt);
   }
@@ -180,7 +184,9 @@ int swarm_main(int argc, char** argv) {
   if (out_option->count() > 0) opt.out = out;
   if (security != "auto") opt.security = security == "on";
   if (allow_missing && hosts_file.empty()) return std::cerr << "swarm: --allow-missing: only with --hosts\n", 2;
-  if (*run && !hosts_file.empty()) return swarm::launcher::run_with_hosts(opt, hosts_file, allow_missing);
+  if (slurm && !hosts_file.empty()) return std::cerr << "swarm: --slurm: not with --hosts (the allocation says where everything runs)\n", 2;
+  if (*run && slurm) return swarm::placement::run_with_slurm(opt);
+  if (*run && !hosts_file.empty()) return swarm::placement::run_with_hosts(opt, hosts_file, allow_missing);
   if (*run) return swarm::launcher::run(opt);
   return swarm::exit_code::kBadInput;
 }

@@ -1,5 +1,7 @@
 #include "launcher/process.hpp"
 
+#include "process/process.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -17,25 +19,10 @@
 
 namespace swarm::launcher {
 
-void on_stop_signals(void (*handler)(int)) {
-  struct sigaction sa {};
-  sa.sa_handler = handler;
-  sigemptyset(&sa.sa_mask);
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
-}
-
-namespace {
-std::atomic<int> g_stop_signal{0};
-std::atomic<int> g_stop_signals{0};
-void record(int sig) {
-  g_stop_signal = sig;
-  ++g_stop_signals;
-}
-}  // namespace
-
-void record_stop_signals() { on_stop_signals(record); }
-int stop_signal() { return g_stop_signal; }
-int stop_signals() { return g_stop_signals; }
+void on_stop_signals(void (*handler)(int)) { process::record_stop_signals(handler); }
+void record_stop_signals() { process::record_stop_signals(); }
+int stop_signal() { return process::stop_requested(); }
+int stop_signals() { return process::stop_count(); }
 
 Children::~Children() {
   if (!running_.empty()) stop_all(0.5);
@@ -43,41 +30,17 @@ Children::~Children() {
 
 pid_t Children::spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env,
                       const std::string& log, int nice, bool hold_sigterm) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t parent = getpid();
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    // Child: die with the launcher, whatever kills it; keep Ctrl-C for the launcher to handle.
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (getppid() != parent) _exit(127);
-    setpgid(0, group_);
-    ::signal(SIGINT, SIG_IGN);
-    if (hold_sigterm) {
-      sigset_t term;
-      sigemptyset(&term);
-      sigaddset(&term, SIGTERM);
-      sigprocmask(SIG_BLOCK, &term, nullptr);
-    }
-    if (nice != 0) setpriority(PRIO_PROCESS, 0, getpriority(PRIO_PROCESS, 0) + nice);
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (fd >= 0) {
-      dup2(fd, STDOUT_FILENO);
-      dup2(fd, STDERR_FILENO);
-      close(fd);
-    }
-    const int devnull = open("/dev/null", O_RDONLY);
-    if (devnull >= 0) {
-      dup2(devnull, STDIN_FILENO);
-      close(devnull);
-    }
-    for (const auto& e : env) putenv(const_cast<char*>(e.c_str()));
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  setpgid(pid, group_);
+  // Die with the launcher, whatever kills it; keep Ctrl-C for the launcher to handle.
+  process::Spawn s;
+  s.argv = argv;
+  s.env = env;
+  s.log = log;
+  s.nice = nice;
+  s.hold_sigterm = hold_sigterm;
+  s.death_signal = SIGKILL;
+  s.group = group_;
+  s.ignore_sigint = true;
+  const pid_t pid = process::spawn(s);
   if (group_ == 0) group_ = pid;
   running_[pid] = argv[0];
   return pid;
@@ -85,25 +48,8 @@ pid_t Children::spawn(const std::vector<std::string>& argv, const std::vector<st
 
 std::vector<Exit> Children::reap() {
   std::vector<Exit> out;
-  for (;;) {
-    int status = 0;
-    rusage ru{};
-    const pid_t pid = wait4(-1, &status, WNOHANG, &ru);
-    if (pid <= 0) break;
-    if (!running_.erase(pid)) continue;
-    Exit e;
-    e.pid = pid;
-    e.cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-              static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
-    e.max_rss_kb = ru.ru_maxrss;
-    if (WIFEXITED(status)) {
-      e.code = WEXITSTATUS(status);
-    } else if (WIFSIGNALED(status)) {
-      e.signaled = true;
-      e.signal = WTERMSIG(status);
-      e.code = 128 + e.signal;
-    }
-    out.push_back(e);
+  while (auto e = process::reap(-1)) {
+    if (running_.erase(e->pid)) out.push_back(*e);
   }
   return out;
 }

@@ -1,6 +1,6 @@
-// Child processes of the launcher. Every child dies with the launcher
-// (PR_SET_PDEATHSIG), lives in the launcher's own process group of children,
-// and writes its output to a log file in the run folder.
+// Child processes of the launcher (started by deploy/process's spawn). Every
+// child dies with the launcher (PR_SET_PDEATHSIG), lives in the launcher's own
+// process group of children, and writes its output to a log file in the run folder.
 #pragma once
 
 #include <sys/types.h>
@@ -8,6 +8,8 @@
 #include <map>
 #include <string>
 #include <vector>
+
+#include "process/process.hpp"
 
 namespace swarm::launcher {
 
@@ -20,14 +22,7 @@ void record_stop_signals();
 int stop_signal();
 int stop_signals();
 
-struct Exit {
-  pid_t pid = 0;
-  int code = 0;     ///< exit code, or 128 + signal
-  bool signaled = false;
-  int signal = 0;
-  double cpu_s = 0.0;  ///< user + system CPU time the process used
-  long max_rss_kb = 0;
-};
+using process::Exit;
 
 /// User + system CPU seconds a live (or not yet reaped) process has used so
 /// far, its live threads, from /proc/PID/task/*/schedstat (ns); 0 when it cannot be read.

@@ -221,7 +221,7 @@ void announce_distributed(const RunOptions& opt, const scenario::Scenario& s, co
     if (j < static_cast<int>(local_ids.size()) && local_ids[static_cast<std::size_t>(j)] == i) ++j;
     else remote.push_back(i);
   }
-  // Under `swarm run --hosts` (ssh_fleet.cpp) the launcher starts the other hosts' agents itself.
+  // Under `swarm run --hosts` or `--slurm` (deploy/placement/remote.cpp) the launcher starts the other hosts' agents itself.
   if (std::getenv("SWARM_HOSTS_FILE") != nullptr) return;
   std::cerr << "swarm: distributed run " << dir.string() << ": world at " << opt.host << ", domain " << l.domain
             << " (UDP ports " << discovery_port(l.domain, 0) - 10 << "-" << discovery_port(l.domain + l.shards - 1, 0) + 1

@@ -19,7 +19,9 @@
 #include "common/exit_codes.hpp"
 #include "common/progress.hpp"
 #include "scenario/scenario.hpp"
-#include "sweep/pool.hpp"
+#include "process/process.hpp"
+#include "sweep/slurm.hpp"
+#include "sweep/sweep_run.hpp"
 #include "sweep/store.hpp"
 #include "sweep/sweep.hpp"
 
@@ -27,7 +29,11 @@ namespace swarm::sweep {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
+using progress::duration_text;
+
+}  // namespace
+
+namespace detail {
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p);
@@ -55,89 +61,12 @@ std::string default_dir() {
   return "runs/sweep-" + std::string(buf) + "-" + std::to_string(getpid());
 }
 
-using progress::duration_text;
-
-struct Task {
-  int run_id;  ///< 1-based position in the plan
-  int cell;
-  uint64_t seed;
-  std::string rel;
-  bool check = false;  ///< a multi-process cross-check run into DIR/check/<rel>
-};
-
-/// Where a cross-check run goes: DIR/check/<the run's rel>.
-const std::string kCheckDir = "check/";
-
+namespace {
 /// Whole-file equality (false when either is missing).
 bool same_file(const fs::path& a, const fs::path& b) {
   return fs::exists(a) && fs::exists(b) && read_text(a) == read_text(b);
 }
-
-/// One sweep's state, from the checks before anything starts to the outcome.
-struct SweepRun {
-  explicit SweepRun(const Options& o) : opt(o) {}
-
-  const Options& opt;
-  Sweep s;
-  std::vector<Cell> cs;
-  std::vector<std::map<std::string, std::string>> cell_values;
-  std::map<std::string, std::string> fixed;
-  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::size_t total = 0;
-  fs::path dir;
-  fs::path stored;
-  std::string plan;
-  std::vector<RunResult> results;
-  std::vector<Task> todo;
-  std::unique_ptr<Store> store;
-  std::size_t kept = 0;
-  bool tty = false;
-  Clock::time_point t0;
-  Pool pool;
-  std::map<pid_t, Task> running;
-  std::size_t next = 0, failures = 0, done_now = 0;
-  int code = exit_code::kOk;
-  bool changed = false;
-
-  bool check();
-  void print_plan() const;
-  int open_folder();
-  int keep_finished();
-  void start_runs();
-  void reap_runs();
-  int cross_check();
-  int outcome();
-  bool inprocess() const { return opt.engine == "inprocess"; }
-  std::vector<Task> checks;  ///< inprocess: the runs run again as real processes
-  std::size_t checks_done = 0;
-
-  /// A run's result, with the sweep's windowed values of its metrics.csv.
-  void record(const Task& t, RunResult r) {
-    const fs::path run = dir / t.rel;
-    const std::string metrics = r.status == "completed" ? read_text(run / "metrics.csv") : std::string();
-    if (!metrics.empty()) add_windows(s, metrics, r);
-    results.push_back(r);
-    store->add(t.run_id, cs[static_cast<std::size_t>(t.cell)], r, cell_values[static_cast<std::size_t>(t.cell)], metrics);
-  }
-  void write_tables() {
-    write_atomic(dir / "results.csv", results_csv(s, cs, results));
-    write_atomic(dir / "cells.csv", cells_csv(s, cs, results));
-  }
-  void progress() {
-    const double el = std::chrono::duration<double>(Clock::now() - t0).count();
-    const double per_min = el > 0 ? static_cast<double>(done_now) / (el / 60.0) : 0.0;
-    const std::size_t left = total - results.size();
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "sweep: %zu/%zu runs, %.1f runs/min, ETA %s, %zu failed, %zu running", results.size(),
-                  total, per_min, done_now > 0 ? duration_text(static_cast<double>(left) / per_min * 60.0).c_str() : "?", failures, running.size());
-    std::string line = buf;
-    if (!checks.empty()) {
-      line += ", cross-check " + std::to_string(checks_done) + "/" + std::to_string(checks.size()) + " (after the runs)";
-    }
-    if (tty) std::cout << "\r" << line << "\033[K" << std::flush;
-    else std::cout << line << "\n" << std::flush;
-  }
-};
+}  // namespace
 
 /// Everything checked before anything starts; false (the error printed) on bad input.
 bool SweepRun::check() {
@@ -228,34 +157,44 @@ int SweepRun::open_folder() {
   return exit_code::kOk;
 }
 
-/// The plan and the store written; the runs a former sweep finished kept, the others to do.
-int SweepRun::keep_finished() {
+std::vector<Task> SweepRun::all_tasks() const {
   std::vector<Task> tasks;
   for (const auto& c : cs) {
     for (auto seed : s.seeds) {
       tasks.push_back({static_cast<int>(tasks.size()) + 1, c.index, seed, run_rel_dir(c, seed)});
     }
   }
-  try {
-    write_atomic(stored, plan);
-    store = std::make_unique<Store>((dir / "sweep.sqlite").string(), s);
-    for (const auto& t : tasks) {
-      const std::string summary = read_text(dir / t.rel / "summary.json");
-      if (!summary.empty() && finished(summary, t.seed, s.steps)) {
-        record(t, result_from_summary(summary, t.cell, t.seed, t.rel));
-      } else {
-        todo.push_back(t);
+  if (inprocess()) {
+    for (const auto& c : cs) {
+      for (std::size_t k = 0; k < s.seeds.size() && k < static_cast<std::size_t>(opt.check_per_cell); ++k) {
+        tasks.push_back({0, c.index, s.seeds[k], kCheckDir + run_rel_dir(c, s.seeds[k]), true});
       }
     }
-    if (inprocess()) {
-      for (const auto& c : cs) {
-        for (std::size_t k = 0; k < s.seeds.size() && k < static_cast<std::size_t>(opt.check_per_cell); ++k) {
-          Task t{0, c.index, s.seeds[k], kCheckDir + run_rel_dir(c, s.seeds[k]), true};
-          checks.push_back(t);
-          const std::string summary = read_text(dir / t.rel / "summary.json");
-          if (summary.empty() || !finished(summary, t.seed, s.steps)) todo.push_back(t);
-          else ++checks_done;
-        }
+  }
+  return tasks;
+}
+
+/// The plan and the store written; the runs a former sweep finished kept, the others to do.
+int SweepRun::keep_finished(bool collect) {
+  try {
+    if (!task_mode) {
+      write_atomic(stored, plan);
+      store = std::make_unique<Store>((dir / "sweep.sqlite").string(), s);
+    }
+    for (const auto& t : all_tasks()) {
+      const std::string summary = read_text(dir / t.rel / "summary.json");
+      const bool done = !summary.empty() && finished(summary, t.seed, s.steps);
+      if (t.check) {
+        checks.push_back(t);
+        if (done) ++checks_done;
+        else todo.push_back(t);
+      } else if (done) {
+        record(t, result_from_summary(summary, t.cell, t.seed, t.rel));
+      } else if (collect && fs::exists(dir / t.rel / kExitFile)) {
+        ++failures;
+        record(t, failed_result(t.cell, t.seed, t.rel, "failed"));
+      } else {
+        todo.push_back(t);
       }
     }
     write_tables();
@@ -264,14 +203,16 @@ int SweepRun::keep_finished() {
     return exit_code::kFailed;
   }
   kept = results.size();
-  if (kept > 0) std::cout << "sweep " << dir.string() << ": " << kept << " of " << total << " runs already done\n";
+  if (kept > 0 && !collect && !task_mode) {
+    std::cout << "sweep " << dir.string() << ": " << kept << " of " << total << " runs already done\n";
+  }
   return exit_code::kOk;
 }
 
 /// Starts runs up to `jobs` at once; a run that cannot start sets `code`.
 void SweepRun::start_runs() {
   std::error_code ec;
-  while (running.size() < static_cast<std::size_t>(jobs) && next < todo.size() && stop_requested() == 0) {
+  while (running.size() < static_cast<std::size_t>(jobs) && next < todo.size() && process::stop_requested() == 0) {
     const Task& t = todo[next++];
     const fs::path run = dir / t.rel;
     fs::remove_all(run, ec);
@@ -303,7 +244,7 @@ void SweepRun::reap_runs() {
     if (it == running.end()) continue;
     const Task t = it->second;
     running.erase(it);
-    if (stop_requested() != 0) break;  // in flight: redone on --resume
+    if (process::stop_requested() != 0) break;  // in flight: redone on --resume
     const fs::path run = dir / t.rel;
     const std::string summary = read_text(run / "summary.json");
     if (t.check) {
@@ -329,6 +270,7 @@ void SweepRun::reap_runs() {
                     << " (see " << (run / "sweep.log").string() << ")\n";
         }
         ++failures;
+        std::ofstream(run / kExitFile) << e.code << "\n";
         record(t, failed_result(t.cell, t.seed, t.rel, "failed"));
       }
       ++done_now;
@@ -367,7 +309,7 @@ int SweepRun::cross_check() {
 
 /// After the loop: interrupted, failed, or done.
 int SweepRun::outcome() {
-  if (stop_requested() != 0 || code != exit_code::kOk) {
+  if (process::stop_requested() != 0 || code != exit_code::kOk) {
     pool.stop_all(30.0);
     try {
       write_tables();
@@ -389,7 +331,22 @@ int SweepRun::outcome() {
   return failures > 0 || checked != exit_code::kOk ? exit_code::kFailed : exit_code::kOk;
 }
 
-}  // namespace
+void run_todo(SweepRun& r) {
+  r.t0 = Clock::now();
+  while ((r.next < r.todo.size() || !r.running.empty()) && process::stop_requested() == 0) {
+    r.start_runs();
+    if (r.code != exit_code::kOk) break;
+    if (r.changed) r.progress();  // after the next runs started: "running" counts them
+    r.changed = false;
+    r.reap_runs();
+    if (r.code != exit_code::kOk) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+}  // namespace detail
+
+using detail::SweepRun;
 
 CLI::App* add_command(CLI::App& app, Options& opt) {
   auto* c = app.add_subcommand("sweep", "many swarm runs over a grid of scenario values: results.csv, cells.csv, sweep.sqlite");
@@ -405,10 +362,36 @@ CLI::App* add_command(CLI::App& app, Options& opt) {
                 "process, cross-checked against real runs)");
   c->add_option("--check-per-cell", opt.check_per_cell,
                 "inprocess: runs per cell re-run as real multi-process runs and compared byte for byte (default 1; 0: none)");
+  c->add_flag("--slurm", opt.slurm,
+              "submit the sweep as one sbatch job array (DIR must be on storage every node shares); waits and shows "
+              "progress unless --no-wait");
+  c->add_option("--chunk", opt.chunk, "--slurm: runs per array task (default: the sweep file's slurm.chunk, else 8)")
+      ->check(CLI::Range(1, 100000));
+  c->add_option("--array-parallel", opt.array_parallel,
+                "--slurm: array tasks at once (default: the sweep file's slurm.parallel, else no limit)")
+      ->check(CLI::Range(1, 100000));
+  c->add_option("--slurm-opt", opt.slurm_opt,
+                "--slurm: an sbatch option, as given (--partition=main, --time=2:00:00, --account=X); repeatable")
+      ->allow_extra_args(false);
+  c->add_flag("--no-wait", opt.no_wait, "--slurm: print the job id and return at once (then: swarm sweep DIR --status)");
+  c->add_flag("--status", opt.status,
+              "swarm sweep DIR --status: the job array's progress, its failed tasks and their logs; the tables collected");
+  c->add_option("--slurm-task", opt.slurm_task, "internal: run one array task of a submission (DIR/slurm/submit-N.json)")
+      ->group("");
   return c;
 }
 
 int sweep(const Options& opt) {
+  if (!opt.slurm_task.empty()) return slurm_task(opt);
+  if (opt.status) return slurm_status(opt);
+  if (opt.slurm) return slurm_submit(opt);
+  for (const auto& [set, name] : {std::pair{opt.no_wait, "--no-wait"}, {!opt.slurm_opt.empty(), "--slurm-opt"},
+                                  {opt.chunk.has_value(), "--chunk"}, {opt.array_parallel.has_value(), "--array-parallel"}}) {
+    if (set) {
+      std::cerr << "swarm: " << name << ": only with --slurm\n";
+      return exit_code::kBadInput;
+    }
+  }
   SweepRun r(opt);
   if (!r.check()) return exit_code::kBadInput;
   if (opt.dry_run) {
@@ -418,18 +401,9 @@ int sweep(const Options& opt) {
   if (const int code = r.open_folder(); code != exit_code::kOk) return code;
   if (const int code = r.keep_finished(); code != exit_code::kOk) return code;
 
-  catch_stop_signals();
+  process::record_stop_signals();
   r.tty = isatty(STDOUT_FILENO) != 0;
-  r.t0 = Clock::now();
-  while ((r.next < r.todo.size() || !r.running.empty()) && stop_requested() == 0) {
-    r.start_runs();
-    if (r.code != exit_code::kOk) break;
-    if (r.changed) r.progress();  // after the next runs started: "running" counts them
-    r.changed = false;
-    r.reap_runs();
-    if (r.code != exit_code::kOk) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  run_todo(r);
   return r.outcome();
 }
 

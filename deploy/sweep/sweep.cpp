@@ -377,7 +377,7 @@ Sweep parse(const std::string& yaml_text, const std::string& origin, const std::
   if (root.IsNull()) r.fail("", root, "an empty sweep file (expected base, vary, seeds, ...)");
   if (!root.IsMap()) r.fail("", root, "expected a map of keys");
   static const std::set<std::string> known = {"title", "base", "set",      "vary",    "zip",  "seeds",
-                                              "steps", "mode", "measures", "windows", "quick"};
+                                              "steps", "mode", "measures", "windows", "quick", "slurm"};
   for (const auto& kv : root) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : value_text(kv.first);
     if (!known.count(key)) r.fail(key, kv.second, "unknown key");
@@ -488,6 +488,26 @@ Sweep parse(const std::string& yaml_text, const std::string& origin, const std::
     }
     if (auto q = n["seeds"]) s.quick_seeds = r.seeds("quick.seeds", q);
     if (auto q = n["steps"]) s.quick_steps = r.integer("quick.steps", q, 1, kMaxSteps);
+  }
+  if (auto n = root["slurm"]) {
+    if (!n.IsMap()) r.fail("slurm", n, "expected {options: [...], chunk: N, parallel: P}");
+    for (const auto& kv : n) {
+      const std::string k = kv.first.Scalar();
+      if (k != "options" && k != "chunk" && k != "parallel") {
+        r.fail("slurm." + k, kv.second, "unknown key (expected options, chunk and parallel)");
+      }
+    }
+    if (auto o = n["options"]) {
+      if (!o.IsSequence()) r.fail("slurm.options", o, "expected a list of sbatch options, e.g. [--partition=main, --time=2:00:00]");
+      for (std::size_t i = 0; i < o.size(); ++i) {
+        const std::string k = "slurm.options[" + std::to_string(i) + "]";
+        const std::string t = r.text(k, o[i]);
+        if (t.rfind("-", 0) != 0) r.fail(k, t, "expected an sbatch option (starting with -)");
+        s.slurm_options.push_back(t);
+      }
+    }
+    if (auto c = n["chunk"]) s.slurm_chunk = static_cast<int>(r.integer("slurm.chunk", c, 1, 100000));
+    if (auto c = n["parallel"]) s.slurm_parallel = static_cast<int>(r.integer("slurm.parallel", c, 1, 100000));
   }
   std::size_t total = s.seeds.size();
   for (const auto& a : s.axes) {

@@ -20,6 +20,10 @@
 //     axial_ratio: second_half   #   whole | last:K | second_half | final | minus_first:K | over_first:K
 //   quick: {seeds: 1-2, steps: 5000}      # what --quick runs instead (default: the first 2 seeds,
 //                                         # steps at most 5000)
+//   slurm:                                # swarm sweep --slurm only [optional]
+//     options: [--partition=main, --time=2:00:00]   # given to sbatch (before --slurm-opt's)
+//     chunk: 8                            # runs per array task (default 8; --chunk)
+//     parallel: 4                         # array tasks at once (default: no limit; --array-parallel)
 // Keys in vary/zip are scenario keys (dotted: noise.level); values are YAML
 // values, each given to `swarm run --set key=value`. One exception: a key
 // `label` (in a zip: the name of each position, e.g. the reading it stands
@@ -88,6 +92,9 @@ struct Sweep {
   std::vector<uint64_t> quick_seeds;    ///< empty: the first two seeds
   std::optional<int64_t> quick_steps;   ///< absent: min(steps, 5000)
   bool quick = false;                   ///< apply_quick() was called
+  std::vector<std::string> slurm_options;  ///< slurm.options: sbatch options of --slurm
+  std::optional<int> slurm_chunk;       ///< slurm.chunk: runs per array task
+  std::optional<int> slurm_parallel;    ///< slurm.parallel: array tasks at once
 };
 
 /// One point of the grid.

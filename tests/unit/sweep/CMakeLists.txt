@@ -4,6 +4,11 @@ target_link_libraries(sweep_core_test PRIVATE swarm_sweep_core swarm_sweep GTest
 target_compile_definitions(sweep_core_test PRIVATE SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
 gtest_discover_tests(sweep_core_test)
 
+# swarm sweep --slurm's pure part: chunks, the sbatch command line, squeue, end records.
+add_executable(sweep_slurm_core_test slurm_test.cpp)
+target_link_libraries(sweep_slurm_core_test PRIVATE swarm_sweep_core GTest::gtest_main swarm_warnings)
+gtest_discover_tests(sweep_slurm_core_test)
+
 # Every shipped experiment parses, and each of its cells is a valid scenario
 # (swarm sweep --dry-run starts nothing).
 file(GLOB SWARM_EXPERIMENTS ${PROJECT_SOURCE_DIR}/deploy/experiments/*.yaml)

@@ -1,4 +1,4 @@
-#include "launcher/ssh_fleet.hpp"
+#include "placement/placement.hpp"
 
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -33,10 +33,16 @@
 #include "launcher/ids.hpp"
 #include "launcher/process.hpp"
 #include "launcher/security.hpp"
+#include "launcher/run.hpp"
+#include "placement/slurm_nodes.hpp"
+#include "process/process.hpp"
 #include "scenario/scenario.hpp"
 
-namespace swarm::launcher {
+namespace swarm::placement {
 namespace {
+
+using namespace launcher;  // RunOptions, tool_dir, the stop signals, ids
+namespace hosts = launcher::hosts;
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -68,25 +74,14 @@ class Session {
     if (pipe2(in, O_CLOEXEC) != 0 || pipe2(to, O_CLOEXEC) != 0 || pipe2(te, O_CLOEXEC) != 0) {
       throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
     }
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    const pid_t parent = getpid();
-    pid_ = fork();
-    if (pid_ < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-    if (pid_ == 0) {
-      prctl(PR_SET_PDEATHSIG, SIGKILL);
-      if (getppid() != parent) _exit(127);
-      setpgid(0, 0);
-      ::signal(SIGPIPE, SIG_DFL);
-      dup2(in[0], STDIN_FILENO);
-      dup2(to[1], STDOUT_FILENO);
-      dup2(te[1], STDERR_FILENO);
-      execvp(args[0], args.data());
-      std::fprintf(stderr, "cannot run %s: %s\n", args[0], std::strerror(errno));
-      _exit(127);
-    }
-    setpgid(pid_, pid_);
+    process::Spawn sp;
+    sp.argv = argv;
+    sp.in_fd = in[0];
+    sp.out_fd = to[1];
+    sp.err_fd = te[1];
+    sp.search_path = true;
+    sp.default_signals = true;  // SIGPIPE back to its default
+    pid_ = process::spawn(sp);
     close(in[0]);
     close(to[1]);
     close(te[1]);
@@ -195,27 +190,6 @@ Captured capture(const std::vector<std::string>& argv, double timeout_s) {
   c.out = s.out;
   c.err = s.err;
   return c;
-}
-
-/// Why an SSH session failed, in one phrase, from its exit code and stderr.
-std::string ssh_reason(int code, const std::string& err) {
-  const std::string last = hosts::last_line(err);
-  if (code == 255) {
-    if (last.find("Permission denied") != std::string::npos) {
-      return "cannot log in without a password (BatchMode, no prompts; give it a key or an agent): " + last;
-    }
-    if (last.find("Host key verification failed") != std::string::npos) {
-      return "its host key is not known here (add it to known_hosts first): " + last;
-    }
-    return "cannot connect over SSH: " + (last.empty() ? std::string("ssh exited with 255") : last);
-  }
-  return "exited with code " + std::to_string(code) + (last.empty() ? std::string() : ": " + last);
-}
-
-std::string describe(const hosts::Host& h) {
-  std::string s = "host " + h.name + " (" + (h.user.empty() ? "" : h.user + "@") + h.ssh;
-  if (h.port > 0) s += " port " + std::to_string(h.port);
-  return s + ")";
 }
 
 /// A UDP socket on the world's address, on a port the OS picks, for the probes.
@@ -329,15 +303,16 @@ constexpr double kCheckTimeout = 20.0;  // ssh's ConnectTimeout is 5 s
 
 /// One `swarm run --hosts` run's state, from the hosts file to the outcome.
 struct HostsRun {
-  HostsRun(const RunOptions& o, const std::string& hf, bool am)
-      : opt(o), hosts_file(hf), allow_missing(am), t_launch(Clock::now()) {}
+  HostsRun(const RunOptions& o, const Plan& p, const Placement& placement, bool am)
+      : opt(o), plan(p), pl(placement), hosts_file(p.source), allow_missing(am), t_launch(Clock::now()) {}
 
   const RunOptions& opt;
+  const Plan& plan;
+  const Placement& pl;
   const std::string& hosts_file;
   const bool allow_missing;
   const Clock::time_point t_launch;
   std::string self;
-  hosts::HostsFile file;
   scenario::Scenario s;
   hosts::Split split;
   std::string world;
@@ -412,49 +387,21 @@ struct HostsRun {
   }
 };
 
-/// The hosts file, the scenario and the split of the robots, checked; the hosts given robots.
+/// The scenario checked; the hosts given robots.
 int HostsRun::load() {
-  if (opt.distributed || !opt.host.empty() || !opt.local_ids.empty()) {
-    std::cerr << "swarm: --hosts: value '" << hosts_file
-              << "': not with --distributed, --host or --local-ids (the hosts file says where everything runs)\n";
-    return 2;
-  }
   self = tool_dir() + "/swarm";
-  try {
-    file = hosts::load_hosts(hosts_file, self);
-  } catch (const hosts::HostsError& e) {
-    std::cerr << "swarm: " << e.what() << "\n";
-    return 2;
-  }
   try {
     s = scenario::load(opt.scenario, opt.overrides);
   } catch (const scenario::ScenarioError& e) {
     std::cerr << "swarm: " << e.what() << "\n";
     return 2;
   }
-  try {
-    split = hosts::split_ids(file, s.robots);
-  } catch (const hosts::HostsError& e) {
-    std::cerr << "swarm: " << e.what() << "\n";
-    return 2;
-  }
-  world = file.world_address;
-  if (world.empty()) {
-    world = local_address_towards(file.hosts.front().address);
-    if (world.empty()) {
-      std::cerr << "swarm: " << hosts_file << ": key 'world.address': value '': no route to "
-                << file.hosts.front().address << " here; give world.address\n";
-      return 2;
-    }
-  }
-  if (!file.ssh_config.empty() && !fs::exists(file.ssh_config)) {
-    std::cerr << "swarm: " << hosts_file << ": key 'ssh_config': value '" << file.ssh_config << "': no such file\n";
-    return 2;
-  }
-  for (std::size_t k = 0; k < file.hosts.size(); ++k) {
+  split = plan.split;
+  world = plan.world;
+  for (std::size_t k = 0; k < plan.hosts.size(); ++k) {
     if (split.host_ids[k].empty()) continue;  // a host given no robots is not contacted
     HostState h;
-    h.host = file.hosts[k];
+    h.host = plan.hosts[k];
     h.ids = split.host_ids[k];
     hs.push_back(std::move(h));
   }
@@ -479,7 +426,7 @@ int HostsRun::open_sessions() {
     h.marker = "swarm-hosts-log-" + random_hex(8);
     const std::string script = hosts::check_script(h.host, world, probe->port, h.token) +
                                hosts::agents_script(h.host, h.remote_dir, h.ids, world, h.marker);
-    h.check = std::make_unique<Session>(hosts::ssh_argv(file, h.host, hosts::remote_sh(script)), "", true);
+    h.check = std::make_unique<Session>(pl.session(h.host, script), "", true);
   }
   // This build's identity, while the sessions connect.
   const std::string local_version_out = [&] {
@@ -547,16 +494,16 @@ int HostsRun::judge_checks() {
   for (auto& h : hs) {
     const auto c = hosts::parse_check_output(h.check->out);
     if (!h.check->done() && !checked(h)) {
-      h.failure = "no answer over SSH within " + fmt(kCheckTimeout, "%.0f") + " s";
+      h.failure = "no answer over " + pl.session_name() + " within " + fmt(kCheckTimeout, "%.0f") + " s";
     } else if (!checked(h) && h.check->code() != 0) {
-      h.failure = ssh_reason(h.check->code(), h.check->err);
+      h.failure = pl.reason(h.check->code(), h.check->err);
     } else if (!c.ready || !c.clock) {
       h.failure = "the check printed nothing useful: " + hosts::last_line(h.check->out + "\n" + h.check->err);
     } else {
       h.offset = hosts::clock_offset(h.t0, *c.clock, h.t1);
       const std::string why = hosts::compare_build(how, local_version, local_sums, c);
       if (!why.empty()) {
-        if (mismatch.empty()) mismatch = describe(h.host) + ": not the same build as here (" + why + ")";
+        if (mismatch.empty()) mismatch = pl.describe(h.host) + ": not the same build as here (" + why + ")";
         h.failure = "not the same build: " + why;
       } else if (c.probe_nobash) {
         check_log << h.host.name << ": UDP probe skipped (no bash there)\n";
@@ -581,7 +528,7 @@ int HostsRun::judge_checks() {
   for (const auto& h : hs) {
     if (!h.failure.empty() && !allow_missing) {
       if (tty) std::fprintf(stderr, "\n");
-      std::cerr << "swarm: " << describe(h.host) << ": " << h.failure << "; nothing started\n";
+      std::cerr << "swarm: " << pl.describe(h.host) << ": " << h.failure << "; nothing started\n";
       return 1;
     }
   }
@@ -596,28 +543,20 @@ int HostsRun::judge_checks() {
 /// distributed.json (the child's code if it ended first).
 int HostsRun::start_world() {
   t_checked = since(t_launch);
-  const auto argv = child_argv(opt, self, dir, world, split.world_ids);
-  std::vector<char*> cargs;
-  for (const auto& a : argv) cargs.push_back(const_cast<char*>(a.c_str()));
-  cargs.push_back(nullptr);
   const fs::path info_path = fs::path(dir) / "dds" / "distributed.json";
   const auto spawned = fs::file_time_type::clock::now();
-  const pid_t parent = getpid();
-  child = fork();
-  if (child < 0) {
-    std::cerr << "swarm: fork: " << std::strerror(errno) << "\n";
+  // Dies (gracefully: it ends the run) with this launcher; Ctrl-C reaches it through this launcher only.
+  process::Spawn sp;
+  sp.argv = child_argv(opt, self, dir, world, split.world_ids);
+  sp.death_signal = SIGTERM;
+  sp.null_stdin = false;
+  sp.default_signals = true;
+  try {
+    child = process::spawn(sp);
+  } catch (const std::exception& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
     return 1;
   }
-  if (child == 0) {
-    // Dies (gracefully: it ends the run) with this launcher; Ctrl-C reaches it through this launcher only.
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != parent) _exit(127);
-    setpgid(0, 0);
-    ::signal(SIGPIPE, SIG_DFL);
-    execv(cargs[0], cargs.data());
-    _exit(127);
-  }
-  setpgid(child, child);
   // The run's distributed.json (this run's: written after the child started).
   bool have_info = false;
   while (!have_info) {
@@ -660,7 +599,7 @@ void HostsRun::copy_and_start() {
     const Captured t = capture(tar, 60.0);
     if (t.code != 0) {
       h.failure = "cannot pack its files here: " + hosts::last_line(t.err);
-      fail_line = describe(h.host) + ": " + h.failure;
+      fail_line = pl.describe(h.host) + ": " + h.failure;
       failed_start = true;
       break;
     }
@@ -688,16 +627,16 @@ void HostsRun::supervise_host(HostState& h) {
   }
   if (ended && !h.exit_code) {
     h.exit_code = h.agents->code();
-    hosts_log << h.host.name << ": the SSH session ended with code " << *h.exit_code << " at "
+    hosts_log << h.host.name << ": the " + pl.session_name() + " session ended with code " << *h.exit_code << " at "
               << fmt(since(t_launch)) << " s\n";
     if (!started && !stopping && *h.exit_code != 0) {
-      const std::string why = ssh_reason(*h.exit_code, h.agents->err);
+      const std::string why = pl.reason(*h.exit_code, h.agents->err);
       if (allow_missing) {
         h.failure = why;
         h.phase = "missing";
         report_lost(h, *h.exit_code);
       } else {
-        fail_line = describe(h.host) + ": its agents did not start: " + why;
+        fail_line = pl.describe(h.host) + ": its agents did not start: " + why;
         failed_start = true;
       }
     } else if (h.phase != "missing") {
@@ -753,10 +692,10 @@ void HostsRun::fetch_log(HostState& h, Clock::time_point t_end) {
     // Killing the local ssh ends the session: the remote side sees its stdin close.
     h.agents->signal(SIGKILL);
     h.agents->wait(5.0);
-    hosts_log << h.host.name << ": the SSH session did not end within 20 s; ssh killed\n";
+    hosts_log << h.host.name << ": the " + pl.session_name() + " session did not end within 20 s; killed\n";
   }
   h.exit_code = h.agents->code();
-  hosts_log << h.host.name << ": the SSH session ended with code " << *h.exit_code << " at " << fmt(since(t_launch))
+  hosts_log << h.host.name << ": the " + pl.session_name() + " session ended with code " << *h.exit_code << " at " << fmt(since(t_launch))
             << " s (the run's end: " << fmt(std::chrono::duration<double>(t_end - t_launch).count()) << " s)\n";
   const std::string& out = h.agents->out;
   const auto at = out.find(h.marker + "\n");
@@ -764,7 +703,7 @@ void HostsRun::fetch_log(HostState& h, Clock::time_point t_end) {
   {
     // What swarm agents said there, then its agents' log.
     std::ofstream log(agents_log);
-    log << "# swarm agents on " << describe(h.host) << ", robots " << format_id_spec(h.ids) << ", in "
+    log << "# swarm agents on " << pl.describe(h.host) << ", robots " << format_id_spec(h.ids) << ", in "
         << h.remote_dir << " (exit " << h.agents->code() << ")\n"
         << h.agents->err << out.substr(0, at == std::string::npos ? out.size() : at);
     if (at != std::string::npos) log << "# the agents' log\n" << out.substr(at + h.marker.size() + 1);
@@ -798,7 +737,7 @@ void HostsRun::write_records() {
   j["build_check"] = how == hosts::BuildCheck::kVersion ? "version" : "checksum";
   j["hosts"] = nlohmann::json::array();
   for (const auto& h : hs) {
-    nlohmann::json e = {{"name", h.host.name},        {"address", h.host.address}, {"ssh", h.host.ssh},
+    nlohmann::json e = {{"name", h.host.name},        {"address", h.host.address}, {pl.session_name() == "srun" ? "node" : "ssh", h.host.ssh},
                         {"ids", format_id_spec(h.ids)}, {"remote_dir", h.remote_dir},
                         {"agents_started_s", h.t_started}};
     if (h.offset) e["clock_offset_s"] = h.offset->offset, e["clock_offset_error_s"] = h.offset->error;
@@ -824,18 +763,18 @@ int HostsRun::outcome() {
     return 1;
   }
   for (const auto& h : hs) {
-    if (!h.failure.empty()) std::cerr << "swarm: " << describe(h.host) << ": missing, its robots " << format_id_spec(h.ids) << " lost at step 0: " << h.failure << "\n";
+    if (!h.failure.empty()) std::cerr << "swarm: " << pl.describe(h.host) << ": missing, its robots " << format_id_spec(h.ids) << " lost at step 0: " << h.failure << "\n";
   }
   return *child_code;
 }
 
 }  // namespace
 
-int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool allow_missing) {
-  HostsRun r(opt, hosts_file, allow_missing);
+int run_placed(const RunOptions& opt, const Plan& plan, const Placement& placement, bool allow_missing) {
+  HostsRun r(opt, plan, placement, allow_missing);
   if (const int code = r.load(); code != kGoOn) return code;
   ::signal(SIGPIPE, SIG_IGN);
-  setenv("SWARM_HOSTS_FILE", hosts_file.c_str(), 1);  // the child run: the hosts are taken care of
+  setenv("SWARM_HOSTS_FILE", plan.source.c_str(), 1);  // the child run: the hosts are taken care of
   record_stop_signals();
   if (const int code = r.open_sessions(); code != kGoOn) return code;
   r.run_checks();
@@ -848,4 +787,4 @@ int run_with_hosts(const RunOptions& opt, const std::string& hosts_file, bool al
   return r.outcome();
 }
 
-}  // namespace swarm::launcher
+}  // namespace swarm::placement
