@@ -13,6 +13,7 @@ packages=(
   python3 python3-matplotlib python3-yaml python3-pandas
   iproute2 procps nftables
   openssh-client openssh-server
+  slurm-wlm munge  # swarm sweep/run --slurm (sbatch, srun, squeue); tests/slurm starts its own slurmctld, slurmd, munged
   libssl-dev openssl
   libcpp-httplib-dev chromium ffmpeg
 )

@@ -1,6 +1,6 @@
 include(GoogleTest)
 # Each area has its own folder of unit tests.
-foreach(area monitor world agent scenario evolve launcher sweep)
+foreach(area monitor world agent scenario evolve launcher sweep placement)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}/CMakeLists.txt)
     add_subdirectory(unit/${area})
   endif()
@@ -10,6 +10,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
 endif()
 # A swarm spread over several hosts: launcher units, swarm agents, the netns harness.
 add_subdirectory(distributed)
+# A real Slurm cluster in namespaces: swarm sweep --slurm, swarm run --slurm.
+add_subdirectory(slurm)
 add_subdirectory(bench)
 
 # Every unit test executable (no processes, no DDS), for the sanitizer build in
@@ -35,6 +37,8 @@ add_dependencies(unit_tests
   progress_test
   suggest_test
   sweep_core_test
+  sweep_slurm_core_test
+  placement_slurm_test
   hosts_test
   agent_sdk_test
   agent_readings_test
