@@ -19,7 +19,15 @@ for exe in swarm world_server monitor robot_agent; do
   [ -x "$BIN/$exe" ] || fail "$BIN/$exe is missing: build it first"
 done
 source "$HERE/cluster.sh"
-trap 'cluster_down; rm -rf "$WORK"' EXIT
+# The nodes' copies of the run folders (/tmp/swarm-slurm-<job>-<node>/, named in hosts.json).
+node_copies() {
+  python3 -c 'import json, os, sys
+for f in sys.argv[1:]:
+    for h in json.load(open(f)).get("hosts", []):
+        d = os.path.dirname(h.get("remote_dir", ""))
+        if os.path.basename(d).startswith("swarm-slurm-"): print(d)' "$WORK"/*/hosts.json 2>/dev/null
+}
+trap 'cluster_down; node_copies | xargs -r rm -rf; rm -rf "$WORK"' EXIT
 trap 'exit 130' INT TERM
 rm -rf "$WORK"
 mkdir -p "$WORK"
