@@ -42,6 +42,7 @@ import csv
 import glob
 import io
 import json
+import math
 import os
 from dataclasses import dataclass, field
 from typing import Iterable
@@ -230,9 +231,19 @@ def _typed(text: str):
     return json.dumps(v) if isinstance(v, (list, dict)) else v
 
 
-def _counted_steps(run_dir: str, metrics: pd.DataFrame | None = None) -> set:
-    m = read_metrics(run_dir) if metrics is None else metrics
-    return set(m.loc[m["coherent"] == 1, "step"].tolist())
+def _declared_at(run_dir: str) -> float:
+    """The step from which samples no longer count (the run declared disconnected there;
+    metrics rows from it on are not coherent): summary.json's disconnected_at, else
+    the first such row's step (a run still running), or infinity."""
+    try:
+        at = read_summary(run_dir).get("disconnected_at")
+    except (OSError, ValueError):
+        at = None
+    if isinstance(at, (int, float)):
+        return float(at)
+    m = read_metrics(run_dir)
+    off = m.loc[m["coherent"] != 1, "step"]
+    return float(off.min()) if len(off) else math.inf
 
 
 def collect(dirs: Iterable[str] | str, table: str = "metrics", summary: bool = False) -> pd.DataFrame:
@@ -262,7 +273,8 @@ def collect(dirs: Iterable[str] | str, table: str = "metrics", summary: bool = F
             # The odometry shares are per robot-step since the previous row: the first row has none.
             df["counted_odometry"] = df["counted"] & (df["step"] != df["step"].min())
         elif table == "poses":
-            df["counted"] = df["step"].isin(_counted_steps(d))
+            # Poses come every pose_interval steps, rows every sample_interval: count by step.
+            df["counted"] = df["step"] < _declared_at(d)
         keys = flatten(read_scenario(d))
         if summary:
             keys.update({f"summary.{k}": v for k, v in flatten(read_summary(d)).items()})

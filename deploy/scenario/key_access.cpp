@@ -53,6 +53,7 @@ const std::map<std::string_view, Ref>& bindings() {
       {"coherence_cadences", SWARM_REF(IntRef, coherence_cadences)},
       {"sample_interval", SWARM_REF(I64Ref, sample_interval)},
       {"check_interval", SWARM_REF(I64Ref, check_interval)},
+      {"pose_interval", SWARM_REF(I64Ref, pose_interval)},
       {"start_radius", SWARM_REF(RealRef, start_radius)},
       {"wake_every_step", SWARM_REF(BoolRef, wake_every_step)},
       {"record_mcap", SWARM_REF(BoolRef, record_mcap)},
@@ -210,7 +211,8 @@ void read_scalar_keys(const FieldReader& r, const YAML::Node& root, Scenario& s)
         const KeySpec* followed = find_key(k.follows);
         SWARM_ASSERT(followed != nullptr);
         const Ref& from = ref_of(*followed);
-        std::get<RealRef>(ref)(s) = std::get<RealRef>(from)(s);
+        if (auto pl = std::get_if<I64Ref>(&ref)) (*pl)(s) = std::get<I64Ref>(from)(s);
+        else std::get<RealRef>(ref)(s) = std::get<RealRef>(from)(s);
       }
       continue;
     }

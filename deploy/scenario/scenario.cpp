@@ -440,6 +440,9 @@ std::pair<std::string, std::string> first_problem(const Scenario& s) {
   if (s.ir_range < 2 * s.body_radius) return {"ir_range", "must be at least 2 x body_radius (sensors reach from the body's edge)"};
   if (s.comm_range <= 2 * s.body_radius) return {"comm_range", "must exceed 2 x body_radius"};
   if (s.clock.max_steps >= s.cadence) return {"readings.clock_perturbation_steps", "must be below cadence"};
+  if (s.pose_interval % s.check_interval != 0 && s.pose_interval % s.sample_interval != 0) {
+    return {"pose_interval", "must be a multiple of check_interval or sample_interval (poses come with the world's snapshots)"};
+  }
   if (s.speed_ratio != 0.0 && std::abs(s.speed_ratio) < 1.0) {
     return {"speed_ratio", "expected 0 or |s| >= 1 (the faster robots move at the nominal speed)"};
   }

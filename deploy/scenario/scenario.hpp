@@ -184,6 +184,7 @@ struct Scenario {
   int coherence_cadences = static_cast<int>(key_default("coherence_cadences"));
   int64_t sample_interval = static_cast<int64_t>(key_default("sample_interval")); ///< steps between two metrics rows
   int64_t check_interval = static_cast<int64_t>(key_default("check_interval")); ///< steps between two connectivity checks (ground truth)
+  int64_t pose_interval = static_cast<int64_t>(key_default("pose_interval")); ///< steps between two poses of poses.csv (unset: check_interval)
   double start_radius = key_default("start_radius"); ///< 0: chosen from the swarm size
   Noise noise;
   ClockPerturbation clock;  ///< readings.clock_perturbation_share / _steps

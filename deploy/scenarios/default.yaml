@@ -20,8 +20,9 @@ speed: 0.01             # units per step
 turn_rate: 1            # degrees per step, on the spot
 reverse_steps: 50
 coherence_cadences: 10  # disconnected longer than 10 cadences: declared split
-sample_interval: 1000   # steps between two rows of metrics.csv / poses.csv
+sample_interval: 1000   # steps between two rows of metrics.csv
 check_interval: 100     # steps between two connectivity checks
+pose_interval: 100      # steps between two poses of poses.csv (replays, movies, MCAP); unset: check_interval
 start_radius: 0         # start disc radius; 0 = chosen from the swarm size
 noise:
   level: 0.02           # sets message_loss, light and actuator unless set apart

@@ -9,7 +9,8 @@ namespace {
 std::string quoted(const std::string& name) { return "\"" + name + "\""; }
 
 constexpr const char* kPoseColumns[] = {"step",     "robot",    "x",      "y",     "theta", "state", "red",
-                                        "group",    "insider",  "outsider", "degree", "alive", "beta"};
+                                        "group",    "insider",  "outsider", "degree", "alive", "beta",
+                                        "delivered_component"};
 
 }  // namespace
 
@@ -34,7 +35,7 @@ RunDatabase::RunDatabase(const std::string& path, const std::vector<Column>& col
   exec(
       "CREATE TABLE IF NOT EXISTS poses (step INTEGER NOT NULL, robot INTEGER NOT NULL, x REAL, y REAL, "
       "theta REAL, state INTEGER, red INTEGER, \"group\" INTEGER, insider INTEGER, outsider INTEGER, "
-      "degree INTEGER, alive INTEGER, beta REAL, PRIMARY KEY (step, robot)) WITHOUT ROWID");
+      "degree INTEGER, alive INTEGER, beta REAL, delivered_component INTEGER, PRIMARY KEY (step, robot)) WITHOUT ROWID");
   exec("CREATE TABLE IF NOT EXISTS events (seq INTEGER PRIMARY KEY, step INTEGER, kind TEXT, robot INTEGER, detail TEXT)");
 
   // A database left by a run with other columns is not this run's.
@@ -109,10 +110,10 @@ void RunDatabase::put_scenario(const std::vector<std::pair<std::string, std::str
   commit();
 }
 
-void RunDatabase::truncate_after(std::int64_t last_row_step, std::int64_t events) {
+void RunDatabase::truncate_after(std::int64_t last_row_step, std::int64_t last_pose_step, std::int64_t events) {
   begin();
   for (const auto& [sql, bound] : {std::pair{"DELETE FROM samples WHERE step > ?", last_row_step},
-                                   std::pair{"DELETE FROM poses WHERE step > ?", last_row_step},
+                                   std::pair{"DELETE FROM poses WHERE step > ?", last_pose_step},
                                    std::pair{"DELETE FROM events WHERE seq >= ?", events}}) {
     Stmt s = prepare(sql);
     sqlite3_bind_int64(s.get(), 1, bound);
@@ -146,10 +147,12 @@ void RunDatabase::sample(const std::vector<double>& values) {
   step(s, "sample row");
 }
 
-void RunDatabase::poses(std::int64_t step_no, const std::vector<RobotSample>& robots) {
+void RunDatabase::poses(std::int64_t step_no, const std::vector<RobotSample>& robots,
+                        const std::vector<int>& delivered) {
   begin();
   sqlite3_stmt* s = insert_pose_.get();
-  for (const auto& r : robots) {
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const auto& r = robots[i];
     sqlite3_bind_int64(s, 1, step_no);
     sqlite3_bind_int(s, 2, r.robot);
     sqlite3_bind_double(s, 3, r.position.x());
@@ -163,6 +166,7 @@ void RunDatabase::poses(std::int64_t step_no, const std::vector<RobotSample>& ro
     sqlite3_bind_int(s, 11, r.degree);
     sqlite3_bind_int(s, 12, r.alive ? 1 : 0);
     sqlite3_bind_double(s, 13, r.beta);
+    sqlite3_bind_int(s, 14, i < delivered.size() ? delivered[i] : -1);
     step(s, "pose row");
   }
 }

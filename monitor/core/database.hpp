@@ -8,7 +8,7 @@
 //   samples(step INTEGER PRIMARY KEY, <one column per metrics.csv column>)
 //            integers as INTEGER, reals as REAL, no value as NULL
 //   poses(step, robot, x, y, theta, state, red, "group", insider, outsider,
-//         degree, alive, beta, PRIMARY KEY (step, robot))
+//         degree, alive, beta, delivered_component, PRIMARY KEY (step, robot))
 //   events(seq INTEGER PRIMARY KEY, step, kind, robot, detail)  seq: the
 //            event's row number in events.csv, from 0
 // Writes replace rows with the same key, so replaying a snapshot is harmless.
@@ -37,9 +37,9 @@ class RunDatabase {
 
   /// Sets scenario rows (replacing rows with the same key).
   void put_scenario(const std::vector<std::pair<std::string, std::string>>& rows);
-  /// Drops what lies beyond a committed cut of the record: samples and poses
-  /// after `last_row_step`, events from `events` on.
-  void truncate_after(std::int64_t last_row_step, std::int64_t events);
+  /// Drops what lies beyond a committed cut of the record: samples after
+  /// `last_row_step`, poses after `last_pose_step`, events from `events` on.
+  void truncate_after(std::int64_t last_row_step, std::int64_t last_pose_step, std::int64_t events);
 
   /// Opens a transaction unless one is open.
   void begin();
@@ -47,7 +47,8 @@ class RunDatabase {
   void commit();
   /// One metrics row, values in column order (NaN: NULL).
   void sample(const std::vector<double>& values);
-  void poses(std::int64_t step, const std::vector<RobotSample>& robots);
+  /// Every robot's pose at `step`; `delivered`: its delivered_component, per robot.
+  void poses(std::int64_t step, const std::vector<RobotSample>& robots, const std::vector<int>& delivered);
   void event(std::int64_t seq, const EventRow& e);
 
  private:

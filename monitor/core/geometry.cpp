@@ -256,7 +256,7 @@ double area_upper_contribution(int k, double range) {
 // integer lattice arithmetic; ties are broken by the smallest angle of the
 // point around the centroid in [0, 2*pi), then the smallest distance from the
 // origin, then the lattice coordinates.
-double area_lower_contribution(int k, double range, double spacing) {
+double area_packed_contribution(int k, double range, double spacing) {
   if (k <= 0) return kPi * range * range;
   const int n = k + 1;
   // A window of lattice coordinates |a|,|b| <= m is wide enough: the grown

@@ -68,7 +68,8 @@ double union_area(std::span<const Point> centres, double radius);
 /// circle that keeps them all within R of each other, divided by k+1.
 double area_upper_contribution(int k, double range);
 
-/// Lower-bound contribution l(k) (thesis appendix B): union area of k+1 discs of
+/// Packed contribution l(k) (thesis appendix B, its "lower bound"; a bound only
+/// while no two robots are closer than `spacing`): union area of k+1 discs of
 /// radius R centred on a triangular grid of spacing `spacing` (the avoidance
 /// range), grown as compactly as possible, divided by k+1.
 /// Numeric stand-in for the appendix B growth rule: starting from one lattice
@@ -78,10 +79,10 @@ double area_upper_contribution(int k, double range);
 /// (area_test.cpp): it grows the thesis's triangle (3) and its hexagons of
 /// alternating sides 1:1, 2:1, 3:2, 4:3 (7, 12, 27, 48 robots) exactly; at the
 /// sizes between (6, 18, 36, 60) it finds a cluster slightly more compact than
-/// the thesis's, so l(k) is lower by less than 1 %, still a lower bound.
+/// the thesis's, so l(k) is lower by less than 1 %.
 /// Note l(k) <= a(k) only while the a(k) ring respects the spacing well enough
 /// (R = 40, spacing 8: k <= 27).
-double area_lower_contribution(int k, double range, double spacing);
+double area_packed_contribution(int k, double range, double spacing);
 
 Point centroid(std::span<const Point> points);
 

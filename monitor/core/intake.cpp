@@ -18,10 +18,15 @@ std::optional<MetricsRow> record_snapshot(const scenario::Scenario& s, const Sna
   std::optional<MetricsRow> row;
   if ((snap.step % s.sample_interval == 0 || snap.final) && snap.step != st.last_row_step) {
     row = tracker.row(snap.step, snap.robots);
-    rec.sample(*row, snap.robots);
+    rec.sample(*row);
     if (row->coherent) st.means.add(*row, tracker.last_row_has_odometry(), tracker.measures());
     ++st.samples;
     st.last_row_step = snap.step;
+  }
+  // Poses at their own interval (pose_interval), and with every metrics row.
+  if ((snap.step % s.pose_interval == 0 || row) && snap.step != st.last_pose_step) {
+    rec.poses(snap.step, snap.robots);
+    st.last_pose_step = snap.step;
   }
   st.snapshot_step = snap.step;
   st.startup_s = snap.startup_s;

@@ -35,8 +35,8 @@ struct Snapshot {
 using EventNote = std::function<void(const EventRow&)>;
 
 /// Records `snap` as one unit: its events, a disconnection declared by this
-/// check, a metrics row and the poses on a sample step (or the final one, once
-/// per step), then updates `st` and commits. Returns the row recorded, if any.
+/// check, a metrics row on a sample step (or the final one, once per step), the
+/// poses on a pose_interval step and with every row, then updates `st` and commits. Returns the row recorded, if any.
 std::optional<MetricsRow> record_snapshot(const scenario::Scenario& s, const Snapshot& snap, MetricsTracker& tracker,
                                           Recorder& rec, MonitorState& st, const EventNote& note = {});
 

@@ -1,5 +1,6 @@
 #include "monitor/core/metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -35,6 +36,45 @@ constexpr std::size_t kBaseColumns = 21;
 
 }  // namespace
 
+CommGraph delivered_graph(const std::vector<RobotSample>& robots) {
+  std::vector<int> vertex(robots.size(), -1);  // robot index -> alive vertex
+  std::vector<int> of_id;                      // robot id -> robot index
+  int n = 0;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const int id = robots[i].robot;
+    if (id >= 0) {
+      if (static_cast<std::size_t>(id) >= of_id.size()) of_id.resize(static_cast<std::size_t>(id) + 1, -1);
+      of_id[static_cast<std::size_t>(id)] = static_cast<int>(i);
+    }
+    if (robots[i].alive) vertex[i] = n++;
+  }
+  std::vector<std::pair<int, int>> edges;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (vertex[i] < 0) continue;
+    for (const int sender : robots[i].heard) {
+      if (sender < 0 || static_cast<std::size_t>(sender) >= of_id.size()) continue;
+      const int j = of_id[static_cast<std::size_t>(sender)];
+      if (j < 0 || j == static_cast<int>(i) || vertex[static_cast<std::size_t>(j)] < 0) continue;
+      const int a = std::min(vertex[i], vertex[static_cast<std::size_t>(j)]);
+      const int b = std::max(vertex[i], vertex[static_cast<std::size_t>(j)]);
+      edges.emplace_back(a, b);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return CommGraph(n, edges);
+}
+
+std::vector<int> delivered_components(const std::vector<RobotSample>& robots) {
+  const auto comps = connected_components(delivered_graph(robots));
+  std::vector<int> out(robots.size(), -1);
+  std::size_t v = 0;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (robots[i].alive) out[i] = comps.label[v++];
+  }
+  return out;
+}
+
 MeasureSet measures_for(const scenario::Scenario& s) {
   // By name, so that this stays right whatever the enum's order.
   const std::string a = scenario::to_string(s.algorithm);
@@ -49,7 +89,7 @@ const std::vector<std::string>& base_metrics_columns() {
   static const std::vector<std::string> cols = {
       "step", "robots", "alive", "components", "largest", "connected", "coherent",
       "edge_connectivity", "vertex_connectivity", "area", "area_per_robot", "area_upper",
-      "area_lower", "centroid_x", "centroid_y", "beacon_distance", "axial_ratio", "forward",
+      "area_packed", "centroid_x", "centroid_y", "beacon_distance", "axial_ratio", "forward",
       "turn", "reverse", "stop"};
   return cols;
 }
@@ -81,6 +121,8 @@ std::vector<Column> metrics_columns(const MeasureSet& m) {
       cols.push_back({c});
     }
   }
+  cols.push_back({"delivered_components", true});
+  cols.push_back({"delivered_edge_connectivity", true});
   return cols;
 }
 
@@ -97,7 +139,7 @@ std::vector<double> metrics_numbers(const MetricsRow& r, const MeasureSet& m) {
                            r.area,
                            r.area_per_robot,
                            r.area_upper,
-                           r.area_lower,
+                           r.area_packed,
                            r.centroid_x,
                            r.centroid_y,
                            r.beacon_distance,
@@ -130,6 +172,8 @@ std::vector<double> metrics_numbers(const MetricsRow& r, const MeasureSet& m) {
       v.push_back(x);
     }
   }
+  v.push_back(static_cast<double>(r.delivered_components));
+  v.push_back(static_cast<double>(r.delivered_edge_connectivity));
   return v;
 }
 
@@ -205,10 +249,10 @@ MetricsRow MetricsTracker::row(std::int64_t step, const std::vector<RobotSample>
     auto& [up, lo] = bound_cache_[static_cast<std::size_t>(k)];
     if (up < 0) {
       up = area_upper_contribution(k, s_.comm_range);
-      lo = area_lower_contribution(k, s_.comm_range, s_.ir_range);
+      lo = area_packed_contribution(k, s_.comm_range, s_.ir_range);
     }
     r.area_upper += up;
-    r.area_lower += lo;
+    r.area_packed += lo;
   }
   const Point c = centroid(pts);
   r.centroid_x = c.x();
@@ -236,6 +280,9 @@ MetricsRow MetricsTracker::row(std::int64_t step, const std::vector<RobotSample>
     r.reverse = d[2] / total;
     r.stop = d[3] / total;
   }
+  const CommGraph delivered = delivered_graph(robots);
+  r.delivered_components = connected_components(delivered).count;
+  r.delivered_edge_connectivity = edge_connectivity(delivered);
   optional_measures(r, robots, c);
   return r;
 }
@@ -300,7 +347,7 @@ void RunMeans::add(const MetricsRow& r, bool has_odometry, const MeasureSet& m) 
   area += r.area;
   area_per_robot += r.area_per_robot;
   area_upper += r.area_upper;
-  area_lower += r.area_lower;
+  area_packed += r.area_packed;
   largest += r.largest;
   components += r.components;
   if (has_odometry) {
@@ -337,7 +384,7 @@ void RunMeans::finish() {
   if (rows == 0) return;
   const double n = rows;
   for (double* v : {&edge_connectivity, &vertex_connectivity, &area, &area_per_robot, &area_upper,
-                    &area_lower, &largest, &components, &axial_ratio, &beacon_distance}) {
+                    &area_packed, &largest, &components, &axial_ratio, &beacon_distance}) {
     *v /= n;
   }
   if (odometry_rows > 0) {

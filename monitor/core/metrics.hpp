@@ -32,7 +32,18 @@ struct RobotSample {
   bool outsider = false;
   double beta = 0.0;  ///< the robot's own beta in force, as it reports it
   std::uint64_t steps[4] = {0, 0, 0, 0};  ///< cumulative forward, turn, reverse, stop
+  /// Senders the radio delivered to this robot in the last round (world's
+  /// RobotTruth.heard: cadence + readings.clock_perturbation_steps steps), ascending.
+  std::vector<int> heard;
 };
+
+/// The delivered graph: over the alive robots (vertex k is the k-th alive robot
+/// of `robots`), an edge between two robots when the radio delivered a message
+/// between them, either way, in the last round (RobotSample::heard).
+CommGraph delivered_graph(const std::vector<RobotSample>& robots);
+/// Each robot's component in the delivered graph (0.. in order of the lowest
+/// robot of each), -1 for a dead robot.
+std::vector<int> delivered_components(const std::vector<RobotSample>& robots);
 
 /// One row of events.csv.
 struct EventRow {
@@ -70,7 +81,8 @@ struct Column {
 };
 
 /// The columns of metrics.csv, in order: the 21 base columns of DESIGN.md 1,
-/// then the optional ones of `m` (see README "The run folder").
+/// then the optional ones of `m` (see README "The run folder"), then the
+/// delivered graph's delivered_components and delivered_edge_connectivity.
 std::vector<Column> metrics_columns(const MeasureSet& m);
 /// The 21 base columns' names, in order.
 const std::vector<std::string>& base_metrics_columns();
@@ -89,7 +101,7 @@ struct MetricsRow {
   double area = 0.0;
   double area_per_robot = 0.0;
   double area_upper = 0.0;
-  double area_lower = 0.0;
+  double area_packed = 0.0;
   double centroid_x = 0.0;
   double centroid_y = 0.0;
   double beacon_distance = 0.0;
@@ -98,6 +110,10 @@ struct MetricsRow {
   double turn = 0.0;
   double reverse = 0.0;
   double stop = 0.0;
+  /// The delivered graph's components and edge connectivity (delivered_graph()):
+  /// what the radio carried, beside the range graph's `components` and `edge_connectivity`.
+  int delivered_components = 0;
+  int delivered_edge_connectivity = 0;
   // Optional measures (MeasureSet); kNoValue where a value does not exist
   // (an empty group, no insider). Distances in units.
   double progress = kNoValue;  ///< centroid_y minus its value at the first row
@@ -177,7 +193,7 @@ struct RunMeans {
   double area = 0.0;
   double area_per_robot = 0.0;
   double area_upper = 0.0;
-  double area_lower = 0.0;
+  double area_packed = 0.0;
   double largest = 0.0;
   double components = 0.0;
   double forward = 0.0;
@@ -204,7 +220,7 @@ inline constexpr std::array<std::pair<const char*, double RunMeans::*>, 14> kRun
     {"area", &RunMeans::area},
     {"area_per_robot", &RunMeans::area_per_robot},
     {"area_upper", &RunMeans::area_upper},
-    {"area_lower", &RunMeans::area_lower},
+    {"area_packed", &RunMeans::area_packed},
     {"largest", &RunMeans::largest},
     {"components", &RunMeans::components},
     {"forward", &RunMeans::forward},

@@ -59,7 +59,7 @@ void check_last_row(const std::string& path, std::int64_t last_row_step) {
 }  // namespace
 
 const std::string& poses_header() {
-  static const std::string h = "step,robot,x,y,theta,state,red,group,insider,outsider,degree,alive,beta";
+  static const std::string h = "step,robot,x,y,theta,state,red,group,insider,outsider,degree,alive,beta,delivered_component";
   return h;
 }
 
@@ -88,13 +88,13 @@ Recorder::Recorder(const Options& o) : dir_(o.dir), measures_(o.measures), colum
     cut_back(poses, st.marks.poses_bytes);
     cut_back(events, st.marks.events_bytes);
     check_last_row(metrics, st.last_row_step);
-    if (st.samples > 0 && fs::file_size(poses) > poses_header().size() + 1) check_last_row(poses, st.last_row_step);
+    if (st.samples > 0 && fs::file_size(poses) > poses_header().size() + 1) check_last_row(poses, st.last_pose_step);
     metrics_ = {open_file(metrics, "a"), st.marks.metrics_bytes};
     poses_ = {open_file(poses, "a"), st.marks.poses_bytes};
     events_ = {open_file(events, "a"), st.marks.events_bytes};
     event_count_ = st.marks.events;
     db_ = std::make_unique<RunDatabase>(db, columns_);
-    db_->truncate_after(st.last_row_step, st.marks.events);
+    db_->truncate_after(st.last_row_step, st.last_pose_step, st.marks.events);
   } else {
     std::error_code ec;
     fs::remove(state_path(dir_), ec);
@@ -128,21 +128,26 @@ void Recorder::event(const EventRow& e) {
   db_->event(event_count_++, e);
 }
 
-void Recorder::sample(const MetricsRow& r, const std::vector<RobotSample>& robots) {
+void Recorder::sample(const MetricsRow& r) {
   std::string line;
   for (const auto& v : metrics_values(r, measures_)) line += (line.empty() ? "" : ",") + v;
   write(metrics_, line + "\n");
   db_->sample(metrics_numbers(r, measures_));
+}
+
+void Recorder::poses(std::int64_t step, const std::vector<RobotSample>& robots) {
+  const auto delivered = delivered_components(robots);
   std::string rows;
   char buf[256];
-  for (const auto& p : robots) {
-    std::snprintf(buf, sizeof buf, "%lld,%d,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d,%d,%d,%.6g\n", static_cast<long long>(r.step),
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const auto& p = robots[i];
+    std::snprintf(buf, sizeof buf, "%lld,%d,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d,%d,%d,%.6g,%d\n", static_cast<long long>(step),
                   p.robot, p.position.x(), p.position.y(), p.theta, p.state, p.red ? 1 : 0, p.group, p.insider ? 1 : 0,
-                  p.outsider ? 1 : 0, p.degree, p.alive ? 1 : 0, p.beta);
+                  p.outsider ? 1 : 0, p.degree, p.alive ? 1 : 0, p.beta, delivered[i]);
     rows += buf;
   }
   write(poses_, rows);
-  db_->poses(r.step, robots);
+  db_->poses(step, robots, delivered);
 }
 
 void Recorder::commit(MonitorState& state) {

@@ -50,8 +50,10 @@ class Recorder {
   const std::string& metrics_header() const { return header_; }
 
   void event(const EventRow& e);
-  /// One sample: its metrics row and every robot's pose.
-  void sample(const MetricsRow& r, const std::vector<RobotSample>& robots);
+  /// One metrics row.
+  void sample(const MetricsRow& r);
+  /// Every robot's pose at `step`, with its component of the delivered graph.
+  void poses(std::int64_t step, const std::vector<RobotSample>& robots);
   /// Ends one snapshot's output: commits run.sqlite, flushes the CSV files,
   /// sets `state.marks` to where they end and saves `state` atomically.
   void commit(MonitorState& state);

@@ -44,6 +44,7 @@ std::string state_to_json(const MonitorState& s) {
   j["columns"] = s.columns;
   j["snapshot_step"] = s.snapshot_step;
   j["last_row_step"] = s.last_row_step;
+  j["last_pose_step"] = s.last_pose_step;
   j["samples"] = s.samples;
   j["final_seen"] = s.final_seen;
   j["resumes"] = s.resumes;
@@ -87,6 +88,8 @@ MonitorState state_from_json(const std::string& text) {
     s.columns = get(j, "columns").get<std::string>();
     s.snapshot_step = get(j, "snapshot_step").get<std::int64_t>();
     s.last_row_step = get(j, "last_row_step").get<std::int64_t>();
+    // A state written before poses had their own interval: they came with the rows.
+    s.last_pose_step = j.contains("last_pose_step") ? get(j, "last_pose_step").get<std::int64_t>() : s.last_row_step;
     s.samples = get(j, "samples").get<int>();
     s.final_seen = get(j, "final_seen").get<bool>();
     s.resumes = get(j, "resumes").get<int>();

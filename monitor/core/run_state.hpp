@@ -28,6 +28,7 @@ struct MonitorState {
   std::string columns;                ///< metrics.csv's header line: a resume with other columns is refused
   std::int64_t snapshot_step = -1;    ///< the last snapshot fully recorded (-1: none yet)
   std::int64_t last_row_step = -1;    ///< the step of the last metrics row (-1: none yet)
+  std::int64_t last_pose_step = -1;   ///< the step of the last poses of poses.csv (-1: none yet)
   int samples = 0;                    ///< metrics rows so far
   bool final_seen = false;            ///< the world's final snapshot was recorded
   int resumes = 0;                    ///< times a monitor carried this record on (--resume)

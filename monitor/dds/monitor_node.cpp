@@ -47,6 +47,7 @@ Snapshot snapshot_from(const swarm_wire_WorldSnapshot& m) {
     r.steps[1] = t.steps_turn;
     r.steps[2] = t.steps_reverse;
     r.steps[3] = t.steps_stop;
+    r.heard = wire::copy_sequence<int>(t.heard);
   }
   for (uint32_t k = 0; k < m.events._length; ++k) {
     const auto& e = m.events._buffer[k];
@@ -69,7 +70,7 @@ void publish(dds_entity_t writer, const MetricsRow& r) {
   m.area = r.area;
   m.area_per_robot = r.area_per_robot;
   m.area_upper = r.area_upper;
-  m.area_lower = r.area_lower;
+  m.area_packed = r.area_packed;
   m.centroid_x = r.centroid_x;
   m.centroid_y = r.centroid_y;
   m.beacon_distance = r.beacon_distance;

@@ -95,6 +95,7 @@ monitor::RobotSample sample_of(const world::RobotTruth& t) {
   r.outsider = t.status.outsider;
   r.beta = static_cast<float>(t.status.beta);
   for (int k = 0; k < 4; ++k) r.steps[k] = t.steps[k];
+  r.heard = t.heard;
   return r;
 }
 

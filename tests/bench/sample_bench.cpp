@@ -124,7 +124,7 @@ Times time_config(const std::vector<Point>& pts, int repetitions) {
   std::sort(degrees.begin(), degrees.end());
   degrees.erase(std::unique(degrees.begin(), degrees.end()), degrees.end());
   t.bounds = median_ms(1, [&] {
-    for (int k : degrees) sink = area_upper_contribution(k, kRange) + area_lower_contribution(k, kRange, 8.0);
+    for (int k : degrees) sink = area_upper_contribution(k, kRange) + area_packed_contribution(k, kRange, 8.0);
   });
   (void)sink;
   return t;

@@ -124,6 +124,51 @@ TEST(FaultTimeline, PartitionCutsExactlyTheCrossingLinksAndLossMatchesItsRate) {
   EXPECT_NEAR(share, 0.5, 0.06) << "heard " << lossy_heard << " of " << lossy_could << " (base share " << base << ")";
 }
 
+TEST(FaultTimeline, DeliveredGraphSplitsUnderAPartitionWhileTheRangeGraphStaysWhole) {
+  const auto dir = fresh_dir("faults_delivered");
+  // A still swarm, cut by a line through its centroid from 1000 to 2500.
+  const auto r = run_swarm(still(dir, 10, 3500, "[{at: 1000, duration: 1500, kind: partition, line: {angle: 90}, id: cut}]"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto m = read_csv(dir + "/metrics.csv");
+  const int cs = m.column("step"), cc = m.column("components"), cd = m.column("delivered_components"),
+            ce = m.column("delivered_edge_connectivity"), cl = m.column("edge_connectivity");
+  ASSERT_GE(cd, 0) << "metrics.csv has no delivered_components column";
+  ASSERT_GE(ce, 0) << "metrics.csv has no delivered_edge_connectivity column";
+  int before = 0, during = 0, after = 0;
+  for (const auto& row : m.rows) {
+    const long long step = std::stoll(row[static_cast<std::size_t>(cs)]);
+    const int range_parts = std::stoi(row[static_cast<std::size_t>(cc)]);
+    const int parts = std::stoi(row[static_cast<std::size_t>(cd)]);
+    const int lambda = std::stoi(row[static_cast<std::size_t>(ce)]);
+    EXPECT_EQ(range_parts, 1) << "the range graph of a still swarm stays whole (step " << step << ")";
+    // A round (cadence + clock perturbation, 110 steps) after a change, the delivered graph shows it.
+    if (step >= 200 && step < 1000) {
+      ++before;
+      EXPECT_EQ(parts, 1) << "step " << step;
+      EXPECT_GE(lambda, 1) << "step " << step;
+      EXPECT_LE(lambda, std::stoi(row[static_cast<std::size_t>(cl)])) << "delivered edges are range edges, step " << step;
+    } else if (step >= 1200 && step < 2500) {
+      ++during;
+      EXPECT_GE(parts, 2) << "the partition is in force at step " << step;
+      EXPECT_EQ(lambda, 0) << "step " << step;
+    } else if (step >= 2700) {
+      ++after;
+      EXPECT_EQ(parts, 1) << "healed at step " << step;
+    }
+  }
+  EXPECT_EQ(before, 8);
+  EXPECT_EQ(during, 13);
+  EXPECT_EQ(after, 9);
+  // poses.csv: each robot's delivered component; the two sides differ while the cut holds.
+  const auto p = read_csv(dir + "/poses.csv");
+  const int ps = p.column("step"), pc = p.column("delivered_component");
+  ASSERT_GE(pc, 0) << "poses.csv has no delivered_component column";
+  std::map<long long, std::set<int>> labels;
+  for (const auto& row : p.rows) labels[std::stoll(row[static_cast<std::size_t>(ps)])].insert(std::stoi(row[static_cast<std::size_t>(pc)]));
+  EXPECT_GE(labels.at(2000).size(), 2u);
+  EXPECT_EQ(labels.at(3000).size(), 1u);
+}
+
 TEST(FaultTimeline, BurstyLossKeepsItsMeanRate) {
   const auto dir = fresh_dir("faults_bursty");
   const auto r = run_swarm(still(dir, 10, 12000, "[{at: 3000, kind: loss, model: bursty, rate: 0.2, burst: 4}]"));

@@ -158,15 +158,15 @@ void expect_sqlite_equals_csv(const std::string& run_dir) {
   }
 }
 
-/// metrics.csv's steps: 0, interval, 2 interval, ... steps; no gap, no repeat.
-void expect_continuous(const std::string& run_dir, long long steps, long long interval) {
+/// metrics.csv's steps: 0, interval, 2 interval, ... steps; no gap, no repeat; poses every `pose` steps.
+void expect_continuous(const std::string& run_dir, long long steps, long long interval, long long pose) {
   const auto csv = read_csv(run_dir + "/metrics.csv");
   ASSERT_EQ(static_cast<long long>(csv.rows.size()), steps / interval + 1);
   for (std::size_t i = 0; i < csv.rows.size(); ++i) {
     EXPECT_EQ(std::stoll(csv.rows[i][0]), static_cast<long long>(i) * interval) << "row " << i;
   }
   const auto poses = read_csv(run_dir + "/poses.csv");
-  EXPECT_EQ(poses.rows.size(), csv.rows.size() * 10);
+  EXPECT_EQ(static_cast<long long>(poses.rows.size()), (steps / pose + 1) * 10);
 }
 
 TEST(MonitorResume, AKilledMonitorReplacedWithResumeLosesAndRepeatsNothing) {
@@ -194,7 +194,7 @@ TEST(MonitorResume, AKilledMonitorReplacedWithResumeLosesAndRepeatsNothing) {
   const int code = wait_swarm(launcher, 240.0);
   EXPECT_EQ(code, 0) << read_file(dir + "/launcher.err") << read_file(run + "/logs/monitor.log");
 
-  expect_continuous(run, steps, interval);
+  expect_continuous(run, steps, interval, 500);  // pose_interval follows check_interval
   expect_sqlite_equals_csv(run);
   const auto events = read_file(run + "/events.csv");
   EXPECT_NE(events.find("monitor_restarted"), std::string::npos);

@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kMetricsColumns = {
     "step", "robots", "alive", "components", "largest", "connected", "coherent", "edge_connectivity",
-    "vertex_connectivity", "area", "area_per_robot", "area_upper", "area_lower", "centroid_x",
+    "vertex_connectivity", "area", "area_per_robot", "area_upper", "area_packed", "centroid_x",
     "centroid_y", "beacon_distance", "axial_ratio", "forward", "turn", "reverse", "stop"};
 const std::vector<std::string> kPoseColumns = {"step", "robot", "x", "y", "theta", "state", "red",
                                                "group", "insider", "outsider", "degree"};
@@ -33,8 +33,9 @@ void expect_no_process_left(const std::string& dir) {
       << processes_with(dir).size() << " processes of " << dir << " still run";
 }
 
-/// Every output of a run, with the right columns; returns the agent PIDs.
-std::set<long> check_outputs(const std::string& dir, int robots, long long steps, long long sample) {
+/// Every output of a run, with the right columns; returns the agent PIDs. Poses
+/// every `pose` steps (pose_interval: check_interval's 100 unless set).
+std::set<long> check_outputs(const std::string& dir, int robots, long long steps, long long sample, long long pose = 100) {
   for (const char* f : {"scenario.yaml", "metrics.csv", "poses.csv", "events.csv", "summary.json"}) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
   }
@@ -44,7 +45,7 @@ std::set<long> check_outputs(const std::string& dir, int robots, long long steps
   for (const auto& row : metrics.rows) EXPECT_EQ(row.size(), metrics.header.size());
   const auto poses = read_csv(dir + "/poses.csv");
   for (const auto& c : kPoseColumns) EXPECT_GE(poses.column(c), 0) << "poses.csv lacks " << c;
-  EXPECT_EQ(poses.rows.size(), metrics.rows.size() * static_cast<std::size_t>(robots));
+  EXPECT_EQ(static_cast<long long>(poses.rows.size()), (steps / pose + 1) * robots);
   const auto events = read_csv(dir + "/events.csv");
   EXPECT_EQ(events.header, (std::vector<std::string>{"step", "kind", "robot", "detail"}));
   std::set<long> pids;

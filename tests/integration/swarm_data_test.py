@@ -78,7 +78,7 @@ def main():
     check(run.metrics["step"].tolist() == [int(r["step"]) for r in metrics_rows], "metrics steps")
     check(all(math.isclose(x, float(r["area"]), rel_tol=1e-12) for x, r in zip(run.metrics["area"], metrics_rows)),
           "metrics area equals the CSV")
-    check(len(run.poses) == len(poses_rows) == 6 * 7, f"poses: 42 rows, got {len(run.poses)}")
+    check(len(run.poses) == len(poses_rows) == 6 * 31, f"poses: 186 rows (every 100 steps), got {len(run.poses)}")
     check("beta" in run.poses.columns and (run.poses["beta"] == 1).all(), "poses.beta is the beta in force")
     row = run.poses[(run.poses.step == 1500) & (run.poses.robot == 4)].iloc[0]
     src = next(r for r in poses_rows if r["step"] == "1500" and r["robot"] == "4")
@@ -108,7 +108,7 @@ def main():
     means = table.groupby("beta")["edge_connectivity"].mean()
     check(len(means) == 2, "collect: a groupby over beta")
     globbed = swarm_data.collect(os.path.join(a.tmp, "beta*"), table="poses", summary=True)
-    check(len(globbed) == 84 and "summary.seed" in globbed.columns, "collect: a pattern, poses, summary keys")
+    check(len(globbed) == 372 and "summary.seed" in globbed.columns, "collect: a pattern, poses, summary keys")
     check(sorted(globbed.groupby("run_id")["summary.seed"].first().tolist()) == [2, 3], "collect: summary.seed")
     try:
         swarm_data.load(os.path.join(a.tmp, "nope"))

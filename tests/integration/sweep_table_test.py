@@ -104,7 +104,7 @@ def main():
         check(len(kept) == s["means"]["rows"], f"{rid}: {len(kept)} counted rows, summary says {s['means']['rows']}")
         odometry = run[run["counted_odometry"]]
         check(len(odometry) == len(kept) - 1, f"{rid}: the odometry means leave out the first row")
-        for name in ("edge_connectivity", "vertex_connectivity", "area", "area_per_robot", "area_upper", "area_lower",
+        for name in ("edge_connectivity", "vertex_connectivity", "area", "area_per_robot", "area_upper", "area_packed",
                      "largest", "components", "axial_ratio", "forward", "turn", "reverse", "stop"):
             rows = odometry if name in ("forward", "turn", "reverse", "stop") else kept
             got, want = rows[name].mean(), s["means"][name]
@@ -115,8 +115,12 @@ def main():
     poses = swarm_data.collect(out, table="poses")
     check(len(poses["run_id"].unique()) == 9 and "counted" in poses.columns, "poses: 9 run_ids and counted")
     counted_steps = set(t.loc[t["counted"] & (t["run_id"] == ids[0]), "step"])
-    check(set(poses.loc[poses["counted"] & (poses["run_id"] == ids[0]), "step"]) == counted_steps,
-          "poses.counted marks the counted samples' steps")
+    with open(os.path.join(out, "runs", ids[0], "summary.json")) as f:
+        declared = json.load(f)["disconnected_at"]
+    pose_steps = set(poses.loc[poses["run_id"] == ids[0], "step"])
+    counted_poses = set(poses.loc[poses["counted"] & (poses["run_id"] == ids[0]), "step"])
+    check(counted_poses == {s for s in pose_steps if s < declared} and counted_steps <= counted_poses,
+          f"poses.counted marks the poses before the declared split at {declared}")
 
     if failures:
         print(f"{len(failures)} checks failed", file=sys.stderr)

@@ -188,7 +188,32 @@ std::vector<int> World::apply(const Command& c) {
     reached = receivers;
   }
   r.command.broadcast.reset();
+  if (!reached.empty()) note_heard(c.robot, reached);
   return reached;
+}
+
+std::int64_t World::heard_window() const {
+  return static_cast<std::int64_t>(s_.cadence) + std::max(0, s_.clock.max_steps);
+}
+
+void World::note_heard(int sender, const std::vector<int>& receivers) {
+  const std::int64_t oldest = step_ - heard_window();
+  for (int j : receivers) {
+    auto& h = robots_[static_cast<std::size_t>(j)].heard;
+    bool found = false;
+    for (std::size_t k = 0; k < h.size();) {
+      if (h[k].first == sender) {
+        h[k].second = step_;
+        found = true;
+      } else if (h[k].second <= oldest) {  // out of the window: forget it
+        h[k] = h.back();
+        h.pop_back();
+        continue;
+      }
+      ++k;
+    }
+    if (!found) h.emplace_back(sender, step_);
+  }
 }
 
 const SpatialGrid& World::comm_grid() {
@@ -314,6 +339,11 @@ std::vector<RobotTruth> World::truth() const {
     t.motion = r.alive ? r.command.motion : Motion::kStop;
     t.status = r.command.status;
     std::copy(std::begin(r.steps), std::end(r.steps), std::begin(t.steps));
+    const std::int64_t oldest = step_ - heard_window();
+    for (const auto& [sender, at] : r.heard) {
+      if (at > oldest) t.heard.push_back(sender);
+    }
+    std::sort(t.heard.begin(), t.heard.end());
   }
   return out;
 }

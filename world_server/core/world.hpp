@@ -85,6 +85,9 @@ struct RobotTruth {
   Motion motion = Motion::kStop;
   RobotStatus status;
   std::uint64_t steps[4] = {0, 0, 0, 0};  ///< cumulative robot-steps per Motion
+  /// Senders whose broadcast the radio delivered to this robot within the last
+  /// round (World::heard_window() steps, up to the current one), ascending.
+  std::vector<int> heard;
 };
 
 /// Draws start poses: uniform in a disc of `radius`, no two bodies overlapping,
@@ -153,6 +156,9 @@ class World {
   const FaultEngine& faults() const { return faults_; }
 
   std::vector<RobotTruth> truth() const;
+  /// The steps a delivery counts in RobotTruth::heard: the last round at its
+  /// longest, cadence + readings.clock_perturbation_steps.
+  std::int64_t heard_window() const;
   /// Events since the previous call.
   std::vector<Event> drain_events();
   void add_event(Event e) { events_.push_back(std::move(e)); }
@@ -177,6 +183,7 @@ class World {
     double odo_right = 0.0;
     std::uint64_t steps[4] = {0, 0, 0, 0};
     std::vector<Delivery> pending;
+    std::vector<std::pair<int, std::int64_t>> heard;  // (sender, step of its last delivery here)
     std::mt19937_64 actuator_rng;
     std::mt19937_64 sensor_rng;
     double manoeuvre_v_err = 0.0;  // readings.actuator_noise per_manoeuvre: the errors of the
@@ -184,6 +191,8 @@ class World {
   };
 
   void read_sensors();
+  /// Notes that the radio delivered c.robot's broadcast to `receivers` at this step.
+  void note_heard(int sender, const std::vector<int>& receivers);
   /// The radio's spatial index over the current positions, built once per step.
   const SpatialGrid& comm_grid();
   bool sensors_changed(const Robot& r) const;

@@ -83,6 +83,9 @@ void robot_truth_to_wire(const RobotTruth& t, swarm_wire_RobotTruth& r) {
     r.insider = t.status.insider;
     r.outsider = t.status.outsider;
     r.beta = static_cast<float>(t.status.beta);
+    // Borrowed: t must outlive the write (the callers hold the truth vector).
+    auto& heard = const_cast<std::vector<int>&>(t.heard);
+    wire::borrow(r.heard, heard);
 }
 
 void write_snapshot(dds_entity_t writer, const World& world, const std::vector<Event>& events, bool final,

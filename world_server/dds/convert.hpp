@@ -15,7 +15,8 @@ Command command_from_wire(const swarm_wire_MotionCommand& m);
 /// Writes robot f.robot's frame; `answer`: lockstep, an answer is awaited; `stop`: the run is over.
 void write_frame(dds_entity_t writer, const Frame& f, bool answer, bool stop);
 
-/// One robot's ground truth on the wire, all but its odometry counts (steps_*).
+/// One robot's ground truth on the wire, all but its odometry counts (steps_*);
+/// r.heard borrows t.heard, which must outlive the write.
 void robot_truth_to_wire(const RobotTruth& t, swarm_wire_RobotTruth& r);
 
 /// Writes the world's ground truth at its current step with `events` to the monitor.

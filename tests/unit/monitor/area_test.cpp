@@ -227,27 +227,27 @@ TEST(AreaContribution, UpperDecreasesWithDegree) {
 TEST(AreaContribution, LowerClosedForms) {
   const double R = 40.0;
   const double s = 8.0;
-  EXPECT_NEAR(area_lower_contribution(0, R, s), disc(R), 1e-9);
-  EXPECT_NEAR(area_lower_contribution(1, R, s), two_disc_union(R, s) / 2.0, 1e-9 * disc(R));
+  EXPECT_NEAR(area_packed_contribution(0, R, s), disc(R), 1e-9);
+  EXPECT_NEAR(area_packed_contribution(1, R, s), two_disc_union(R, s) / 2.0, 1e-9 * disc(R));
   // k = 2 grows the compact equilateral triangle of side s.
   const std::vector<Point> tri{{0.0, 0.0}, {s, 0.0}, {0.5 * s, s * std::sqrt(3.0) / 2.0}};
-  EXPECT_NEAR(area_lower_contribution(2, R, s), union_area(tri, R) / 3.0, 1e-9 * disc(R));
+  EXPECT_NEAR(area_packed_contribution(2, R, s), union_area(tri, R) / 3.0, 1e-9 * disc(R));
   // k = 6: the origin with its full hexagon of neighbours.
   std::vector<Point> hex{{0.0, 0.0}};
   for (int i = 0; i < 6; ++i) {
     const double t = 2.0 * kPi * i / 6.0;
     hex.emplace_back(s * std::cos(t), s * std::sin(t));
   }
-  EXPECT_NEAR(area_lower_contribution(6, R, s), union_area(hex, R) / 7.0, 1e-9 * disc(R));
+  EXPECT_NEAR(area_packed_contribution(6, R, s), union_area(hex, R) / 7.0, 1e-9 * disc(R));
 }
 
 TEST(AreaContribution, LowerIsDeterministicAndDecreasing) {
   const double R = 40.0;
   const double s = 8.0;
-  double previous = area_lower_contribution(0, R, s);
+  double previous = area_packed_contribution(0, R, s);
   for (int k = 1; k <= 60; ++k) {
-    const double l = area_lower_contribution(k, R, s);
-    EXPECT_EQ(l, area_lower_contribution(k, R, s));
+    const double l = area_packed_contribution(k, R, s);
+    EXPECT_EQ(l, area_packed_contribution(k, R, s));
     EXPECT_LT(l, previous) << k;
     previous = l;
   }
@@ -263,7 +263,7 @@ TEST(AreaContribution, LowerNotAboveUpper) {
   const double R = 40.0;
   const double s = 8.0;
   for (int k = 0; k <= 27; ++k) {
-    EXPECT_LE(area_lower_contribution(k, R, s), area_upper_contribution(k, R) + 1e-9) << "k = " << k;
+    EXPECT_LE(area_packed_contribution(k, R, s), area_upper_contribution(k, R) + 1e-9) << "k = " << k;
   }
 }
 
@@ -272,7 +272,7 @@ TEST(AreaContribution, LowerAboveUpperBeyondFeasibleRing) {
   const double R = 40.0;
   const double s = 8.0;
   for (int k = 28; k <= 30; ++k) {
-    EXPECT_GT(area_lower_contribution(k, R, s), area_upper_contribution(k, R)) << "k = " << k;
+    EXPECT_GT(area_packed_contribution(k, R, s), area_upper_contribution(k, R)) << "k = " << k;
   }
 }
 
@@ -310,7 +310,7 @@ TEST(AreaContribution, LowerFollowsTheThesisHexagons) {
     const auto pts = lattice_hexagon(h.a, h.b, s);
     ASSERT_EQ(static_cast<int>(pts.size()), h.robots) << h.a << ":" << h.b;
     const double thesis = union_area(pts, R) / h.robots;
-    const double ours = area_lower_contribution(h.robots - 1, R, s);
+    const double ours = area_packed_contribution(h.robots - 1, R, s);
     if (h.exact) {
       EXPECT_NEAR(ours, thesis, 1e-9 * thesis) << h.a << ":" << h.b;
     } else {

@@ -60,32 +60,35 @@ TEST(MeasureSet, DecidedByTheScenario) {
 TEST(MetricsColumns, BaseColumnsFirstAndInOrder) {
   const std::vector<std::string> base = {
       "step", "robots", "alive", "components", "largest", "connected", "coherent", "edge_connectivity",
-      "vertex_connectivity", "area", "area_per_robot", "area_upper", "area_lower", "centroid_x",
+      "vertex_connectivity", "area", "area_per_robot", "area_upper", "area_packed", "centroid_x",
       "centroid_y", "beacon_distance", "axial_ratio", "forward", "turn", "reverse", "stop"};
   EXPECT_EQ(base_metrics_columns(), base);
-  EXPECT_EQ(names(MeasureSet{}), base);
+  auto with_delivered = base;
+  with_delivered.insert(with_delivered.end(), {"delivered_components", "delivered_edge_connectivity"});
+  EXPECT_EQ(names(MeasureSet{}), with_delivered);
   for (const MeasureSet& m : {MeasureSet{true, 0, false}, MeasureSet{false, 3, false}, MeasureSet{true, 3, true}}) {
     const auto n = names(m);
     ASSERT_GT(n.size(), base.size());
     EXPECT_TRUE(std::equal(base.begin(), base.end(), n.begin()));
   }
   const auto cols = metrics_columns(MeasureSet{});
-  for (std::size_t i = 0; i < cols.size(); ++i) EXPECT_EQ(cols[i].integer, i <= 8) << cols[i].name;
+  for (std::size_t i = 0; i < cols.size(); ++i) EXPECT_EQ(cols[i].integer, i <= 8 || i >= 21) << cols[i].name;
 }
 
 TEST(MetricsColumns, OptionalColumnsByMeasure) {
   const auto taxis = names(MeasureSet{true, 0, false});
-  EXPECT_EQ(std::vector<std::string>(taxis.begin() + 21, taxis.end()), std::vector<std::string>{"progress"});
+  EXPECT_EQ(std::vector<std::string>(taxis.begin() + 21, taxis.end()),
+            (std::vector<std::string>{"progress", "delivered_components", "delivered_edge_connectivity"}));
 
   const auto loc = names(MeasureSet{false, 0, true});
   EXPECT_EQ(std::vector<std::string>(loc.begin() + 21, loc.end()),
             (std::vector<std::string>{"swarm_distance", "swarm_distance_sd", "insider_share", "outsider_share",
                                       "insider_distance", "insider_distance_sd", "outsider_distance",
-                                      "outsider_distance_sd"}));
+                                      "outsider_distance_sd", "delivered_components", "delivered_edge_connectivity"}));
 
   const auto groups = names(MeasureSet{false, 3, false});
   // swarm 2 + 3 groups x 2 + 6 ordered pairs x 2.
-  EXPECT_EQ(groups.size(), 21u + 2u + 6u + 12u);
+  EXPECT_EQ(groups.size(), 21u + 2u + 6u + 12u + 2u);
   EXPECT_EQ(groups[21], "swarm_distance");
   EXPECT_EQ(groups[23], "group0_distance");
   EXPECT_EQ(groups[24], "group0_distance_sd");
@@ -94,7 +97,8 @@ TEST(MetricsColumns, OptionalColumnsByMeasure) {
   EXPECT_EQ(groups[30], "mindist_0_1_baseline");
   EXPECT_EQ(groups[31], "mindist_0_2");
   EXPECT_EQ(groups[33], "mindist_1_0");
-  EXPECT_EQ(groups.back(), "mindist_2_1_baseline");
+  EXPECT_EQ(groups[groups.size() - 3], "mindist_2_1_baseline");
+  EXPECT_EQ(groups.back(), "delivered_edge_connectivity");
 }
 
 TEST(FormatMetric, IntegersRealsAndNoValue) {
@@ -130,7 +134,46 @@ TEST(Taxis, ProgressIsCentroidYSinceTheFirstRow) {
 TEST(Taxis, NoProgressColumnWithoutABeacon) {
   MetricsTracker t(scenario_of("algorithm: beta"));
   const auto r = t.row(0, {robot(0, 0, 0), robot(1, 5, 0)});
-  EXPECT_EQ(metrics_values(r, t.measures()).size(), 21u);
+  EXPECT_EQ(metrics_values(r, t.measures()).size(), 23u);
+}
+
+/// A robot that heard `senders` in the last round.
+RobotSample hearing(int id, double x, std::vector<int> senders, bool alive = true) {
+  RobotSample r = robot(id, x, 0);
+  r.heard = std::move(senders);
+  r.alive = alive;
+  return r;
+}
+
+TEST(DeliveredGraph, EdgesWhereTheRadioCarriedAMessageEitherWay) {
+  // Five robots in a row, all within range of their neighbours (the range graph is a path or more).
+  // The radio carried 0-1 (both ways), 1-2 (only 2 heard 1), 3-4; nothing between 2 and 3.
+  std::vector<RobotSample> rs = {hearing(0, 0, {1}), hearing(1, 10, {0}), hearing(2, 20, {1}), hearing(3, 30, {4}),
+                                 hearing(4, 40, {})};
+  const CommGraph g = delivered_graph(rs);
+  EXPECT_EQ(g.size(), 5);
+  EXPECT_EQ(g.edge_count(), 3);
+  EXPECT_TRUE(g.adjacent(1, 2)) << "one way is enough";
+  EXPECT_FALSE(g.adjacent(2, 3));
+  EXPECT_EQ(delivered_components(rs), (std::vector<int>{0, 0, 0, 1, 1}));
+  MetricsTracker t(scenario_of("algorithm: beta"));
+  auto r = t.row(100, rs);
+  EXPECT_EQ(r.components, 1) << "the range graph is whole";
+  EXPECT_EQ(r.delivered_components, 2);
+  EXPECT_EQ(r.delivered_edge_connectivity, 0);
+  EXPECT_DOUBLE_EQ(value(r, t.measures(), "delivered_components"), 2.0);
+  // 2 hears 3 again: one component, a path (edge connectivity 1).
+  rs[2].heard = {1, 3};
+  r = t.row(200, rs);
+  EXPECT_EQ(r.delivered_components, 1);
+  EXPECT_EQ(r.delivered_edge_connectivity, 1);
+  // A dead robot is no vertex, and what it heard or said counts for nothing.
+  rs[2].alive = false;
+  EXPECT_EQ(delivered_components(rs), (std::vector<int>{0, 0, -1, 1, 1}));
+  EXPECT_EQ(delivered_graph(rs).size(), 4);
+  // Senders that are no robot of the snapshot are ignored.
+  rs[4].heard = {17, -1};
+  EXPECT_EQ(delivered_graph(rs).edge_count(), 2);
 }
 
 TEST(Groups, MeanDistanceOfEachGroupToTheSwarmCentroid) {

@@ -89,8 +89,10 @@ Recorder::Options options(const std::string& dir, bool resume) {
 void record(Recorder& rec, MonitorState& st, int k) {
   rec.event(EventRow{100 * k, "tick", k % 4, "snapshot \"" + std::to_string(k) + "\", with a comma"});
   if (k % 2 == 0) {
-    rec.sample(row_at(k), robots_at(k));
+    rec.sample(row_at(k));
+    rec.poses(100 * k, robots_at(k));
     st.last_row_step = 100 * k;
+    st.last_pose_step = 100 * k;
     ++st.samples;
   }
   st.snapshot_step = 100 * k;
@@ -109,7 +111,7 @@ TEST(Recorder, FreshRecordHasHeadersAndMatchingDatabase) {
   }
   const auto metrics = read(dir + "/metrics.csv");
   EXPECT_EQ(metrics.substr(0, metrics.find('\n')), Recorder(options(fresh_dir("other"), false)).metrics_header());
-  EXPECT_EQ(read(dir + "/poses.csv").substr(0, 80).find("step,robot,x,y,theta,state,red,group,insider,outsider,degree,alive,beta"), 0u);
+  EXPECT_EQ(read(dir + "/poses.csv").substr(0, 100).find("step,robot,x,y,theta,state,red,group,insider,outsider,degree,alive,beta,delivered_component"), 0u);
   // Two samples (k = 0, 2), 8 poses, 3 events.
   EXPECT_EQ(table(dir + "/run.sqlite", "SELECT step, area, progress, group2_distance FROM samples ORDER BY step"),
             (std::vector<std::string>{"0|1000.0|0.0|NULL|", "200|1002.0|3.0|NULL|"}));

@@ -42,6 +42,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.coherence_cadences, b.coherence_cadences);
   EXPECT_EQ(a.sample_interval, b.sample_interval);
   EXPECT_EQ(a.check_interval, b.check_interval);
+  EXPECT_EQ(a.pose_interval, b.pose_interval);
   EXPECT_EQ(a.start_radius, b.start_radius);
   EXPECT_EQ(a.wake_every_step, b.wake_every_step);
   EXPECT_EQ(a.noise.level, b.noise.level);
@@ -205,6 +206,17 @@ TEST(ScenarioNoise, SpecificSourceOverridesTheLevel) {
   EXPECT_DOUBLE_EQ(u.noise.light, 0.03);
   EXPECT_DOUBLE_EQ(u.noise.message_loss, 0.09);
   EXPECT_DOUBLE_EQ(u.noise.actuator, 0.09);
+}
+
+TEST(ScenarioPoses, PoseIntervalFollowsTheCheckIntervalUnlessSet) {
+  EXPECT_EQ(load_text("", "p.yaml").pose_interval, 100);
+  EXPECT_EQ(load_text("check_interval: 500\n", "p.yaml").pose_interval, 500);
+  EXPECT_EQ(load_text("", "p.yaml", {"check_interval=250"}).pose_interval, 250);
+  EXPECT_EQ(load_text("check_interval: 50\npose_interval: 200\n", "p.yaml").pose_interval, 200);
+  // A multiple of sample_interval also has snapshots.
+  EXPECT_EQ(load_text("check_interval: 300\nsample_interval: 1000\npose_interval: 2000\n", "p.yaml").pose_interval, 2000);
+  const auto e = error_of([] { load_text("pose_interval: 150\n", "p.yaml"); });
+  expect_one_line_naming(e, {"p.yaml", "pose_interval", "multiple of check_interval"});
 }
 
 // ---------------------------------------------------------------- overrides
