@@ -41,7 +41,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-# swarm export's npm packages (@mcap/core, @foxglove/schemas, yaml), exactly as
+# swarm export's npm packages (@mcap/core, @foxglove/schemas, @foxglove/wasm-zstd, yaml), exactly as
 # locked; again only when the lock file changed since the last install.
 export_dir=$(cd "$(dirname "$0")/export" && pwd)
 stamp="$export_dir/node_modules/.swarm-installed-lock"

@@ -4,23 +4,27 @@
 // (@foxglove/schemas) written by the MCAP library (@mcap/core).
 //
 // What goes in (deploy/export/README.md has the full list):
-//   /scene              foxglove.SceneUpdate  every sample: a cylinder, heading arrow and id per
+//   /scene              foxglove.SceneUpdate  every pose step: a cylinder, heading arrow and id per
 //                                             robot, the links in radio range, beacon, obstacles
+//   /poses              foxglove.PosesInFrame every pose step: every robot's pose, in robot id order
 //   /robot/<id>/pose    foxglove.PoseInFrame  every recorded pose row of that robot
 //   /metrics            swarm.Metrics (JSON schema made from metrics.csv's header), every row
 //   /events             foxglove.Log          every row of events.csv
 // and the scenario and summary as MCAP metadata records. Log time = step x
 // step_ms (simulated time at time scale 1), so a 100,000-step run at the
-// default 10 ms per step lasts 1,000 s in the player.
+// default 10 ms per step lasts 1,000 s in the player. Chunks are compressed
+// with zstd (@foxglove/wasm-zstd, the codec Foxglove's own readers use).
 "use strict";
 
 const fs = require("fs");
 const path = require("path");
 const { McapWriter } = require("@mcap/core");
+const zstd = require("@foxglove/wasm-zstd");
 const foxglove = require("@foxglove/schemas/jsonschema");
 const YAML = require("yaml");
 
 const BAD_INPUT = 2;
+const ZSTD_LEVEL = 19;  // the file is written once and read often: small beats fast
 const FAILED = 1;
 
 class InputError extends Error {}
@@ -332,6 +336,7 @@ function exportPlan(run) {
   const robotIds = [...robots].sort((a, b) => a - b);
   const channels = [
     { topic: "/scene", schema: "foxglove.SceneUpdate" },
+    { topic: "/poses", schema: "foxglove.PosesInFrame" },
     ...robotIds.map((id) => ({ topic: `/robot/${id}/pose`, schema: "foxglove.PoseInFrame" })),
     { topic: "/metrics", schema: "swarm.Metrics" },
     { topic: "/events", schema: "foxglove.Log" },
@@ -343,6 +348,16 @@ function exportPlan(run) {
     const ts = stamp(t);
     messages.push({ topic: "/scene", logTime: t, data: sceneAt(Number(step), ts, poses, run.scenario, first) });
     first = false;
+    const inOrder = [...poses].sort((a, b) => Number(a.robot) - Number(b.robot));
+    messages.push({
+      topic: "/poses",
+      logTime: t,
+      data: {
+        timestamp: ts,
+        frame_id: "world",
+        poses: inOrder.map((p) => ({ position: { x: Number(p.x), y: Number(p.y), z: 0 }, orientation: yaw(Number(p.theta)) })),
+      },
+    });
     for (const p of poses) {
       messages.push({
         topic: `/robot/${p.robot}/pose`,
@@ -395,12 +410,17 @@ async function writeMcap(run, file) {
   const schemaJson = {
     "foxglove.SceneUpdate": foxglove.SceneUpdate,
     "foxglove.PoseInFrame": foxglove.PoseInFrame,
+    "foxglove.PosesInFrame": foxglove.PosesInFrame,
     "foxglove.Log": foxglove.Log,
     "swarm.Metrics": metricsSchema(run.metrics.header),
   };
   const out = new FileWritable(file);
   try {
-    const writer = new McapWriter({ writable: out });
+    await zstd.isLoaded;
+    const writer = new McapWriter({
+      writable: out,
+      compressChunk: (data) => ({ compression: "zstd", compressedData: zstd.compress(data, ZSTD_LEVEL) }),
+    });
     await writer.start({ profile: "", library: "swarm export (@mcap/core)" });
     const schemaIds = {};
     for (const [name, schema] of Object.entries(schemaJson)) {
@@ -444,8 +464,10 @@ const USAGE = `usage: swarm export RUN_DIR --mcap FILE
 
 Writes the run folder RUN_DIR (scenario.yaml, metrics.csv, poses.csv,
 events.csv, summary.json) as an MCAP file for Foxglove: /scene
-(foxglove.SceneUpdate), /robot/<id>/pose (foxglove.PoseInFrame), /metrics
-(JSON, schema swarm.Metrics), /events (foxglove.Log); log time = step x step_ms.
+(foxglove.SceneUpdate), /poses (foxglove.PosesInFrame, every robot),
+/robot/<id>/pose (foxglove.PoseInFrame), /metrics (JSON, schema
+swarm.Metrics), /events (foxglove.Log); log time = step x step_ms; chunks
+compressed with zstd.
 
 options:
   --mcap FILE   the MCAP file to write (required)

@@ -8,7 +8,9 @@
 // bytes; every channel, its schema (name, jsonschema encoding, Foxglove's own
 // schema text) and json message encoding; the message counts against the CSV
 // files; a sampled pose, the links of a scene and the metrics row against
-// poses.csv and metrics.csv; events as foxglove.Log; metadata; bad input exits 2.
+// poses.csv and metrics.csv; /poses (foxglove.PosesInFrame) holds every robot's pose of a
+// step; every chunk is zstd-compressed, read back through @foxglove/wasm-zstd and smaller
+// than its data; events as foxglove.Log; metadata; bad input exits 2.
 "use strict";
 
 const assert = require("assert");
@@ -24,6 +26,7 @@ const exportDir = path.resolve(args["export-dir"]);
 const tmp = path.resolve(args.tmp);
 const req = createRequire(path.join(exportDir, "package.json"));
 const { McapIndexedReader } = req("@mcap/core");
+const zstd = req("@foxglove/wasm-zstd");
 const foxglove = req("@foxglove/schemas/jsonschema");
 const { parseCsv } = require(path.join(exportDir, "swarm_export.js"));
 
@@ -88,12 +91,25 @@ async function main() {
   const sampleSteps = [...new Set(poses.map((p) => p.step))];
 
   const readable = new FileReadable(recorded);
-  const reader = await McapIndexedReader.Initialize({ readable });
+  await zstd.isLoaded;
+  const used = new Set();
+  const reader = await McapIndexedReader.Initialize({
+    readable,
+    decompressHandlers: { zstd: (data, size) => { used.add("zstd"); return zstd.decompress(data, Number(size)); } },
+  });
+  // Every chunk compressed with zstd, and smaller for it.
+  const chunks = reader.chunkIndexes;
+  check(chunks.length > 0, `the file has chunks (${chunks.length})`);
+  check(chunks.every((c) => c.compression === "zstd"), `every chunk is zstd (${[...new Set(chunks.map((c) => c.compression))]})`);
+  const raw = chunks.reduce((a, c) => a + Number(c.uncompressedSize), 0);
+  const packed = chunks.reduce((a, c) => a + Number(c.compressedSize), 0);
+  check(packed * 3 < raw, `chunks compressed at least threefold (${packed} of ${raw} bytes)`);
 
   // Channels and schemas.
   const byTopic = new Map([...reader.channelsById.values()].map((c) => [c.topic, c]));
   const expected = {
     "/scene": "foxglove.SceneUpdate",
+    "/poses": "foxglove.PosesInFrame",
     "/metrics": "swarm.Metrics",
     "/events": "foxglove.Log",
   };
@@ -108,7 +124,7 @@ async function main() {
     check(s && s.encoding === "jsonschema", `${topic}: schema encoding jsonschema`);
     check(c.messageEncoding === "json", `${topic}: message encoding json`);
     const published = { "foxglove.SceneUpdate": foxglove.SceneUpdate, "foxglove.PoseInFrame": foxglove.PoseInFrame,
-      "foxglove.Log": foxglove.Log }[schemaName];
+      "foxglove.PosesInFrame": foxglove.PosesInFrame, "foxglove.Log": foxglove.Log }[schemaName];
     if (published && s) {
       check(JSON.stringify(JSON.parse(new TextDecoder().decode(s.data))) === JSON.stringify(published),
         `${topic}: the schema text is @foxglove/schemas' ${schemaName}`);
@@ -128,6 +144,9 @@ async function main() {
     (messages[topic] ??= []).push({ logTime: m.logTime, data: JSON.parse(dec.decode(m.data)) });
   }
   check(counts["/scene"] === sampleSteps.length, `/scene: one per sample (${sampleSteps.length}), got ${counts["/scene"]}`);
+  check(used.has("zstd"), "messages were read through the zstd handler");
+  check(counts["/poses"] === sampleSteps.length, `/poses: one per pose step (${sampleSteps.length}), got ${counts["/poses"]}`);
+  check(sampleSteps.length === 31, `poses every 100 steps: 31 pose steps over 3,000 (${sampleSteps.length})`);
   check(counts["/metrics"] === metrics.length, `/metrics: ${metrics.length} rows, got ${counts["/metrics"]}`);
   check(counts["/events"] === events.length, `/events: ${events.length} rows, got ${counts["/events"]}`);
   for (let i = 0; i < robots; i += 1) {
@@ -153,6 +172,15 @@ async function main() {
     const d = Math.atan2(Math.sin(yaw - Number(row.theta)), Math.cos(yaw - Number(row.theta)));
     check(Math.abs(d) < 1e-9, `pose yaw ${yaw} = poses.csv theta ${row.theta} (radians)`);
     check(pose.data.frame_id === "world" && pose.data.timestamp.sec === Number(t / 1000000000n), "pose frame and stamp");
+  }
+
+  // /poses at that step: every robot, in id order, where poses.csv has it.
+  const all = messages["/poses"].find((m) => m.logTime === t);
+  check(all !== undefined && all.data.frame_id === "world" && all.data.poses.length === robots, `/poses at step ${step}: ${robots} poses`);
+  if (all) {
+    const p3 = all.data.poses[3];
+    check(Math.abs(p3.position.x - Number(row.x)) < 1e-9 && Math.abs(p3.position.y - Number(row.y)) < 1e-9,
+      "/poses' fourth pose is robot 3's");
   }
 
   // The scene at that step: one entity per robot where poses.csv has it, and its links.
