@@ -1,8 +1,11 @@
 """swarm_movie.py: a movie of one run, drawn as swarm view draws it.
 
-Used by swarm_report.py --movie. Every sampled step of poses.csv is a frame:
-robots as discs with their heading, coloured by state (dead: grey), the links
-within the radio range R, the trails of the last samples, the obstacles, the
+Used by swarm_report.py --movie. Every step of poses.csv is a frame (poses are
+recorded every pose_interval steps, 100 by default: a 100,000-step run makes
+1,001 frames, 40 s at 25 frames per second): robots as discs with their
+heading, coloured by state (dead: grey), the links within the radio range R
+(red and dashed: within R but in two components of the graph the radio
+delivered, a partition), the trails of the last frames, the obstacles, the
 beacon (an arrow at the edge when it is outside the view), a scale bar of R,
 the step and the simulated time. Frames are piped to ffmpeg (Debian's ffmpeg:
 movie.mp4, H.264); without ffmpeg they become movie.gif (Pillow, which Debian's
@@ -21,6 +24,7 @@ STATES = ["forward", "back", "random", "spin", "reverse", "escape", "stop"]
 STATE_COLOURS = ["#2b7bba", "#d7301f", "#f0a30a", "#7b3294", "#8c510a", "#1a9850", "#555555"]
 DEAD = "#bbbbbb"
 TRAIL = 30
+FPS = 25  # frames per second of the movie: one frame per recorded pose step
 
 
 def read_frames(run_dir):
@@ -30,7 +34,8 @@ def read_frames(run_dir):
         for row in csv.DictReader(f):
             frames.setdefault(int(row["step"]), []).append({
                 "id": int(row["robot"]), "x": float(row["x"]), "y": float(row["y"]),
-                "theta": float(row["theta"]), "state": int(row["state"]), "alive": row["alive"] == "1"})
+                "theta": float(row["theta"]), "state": int(row["state"]), "alive": row["alive"] == "1",
+                "part": int(row.get("delivered_component") or 0)})
     return sorted(frames.items())
 
 
@@ -100,10 +105,16 @@ def write_movie(run, out_dir, plt, subtitle):
                                 arrowprops={"color": "#a08000", "width": 2, "headwidth": 8}, color="#806000",
                                 fontsize=8, ha="center")
             alive = [p for p in poses if p["alive"]]
+            parts = len({p["part"] for p in alive})
             for i, a in enumerate(alive):
                 for b in alive[i + 1:]:
                     if math.hypot(a["x"] - b["x"], a["y"] - b["y"]) <= comm:
-                        ax.add_line(Line2D([a["x"], b["x"]], [a["y"], b["y"]], color=(0.24, 0.35, 0.63, 0.25), lw=0.8))
+                        if a["part"] != b["part"]:  # in range, but the radio carried nothing between them
+                            ax.add_line(Line2D([a["x"], b["x"]], [a["y"], b["y"]], color=(0.84, 0.1, 0.11, 0.8),
+                                               lw=1.0, ls="--"))
+                        else:
+                            ax.add_line(Line2D([a["x"], b["x"]], [a["y"], b["y"]], color=(0.24, 0.35, 0.63, 0.25),
+                                               lw=0.8))
             for p in poses:
                 t = trails.setdefault(p["id"], [])
                 t.append((p["x"], p["y"]))
@@ -121,14 +132,15 @@ def write_movie(run, out_dir, plt, subtitle):
             ax.text(bar_x, bar_y + side * 0.012, f"R = {comm:g} units", fontsize=8, color="#333")
             fig.text(0.02, 0.975, f"{run.name}: step {step}, {step * step_ms / 1000:.1f} s simulated",
                      fontsize=11, va="top")
-            fig.text(0.02, 0.945, subtitle, fontsize=8, color="#444", va="top")
+            fig.text(0.02, 0.945, subtitle + (f"; radio partitioned: {parts} delivered components" if parts > 1 else ""),
+                     fontsize=8, color="#b2182b" if parts > 1 else "#444", va="top")
             handles = [Line2D([], [], marker="o", ls="", color=c, label=n) for n, c in zip(STATES, STATE_COLOURS)]
             handles.append(Line2D([], [], marker="o", ls="", color=DEAD, label="dead"))
             fig.legend(handles=handles, loc="upper left", bbox_to_anchor=(0.01, 0.925), ncol=8, fontsize=7,
                        frameon=False, handletextpad=0.1, columnspacing=0.8)
             fig.savefig(os.path.join(tmp, f"frame-{k:05d}.png"))
             plt.close(fig)
-        fps = max(2, min(10, len(frames) // 3))
+        fps = FPS
         ffmpeg = shutil.which("ffmpeg")
         if ffmpeg:
             path = os.path.join(out_dir, "movie.mp4")

@@ -37,6 +37,7 @@ import html
 import json
 import math
 import os
+import re
 import sys
 
 try:
@@ -75,7 +76,8 @@ class Run:
             rows = list(csv.reader(f))
         if not rows:
             raise BadInput(f"{metrics}: empty")
-        self.columns = rows[0]
+        # Records from before the rename call area_packed area_lower.
+        self.columns = ["area_packed" if c == "area_lower" else c for c in rows[0]]
         self.data = {c: [] for c in self.columns}
         for row in rows[1:]:
             if len(row) != len(self.columns):
@@ -96,6 +98,8 @@ class Run:
                     self.summary = json.load(f)
             except ValueError:
                 self.summary = {}
+        self.faults = fault_intervals(os.path.join(self.path, "events.csv"),
+                                      max(self.steps[-1] if self.steps else 0, int(self.scenario.get("steps", 0) or 0)))
 
     def poses_at(self, wanted):
         """{step: [pose dict, ...]} for the steps in `wanted` (one pass over poses.csv)."""
@@ -116,6 +120,46 @@ class Run:
                 pose = {c: row[i] for c, i in index.items()}
                 out[step].append(pose)
         return out
+
+
+# Fault kinds that act at once (no interval of their own).
+_INSTANT_FAULTS = {"heal", "clear", "thaw", "restart"}
+
+
+def fault_intervals(events_csv, end):
+    """[(from, to, kind, id)] of the faults in force, from events.csv's fault_started
+    and fault_ended rows (detail "id=<id> {...kind: <kind>...}"); one not ended lasts to `end`."""
+    out, open_ = [], {}
+    if not os.path.isfile(events_csv):
+        return out
+    with open(events_csv, newline="") as f:
+        for row in csv.DictReader(f):
+            kind = row.get("kind")
+            if kind not in ("fault_started", "fault_ended"):
+                continue
+            m = re.match(r"id=(\S+)\s*(.*)$", row.get("detail") or "")
+            if not m:
+                continue
+            try:
+                step = int(row["step"])
+            except (KeyError, ValueError):
+                continue
+            if kind == "fault_started":
+                k = re.search(r"kind:\s*([a-z_]+)", m.group(2))
+                entry = [step, None, k.group(1) if k else "fault", m.group(1)]
+                open_[m.group(1)] = entry
+                out.append(entry)
+            elif m.group(1) in open_:
+                open_.pop(m.group(1))[1] = step
+    return [(a, end if b is None else b, k, i) for a, b, k, i in out if k not in _INSTANT_FAULTS]
+
+
+def shade_faults(ax, runs):
+    """Shades every step a fault was in force in any of the runs (one legend entry)."""
+    spans = sorted({(a, b, k) for r in runs for a, b, k, _ in r.faults})
+    for n, (a, b, k) in enumerate(spans):
+        ax.axvspan(a, max(b, a + 1), color="#ff8c00", alpha=0.13, linewidth=0,
+                   label="fault in force" if n == 0 else None)
 
 
 # --------------------------------------------------------------------------
@@ -191,14 +235,21 @@ def subtitle(runs):
 # --------------------------------------------------------------------------
 # Plots of the measures over time
 
+# One size and resolution for every figure, a run's or a sweep's (sweep_report.py).
+FIGURE_SIZE = (8.0, 4.6)
+FIGURE_DPI = 110
+
 # Families of measures, one figure each: (file name, title, y label, columns).
 # Columns absent from a run are skipped; a column in no family gets its own.
 FAMILIES = [
     ("connectivity", "Connectivity of the communication graph", "links (edge) / robots (vertex)",
      ["edge_connectivity", "vertex_connectivity"]),
-    ("components", "Robots and components", "robots / components", ["robots", "alive", "largest", "components"]),
+    ("robots", "Robots: all, alive, in the largest component", "robots", ["robots", "alive", "largest"]),
+    ("components", "Components of the communication graph", "components", ["components"]),
     ("coherence", "Coherence", "share of samples (0 no, 1 yes)", ["connected", "coherent"]),
-    ("area", "Area covered and its estimators", "units²", ["area", "area_upper", "area_lower"]),
+    ("delivered", "What the radio delivered in the last round, beside the range graph", "components / links",
+     ["components", "delivered_components", "edge_connectivity", "delivered_edge_connectivity"]),
+    ("area", "Area covered and its estimators", "units²", ["area", "area_upper", "area_packed"]),
     ("area_per_robot", "Area per robot", "units²", ["area_per_robot"]),
     ("centroid", "Centroid", "units", ["centroid_x", "centroid_y"]),
     ("taxis", "Taxis toward the beacon", "units", ["progress", "beacon_distance"]),
@@ -216,6 +267,9 @@ FAMILIES = [
 # Columns drawn in a family only beside the family's own measures.
 REFERENCES = {"swarm_distance"}
 
+# Whole-number measures: robots, components, links.
+COUNTS = {"robots", "alive", "largest", "components", "delivered_components", "edge_connectivity",
+          "vertex_connectivity", "delivered_edge_connectivity"}
 # Measures bounded to [0, 1]: flags (0 or 1 per sample) and shares.
 FLAGS = {"connected", "coherent"}
 SHARES = {"forward", "turn", "reverse", "stop", "insider_share", "outsider_share"}
@@ -227,9 +281,11 @@ BEACON = {"progress", "beacon_distance"}
 LABELS = {
     "robots": "robots", "alive": "robots alive", "largest": "largest component (robots)",
     "components": "components (count)", "connected": "connected", "coherent": "coherent",
+    "delivered_components": "delivered components (count)",
+    "delivered_edge_connectivity": "delivered edge connectivity (links)",
     "edge_connectivity": "edge connectivity (links)", "vertex_connectivity": "vertex connectivity (robots)",
     "area": "covered area (units²)", "area_upper": "covered area, upper estimate (units²)",
-    "area_lower": "covered area, lower estimate (units²)", "area_per_robot": "covered area per robot (units²)",
+    "area_packed": "covered area were neighbours packed at the IR range (units²)", "area_per_robot": "covered area per robot (units²)",
     "centroid_x": "centroid x (units)", "centroid_y": "centroid y (units)",
     "progress": "progress toward the beacon (units)", "beacon_distance": "distance to the beacon (units)",
     "axial_ratio": "axial ratio (north-south extent / east-west extent)",
@@ -309,6 +365,8 @@ def plot_measures(runs, out_dir, plt):
         have = [c for c in cols if c in present]
         # The whole swarm's distance is the reference of the group and the
         # localisation figures, not a reason to draw them.
+        if f == "delivered" and "delivered_components" not in have:
+            continue  # a record from before the delivered graph
         if any(c not in REFERENCES for c in have):
             families.append((f, t, y, have))
     covered = {c for _, _, _, cols in families for c in cols}
@@ -320,7 +378,7 @@ def plot_measures(runs, out_dir, plt):
     for fname, title, ylabel, cols in families:
         if not cols:
             continue
-        fig, ax = plt.subplots(figsize=(8, 4.6), dpi=110)
+        fig, ax = plt.subplots(figsize=FIGURE_SIZE, dpi=FIGURE_DPI)
         colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
         bounded = all(c in FLAGS or c in SHARES for c in cols)
         for k, c in enumerate(cols):
@@ -329,6 +387,9 @@ def plot_measures(runs, out_dir, plt):
             mean, sd = _mean_sd(series)
             label = label_of(c)
             style = {}
+            if fname == "robots" and c == "robots":
+                # All robots, usually equal to the alive ones: a wide pale line under them.
+                style = {"linewidth": 4.0, "alpha": 0.35}
             if fname == "connectivity":
                 # Edge and vertex connectivity often coincide: a wide pale line
                 # under a narrow dashed one shows both.
@@ -368,8 +429,15 @@ def plot_measures(runs, out_dir, plt):
                 steps_b, base = _aligned(runs, base_col)
                 base_mean, _ = _mean_sd(base)
                 ax.plot(steps_b, base_mean, color=colour, linewidth=1.0, linestyle="--")
+        shade_faults(ax, runs)
         if bounded:
             ax.set_ylim(-0.03, 1.03)
+        elif all(c in COUNTS for c in cols):
+            # Counts: whole-number ticks, from 0 to just above the largest value drawn.
+            from matplotlib.ticker import MaxNLocator
+            top = max((v for c in cols for r in runs for v in r.data.get(c, []) if math.isfinite(v)), default=1.0)
+            ax.set_ylim(0, max(1.0, top) * 1.08 + 0.2)
+            ax.yaxis.set_major_locator(MaxNLocator(integer=True))
         fig.suptitle(title, fontsize=12)
         ax.set_title(sub, fontsize=8.5, color="#444")
         ax.set_xlabel("step")

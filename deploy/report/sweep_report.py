@@ -29,6 +29,9 @@ import os
 import sys
 
 DEFAULT_MEASURES = ["edge_connectivity", "vertex_connectivity", "area", "area_per_robot"]
+# Every figure of a report, a run's or a sweep's: one size and resolution (880 x 506 px).
+FIGURE_SIZE = (8.0, 4.6)
+FIGURE_DPI = 110
 ODOMETRY = [("forward", "forward"), ("turn", "turning"), ("reverse", "reversing"), ("stop", "stopped")]
 LABELS = {
     "edge_connectivity": "edge connectivity",
@@ -36,6 +39,10 @@ LABELS = {
     "area": "area covered",
     "area_per_robot": "area per robot",
     "noise.level": "noise level",
+    "noise.message_loss": "message loss",
+    "noise.actuator": "actuator noise",
+    "noise.light": "light noise",
+    "noise.ir": "IR noise",
     "robots": "swarm size",
     "swarm_distance": "mean distance to the centroid",
     "insider_distance": "insiders' distance to the centroid",
@@ -116,8 +123,8 @@ class SweepDir:
             if k in f and k not in varied:
                 v = f[k]
                 if k.startswith("noise.") and _float(v) == _float(v):
-                    v = f"{_float(v) * 100:g} %"
-                parts.append(f"{'noise' if k == 'noise.level' else label(k)} {v}")
+                    v = f"{_float(v):g}"  # as the scenario writes it: a probability, not a percentage
+                parts.append(f"{label(k)} {v}")
         if f.get("mode", "lockstep") != "lockstep":
             parts.append(f"mode {f['mode']}")
         parts.append(f"{len(self.seeds)} seeds per point")
@@ -175,21 +182,36 @@ def _wrap(text, width=95):
 
 def _figure(plt, title, subtitle):
     subtitle = _wrap(subtitle)
-    fig, ax = plt.subplots(figsize=(7.2, 4.6), dpi=80)
+    fig, ax = plt.subplots(figsize=FIGURE_SIZE, dpi=FIGURE_DPI)
     fig.suptitle(title, fontsize=11)
     ax.set_title(subtitle, fontsize=8, color="#444444")
     return fig, ax
 
 
-def _annotate(ax, x, y, text):
-    ax.annotate(text, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7, color="#333333")
+def _annotate(ax, x, y, text, line=0, colour="#333333"):
+    """A point's count beside it; each line's labels at their own height, so that
+    lines through one x do not write over each other."""
+    ax.annotate(text, (x, y), textcoords="offset points", xytext=(5, 4 - 10 * line), fontsize=7, color=colour,
+                va="center")
+
+
+def _one_count(values):
+    """The count shared by every point, or None when they differ."""
+    values = set(values)
+    return values.pop() if len(values) == 1 else None
 
 
 def _x_axis(ax, x_key, xs, categorical):
     ax.set_xlabel(label(x_key))
+    # Ticks at the swept values only (no 1.5 between beta 1 and 2).
+    ax.set_xticks(list(xs.values()))
     if categorical:
-        ax.set_xticks(list(xs.values()))
         ax.set_xticklabels(list(xs.keys()), rotation=20, fontsize=8)
+    else:
+        ax.set_xticklabels([f"{v:g}" for v in xs.values()], fontsize=8)
+        lo, hi = min(xs.values()), max(xs.values())
+        pad = (hi - lo) * 0.06 or 0.5
+        ax.set_xlim(lo - pad, hi + pad * 2.5)  # room on the right for the counts
     ax.grid(True, alpha=0.3)
 
 
@@ -220,19 +242,24 @@ def draw(sweep, out_dir, plt, x_key=None, line_key=None):
                 ax.legend(title=label(line_key), fontsize=8, title_fontsize=8)
 
         for m in sweep.measures():
-            fig, ax = _figure(plt, f"{label(m)} against {label(x_key)}", sub + "; mean ± sd of successful runs")
-            for lv, rows in line_items:
+            counts = _one_count(r["successful"] for _, rows in line_items for r in rows)
+            fig, ax = _figure(plt, f"{label(m)} against {label(x_key)}", sub + "; mean ± sd of successful runs" +
+                              (f", n = {counts} per point" if counts is not None else ""))
+            colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+            for k, (lv, rows) in enumerate(line_items):
                 rows = sorted(rows, key=lambda r: _sort_key(r[x_key]))
                 pts = [(xs[r[x_key]], _float(r[f"{m}_mean_successful"]), _float(r[f"{m}_sd_successful"]),
                         r["successful"]) for r in rows]
                 pts = [p for p in pts if p[1] == p[1]]
                 if not pts:
                     continue
+                colour = colours[k % len(colours)]
                 ax.errorbar([p[0] for p in pts], [p[1] for p in pts],
                             yerr=[p[2] if p[2] == p[2] else 0.0 for p in pts], marker="o", capsize=3,
-                            label=f"{lv}" if line_key else None)
-                for p in pts:
-                    _annotate(ax, p[0], p[1], f"n={p[3]}")
+                            color=colour, label=f"{lv}" if line_key else None)
+                if counts is None:  # counts differ: each beside its point
+                    for p in pts:
+                        _annotate(ax, p[0], p[1], f"n = {p[3]}", k, colour)
             _x_axis(ax, x_key, xs, categorical)
             ax.set_ylabel(label(m))
             legend(ax)
@@ -243,15 +270,18 @@ def draw(sweep, out_dir, plt, x_key=None, line_key=None):
             figures.append((name, f"{label(m)} against {label(x_key)}", combo))
 
         fig, ax = _figure(plt, f"proportion of successful runs against {label(x_key)}", sub)
-        for lv, rows in line_items:
+        colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+        for k, (lv, rows) in enumerate(line_items):
             rows = sorted(rows, key=lambda r: _sort_key(r[x_key]))
             pts = [(xs[r[x_key]], _float(r["success_share"]), r["successful"], r["n"]) for r in rows]
             pts = [p for p in pts if p[1] == p[1]]
             if not pts:
                 continue
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", label=f"{lv}" if line_key else None)
+            colour = colours[k % len(colours)]
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", color=colour,
+                    label=f"{lv}" if line_key else None)
             for p in pts:
-                _annotate(ax, p[0], p[1], f"{p[2]}/{p[3]}")
+                _annotate(ax, p[0], p[1], f"{p[2]}/{p[3]}", k, colour)
         _x_axis(ax, x_key, xs, categorical)
         ax.set_ylim(-0.05, 1.1)
         ax.set_ylabel("successful runs (share)")
@@ -264,7 +294,7 @@ def draw(sweep, out_dir, plt, x_key=None, line_key=None):
 
         if sweep.cells and "forward_mean" in sweep.cells[0]:
             n = len(line_items)
-            fig, axes = plt.subplots(1, n, figsize=(min(4.0 * n + 1.5, 16), 4.4), dpi=80, sharey=True, squeeze=False)
+            fig, axes = plt.subplots(1, n, figsize=FIGURE_SIZE, dpi=FIGURE_DPI, sharey=True, squeeze=False)
             fig.suptitle(f"odometry against {label(x_key)}", fontsize=11)
             for ax, (lv, rows) in zip(axes[0], line_items):
                 rows = sorted(rows, key=lambda r: _sort_key(r[x_key]))

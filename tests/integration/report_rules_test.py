@@ -8,7 +8,7 @@
   and areas never below 0 (every band of every figure is inspected as it is saved);
 - without a beacon: no taxis figure, no beacon distance in the means, no "red" legend;
 - every figure has a subtitle naming the scenario, and a PDF beside its PNG;
-- --movie writes an MP4 with one frame per sampled step.
+- --movie writes an MP4 with one frame per recorded pose step (pose_interval), at 25 frames per second.
 Exits 77 without python3-matplotlib or python3-yaml.
 """
 
@@ -131,7 +131,7 @@ def main():
             check('clip-path="url(#view)"' in svg, f"{f}: cropped to the swarm")
             check("radio range R = 40 units" in svg or "R = 40 units" in svg, f"{f}: scale bar")
 
-    # The movie: one frame per sampled step (13 samples: 0, 250, ..., 3000).
+    # The movie: one frame per recorded pose step (pose_interval 100: 0, 100, ..., 3000), 25 per second.
     r = run([sys.executable, a.report, runs[0], "--movie", "--out", os.path.join(a.tmp, "movie")])
     check(r.returncode == 0, f"--movie: exit 0 ({r.stderr.strip()})")
     mp4 = os.path.join(a.tmp, "movie", "movie.mp4")
@@ -142,7 +142,10 @@ def main():
         if probe and os.path.isfile(mp4):
             q = run([probe, "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
                      "stream=nb_read_frames", "-of", "csv=p=0", mp4])
-            check(q.stdout.strip() == "13", f"movie.mp4: 13 frames ({q.stdout.strip()})")
+            check(q.stdout.strip() == "31", f"movie.mp4: 31 frames ({q.stdout.strip()})")
+            q = run([probe, "-v", "error", "-select_streams", "v:0", "-show_entries", "stream=r_frame_rate",
+                     "-of", "csv=p=0", mp4])
+            check(q.stdout.strip() == "25/1", f"movie.mp4: 25 frames per second ({q.stdout.strip()})")
     else:
         check(os.path.isfile(gif), "movie.gif without ffmpeg")
     print("report_rules_test: " + ("ok" if not failures else f"{len(failures)} failures"))

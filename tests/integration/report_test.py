@@ -48,6 +48,16 @@ def links_in(run_dir, step, comm):
     return sum(1 for i, a in enumerate(pts) for b in pts[i + 1:] if math.hypot(a[0] - b[0], a[1] - b[1]) <= comm)
 
 
+def shaded_pixels(png):
+    """Pixels of the fault shade (#ff8c00 at alpha 0.13 over white) in a PNG."""
+    import matplotlib.image
+    img = matplotlib.image.imread(png)
+    rgb = (img[:, :, :3] * 255).round()
+    want = (255, 255 - 0.13 * 115, 255 - 0.13 * 255)
+    near = (abs(rgb[:, :, 0] - want[0]) <= 3) & (abs(rgb[:, :, 1] - want[1]) <= 3) & (abs(rgb[:, :, 2] - want[2]) <= 3)
+    return int(near.sum())
+
+
 def check_report(out, snapshots, runs):
     index = os.path.join(out, "index.html")
     check(os.path.isfile(index), f"{index} exists")
@@ -119,6 +129,17 @@ def main():
     check(r.returncode == 2 and "not a run folder" in r.stderr, f"a missing folder: exit 2 ({r.returncode})")
     r = run([sys.executable, a.report, one, "--steps", "x"])
     check(r.returncode == 2, "bad --steps: exit 2")
+    # A partition from 1000 to 2000: shaded on every time plot; the delivered graph's figure.
+    cut = os.path.join(a.tmp, "cut")
+    make_run(a.bin, cut, 4, "faults=[{at: 1000, duration: 1000, kind: partition, line: {angle: 90}}]")
+    r = run([sys.executable, a.report, cut])
+    check(r.returncode == 0, f"report of a run with a partition: {r.stderr}")
+    check(os.path.isfile(os.path.join(cut, "report", "delivered.png")), "delivered.png drawn")
+    for plot in ("delivered.png", "connectivity.png", "area.png", "odometry.png"):
+        shaded = shaded_pixels(os.path.join(cut, "report", plot))
+        check(shaded > 2000, f"{plot}: the fault's steps are shaded ({shaded} px)")
+        plain = shaded_pixels(os.path.join(out, plot)) if os.path.isfile(os.path.join(out, plot)) else 0
+        check(plain < 50, f"{plot} of a run without faults: nothing shaded ({plain} px)")
     # The user's own robot program: named instead of the algorithm, in the table and the subtitles.
     own = os.path.join(a.tmp, "own")
     make_run(a.bin, own, 3, "agent_command=[neighbour_keeper, --k, 2]")
