@@ -4,7 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_library(swarm_view_core STATIC replay.cpp live.cpp)
 target_include_directories(swarm_view_core PUBLIC ${PROJECT_SOURCE_DIR}/deploy)
-target_link_libraries(swarm_view_core PUBLIC swarm_scenario swarm_dds nlohmann_json::nlohmann_json PRIVATE SQLite::SQLite3 swarm_warnings)
+target_link_libraries(swarm_view_core PUBLIC swarm_scenario swarm_dds nlohmann_json::nlohmann_json PRIVATE swarm_monitor_core SQLite::SQLite3 swarm_warnings)
 add_executable(swarm_view main.cpp)
 target_link_libraries(swarm_view PRIVATE swarm_view_core swarm_common PkgConfig::HTTPLIB CLI11::CLI11 swarm_warnings)
 # The page (plain JavaScript, no CDN) beside the executable, where swarm_view looks for it.

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "dds/dds.hpp"
+#include "monitor/core/metrics.hpp"
 
 namespace swarm::view {
 namespace {
@@ -130,10 +131,19 @@ void LiveRun::loop() {
       wire::take_each<swarm_wire_WorldSnapshot>(snap_reader.get(), 4, [&](const swarm_wire_WorldSnapshot& s, const dds_sample_info_t& info) {
         if (!info.valid_data || s.step < step_) return;
         step_ = s.step;
+        // The delivered graph's components, as the monitor records them in poses.csv.
+        std::vector<monitor::RobotSample> heard(s.robots._length);
+        for (uint32_t i = 0; i < s.robots._length; ++i) {
+          heard[i].robot = s.robots._buffer[i].robot;
+          heard[i].alive = s.robots._buffer[i].alive;
+          heard[i].heard = wire::copy_sequence<int>(s.robots._buffer[i].heard);
+        }
+        const auto delivered = monitor::delivered_components(heard);
         nlohmann::json rs = nlohmann::json::array();
         for (uint32_t i = 0; i < s.robots._length; ++i) {
           const auto& r = s.robots._buffer[i];
-          rs.push_back({r.robot, r.x, r.y, r.theta, r.state, r.red ? 1 : 0, r.group, r.degree, r.alive ? 1 : 0, r.beta});
+          rs.push_back({r.robot, r.x, r.y, r.theta, r.state, r.red ? 1 : 0, r.group, r.degree, r.alive ? 1 : 0, r.beta,
+                        delivered[i]});
         }
         robots_ = std::move(rs);
       });

@@ -66,7 +66,8 @@ nlohmann::json scenario_json(const std::string& run_dir) {
           {"step_ms", s.step_ms},
           {"time_scale", s.time_scale},
           {"sample_interval", s.sample_interval},
-          {"pose_interval", s.view_pose_interval},
+          {"pose_interval", s.pose_interval},
+          {"view_pose_interval", s.view_pose_interval},
           {"beacon", {{"enabled", s.beacon.enabled}, {"x", s.beacon.x}, {"y", s.beacon.y}}},
           {"obstacles", obstacles}};
 }
@@ -108,8 +109,20 @@ nlohmann::json replay_json(const std::string& run_dir) {
     out["measures"] = std::move(rows);
   }
   {
+    // delivered_component: absent from records made before it (then -1, "not known").
+    bool delivered = false;
+    {
+      auto info = prepare(db.get(), path, "PRAGMA table_info(poses)");
+      while (sqlite3_step(info.get()) == SQLITE_ROW) {
+        const auto* name = reinterpret_cast<const char*>(sqlite3_column_text(info.get(), 1));
+        if (name != nullptr && std::string(name) == "delivered_component") delivered = true;
+      }
+    }
     auto s = prepare(db.get(), path,
-                     "SELECT step, robot, x, y, theta, state, red, \"group\", degree, alive, beta FROM poses ORDER BY step, robot");
+                     delivered ? "SELECT step, robot, x, y, theta, state, red, \"group\", degree, alive, beta, "
+                                 "delivered_component FROM poses ORDER BY step, robot"
+                               : "SELECT step, robot, x, y, theta, state, red, \"group\", degree, alive, beta, -1 "
+                                 "FROM poses ORDER BY step, robot");
     nlohmann::json frames = nlohmann::json::array();
     std::int64_t cur = -1;
     nlohmann::json robots = nlohmann::json::array();
@@ -121,7 +134,7 @@ nlohmann::json replay_json(const std::string& run_dir) {
       }
       cur = step;
       nlohmann::json r = nlohmann::json::array();
-      for (int i = 1; i <= 10; ++i) r.push_back(column_value(s.get(), i));
+      for (int i = 1; i <= 11; ++i) r.push_back(column_value(s.get(), i));
       robots.push_back(std::move(r));
     }
     if (cur >= 0) frames.push_back({{"step", cur}, {"robots", std::move(robots)}});

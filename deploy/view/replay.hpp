@@ -16,7 +16,7 @@ nlohmann::json scenario_json(const std::string& run_dir);
 bool finished(const std::string& run_dir);
 
 /// run.sqlite's samples (columns and rows), poses (per sampled step, one row per
-/// robot: id, x, y, theta, state, red, group, degree, alive, beta) and events.
+/// robot: id, x, y, theta, state, red, group, degree, alive, beta, delivered_component) and events.
 /// Throws when run.sqlite cannot be read.
 nlohmann::json replay_json(const std::string& run_dir);
 

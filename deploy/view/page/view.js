@@ -1,6 +1,8 @@
 // swarm view: draws runs served by swarm_view (live over DDS, or replayed from
 // run.sqlite). Plain JavaScript, no libraries. Robot rows are
-// [id, x, y, theta, state, red, group, degree, alive, beta].
+// [id, x, y, theta, state, red, group, degree, alive, beta, delivered_component]
+// (the last: the robot's component of the graph the radio delivered in the
+// last round, -1 dead; absent in records from before it).
 "use strict";
 
 const STATES = ["forward", "back", "random", "spin", "reverse", "escape", "stop"];
@@ -8,14 +10,19 @@ const STATE_COLOURS = ["#2b7bba", "#d7301f", "#f0a30a", "#7b3294", "#8c510a", "#
 const GROUP_COLOURS = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e"];
 const PLOTS = [
   ["components", "components"],
+  ["delivered_components", "delivered components (what the radio carried)"],
   ["edge_connectivity", "edge connectivity (ground truth)"],
   ["vertex_connectivity", "vertex connectivity (ground truth)"],
   ["area", "covered area (units²)"],
   ["alive", "robots alive"],
 ];
 const TRAIL = 30;  // samples kept per robot for its trail
+const PART_COLOURS = ["#1f78b4", "#e66101", "#33a02c", "#b2182b", "#6a3d9a", "#b15928"];
+const FAULT_SHADE = "rgba(255,140,0,0.22)";  // a fault in force, on the timeline and every plot
 
-const view = { ready: false, mode: "loading", runs: [], step: 0, playing: false, steps: [] };
+// zoom: one factor for every panel (side-by-side runs share one scale); each
+// panel keeps its own centre (drag pans it).
+const view = { ready: false, mode: "loading", runs: [], step: 0, playing: false, steps: [], zoom: 1, baseScale: null };
 window.swarmView = view;
 
 const $ = (id) => document.getElementById(id);
@@ -69,6 +76,7 @@ function makeRun(info) {
     mode: info.finished ? "replay" : "live",
     robots: [], step: -1, frames: [], columns: [], measures: [], events: [],
     trails: new Map(), selected: null, bounds: null, mseen: 0, eseen: 0, status: "",
+    faults: [], parts: 0, moved: false,
   };
   const root = el("div", "run");
   root.dataset.run = info.index;
@@ -101,7 +109,33 @@ function makeRun(info) {
   root.append(h, sub, status, body);
   $("runs").append(root);
   Object.assign(run, { root, canvas, panel, status: status, statusEl: status, eventsEl: events });
+  const canvasPoint = (ev) => {
+    const rect = canvas.getBoundingClientRect();
+    return [(ev.clientX - rect.left) * canvas.width / rect.width, (ev.clientY - rect.top) * canvas.height / rect.height];
+  };
+  // Wheel: zoom about the pointer (every panel takes the same scale); drag: pan this panel.
+  canvas.addEventListener("wheel", (ev) => {
+    if (!run.bounds) return;
+    ev.preventDefault();
+    const [px, py] = canvasPoint(ev);
+    zoomAt(run, px, py, Math.exp(-ev.deltaY * 0.0015));
+  }, { passive: false });
+  let drag = null;
+  canvas.addEventListener("mousedown", (ev) => { drag = { p: canvasPoint(ev), moved: 0 }; });
+  window.addEventListener("mouseup", () => { if (drag && drag.moved > 3) run.dragged = true; drag = null; });
+  canvas.addEventListener("mousemove", (ev) => {
+    if (!drag || !run.bounds) return;
+    const [px, py] = canvasPoint(ev);
+    const dx = px - drag.p[0], dy = py - drag.p[1];
+    drag.moved += Math.abs(dx) + Math.abs(dy);
+    drag.p = [px, py];
+    run.cx -= dx / run.scale;
+    run.cy += dy / run.scale;
+    run.moved = true;
+    draw(run);
+  });
   canvas.addEventListener("click", (ev) => {
+    if (run.dragged) { run.dragged = false; return; }
     const rect = canvas.getBoundingClientRect();
     const px = (ev.clientX - rect.left) * canvas.width / rect.width;
     const py = (ev.clientY - rect.top) * canvas.height / rect.height;
@@ -118,8 +152,43 @@ function makeRun(info) {
 }
 
 function toScreen(run, x, y) {
-  const b = run.bounds;
-  return [(x - b.x0) * run.scale + run.ox, run.canvas.height - ((y - b.y0) * run.scale + run.oy)];
+  const c = run.canvas;
+  return [(x - run.cx) * run.scale + c.width / 2, c.height / 2 - (y - run.cy) * run.scale];
+}
+
+function fromScreen(run, sx, sy) {
+  const c = run.canvas;
+  return [(sx - c.width / 2) / run.scale + run.cx, (c.height / 2 - sy) / run.scale + run.cy];
+}
+
+/// One scale for every panel: the smallest that fits each run's swarm, times the zoom.
+function lockScale() {
+  const fits = view.runs.filter((r) => r.bounds).map((r) => r.fitScale);
+  if (!fits.length) return;
+  view.baseScale = Math.min(...fits);
+  for (const r of view.runs) r.scale = view.baseScale * view.zoom;
+}
+
+function zoomAt(run, px, py, factor) {
+  const [wx, wy] = fromScreen(run, px, py);
+  view.zoom = Math.max(0.05, Math.min(200, view.zoom * factor));
+  lockScale();
+  // The point under the pointer stays there; the other panels zoom about their centres.
+  const c = run.canvas;
+  run.cx = wx - (px - c.width / 2) / run.scale;
+  run.cy = wy - (c.height / 2 - py) / run.scale;
+  run.moved = true;
+  view.runs.forEach(draw);
+}
+view.zoomAt = (k, px, py, factor) => zoomAt(view.runs[k], px, py, factor);
+/// Back to the fitted view (double click).
+function resetZoom() {
+  view.zoom = 1;
+  for (const r of view.runs) {
+    if (r.bounds) { r.cx = (r.bounds.x0 + r.bounds.x1) / 2; r.cy = (r.bounds.y0 + r.bounds.y1) / 2; r.moved = false; }
+  }
+  lockScale();
+  view.runs.forEach(draw);
 }
 
 function fitBounds(run, rows, grow) {
@@ -129,7 +198,7 @@ function fitBounds(run, rows, grow) {
     y0 = Math.min(y0, r[2]); y1 = Math.max(y1, r[2]);
   }
   if (!isFinite(x0)) return;
-  const m = run.scenario.comm_range * 0.4;
+  const m = run.scenario.comm_range;  // a robot at the edge keeps its range circle in view
   x0 -= m; y0 -= m; x1 += m; y1 += m;
   if (grow && run.bounds) {
     const b = run.bounds;
@@ -137,9 +206,9 @@ function fitBounds(run, rows, grow) {
   }
   run.bounds = { x0, y0, x1, y1 };
   const w = run.canvas.width, hgt = run.canvas.height;
-  run.scale = Math.min(w / (x1 - x0), hgt / (y1 - y0));
-  run.ox = (w - (x1 - x0) * run.scale) / 2;
-  run.oy = (hgt - (y1 - y0) * run.scale) / 2;
+  run.fitScale = Math.min(w / (x1 - x0), hgt / (y1 - y0));
+  if (!run.moved) { run.cx = (x0 + x1) / 2; run.cy = (y0 + y1) / 2; }
+  lockScale();
 }
 
 function truthDegree(run, r) {
@@ -192,7 +261,29 @@ function draw(run) {
     }
   }
   const alive = run.robots.filter((r) => r[8]);
-  // links within R (ground truth)
+  // The delivered graph's components: more than one is a partition (a fault, loss, distance).
+  const part = (r) => (r.length > 10 && r[10] >= 0 ? r[10] : 0);
+  run.parts = new Set(alive.map(part)).size;
+  // links within R (ground truth); a pair within R in two delivered components: cut (red, dashed)
+  if ($("links").checked && run.parts > 1) {
+    g.strokeStyle = "rgba(215,25,28,0.8)";
+    g.lineWidth = 1.5;
+    g.setLineDash([4, 3]);
+    g.beginPath();
+    const R = sc.comm_range;
+    for (let i = 0; i < alive.length; i++) {
+      for (let j = i + 1; j < alive.length; j++) {
+        const a = alive[i], b = alive[j];
+        if (part(a) !== part(b) && Math.hypot(a[1] - b[1], a[2] - b[2]) <= R) {
+          const [x0, y0] = toScreen(run, a[1], a[2]), [x1, y1] = toScreen(run, b[1], b[2]);
+          g.moveTo(x0, y0); g.lineTo(x1, y1);
+        }
+      }
+    }
+    g.stroke();
+    g.setLineDash([]);
+    g.lineWidth = 1;
+  }
   if ($("links").checked) {
     g.strokeStyle = "rgba(60,90,160,0.25)";
     g.lineWidth = 1;
@@ -201,7 +292,7 @@ function draw(run) {
     for (let i = 0; i < alive.length; i++) {
       for (let j = i + 1; j < alive.length; j++) {
         const a = alive[i], b = alive[j];
-        if (Math.hypot(a[1] - b[1], a[2] - b[2]) <= R) {
+        if ((run.parts <= 1 || part(a) === part(b)) && Math.hypot(a[1] - b[1], a[2] - b[2]) <= R) {
           const [x0, y0] = toScreen(run, a[1], a[2]), [x1, y1] = toScreen(run, b[1], b[2]);
           g.moveTo(x0, y0); g.lineTo(x1, y1);
         }
@@ -234,6 +325,11 @@ function draw(run) {
   for (const r of run.robots) {
     run.drawn++;
     const [x, y] = toScreen(run, r[1], r[2]);
+    if (run.parts > 1 && r[8]) {
+      // a halo in the colour of its delivered component
+      g.fillStyle = PART_COLOURS[part(r) % PART_COLOURS.length] + "55";
+      g.beginPath(); g.arc(x, y, rad * 2.2, 0, 2 * Math.PI); g.fill();
+    }
     g.fillStyle = colourOf(r);
     g.beginPath(); g.arc(x, y, rad, 0, 2 * Math.PI); g.fill();
     g.strokeStyle = r[0] === run.selected ? "#000" : "rgba(0,0,0,0.5)";
@@ -248,6 +344,14 @@ function draw(run) {
   g.beginPath(); g.moveTo(12, c.height - 14); g.lineTo(12 + bar, c.height - 14); g.stroke();
   g.fillText(`R = ${sc.comm_range} units`, 14, c.height - 20);
   g.fillText(`step ${run.step}`, 12, 16);
+  const inForce = run.faults.filter((f) => f.from <= run.step && run.step < f.to);
+  if (run.parts > 1 || inForce.length) {
+    g.fillStyle = run.parts > 1 ? "#b2182b" : "#a05000";
+    const what = inForce.map((f) => f.kind).join(", ");
+    g.fillText(`${run.parts > 1 ? `radio partitioned: ${run.parts} delivered components` : "radio whole"}` +
+      `${what ? ` (fault in force: ${what})` : ""}`, 12, 30);
+    g.fillStyle = "#333";
+  }
   // the robot panel
   if (sel) {
     const st = STATES[sel[4]] || String(sel[4]);
@@ -277,6 +381,7 @@ function drawPlots(run) {
     let v0 = Math.min(0, ...pts.map((q) => q[1])), v1 = Math.max(...pts.map((q) => q[1]));
     if (v1 <= v0) v1 = v0 + 1;
     const X = (t) => 4 + (c.width - 8) * t / t1, Y = (v) => c.height - 12 - (c.height - 18) * (v - v0) / (v1 - v0);
+    shadeFaults(g, run.faults, X, c.height - 10);
     g.strokeStyle = "#2b7bba";
     g.beginPath();
     pts.forEach((q, i) => (i ? g.lineTo(X(q[0]), Y(q[1])) : g.moveTo(X(q[0]), Y(q[1]))));
@@ -292,6 +397,38 @@ function drawPlots(run) {
   }
 }
 
+/// Shades the steps each fault was in force, [from, to), from x = X(step), height h.
+function shadeFaults(g, faults, X, h) {
+  g.fillStyle = FAULT_SHADE;
+  for (const f of faults) {
+    const a = X(f.from), b = X(Math.max(f.from + 1, f.to));
+    g.fillRect(a, 0, Math.max(2, b - a), h);
+  }
+}
+
+/// Fault intervals from events.csv's fault_started / fault_ended rows (detail "id=<id> {...}"):
+/// {id, kind, from, to}; a fault not ended is in force to the run's end.
+function faultIntervals(events, end) {
+  const open = new Map(), out = [];
+  for (const e of events) {
+    if (e.kind !== "fault_started" && e.kind !== "fault_ended") continue;
+    const m = /^id=(\S+)\s*(.*)$/.exec(e.detail || "");
+    if (!m) continue;
+    const kind = (/kind:\s*([a-z_]+)/.exec(m[2]) || [])[1] || "fault";
+    if (e.kind === "fault_started") {
+      const f = { id: m[1], kind, from: e.step, to: null };
+      open.set(m[1], f);
+      out.push(f);
+    } else if (open.has(m[1])) {
+      open.get(m[1]).to = e.step;
+      open.delete(m[1]);
+    }
+  }
+  // heal, clear and the like act at once: no interval of their own
+  return out.filter((f) => !["heal", "clear", "thaw", "restart"].includes(f.kind))
+    .map((f) => ({ ...f, to: f.to === null ? end : f.to }));
+}
+
 function addEvents(run, evs) {
   for (const e of evs) {
     run.events.push(e);
@@ -300,6 +437,7 @@ function addEvents(run, evs) {
     li.addEventListener("click", () => { if (run.mode === "replay") setStep(e.step); });
     run.eventsEl.append(li);
   }
+  run.faults = faultIntervals(run.events, Math.max(run.scenario.steps, run.step));
 }
 
 // ---- replay --------------------------------------------------------------
@@ -318,8 +456,9 @@ async function loadReplay(run) {
   const all = [];
   for (const f of run.frames) for (const r of f.robots) all.push(r);
   run.bounds = null;
+  // Fit the swarm over the whole replay (zoom and pan from there; a double click comes back).
   fitBounds(run, all, false);
-  run.statusEl.textContent = `replay of ${run.dir}: ${run.frames.length} sampled steps`;
+  run.statusEl.textContent = `replay of ${run.dir}: ${run.frames.length} recorded poses (every ${run.scenario.pose_interval} steps)`;
 }
 
 function frameAt(run, step) {
@@ -374,6 +513,8 @@ function setupTimeline() {
   m.width = m.clientWidth || 600;
   const g = m.getContext("2d");
   g.clearRect(0, 0, m.width, m.height);
+  const X = (t) => m.width * t / Math.max(1, view.maxStep);
+  for (const r of replays) shadeFaults(g, r.faults, X, m.height);
   g.fillStyle = "#c33";
   for (const r of replays) {
     for (const e of r.events) {
@@ -468,6 +609,7 @@ async function start() {
   $("slider").addEventListener("input", () => setStep(Number($("slider").value)));
   $("play").addEventListener("click", () => togglePlay());
   $("back").addEventListener("click", () => stepBy(-1));
+  document.addEventListener("dblclick", (ev) => { if (ev.target.classList.contains("world")) resetZoom(); });
   $("fwd").addEventListener("click", () => stepBy(1));
   const infos = await (await fetch("api/runs")).json();
   view.runs = infos.map(makeRun);

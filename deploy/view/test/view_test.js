@@ -7,7 +7,12 @@
 // 1. live: a running 10-robot realtime run; the page draws 10 robots and its step advances;
 // 2. replay: a finished lockstep run; scrubbed to a sampled step, the positions the page
 //    holds equal poses.csv there; a clicked robot's panel names it, its degree and beta;
-// 3. a screenshot (DIR/view-replay.png, DIR/view-live.png) that is not blank.
+// 3. a screenshot (DIR/view-replay.png, DIR/view-live.png) that is not blank;
+// 4. poses at their own interval: a 3,000-step replay has 31 frames (pose_interval 100), not
+//    the 7 metrics rows (sample_interval 500);
+// 5. two runs side by side, one with a partition: one scale for both panels, the wheel zooms
+//    both, a drag pans one; the fault's steps shaded on the timeline and the plots; the
+//    partition drawn (delivered components, cut links) at a step inside it, not after.
 // Exits 77 (ctest: skipped) when puppeteer-core or chromium is not installed, 1 on a failure.
 "use strict";
 
@@ -186,16 +191,22 @@ async function main() {
     check(panel.includes(`degree ${r3.degree} counted`), `panel shows the counted degree ${r3.degree}`);
     check(/\d+ ground truth/.test(panel), "panel shows the ground-truth degree");
     check(panel.includes(`beta ${r3.beta}`), `panel shows beta ${r3.beta}`);
-    // Another sampled step through the step button: the next sample.
+    // Poses at their own interval: 31 frames over 3,000 steps; the step button goes to the next one.
+    const frames = await p2.evaluate(() => window.swarmView.runs[0].frames.map((f) => f.step));
+    check(frames.length === 31 && frames[1] === 100 && frames[30] === 3000,
+      `replay: 31 frames, every 100 steps (${frames.length}: ${frames.slice(0, 3).join(", ")}, ...)`);
     await p2.click("#fwd");
-    check((await p2.evaluate(() => window.swarmView.runs[0].step)) === target + 500, "the step button goes to the next sample");
+    check((await p2.evaluate(() => window.swarmView.runs[0].step)) === target + 100, "the step button goes to the next frame");
     await p2.evaluate((t) => window.swarmView.setStep(t), target);
     await notBlank(p2, path.join(tmp, "view-replay.png"));
     await stop(view);
 
     // ---- two runs side by side, time-locked ----
     const repDir2 = path.join(tmp, "replay2");
-    const lock2 = start(swarm, ["run", "--robots", "10", "--steps", "3000", "--set", "sample_interval=500", "--seed", "6", "--out", repDir2, "--quiet"]);
+    // The second run: a still swarm (speed 0, no noise), cut by a line through its centroid from 1000 to 2000.
+    const lock2 = start(swarm, ["run", "--robots", "10", "--steps", "3000", "--set", "sample_interval=500", "--seed", "6",
+      "--set", "speed=0", "--set", "noise.level=0",
+      "--set", "faults=[{at: 1000, duration: 1000, kind: partition, line: {angle: 90}}]", "--out", repDir2, "--quiet"]);
     check((await lock2.done) === 0, "second lockstep run exits 0");
     const both = start(swarm, ["view", repDir, repDir2]);
     const url3 = await viewUrl(both);
@@ -211,6 +222,59 @@ async function main() {
     const shown2 = await p3.evaluate(() => window.swarmView.runs[1].robots);
     check(p2000.every((r) => shown2.some((q) => q[0] === r.robot && Math.abs(q[1] - r.x) <= 1e-5 && Math.abs(q[2] - r.y) <= 1e-5)),
       "the second run shows its own poses.csv at step 2000");
+    // One scale for both panels; the wheel zooms both about the pointer, a drag pans one.
+    const scales = () => p3.evaluate(() => window.swarmView.runs.map((r) => r.scale));
+    const s0 = await scales();
+    check(s0[0] > 0 && s0[0] === s0[1], `one scale for both panels (${s0.map((x) => x.toFixed(3)).join(", ")})`);
+    const gap = async () => {
+      const a = await p3.evaluate(() => window.swarmView.screenOf(0, 0));
+      const b = await p3.evaluate(() => window.swarmView.screenOf(0, 1));
+      return Math.hypot(a.x - b.x, a.y - b.y);
+    };
+    const gap0 = await gap();
+    const box = await p3.evaluate(() => { const r = document.querySelector("canvas.world").getBoundingClientRect(); return { x: r.left + r.width / 2, y: r.top + r.height / 2 }; });
+    await p3.mouse.move(box.x, box.y);
+    await p3.mouse.wheel({ deltaY: -400 });
+    await p3.waitForFunction((s) => window.swarmView.runs[0].scale > s * 1.2, { timeout: 10000 }, s0[0]).catch(() => {});
+    const s1 = await scales();
+    const gap1 = await gap();
+    check(s1[0] > s0[0] * 1.2 && s1[0] === s1[1], `the wheel zooms both panels (${s0[0].toFixed(3)} -> ${s1.map((x) => x.toFixed(3)).join(", ")})`);
+    check(gap1 > gap0 * 1.2, `robots 0 and 1 drawn further apart after zooming in (${gap0.toFixed(1)} -> ${gap1.toFixed(1)} px)`);
+    const before = await p3.evaluate(() => window.swarmView.screenOf(0, 0));
+    await p3.mouse.move(box.x, box.y);
+    await p3.mouse.down();
+    await p3.mouse.move(box.x + 60, box.y + 30, { steps: 5 });
+    await p3.mouse.up();
+    const after = await p3.evaluate(() => window.swarmView.screenOf(0, 0));
+    check(Math.abs(after.x - before.x - 60) < 2 && Math.abs(after.y - before.y - 30) < 2,
+      `a drag pans the panel (robot 0 moved ${(after.x - before.x).toFixed(1)}, ${(after.y - before.y).toFixed(1)} px)`);
+    // The fault: an interval from events.csv, shaded on the timeline and the plots.
+    const faults = await p3.evaluate(() => window.swarmView.runs[1].faults);
+    check(faults.length === 1 && faults[0].from === 1000 && faults[0].to === 2000 && faults[0].kind === "partition",
+      `the partition's interval (${JSON.stringify(faults)})`);
+    const shade = await p3.evaluate(() => {
+      const px = (c, fx) => {
+        const d = c.getContext("2d").getImageData(Math.round(c.width * fx), 1, 1, 1).data;
+        return [d[0], d[1], d[2], d[3]];
+      };
+      const marks = document.getElementById("marks");
+      const plot = document.querySelectorAll(".run")[1].querySelector("canvas.plot");
+      return { inside: px(marks, 0.5), outside: px(marks, 0.85), plotIn: px(plot, 0.5), plotOut: px(plot, 0.85) };
+    });
+    const orange = (p) => p[3] > 20 && p[0] > 200 && p[1] > 100 && p[1] < 200 && p[2] < 80;
+    check(orange(shade.inside) && !orange(shade.outside), `the timeline shades the fault's steps (${JSON.stringify(shade)})`);
+    check(orange(shade.plotIn) && !orange(shade.plotOut), "the plot shades the fault's steps");
+    // The partition drawn: one delivered component at 500, two or more at 1500, one at 2500.
+    await p3.evaluate(() => window.swarmView.setStep(500));
+    const whole = await p3.evaluate(() => window.swarmView.runs[1].parts);
+    check(whole === 1, `before the fault: one delivered component (${whole})`);
+    await p3.evaluate(() => window.swarmView.setStep(1500));
+    const during = await p3.evaluate(() => window.swarmView.runs[1].parts);
+    check(during >= 2, `at step 1500 the partitioned run draws ${during} delivered components`);
+    await p3.screenshot({ path: path.join(tmp, "view-partition.png") });
+    await p3.evaluate(() => window.swarmView.setStep(2500));
+    const healed = await p3.evaluate(() => window.swarmView.runs[1].parts);
+    check(healed === 1, `healed at step 2500: one delivered component (${healed})`);
     await p3.screenshot({ path: path.join(tmp, "view-two-runs.png") });
     await stop(both);
   } finally {
