@@ -36,32 +36,35 @@ struct Golden {
   const char* poses;     ///< SHA-256 of poses.csv
 };
 
-// Pinned on commit c6d8394 (2026-12-15), Debian 12, GCC 12, Box2D 2.4.1, x86_64.
+// Pinned on branch h21 (2026-12-18), Debian 12, GCC 12, Box2D 2.4.1, x86_64: metrics.csv with the
+// delivered graph's two columns and area_packed (was area_lower), poses.csv every pose_interval
+// (100) steps with delivered_component. Without those columns and rows the files are those of the
+// digests pinned on commit c6d8394 (2026-12-15), byte for byte.
 const Golden kGolden[] = {
-    {"default", "d7b9a53d4bed8b470efb8a6ed5344a3c6297f7f3ea6aef3d3252e7a0e5991c5b",
-     "384abccb788855a5349f54f837b8b922e445a2ea0c95b41a8a7a210787b3b70f"},
-    {"basic", "1832a4403da7c7a130a706eee1bc0c216c597f2b503d90d0eaf48de606c0a6e9",
-     "f70e0fa250e1ab0ecae5914a7a4ac3d0fb6a1982c2407bb3fa72558f61908a7b"},
-    {"alpha", "dea80d68cef09fac7b75774f8ed781e9e9e50ac39939235792c57cefc4bba4e6",
-     "70b6d8b51ffacc141b26d3fa057e1cbf3f75a61702c391fb8151d943079d5840"},
-    {"localisation", "aa2595f66f67e95b38119eb6bc145590ee5495a6b710d8c878befe0f1305507d",
-     "17534c06da14e75cde4497f12ae3a3a58ff67db94fd40d7c4b2f55b4d0477877"},
-    {"taxis", "915eb9b27e57ad9b4915550b51d1c31774469e11c2ab002dc5088a4c9860f0c6",
-     "6f31976cff091fd2dac86e58f70142e9a36f5f2a0a120ac6bdf98f3a0e771803"},
-    {"taxis_gaps", "4106bbd8f9f19547d64ff1fa4fc96908fa322eed5743ebbe87ba2840cb3f0134",
-     "4cfdbc9bba5c3738b054bca6facdfa9fd002b7d23a6b1c5de4a0479400d1108a"},
-    {"concentric", "e05134af956433c3a8f8a96a877fe098d04bdf0df3cd20a0cc3f06a6c5cb7069",
-     "a7934fe066287627b884c63026a7c292321855ad230b8955ec266264c17ca8db"},
-    {"radial_a", "7d3dfd63e74d45ba889578f8c2bd11a0d3f9b46b62562c92da64cfcb00b6ea14",
-     "e6827c56ddbabf563f2facf609d8788921c7a364341cde019adfaed9d8476efd"},
-    {"radial_b", "626e99e3bcdfae44bf6ff3fc2cc57514d3755e79561145d9692e413ee293d6cd",
-     "7e4ea447633b592ca66171e6d644822deacb870164109e4d86514685440e5ad4"},
-    {"axis", "1b5e5a3e98d6c2c911a80505376f01e47703e36fbec978314a1a5cc06100ac73",
-     "cf3eff2df39efa2bb031674b8b1f13dd555c1452d0231fad981a6552c1aa4988"},
-    {"evolution", "14e3a13e50668bf5667b8d2c7802ef2aeacca8befafc7bdb7651bbafac46e720",
-     "6d5e571c61b3d788e34da46c0491aaac32a19e9679734af03cc09f1e7573f5ce"},
-    {"faults", "522755324ad8a56098e24bdfce7c89281d6b79c3bf8f28495dc56901797a61d6",
-     "78e65eb935beb50679fe89f4a4069d4fd09a351224c5b222e0a3925f59c05c12"},
+    {"default", "90486ba4189e20984f9c599b3cc3c7baa9e7571517cb9e3b6d00c836b49dba38",
+     "ea282f94d5bf9375c0f5bb0e39f50d6946af09dc8cc0d696126feb56983c2cd8"},
+    {"basic", "b6f3ad49ac908c46575a230d4b8fa840fdea23da44111f6e520eac20dd08a328",
+     "50f96b3fd42254ddb75a655d2aa6ceed084bc965c266419be96c82233c3a89df"},
+    {"alpha", "71cd0817f64fe224470bbe9f16a54e8a078607b1150e09a8474d0b0a948bf197",
+     "0d9d4ce23209017a3555c3d123998df0573ee668173191905cc6c4a14784890d"},
+    {"localisation", "25e4c067a32023ad0b39d5726d58a2be36a44b0f90f38db7a9974bac7034072d",
+     "f979605697c627989682ec2c191da53d7589c0abcdbb10cdfdb76ef4d97a0436"},
+    {"taxis", "febb53d06ec18a802a461ebf860f84346a976c0fecbffc4d0ef7e8477047b8d9",
+     "84c9e305fcc40f6dd90856249774aa59d705f8c04756267f6310f947b8a6fe19"},
+    {"taxis_gaps", "120b81004bb59696bf4d4c4782e4c43fd3f00e5f1a614aed7f400e372b101b12",
+     "e5c4cf0861e159eb93f9ca67ab99c1138b4f1d49c28e0e92d2be62ceb73c2feb"},
+    {"concentric", "2437968960a8bf68a83d52f63135b53c903699d8ba7a0dd0a73ef8f2afe4e5b7",
+     "9ecd59886a222bc8a96e6a189f8b69f0888693d2744a1f281ee438c64a69d586"},
+    {"radial_a", "7557b80b82af44f6dafb840eaae7f19e050d381ec06fa97fb2e7729ea4edd635",
+     "f05b8f3069e8a53d2451ccc875d31d0751f6adb76d6615ab02c8a74a9712189c"},
+    {"radial_b", "1f9b1141ce9a2048d206e5314a4ecd3181273ef5c3ec2ebf8a64d2567b0e447d",
+     "6dc7b356c5b02c0ef01ff1443113ddd3f59a9b2d15f8c2c66eea88d8b8b86c5a"},
+    {"axis", "c3feaf74d51983b63b280abef936870a316b85611bd76dfe4a3678296b5d41d2",
+     "818157c7044187745f2d68a6d103989dbc8bd1dea30892db9cdd72b357f78fdc"},
+    {"evolution", "4eebdd57e7e6526429f9a967717da65e9afe022bf5ad7bf8f5ee909e76404f6a",
+     "0a0a3a9e60ffa29c2260edcbb0dbe3d17abdda3371ab4c89d06feab3859ff57a"},
+    {"faults", "91f90215f03ec635e84deabbd0d0fa5ea8eb990258c17d57bc311472c59f5ead",
+     "c3b2fd8532ad2dd2efe6aae8c9beb09eb637b733468a31dec253fda7c5dcf328"},
 };
 
 class GoldenTest : public ::testing::TestWithParam<Golden> {};
