@@ -131,7 +131,8 @@ def main():
             check('clip-path="url(#view)"' in svg, f"{f}: cropped to the swarm")
             check("radio range R = 40 units" in svg or "R = 40 units" in svg, f"{f}: scale bar")
 
-    # The movie: one frame per recorded pose step (pose_interval 100: 0, 100, ..., 3000), 25 per second.
+    # The movie: one frame per recorded pose step, 25 per second: every 100 steps (pose_interval)
+    # and with every metrics row (sample_interval 250): 31 + 6 (250, 750, ..., 2750) = 37.
     r = run([sys.executable, a.report, runs[0], "--movie", "--out", os.path.join(a.tmp, "movie")])
     check(r.returncode == 0, f"--movie: exit 0 ({r.stderr.strip()})")
     mp4 = os.path.join(a.tmp, "movie", "movie.mp4")
@@ -142,7 +143,7 @@ def main():
         if probe and os.path.isfile(mp4):
             q = run([probe, "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
                      "stream=nb_read_frames", "-of", "csv=p=0", mp4])
-            check(q.stdout.strip() == "31", f"movie.mp4: 31 frames ({q.stdout.strip()})")
+            check(q.stdout.strip() == "37", f"movie.mp4: 37 frames ({q.stdout.strip()})")
             q = run([probe, "-v", "error", "-select_streams", "v:0", "-show_entries", "stream=r_frame_rate",
                      "-of", "csv=p=0", mp4])
             check(q.stdout.strip() == "25/1", f"movie.mp4: 25 frames per second ({q.stdout.strip()})")
