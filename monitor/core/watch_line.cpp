@@ -36,6 +36,9 @@ std::string watch_line(const std::vector<std::string>& columns, const std::vecto
   }
   line += "  alive " + number(value("alive"), "%.0f") + "/" + number(value("robots"), "%.0f");
   line += "  components " + number(value("components"), "%.0f");
+  // What the radio delivered, when the record has it: "components 1 (radio 2)" is a partition.
+  const double delivered = value("delivered_components");
+  if (!std::isnan(delivered)) line += " (radio " + number(delivered, "%.0f") + ")";
   const double coherent = value("coherent");
   line += std::string("  coherent ") + (std::isnan(coherent) ? "-" : coherent != 0.0 ? "yes" : "no");
   line += "  edge " + number(value("edge_connectivity"), "%.0f");
@@ -46,7 +49,7 @@ std::string watch_line(const std::vector<std::string>& columns, const std::vecto
   // The optional columns come after the 21 base ones.
   for (std::size_t i = 21; i < columns.size() && i < values.size(); ++i) {
     const std::string& name = columns[i];
-    if (ends_with(name, "_sd") || ends_with(name, "_baseline")) continue;
+    if (ends_with(name, "_sd") || ends_with(name, "_baseline") || name.rfind("delivered_", 0) == 0) continue;
     line += "  " + name + " " + number(values[i], ends_with(name, "_share") ? "%.2f" : "%.1f");
   }
   if (width > 0 && line.size() > width) line.resize(width);

@@ -29,10 +29,11 @@ TEST(WatchLine, BaseMeasures) {
   r.area = 24512.4;
   r.axial_ratio = 1.25;
   r.forward = 0.8612;
+  r.delivered_components = 2;
   const MeasureSet m;
   const auto line = watch_line(names(m), metrics_numbers(r, m), 100000, 0);
   EXPECT_EQ(line,
-            "step 5000/100000 (5%)  alive 19/20  components 1  coherent yes  edge 2  vertex 1  area 24512  "
+            "step 5000/100000 (5%)  alive 19/20  components 1 (radio 2)  coherent yes  edge 2  vertex 1  area 24512  "
             "axial 1.25  forward 0.86");
 }
 
