@@ -9,7 +9,7 @@ sweep's results were seen.
 """
 import json
 
-from claims import (Claim, below, cell_table, connected_only, fewer, levels, matches, mean, no_difference, no_trend,
+from claims import (MIN_RUNS, Claim, below, cell_table, connected_only, fewer, levels, matches, mean, no_difference, no_trend,
                     ordered, trend, values, with_column, g, pv, ALPHA)
 from stats import sign_test
 
@@ -163,7 +163,7 @@ def radial_claims(runs):
 def _similar_pairs(a):
     """Topology A's central symmetry: the three pairs' last-10 distances do not differ (each pair
     against the next, two-sided sign tests, all p >= ALPHA)."""
-    ps, words = [], []
+    ps, words, counts = [], [], []
     for x, y in (("0_1", "1_2"), ("1_2", "0_2"), ("0_1", "0_2")):
         lo = hi = 0
         for r in a:
@@ -173,10 +173,12 @@ def _similar_pairs(a):
             lo, hi = lo + (float(va) < float(vb)), hi + (float(va) > float(vb))
         p = sign_test(lo, lo + hi)
         ps.append(p)
+        counts.append(lo + hi)
         words.append(f"{x.replace('_', '-')} < {y.replace('_', '-')} in {lo} of {lo + hi}, p {pv(p)}")
     return Claim("6.15", "topology A: every pair of groups shows similar values",
                  f"no pair's last-10 distance below another's in more runs than not (sign tests, every p >= {ALPHA}; "
-                 "topology A, connected at the end)", "; ".join(words), all(p >= ALPHA for p in ps))
+                 f"topology A, connected at the end; at least {MIN_RUNS} runs)", "; ".join(words),
+                 all(p >= ALPHA for p in ps) and min(counts) >= MIN_RUNS)
 
 
 def radial_tables(runs):
