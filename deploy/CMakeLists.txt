@@ -1,4 +1,4 @@
-add_library(swarm_scenario STATIC scenario/scenario.cpp scenario/key_access.cpp scenario/faults.cpp scenario/yaml_input.cpp scenario/agent_command.cpp)
+add_library(swarm_scenario STATIC scenario/scenario.cpp scenario/key_access.cpp scenario/list_keys.cpp scenario/faults.cpp scenario/yaml_input.cpp scenario/agent_command.cpp)
 target_include_directories(swarm_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarm_scenario PUBLIC Eigen3::Eigen swarm_common PRIVATE yaml-cpp swarm_warnings)
 add_subdirectory(report)

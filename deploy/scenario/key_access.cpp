@@ -3,9 +3,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
+#include <type_traits>
+#include <typeinfo>
 #include <variant>
 
 #include "common/assert.hpp"
@@ -21,94 +24,62 @@ using U64Ref = std::uint64_t& (*)(Scenario&);
 using RealRef = double& (*)(Scenario&);
 using BoolRef = bool& (*)(Scenario&);
 struct ChoiceRef {
+  const std::type_info* type;  ///< the enum
   int (*get)(const Scenario&);
   void (*set)(Scenario&, int);
 };
 using Ref = std::variant<IntRef, I64Ref, U64Ref, RealRef, BoolRef, ChoiceRef>;
 
-#define SWARM_REF(T, member) static_cast<T>([](Scenario& s) -> auto& { return s.member; })
-#define SWARM_CHOICE(E, member)                                          \
-  ChoiceRef{[](const Scenario& s) { return static_cast<int>(s.member); }, \
-            [](Scenario& s, int v) { s.member = static_cast<E>(v); }}
+Scenario& writable(const Scenario& s) { return const_cast<Scenario&>(s); }  // read only, see above
 
-const std::map<std::string_view, Ref>& bindings() {
-  static const std::map<std::string_view, Ref> b = {
-      {"robots", SWARM_REF(IntRef, robots)},
-      {"steps", SWARM_REF(I64Ref, steps)},
-      {"seed", SWARM_REF(U64Ref, seed)},
-      {"mode", SWARM_CHOICE(Mode, mode)},
-      {"step_ms", SWARM_REF(RealRef, step_ms)},
-      {"time_scale", SWARM_REF(RealRef, time_scale)},
-      {"answer_timeout", SWARM_REF(RealRef, answer_timeout)},
-      {"algorithm", SWARM_CHOICE(Algorithm, algorithm)},
-      {"alpha", SWARM_REF(IntRef, alpha)},
-      {"beta", SWARM_REF(IntRef, beta)},
-      {"cadence", SWARM_REF(IntRef, cadence)},
-      {"comm_range", SWARM_REF(RealRef, comm_range)},
-      {"ir_range", SWARM_REF(RealRef, ir_range)},
-      {"body_radius", SWARM_REF(RealRef, body_radius)},
-      {"speed", SWARM_REF(RealRef, speed)},
-      {"turn_rate", SWARM_REF(RealRef, turn_rate_deg)},
-      {"reverse_steps", SWARM_REF(IntRef, reverse_steps)},
-      {"coherence_cadences", SWARM_REF(IntRef, coherence_cadences)},
-      {"sample_interval", SWARM_REF(I64Ref, sample_interval)},
-      {"check_interval", SWARM_REF(I64Ref, check_interval)},
-      {"start_radius", SWARM_REF(RealRef, start_radius)},
-      {"wake_every_step", SWARM_REF(BoolRef, wake_every_step)},
-      {"record_mcap", SWARM_REF(BoolRef, record_mcap)},
-      {"view.pose_interval", SWARM_REF(I64Ref, view_pose_interval)},
-      {"noise.level", SWARM_REF(RealRef, noise.level)},
-      {"noise.message_loss", SWARM_REF(RealRef, noise.message_loss)},
-      {"noise.ir", SWARM_REF(RealRef, noise.ir)},
-      {"noise.light", SWARM_REF(RealRef, noise.light)},
-      {"noise.actuator", SWARM_REF(RealRef, noise.actuator)},
-      {"readings.back_turn", SWARM_CHOICE(BackTurn, readings.back_turn)},
-      {"readings.spin_discards_decision", SWARM_REF(BoolRef, readings.spin_discards_decision)},
-      {"readings.clock_perturbation_share", SWARM_REF(RealRef, clock.probability)},
-      {"readings.clock_perturbation_steps", SWARM_REF(IntRef, clock.max_steps)},
-      {"readings.actuator_noise", SWARM_CHOICE(ActuatorNoise, readings.actuator_noise)},
-      {"readings.lost_after_rounds", SWARM_REF(IntRef, readings.lost_after_rounds)},
-      {"readings.message_loss", SWARM_CHOICE(MessageLoss, readings.message_loss)},
-      {"readings.sensor_noise", SWARM_CHOICE(SensorNoise, readings.sensor_noise)},
-      {"readings.beta_count", SWARM_CHOICE(BetaCount, readings.beta_count)},
-      {"readings.shared_among", SWARM_CHOICE(SharedAmong, readings.shared_among)},
-      {"readings.neighbour_map", SWARM_CHOICE(NeighbourMap, readings.neighbour_map)},
-      {"readings.random_turn", SWARM_CHOICE(RandomTurn, readings.random_turn)},
-      {"readings.timeout_steps", SWARM_REF(IntRef, readings.timeout_steps)},
-      {"readings.spin", SWARM_CHOICE(Spin, readings.spin)},
-      {"beacon.enabled", SWARM_REF(BoolRef, beacon.enabled)},
-      {"beacon.x", SWARM_REF(RealRef, beacon.x)},
-      {"beacon.y", SWARM_REF(RealRef, beacon.y)},
-      {"radial_preset", SWARM_CHOICE(RadialPreset, radial_preset)},
-      {"speed_ratio", SWARM_REF(RealRef, speed_ratio)},
-      {"evolution.tf_count", SWARM_REF(IntRef, evolution.tf_count)},
-      {"evolution.promoter_threshold", SWARM_REF(IntRef, evolution.promoter_threshold)},
-      {"evolution.max_genes", SWARM_REF(IntRef, evolution.max_genes)},
-      {"evolution.expression_rate", SWARM_REF(RealRef, evolution.expression_rate)},
-      {"evolution.decay", SWARM_REF(RealRef, evolution.decay)},
-      {"evolution.diffusion_threshold", SWARM_REF(RealRef, evolution.diffusion_threshold)},
-      {"evolution.diffusion_fraction", SWARM_REF(RealRef, evolution.diffusion_fraction)},
-      {"evolution.switch_threshold", SWARM_REF(RealRef, evolution.switch_threshold)},
-      {"evolution.speed_step", SWARM_REF(RealRef, evolution.speed_step)},
-      {"evolution.speed_min", SWARM_REF(RealRef, evolution.speed_min)},
-      {"evolution.speed_max", SWARM_REF(RealRef, evolution.speed_max)},
-      {"evolution.beta_step", SWARM_REF(RealRef, evolution.beta_step)},
-      {"evolution.beta_min", SWARM_REF(RealRef, evolution.beta_min)},
-      {"evolution.beta_max", SWARM_REF(RealRef, evolution.beta_max)},
-  };
-  return b;
+/// The Ref of a member, from a captureless lambda `Scenario& -> member&`: an
+/// enum member is a choice, any other a number or bool (a type of none of
+/// these does not compile).
+template <class Get>
+Ref make_ref(Get get) {
+  using M = std::remove_reference_t<decltype(get(std::declval<Scenario&>()))>;
+  if constexpr (std::is_enum_v<M>) {
+    return ChoiceRef{&typeid(M),
+                     [](const Scenario& s) { return static_cast<int>(Get{}(writable(s))); },
+                     [](Scenario& s, int v) { Get{}(s) = static_cast<M>(v); }};
+  } else {
+    return static_cast<M& (*)(Scenario&)>(get);
+  }
 }
 
-#undef SWARM_REF
-#undef SWARM_CHOICE
+/// A row's place: a scalar's Ref, or a list's codec.
+struct Binding {
+  Ref ref;
+  const ListCodec* list = nullptr;
+};
+
+template <KeyType type, class Get>
+Binding bind(Get get, const ListCodec* codec) {
+  if constexpr (type == KeyType::kList) {
+    return {Ref{}, codec};
+  } else {
+    return {make_ref(get), nullptr};
+  }
+}
+
+// One binding per row of keys.hpp, in the table's order.
+#define SWARM_BIND(name, type, def, lo, hi, choices, member, codec, doc, def_text, follows, alias) \
+  bind<KeyType::type>(                                                                             \
+      [](Scenario & s) -> auto& { return s.member; }, &codecs::codec),
+const Binding kBindings[] = {SWARM_SCENARIO_KEYS(SWARM_BIND)};
+#undef SWARM_BIND
+static_assert(std::size(kBindings) == std::size(kKeys));
+
+const Binding& binding_of(const KeySpec& k) {
+  const auto i = static_cast<std::size_t>(&k - kKeys);
+  SWARM_ASSERT(i < std::size(kKeys));
+  return kBindings[i];
+}
 
 const Ref& ref_of(const KeySpec& k) {
-  const auto it = bindings().find(k.name);
-  SWARM_ASSERT(it != bindings().end());
-  return it->second;
+  SWARM_ASSERT(k.type != KeyType::kList);
+  return binding_of(k).ref;
 }
-
-Scenario& writable(const Scenario& s) { return const_cast<Scenario&>(s); }  // read only, see above
 
 std::vector<std::string_view> split_choices(std::string_view choices) {
   std::vector<std::string_view> out;
@@ -163,13 +134,63 @@ std::string choice_name(const KeySpec& k, int index) {
   return std::string(names[static_cast<std::size_t>(index)]);
 }
 
-bool has_binding(std::string_view name) { return bindings().count(name) > 0; }
+bool has_binding(std::string_view name) {
+  const KeySpec* k = find_key(name);
+  return k != nullptr && (k->type == KeyType::kList) == (binding_of(*k).list != nullptr);
+}
+
+const ListCodec& list_codec(const KeySpec& k) {
+  SWARM_ASSERT(k.type == KeyType::kList);
+  return *binding_of(k).list;
+}
+
+// Every scalar member at its row's default (the list members' defaults are their initializers).
+Scenario::Scenario() {
+  Scenario& s = *this;
+  for (const KeySpec& k : keys()) {
+    if (k.type == KeyType::kList) continue;
+    const Ref& ref = ref_of(k);
+    if (auto p = std::get_if<IntRef>(&ref))
+      (*p)(s) = static_cast<int>(k.def);
+    else if (auto pl = std::get_if<I64Ref>(&ref))
+      (*pl)(s) = static_cast<std::int64_t>(k.def);
+    else if (auto pu = std::get_if<U64Ref>(&ref))
+      (*pu)(s) = static_cast<std::uint64_t>(k.def);
+    else if (auto pr = std::get_if<RealRef>(&ref))
+      (*pr)(s) = k.def;
+    else if (auto pb = std::get_if<BoolRef>(&ref))
+      (*pb)(s) = k.def != 0.0;
+    else
+      std::get<ChoiceRef>(ref).set(s, static_cast<int>(k.def));
+  }
+}
+
+const char* choice_text(const std::type_info& type, int index) {
+  // Every choice key's names as C strings, built once.
+  static const auto names = [] {
+    std::vector<std::pair<const std::type_info*, std::vector<std::string>>> out;
+    for (const KeySpec& k : keys()) {
+      if (k.type != KeyType::kChoice) continue;
+      std::vector<std::string> texts;
+      for (std::string_view n : split_choices(k.choices)) texts.emplace_back(n);
+      out.emplace_back(std::get<ChoiceRef>(ref_of(k)).type, std::move(texts));
+    }
+    return out;
+  }();
+  for (const auto& [t, texts] : names) {
+    if (*t != type) continue;
+    if (index < 0 || static_cast<std::size_t>(index) >= texts.size()) return "?";
+    return texts[static_cast<std::size_t>(index)].c_str();
+  }
+  return "?";
+}
 
 YAML::Node node_at(const YAML::Node& root, std::string_view dotted) {
   const auto [head, tail] = split_dotted(dotted);
   const YAML::Node& r = root;
   const YAML::Node top = r[std::string(head)];
-  if (tail.empty() || !top || !top.IsMap()) return tail.empty() ? top : YAML::Node(YAML::NodeType::Undefined);
+  if (tail.empty() || !top || !top.IsMap())
+    return tail.empty() ? top : YAML::Node(YAML::NodeType::Undefined);
   const YAML::Node& t = top;
   return t[std::string(tail)];
 }
@@ -198,7 +219,8 @@ void read_scalar_keys(const FieldReader& r, const YAML::Node& root, Scenario& s)
     YAML::Node n = node_at(root, k.name);
     if (!k.alias.empty()) {
       const YAML::Node old = node_at(root, k.alias);
-      if (n && old) r.fail(std::string(k.alias), old, "an older name of " + name + ", which is set too");
+      if (n && old)
+        r.fail(std::string(k.alias), old, "an older name of " + name + ", which is set too");
       if (old) {
         n = old;
         name = std::string(k.alias);
@@ -216,14 +238,22 @@ void read_scalar_keys(const FieldReader& r, const YAML::Node& root, Scenario& s)
     }
     switch (k.type) {
       case KeyType::kInt: {
-        const auto v = r.integer(name, n, static_cast<std::int64_t>(k.lo), static_cast<std::int64_t>(k.hi));
-        if (auto pi = std::get_if<IntRef>(&ref)) (*pi)(s) = static_cast<int>(v);
-        else if (auto pl = std::get_if<I64Ref>(&ref)) (*pl)(s) = v;
-        else std::get<U64Ref>(ref)(s) = static_cast<std::uint64_t>(v);
+        const auto v =
+            r.integer(name, n, static_cast<std::int64_t>(k.lo), static_cast<std::int64_t>(k.hi));
+        if (auto pi = std::get_if<IntRef>(&ref))
+          (*pi)(s) = static_cast<int>(v);
+        else if (auto pl = std::get_if<I64Ref>(&ref))
+          (*pl)(s) = v;
+        else
+          std::get<U64Ref>(ref)(s) = static_cast<std::uint64_t>(v);
         break;
       }
-      case KeyType::kReal: std::get<RealRef>(ref)(s) = r.real(name, n, k.lo, k.hi); break;
-      case KeyType::kBool: std::get<BoolRef>(ref)(s) = r.boolean(name, n); break;
+      case KeyType::kReal:
+        std::get<RealRef>(ref)(s) = r.real(name, n, k.lo, k.hi);
+        break;
+      case KeyType::kBool:
+        std::get<BoolRef>(ref)(s) = r.boolean(name, n);
+        break;
       case KeyType::kChoice: {
         const auto v = r.scalar<std::string>(name, n, "a string");
         const auto names = split_choices(k.choices);
@@ -233,7 +263,8 @@ void read_scalar_keys(const FieldReader& r, const YAML::Node& root, Scenario& s)
         std::get<ChoiceRef>(ref).set(s, static_cast<int>(i));
         break;
       }
-      case KeyType::kList: break;
+      case KeyType::kList:
+        break;
     }
   }
 }
@@ -241,12 +272,18 @@ void read_scalar_keys(const FieldReader& r, const YAML::Node& root, Scenario& s)
 void emit_scalar(YAML::Emitter& e, const KeySpec& k, const Scenario& s) {
   const Ref& ref = ref_of(k);
   Scenario& w = writable(s);
-  if (auto pi = std::get_if<IntRef>(&ref)) e << (*pi)(w);
-  else if (auto pl = std::get_if<I64Ref>(&ref)) e << (*pl)(w);
-  else if (auto pu = std::get_if<U64Ref>(&ref)) e << (*pu)(w);
-  else if (auto pr = std::get_if<RealRef>(&ref)) e << shortest((*pr)(w));
-  else if (auto pb = std::get_if<BoolRef>(&ref)) e << (*pb)(w);
-  else e << choice_name(k, std::get<ChoiceRef>(ref).get(s));
+  if (auto pi = std::get_if<IntRef>(&ref))
+    e << (*pi)(w);
+  else if (auto pl = std::get_if<I64Ref>(&ref))
+    e << (*pl)(w);
+  else if (auto pu = std::get_if<U64Ref>(&ref))
+    e << (*pu)(w);
+  else if (auto pr = std::get_if<RealRef>(&ref))
+    e << shortest((*pr)(w));
+  else if (auto pb = std::get_if<BoolRef>(&ref))
+    e << (*pb)(w);
+  else
+    e << choice_name(k, std::get<ChoiceRef>(ref).get(s));
 }
 
 std::optional<std::string> scalar_text(const KeySpec& k, const Scenario& s) {
@@ -281,7 +318,8 @@ std::optional<std::string> scalar_problem(const KeySpec& k, const Scenario& s) {
       if (choice_name(k, static_cast<int>(v)) == "?") return "expected " + choice_list(k.choices);
       return std::nullopt;
     case KeyType::kBool:
-    case KeyType::kList: return std::nullopt;
+    case KeyType::kList:
+      return std::nullopt;
   }
   return std::nullopt;
 }

@@ -1,6 +1,6 @@
-// Where each scalar key of the table (keys.hpp) lives in a Scenario, and the
-// generic reading, writing and checking of those keys (internal to
-// deploy/scenario).
+// Where each key of the table (keys.hpp) lives in a Scenario: the generic
+// reading, writing and checking of the scalar keys, and the codecs of the
+// list keys (internal to deploy/scenario).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -8,11 +8,36 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <typeinfo>
 
 #include "scenario/scenario.hpp"
 #include "scenario/yaml_read.hpp"
 
 namespace swarm::scenario {
+
+/// A list key's own code, named by its row (scenario.cpp, namespace codecs).
+struct ListCodec {
+  /// Reads the key out of the whole tree `root` (where it may be absent).
+  void (*read)(const FieldReader& r, const YAML::Node& root, Scenario& s);
+  /// Emits the value (after YAML::Key and the name).
+  void (*emit)(YAML::Emitter& e, const Scenario& s);
+  /// Why the value is bad, or nothing (validate()).
+  std::optional<std::string> (*check)(const Scenario& s);
+};
+
+namespace codecs {
+#define SWARM_DECLARE_CODEC(name, type, def, lo, hi, choices, member, codec, doc, def_text, \
+                            follows, alias)                                                 \
+  extern const ListCodec codec;
+SWARM_SCENARIO_KEYS(SWARM_DECLARE_CODEC)
+#undef SWARM_DECLARE_CODEC
+}  // namespace codecs
+
+/// The codec of a list key.
+const ListCodec& list_codec(const KeySpec& k);
+
+/// The name of choice `index` of the choice key whose member is of enum `type` ("?" if none).
+const char* choice_text(const std::type_info& type, int index);
 
 /// The shortest text that reads back as the same double ("0.1", not
 /// "0.10000000000000001"; std::to_chars).
@@ -42,8 +67,8 @@ std::optional<std::string> scalar_text(const KeySpec& k, const Scenario& s);
 /// Why the value of a scalar key is out of its bounds / choices, or nothing.
 std::optional<std::string> scalar_problem(const KeySpec& k, const Scenario& s);
 
-/// True for every scalar key with a place in Scenario (the table and the
-/// bindings agree; checked by scenario_test).
+/// True for a key of the table whose row binds a scalar to a member, or a
+/// list to a codec (checked by keys_test).
 bool has_binding(std::string_view name);
 
 }  // namespace swarm::scenario

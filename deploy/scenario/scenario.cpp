@@ -21,176 +21,16 @@ namespace swarm::scenario {
 namespace {
 
 /// Reads one scenario tree into a Scenario, naming `origin` in every error.
-class Reader : public FieldReader {
- public:
-  using FieldReader::FieldReader;
-
-  Scenario read(const YAML::Node& root) const;
-
- private:
-  void read_initial_poses(const YAML::Node& n, Scenario& s) const;
-  void read_obstacles(const YAML::Node& n, Scenario& s) const;
-  Obstacle read_polygon(const std::string& key, const YAML::Node& p) const;
-  void read_faults(const YAML::Node& n, Scenario& s) const;
-  /// group_betas, radial_betas, beta_matrix (and radial_preset custom), evolution.genome (SPEC.md 2.2).
-  void read_algorithm_lists(const YAML::Node& root, Scenario& s) const;
-};
-
-Scenario Reader::read(const YAML::Node& root) const {
+Scenario read_tree(const FieldReader& r, const YAML::Node& root) {
   Scenario s;
   if (!root.IsDefined() || root.IsNull()) return s;
-  check_known_keys(*this, root);
-  read_scalar_keys(*this, root, s);
-  if (auto n = root["initial_poses"]) read_initial_poses(n, s);
-  if (auto n = root["obstacles"]) read_obstacles(n, s);
-  read_algorithm_lists(root, s);
-  if (auto n = root["faults"]) read_faults(n, s);
-  if (auto n = root["agent_command"]) s.agent_command = read_agent_command(*this, n);
-  validate(s, origin_);
+  check_known_keys(r, root);
+  read_scalar_keys(r, root, s);
+  for (const KeySpec& k : keys()) {
+    if (k.type == KeyType::kList) list_codec(k).read(r, root, s);
+  }
+  validate(s, r.origin());
   return s;
-}
-
-void Reader::read_initial_poses(const YAML::Node& n, Scenario& s) const {
-  if (!n.IsSequence()) fail("initial_poses", n, "expected a list of [x, y, theta_degrees]");
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    const auto key = "initial_poses[" + std::to_string(i) + "]";
-    const auto p = n[i];
-    if (!p.IsSequence() || p.size() != 3) fail(key, p, "expected [x, y, theta_degrees]");
-    InitialPose pose;
-    pose.x = real(key, p[0], -1e9, 1e9);
-    pose.y = real(key, p[1], -1e9, 1e9);
-    pose.theta_rad = real(key, p[2], -1e6, 1e6) * kPi / 180.0;
-    s.initial_poses.push_back(pose);
-  }
-  if (!s.initial_poses.empty() && static_cast<int>(s.initial_poses.size()) != s.robots) {
-    fail("initial_poses", n,
-         "has " + std::to_string(s.initial_poses.size()) + " poses for " + std::to_string(s.robots) + " robots");
-  }
-}
-
-void Reader::read_obstacles(const YAML::Node& n, Scenario& s) const {
-  if (n.IsScalar()) {
-    if (n.Scalar() != "thesis_gaps") fail("obstacles", n, "expected a list or the name thesis_gaps");
-    // Three discs of diameter 80, on the line 150 north, 80 apart edge to edge (SPEC.md 3).
-    for (double x : {-160.0, 0.0, 160.0}) {
-      Obstacle o;
-      o.kind = Obstacle::Kind::kDisc;
-      o.centre = {x, 150.0};
-      o.radius = 40.0;
-      s.obstacles.push_back(o);
-    }
-    return;
-  }
-  if (!n.IsSequence()) fail("obstacles", n, "expected a list or the name thesis_gaps");
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    const auto key = "obstacles[" + std::to_string(i) + "]";
-    const auto o = n[i];
-    if (!o.IsMap()) fail(key, o, "expected {disc: [x, y, r]} or {polygon: [[x, y], ...]}");
-    if (o["disc"] && o.size() == 1) {
-      const auto d = o["disc"];
-      if (!d.IsSequence() || d.size() != 3) fail(key + ".disc", d, "expected [x, y, radius]");
-      Obstacle ob;
-      ob.kind = Obstacle::Kind::kDisc;
-      ob.centre = {real(key + ".disc", d[0], -1e9, 1e9), real(key + ".disc", d[1], -1e9, 1e9)};
-      ob.radius = real(key + ".disc", d[2], 1e-6, 1e9);
-      s.obstacles.push_back(ob);
-    } else if (o["polygon"] && o.size() == 1) {
-      s.obstacles.push_back(read_polygon(key + ".polygon", o["polygon"]));
-    } else {
-      fail(key, o, "expected {disc: [x, y, r]} or {polygon: [[x, y], ...]}");
-    }
-  }
-}
-
-Obstacle Reader::read_polygon(const std::string& key, const YAML::Node& p) const {
-  if (!p.IsSequence() || p.size() < 3) fail(key, p, "expected at least 3 [x, y] vertices");
-  Obstacle ob;
-  ob.kind = Obstacle::Kind::kPolygon;
-  for (const auto& v : p) {
-    if (!v.IsSequence() || v.size() != 2) fail(key, v, "expected [x, y]");
-    ob.vertices.emplace_back(real(key, v[0], -1e9, 1e9), real(key, v[1], -1e9, 1e9));
-  }
-  // Orientation: make it counter-clockwise; reject non-convex shapes.
-  double area2 = 0.0;
-  for (std::size_t k = 0; k < ob.vertices.size(); ++k) {
-    const auto& a = ob.vertices[k];
-    const auto& b = ob.vertices[(k + 1) % ob.vertices.size()];
-    area2 += a.x() * b.y() - b.x() * a.y();
-  }
-  if (std::abs(area2) < 1e-9) fail(key, p, "polygon has no area");
-  if (area2 < 0) std::reverse(ob.vertices.begin(), ob.vertices.end());
-  const auto m = ob.vertices.size();
-  for (std::size_t k = 0; k < m; ++k) {
-    const Eigen::Vector2d e1 = ob.vertices[(k + 1) % m] - ob.vertices[k];
-    const Eigen::Vector2d e2 = ob.vertices[(k + 2) % m] - ob.vertices[(k + 1) % m];
-    if (e1.x() * e2.y() - e1.y() * e2.x() < -1e-12) fail(key, p, "polygon must be convex");
-  }
-  if (m > 8) fail(key, p, "at most 8 vertices (Box2D)");
-  Eigen::Vector2d c{0, 0};
-  for (const auto& v : ob.vertices) c += v;
-  ob.centre = c / static_cast<double>(m);
-  return ob;
-}
-
-void Reader::read_faults(const YAML::Node& n, Scenario& s) const {
-  if (!n.IsSequence()) fail("faults", n, "expected a list of entries such as {at: 2000, kind: loss, p: 0.5}");
-  std::set<std::string> ids;
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    const std::string key = "faults[" + std::to_string(i) + "]";
-    Fault f = parse_fault(n[i], origin_, key, s.robots, static_cast<int>(i), false);
-    if (!ids.insert(f.id).second) fail(key + ".id", YAML::Node(f.id), "two entries have this id");
-    s.faults.push_back(std::move(f));
-  }
-}
-
-void Reader::read_algorithm_lists(const YAML::Node& root, Scenario& s) const {
-  const auto max_beta = static_cast<int64_t>(key_spec("group_betas").hi);
-  if (auto n = root["group_betas"]) {
-    if (!n.IsSequence() || n.size() < 1 || n.size() > 3) {
-      fail("group_betas", n, "expected a list of 1 to 3 betas, e.g. [7, 3, 1] or [7, 1]");
-    }
-    s.group_betas.clear();
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      s.group_betas.push_back(static_cast<int>(integer("group_betas[" + std::to_string(i) + "]", n[i], 0, max_beta)));
-    }
-  }
-  if (auto n = root["radial_betas"]) {
-    if (!n.IsSequence() || n.size() != 3) fail("radial_betas", n, "expected [own, preferred, other], e.g. [7, 3, 1]");
-    for (std::size_t i = 0; i < 3; ++i) {
-      s.radial_betas[i] = static_cast<int>(integer("radial_betas[" + std::to_string(i) + "]", n[i], 0, max_beta));
-    }
-  }
-  const YAML::Node preset = root["radial_preset"];
-  const YAML::Node matrix = root["beta_matrix"];
-  if (!preset && matrix) s.radial_preset = RadialPreset::kCustom;  // a matrix alone means a custom one
-  if (matrix) {
-    if (s.radial_preset != RadialPreset::kCustom) {
-      fail("beta_matrix", matrix, std::string("conflicts with radial_preset ") + to_string(s.radial_preset) +
-                                      " (set radial_preset: custom, or drop beta_matrix)");
-    }
-    if (!matrix.IsSequence() || matrix.size() != 3) {
-      fail("beta_matrix", matrix, "expected 3 rows [[b00, b01, b02], [b10, b11, b12], [b20, b21, b22]]");
-    }
-    for (std::size_t i = 0; i < 3; ++i) {
-      const auto row = matrix[i];
-      const auto key = "beta_matrix[" + std::to_string(i) + "]";
-      if (!row.IsSequence() || row.size() != 3) fail(key, row, "expected a row of 3 betas");
-      for (std::size_t j = 0; j < 3; ++j) {
-        s.beta_matrix[i][j] = static_cast<int>(integer(key + "[" + std::to_string(j) + "]", row[j], 0, max_beta));
-      }
-    }
-  } else if (s.radial_preset == RadialPreset::kCustom) {
-    fail("radial_preset", preset, "custom needs a beta_matrix");
-  }
-  if (s.radial_preset != RadialPreset::kCustom) s.beta_matrix = Scenario::radial_matrix(s.radial_preset, s.radial_betas);
-  if (auto g = node_at(root, "evolution.genome")) {
-    if (!g.IsSequence()) fail("evolution.genome", g, "expected a list of integers 0..100");
-    if (g.size() > 100000) fail("evolution.genome", g, "longer than 100000 bases");
-    s.evolution.genome.clear();
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      s.evolution.genome.push_back(static_cast<int>(integer("evolution.genome[" + std::to_string(i) + "]", g[i], 0, 100)));
-    }
-  }
 }
 
 /// Sets a dotted key in a YAML tree, the value read as YAML.
@@ -227,7 +67,7 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
 
 Scenario parse(YAML::Node root, const std::string& origin, const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) apply_override(root, o);
-  return Reader(overrides.empty() ? origin : origin + " (with --set)").read(root);
+  return read_tree(FieldReader(overrides.empty() ? origin : origin + " (with --set)"), root);
 }
 
 }  // namespace
@@ -283,30 +123,17 @@ Scenario load(const std::optional<std::string>& path, const std::vector<std::str
   return load_text(read_input_file(*path, "scenario"), *path, overrides);
 }
 
-const char* to_string(Mode m) { return m == Mode::kLockstep ? "lockstep" : "realtime"; }
-
-const char* to_string(Algorithm a) {
-  switch (a) {
-    case Algorithm::kBasic: return "basic";
-    case Algorithm::kAlpha: return "alpha";
-    case Algorithm::kBeta: return "beta";
-    case Algorithm::kLocalisation: return "localisation";
-    case Algorithm::kTaxis: return "taxis";
-    case Algorithm::kConcentric: return "concentric";
-    case Algorithm::kRadial: return "radial";
-    case Algorithm::kAxis: return "axis";
-    case Algorithm::kEvolution: return "evolution";
+std::vector<Obstacle> thesis_gaps() {
+  // Three discs of diameter 80, on the line 150 north, 80 apart edge to edge.
+  std::vector<Obstacle> out;
+  for (double x : {-160.0, 0.0, 160.0}) {
+    Obstacle o;
+    o.kind = Obstacle::Kind::kDisc;
+    o.centre = {x, 150.0};
+    o.radius = 40.0;
+    out.push_back(o);
   }
-  return "?";
-}
-
-const char* to_string(RadialPreset p) {
-  switch (p) {
-    case RadialPreset::kTopologyA: return "topology_a";
-    case RadialPreset::kTopologyB: return "topology_b";
-    case RadialPreset::kCustom: return "custom";
-  }
-  return "?";
+  return out;
 }
 
 BetaMatrix Scenario::radial_matrix(RadialPreset preset, const std::array<int, 3>& betas) {
@@ -323,55 +150,6 @@ BetaMatrix Scenario::radial_matrix(RadialPreset preset, const std::array<int, 3>
   return BetaMatrix{{{own, pref, other}, {other, own, pref}, {pref, other, own}}};
 }
 
-namespace {
-
-/// Writes the value of a list key (after YAML::Key and its name).
-void emit_list(YAML::Emitter& e, std::string_view name, const Scenario& s) {
-  if (name == "initial_poses") {
-    e << YAML::BeginSeq;
-    for (const auto& p : s.initial_poses) {
-      e << YAML::Flow << YAML::BeginSeq << shortest(p.x) << shortest(p.y) << shortest(p.theta_rad * 180.0 / kPi)
-        << YAML::EndSeq;
-    }
-    e << YAML::EndSeq;
-  } else if (name == "obstacles") {
-    e << YAML::BeginSeq;
-    for (const auto& o : s.obstacles) {
-      e << YAML::BeginMap;
-      if (o.kind == Obstacle::Kind::kDisc) {
-        e << YAML::Key << "disc" << YAML::Value << YAML::Flow << YAML::BeginSeq << shortest(o.centre.x())
-          << shortest(o.centre.y()) << shortest(o.radius) << YAML::EndSeq;
-      } else {
-        e << YAML::Key << "polygon" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-        for (const auto& v : o.vertices) e << YAML::Flow << YAML::BeginSeq << shortest(v.x()) << shortest(v.y()) << YAML::EndSeq;
-        e << YAML::EndSeq;
-      }
-      e << YAML::EndMap;
-    }
-    e << YAML::EndSeq;
-  } else if (name == "faults") {
-    e << YAML::BeginSeq;
-    for (const auto& f : s.faults) e << YAML::Load(f.yaml);
-    e << YAML::EndSeq;
-  } else if (name == "group_betas") {
-    e << YAML::Flow << s.group_betas;
-  } else if (name == "radial_betas") {
-    e << YAML::Flow << YAML::BeginSeq << s.radial_betas[0] << s.radial_betas[1] << s.radial_betas[2] << YAML::EndSeq;
-  } else if (name == "beta_matrix") {
-    e << YAML::Flow << YAML::BeginSeq;
-    for (const auto& row : s.beta_matrix) e << YAML::Flow << YAML::BeginSeq << row[0] << row[1] << row[2] << YAML::EndSeq;
-    e << YAML::EndSeq;
-  } else if (name == "evolution.genome") {
-    e << YAML::Flow << s.evolution.genome;
-  } else if (name == "agent_command") {
-    e << YAML::Flow << s.agent_command;
-  } else {
-    SWARM_ASSERT(false && "a list key without a writer");
-  }
-}
-
-}  // namespace
-
 std::string to_yaml(const Scenario& s) {
   YAML::Emitter e;
   e << YAML::BeginMap;
@@ -386,7 +164,7 @@ std::string to_yaml(const Scenario& s) {
       open = head;
     }
     e << YAML::Key << std::string(dot == std::string_view::npos ? k.name : k.name.substr(dot + 1)) << YAML::Value;
-    if (k.type == KeyType::kList) emit_list(e, k.name, s);
+    if (k.type == KeyType::kList) list_codec(k).emit(e, s);
     else emit_scalar(e, k, s);
   }
   if (!open.empty()) e << YAML::EndMap;
@@ -407,35 +185,9 @@ std::pair<std::string, std::string> first_problem(const Scenario& s) {
     if (k.type == KeyType::kList) continue;
     if (auto why = scalar_problem(k, s)) return {std::string(k.name), *why};
   }
-  const auto max_beta = static_cast<int>(key_spec("group_betas").hi);
-  auto beta_ok = [&](int b) { return b >= 0 && b <= max_beta; };
-  const std::string beta_range = "out of range [0, " + std::to_string(max_beta) + "]";
-  if (!s.initial_poses.empty() && static_cast<int>(s.initial_poses.size()) != s.robots) {
-    return {"initial_poses", "has " + std::to_string(s.initial_poses.size()) + " poses for " +
-                                 std::to_string(s.robots) + " robots"};
-  }
-  for (const auto& p : s.initial_poses) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta_rad)) return {"initial_poses", "not finite"};
-  }
-  if (s.group_betas.empty() || s.group_betas.size() > 3) return {"group_betas", "expected a list of 1 to 3 betas"};
-  for (int b : s.group_betas) {
-    if (!beta_ok(b)) return {"group_betas", beta_range};
-  }
-  for (int b : s.radial_betas) {
-    if (!beta_ok(b)) return {"radial_betas", beta_range};
-  }
-  for (const auto& row : s.beta_matrix) {
-    for (int b : row) {
-      if (!beta_ok(b)) return {"beta_matrix", beta_range};
-    }
-  }
-  if (s.radial_preset != RadialPreset::kCustom && s.beta_matrix != Scenario::radial_matrix(s.radial_preset, s.radial_betas)) {
-    return {"beta_matrix", std::string("conflicts with radial_preset ") + to_string(s.radial_preset) +
-                               " (set radial_preset: custom, or drop beta_matrix)"};
-  }
-  if (s.evolution.genome.size() > 100000) return {"evolution.genome", "longer than 100000 bases"};
-  for (int g : s.evolution.genome) {
-    if (g < 0 || g > 100) return {"evolution.genome", "expected integers 0..100"};
+  for (const KeySpec& k : keys()) {
+    if (k.type != KeyType::kList) continue;
+    if (auto why = list_codec(k).check(s)) return {std::string(k.name), *why};
   }
   if (s.ir_range < 2 * s.body_radius) return {"ir_range", "must be at least 2 x body_radius (sensors reach from the body's edge)"};
   if (s.comm_range <= 2 * s.body_radius) return {"comm_range", "must exceed 2 x body_radius"};
@@ -464,8 +216,7 @@ std::string value_text(const Scenario& s, const std::string& key) {
   // A list: its written form.
   YAML::Emitter e;
   e << YAML::Flow;
-  if (key == "beta_matrix") emit_list(e, key, s);
-  else if (find_key(key) != nullptr) emit_list(e, key, s);
+  if (const KeySpec* k = find_key(key)) list_codec(*k).emit(e, s);
   return describe(YAML::Load(e.c_str()));
 }
 
@@ -477,8 +228,12 @@ void validate(const Scenario& s, const std::string& origin) {
   throw ScenarioError(origin + ": key '" + key + "': value '" + value_text(s, key) + "': " + why);
 }
 
-const char* to_string(BackTurn b) { return b == BackTurn::kCcw ? "ccw" : "random"; }
-const char* to_string(ActuatorNoise a) { return a == ActuatorNoise::kPerStep ? "per_step" : "per_manoeuvre"; }
-const char* to_string(MessageLoss m) { return m == MessageLoss::kPerDelivery ? "per_delivery" : "per_broadcast"; }
+// The choice names are the rows' (keys.hpp), in the order of each enum.
+const char* to_string(Mode m) { return choice_text(typeid(m), static_cast<int>(m)); }
+const char* to_string(Algorithm a) { return choice_text(typeid(a), static_cast<int>(a)); }
+const char* to_string(RadialPreset p) { return choice_text(typeid(p), static_cast<int>(p)); }
+const char* to_string(BackTurn b) { return choice_text(typeid(b), static_cast<int>(b)); }
+const char* to_string(ActuatorNoise a) { return choice_text(typeid(a), static_cast<int>(a)); }
+const char* to_string(MessageLoss m) { return choice_text(typeid(m), static_cast<int>(m)); }
 
 }  // namespace swarm::scenario

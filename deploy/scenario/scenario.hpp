@@ -23,7 +23,17 @@ class ScenarioError : public std::runtime_error {
 
 enum class Mode { kLockstep, kRealtime };
 /// The algorithm family (SPEC.md 2.2).
-enum class Algorithm { kBasic, kAlpha, kBeta, kLocalisation, kTaxis, kConcentric, kRadial, kAxis, kEvolution };
+enum class Algorithm {
+  kBasic,
+  kAlpha,
+  kBeta,
+  kLocalisation,
+  kTaxis,
+  kConcentric,
+  kRadial,
+  kAxis,
+  kEvolution
+};
 
 /// radial: where the 3x3 preference matrix comes from (SPEC.md 2.2, thesis ch. 6.1).
 enum class RadialPreset { kTopologyA, kTopologyB, kCustom };
@@ -35,21 +45,21 @@ using BetaMatrix = std::array<std::array<int, 3>, 3>;
 /// thesis ch. 6.3). The thesis gives the mechanism, not its constants: every
 /// value below is [chosen] unless noted.
 struct Evolution {
-  std::vector<int> genome;            ///< integers 0..100, the same in every robot
-  int tf_count = static_cast<int>(key_default("evolution.tf_count"));                  ///< transcription factors; the first six are structural
-  int promoter_threshold = static_cast<int>(key_default("evolution.promoter_threshold"));        ///< a base below this starts a gene
-  int max_genes = static_cast<int>(key_default("evolution.max_genes"));                ///< upper limit of genes read (thesis: 100)
-  double expression_rate = key_default("evolution.expression_rate");       ///< a gene adds base#10 / 100 x this to its TF
-  double decay = key_default("evolution.decay");                ///< subtracted from every TF per round (clamped at 0)
-  double diffusion_threshold = key_default("evolution.diffusion_threshold");   ///< TFs above it diffuse (thesis: theta)
-  double diffusion_fraction = key_default("evolution.diffusion_fraction");    ///< share of such a TF given away per round (thesis: gamma)
-  double switch_threshold = key_default("evolution.switch_threshold");     ///< pair difference that switches a phenotype (thesis: lambda)
-  double speed_step = key_default("evolution.speed_step");            ///< speed factor change per round (thesis: delta)
-  double speed_min = key_default("evolution.speed_min");             ///< speed factor bounds (x speed)
-  double speed_max = key_default("evolution.speed_max");
-  double beta_step = key_default("evolution.beta_step");             ///< beta change per round
-  double beta_min = key_default("evolution.beta_min");              ///< beta bounds; a robot starts at the scenario's beta
-  double beta_max = key_default("evolution.beta_max");
+  std::vector<int> genome;       ///< integers 0..100, the same in every robot
+  int tf_count{};                ///< transcription factors; the first six are structural
+  int promoter_threshold{};      ///< a base below this starts a gene
+  int max_genes{};               ///< upper limit of genes read (thesis: 100)
+  double expression_rate{};      ///< a gene adds base#10 / 100 x this to its TF
+  double decay{};                ///< subtracted from every TF per round (clamped at 0)
+  double diffusion_threshold{};  ///< TFs above it diffuse (thesis: theta)
+  double diffusion_fraction{};   ///< share of such a TF given away per round (thesis: gamma)
+  double switch_threshold{};     ///< pair difference that switches a phenotype (thesis: lambda)
+  double speed_step{};           ///< speed factor change per round (thesis: delta)
+  double speed_min{};            ///< speed factor bounds (x speed)
+  double speed_max{};
+  double beta_step{};  ///< beta change per round
+  double beta_min{};   ///< beta bounds; a robot starts at the scenario's beta
+  double beta_max{};
 };
 
 /// A static obstacle. Discs use centre and radius; polygons use vertices
@@ -73,17 +83,17 @@ struct InitialPose {
 /// Noise probabilities after resolution: each is the source's own value if set,
 /// else the level (IR defaults to 0, see SPEC.md 2.3).
 struct Noise {
-  double level = key_default("noise.level");
-  double message_loss = key_default("noise.message_loss");
-  double ir = key_default("noise.ir");
-  double light = key_default("noise.light");
-  double actuator = key_default("noise.actuator");
+  double level{};
+  double message_loss{};
+  double ir{};
+  double light{};
+  double actuator{};
 };
 
 struct Beacon {
-  bool enabled = key_default("beacon.enabled") != 0.0;
-  double x = key_default("beacon.x");
-  double y = key_default("beacon.y");
+  bool enabled{};
+  double x{};
+  double y{};
 };
 
 /// Clock perturbation [chosen]: at the end of each round, with this probability,
@@ -91,8 +101,8 @@ struct Beacon {
 /// [-max_steps, max_steps] (ch. 3.2.4: clocks "periodically randomly altered").
 /// Scenario keys readings.clock_perturbation_share and readings.clock_perturbation_steps.
 struct ClockPerturbation {
-  double probability = key_default("readings.clock_perturbation_share");
-  int max_steps = static_cast<int>(key_default("readings.clock_perturbation_steps"));
+  double probability{};
+  int max_steps{};
 };
 
 /// Direction of the BACK U-turn (readings.back_turn).
@@ -119,84 +129,91 @@ enum class Spin { kOnSpot, kArc };
 struct Readings {
   /// ccw: BACK always turns by +180 degrees (counter-clockwise); random: the
   /// side of the U-turn is drawn at random, one draw per BACK.
-  BackTurn back_turn = key_choice<BackTurn>("readings.back_turn");
+  BackTurn back_turn{};
   /// true: a round that ends while the avoidance layer holds the motors loses
   /// its decision (SPEC.md 2.1); false: the BACK or RANDOM turn is kept, paused,
   /// and runs once avoidance lets go.
-  bool spin_discards_decision = key_default("readings.spin_discards_decision") != 0.0;
+  bool spin_discards_decision{};
   /// A neighbour is counted as lost after this many consecutive rounds unheard.
-  int lost_after_rounds = static_cast<int>(key_default("readings.lost_after_rounds"));
+  int lost_after_rounds{};
   /// per_step: a fresh error on every step (world); per_manoeuvre: one error on
   /// speed and one on turn rate, drawn when the wheel speeds change and kept
   /// until they change again ("errors of 10 % on the distance or angle travelled").
-  ActuatorNoise actuator_noise = key_choice<ActuatorNoise>("readings.actuator_noise");
+  ActuatorNoise actuator_noise{};
   /// per_delivery: one loss draw per receiver; per_broadcast: one draw per
   /// broadcast, heard by all receivers in range or by none ("loss of the entire message").
-  MessageLoss message_loss = key_choice<MessageLoss>("readings.message_loss");
+  MessageLoss message_loss{};
   /// per_reading: each sensor flips with p at each step; per_decision: each sensor
   /// flips with p / cadence at each step (p per decision period); false_positive:
   /// an off sensor turns on with p at each step, an on one is never hidden.
-  SensorNoise sensor_noise = key_choice<SensorNoise>("readings.sensor_noise");
+  SensorNoise sensor_noise{};
   /// shared: BACK when nShared <= beta (fig. 4.13); shared_plus_one: when
   /// nShared + 1 <= beta (the lost robot counted, so a cut vertex, one shared
   /// neighbour, is prevented only for beta >= 2, as ch. 4.2.3's prose says).
-  BetaCount beta_count = key_choice<BetaCount>("readings.beta_count");
+  BetaCount beta_count{};
   /// current: nShared over this round's Nlist, newcomers included; remaining:
   /// only over neighbours in both the last round's list and this one's.
-  SharedAmong shared_among = key_choice<SharedAmong>("readings.shared_among");
+  SharedAmong shared_among{};
   /// round: only this round's messages give lists; persistent: a neighbour unheard
   /// this round still gives its last list (until it times out).
-  NeighbourMap neighbour_map = key_choice<NeighbourMap>("readings.neighbour_map");
+  NeighbourMap neighbour_map{};
   /// degree_rise: RANDOM when k > lastK (fig. 4.13); new_id: when an id never heard
   /// before is in the list; reappearing_id: when any id not in the last list is;
   /// after_back: when k > lastK and the robot's last reaction was a BACK (it was
   /// reconnecting: ch. 4.2.1, "then as soon as it receives a message it chooses a
   /// new random heading").
-  RandomTurn random_turn = key_choice<RandomTurn>("readings.random_turn");
+  RandomTurn random_turn{};
   /// 0: a neighbour is listed for the round it was heard in (and lost after
   /// lost_after_rounds rounds unheard); > 0: a per-neighbour timer in steps, listed
   /// while heard within the last timeout_steps steps (immune to clock jitter).
-  int timeout_steps = static_cast<int>(key_default("readings.timeout_steps"));
+  int timeout_steps{};
   /// on_spot: SPIN turns on the spot; arc: SPIN turns at the turn rate while going forward.
-  Spin spin = key_choice<Spin>("readings.spin");
+  Spin spin{};
 };
 
+/// Every member of a scalar key has its default from the key's row
+/// (keys.hpp), set by Scenario's constructor; a member of a list key has its
+/// default as its initializer (the row's def_text, checked by keys_test). A
+/// part built alone (scenario::Evolution{}) is zeroes: take defaults().evolution.
 struct Scenario {
-  int robots = static_cast<int>(key_default("robots"));
-  int64_t steps = static_cast<int64_t>(key_default("steps"));
-  uint64_t seed = static_cast<uint64_t>(key_default("seed"));
-  Mode mode = key_choice<Mode>("mode");
-  double step_ms = key_default("step_ms");     ///< realtime: wall milliseconds per step at time_scale 1
-  double time_scale = key_default("time_scale");   ///< realtime: >1 runs faster than the wall clock
+  Scenario();
+
+  int robots{};
+  int64_t steps{};
+  uint64_t seed{};
+  Mode mode{};
+  double step_ms{};     ///< realtime: wall milliseconds per step at time_scale 1
+  double time_scale{};  ///< realtime: >1 runs faster than the wall clock
   /// lockstep: wall seconds the world waits for an agent's answer before it
   /// gives the robot up as hung (robot_hung); frozen agents are excused
-  double answer_timeout = key_default("answer_timeout");
-  Algorithm algorithm = key_choice<Algorithm>("algorithm");
-  int alpha = static_cast<int>(key_default("alpha"));
-  int beta = static_cast<int>(key_default("beta"));
-  int cadence = static_cast<int>(key_default("cadence"));        ///< steps between two broadcasts of a robot
-  double comm_range = key_default("comm_range");  ///< units, centre to centre
-  double ir_range = key_default("ir_range");  ///< units, centre to centre
-  double body_radius = key_default("body_radius");  ///< units
-  double speed = key_default("speed");  ///< units per step
-  double turn_rate_deg = key_default("turn_rate"); ///< degrees per step, on the spot
-  int reverse_steps = static_cast<int>(key_default("reverse_steps"));
-  int coherence_cadences = static_cast<int>(key_default("coherence_cadences"));
-  int64_t sample_interval = static_cast<int64_t>(key_default("sample_interval")); ///< steps between two metrics rows
-  int64_t check_interval = static_cast<int64_t>(key_default("check_interval")); ///< steps between two connectivity checks (ground truth)
-  double start_radius = key_default("start_radius"); ///< 0: chosen from the swarm size
+  double answer_timeout{};
+  Algorithm algorithm{};
+  int alpha{};
+  int beta{};
+  int cadence{};           ///< steps between two broadcasts of a robot
+  double comm_range{};     ///< units, centre to centre
+  double ir_range{};       ///< units, centre to centre
+  double body_radius{};    ///< units
+  double speed{};          ///< units per step
+  double turn_rate_deg{};  ///< degrees per step, on the spot
+  int reverse_steps{};
+  int coherence_cadences{};
+  int64_t sample_interval{};  ///< steps between two metrics rows
+  int64_t check_interval{};   ///< steps between two connectivity checks (ground truth)
+  double start_radius{};      ///< 0: chosen from the swarm size
   Noise noise;
   ClockPerturbation clock;  ///< readings.clock_perturbation_share / _steps
   Readings readings;
   std::vector<InitialPose> initial_poses;
   Beacon beacon;
   std::vector<Obstacle> obstacles;
-  bool wake_every_step = key_default("wake_every_step") != 0.0; ///< lockstep debug: wake every agent at every step
-  bool record_mcap = key_default("record_mcap") != 0.0;  ///< write RUN_DIR/run.mcap (swarm export) when the run ends
+  bool wake_every_step{};  ///< lockstep debug: wake every agent at every step
+  bool record_mcap{};      ///< write RUN_DIR/run.mcap (swarm export) when the run ends
   /// The robot program and its own arguments (scenario/agent_command.hpp).
-  std::vector<std::string> agent_command = std::vector<std::string>(1, "robot_agent");  // (1, ...): GCC 12 warns falsely on an initializer list here
+  std::vector<std::string> agent_command = std::vector<std::string>(
+      1, "robot_agent");  // (1, ...): GCC 12 warns falsely on an initializer list here
   /// Steps between two poses on swarm view's stream, sent only while a viewer listens.
-  std::int64_t view_pose_interval = static_cast<std::int64_t>(key_default("view.pose_interval"));
+  std::int64_t view_pose_interval{};
   /// The fault timeline (scenario/faults.hpp), in the order given.
   std::vector<Fault> faults;
 
@@ -206,14 +223,14 @@ struct Scenario {
   /// One: every robot.
   std::vector<int> group_betas = {7, 3, 1};
   /// radial: a preset built from radial_betas, or a custom beta_matrix.
-  RadialPreset radial_preset = key_choice<RadialPreset>("radial_preset");
+  RadialPreset radial_preset{};
   /// radial presets: {own group, preferred group, other group} (thesis ch. 6.1: 7, 2-5, 1).
   std::array<int, 3> radial_betas = {7, 3, 1};
   /// radial: beta_matrix[own group][lost robot's group]; resolved from the preset
   /// unless radial_preset is custom.
   BetaMatrix beta_matrix = radial_matrix(RadialPreset::kTopologyA, {7, 3, 1});
   /// axis: s > 0 red robots move at speed / s; s < 0 the others at speed / |s|; 0 none.
-  double speed_ratio = key_default("speed_ratio");
+  double speed_ratio{};
   Evolution evolution;
 
   /// The matrix of a preset: A each group prefers the next, cyclically; B a
@@ -226,6 +243,9 @@ struct Scenario {
   /// Start disc radius actually used (start_radius, or a size-based default).
   double effective_start_radius() const;
 };
+
+/// The obstacles of `obstacles: thesis_gaps`.
+std::vector<Obstacle> thesis_gaps();
 
 /// The default scenario (every key at its default), built once.
 const Scenario& defaults();
@@ -252,7 +272,13 @@ std::string to_yaml(const Scenario& s);
 std::uint64_t derive_seed(std::uint64_t run_seed, std::uint64_t purpose, std::uint64_t robot = 0);
 
 /// Purposes of the derived generators.
-enum Purpose : std::uint64_t { kPlacement = 1, kRadio = 2, kActuator = 3, kSensor = 4, kController = 5 };
+enum Purpose : std::uint64_t {
+  kPlacement = 1,
+  kRadio = 2,
+  kActuator = 3,
+  kSensor = 4,
+  kController = 5
+};
 
 const char* to_string(Mode m);
 const char* to_string(Algorithm a);

@@ -20,6 +20,9 @@ class FieldReader {
  public:
   explicit FieldReader(std::string origin) : origin_(std::move(origin)) {}
 
+  /// The source named in every error line.
+  const std::string& origin() const { return origin_; }
+
   [[noreturn]] void fail(const std::string& key, const YAML::Node& value,
                          const std::string& why) const {
     throw ScenarioError(origin_ + ": key '" + key + "': value '" + describe(value) + "': " + why);

@@ -298,7 +298,7 @@ TEST(Localisation, TheControllerLabelsItselfEachRoundAndMovesAsBeta) {
 // ---------------------------------------------------------------- evolution: mechanism
 
 scenario::Evolution evo_params() {
-  scenario::Evolution e;  // the defaults: 10 TFs, promoter < 10
+  scenario::Evolution e = scenario::defaults().evolution;  // the defaults: 10 TFs, promoter < 10
   return e;
 }
 

@@ -260,7 +260,7 @@ TEST(EvolveGa, RunSeedsAreDistinctAndInRange) {
 }
 
 TEST(EvolveRecords, StatisticsAndRows) {
-  scenario::Evolution e;  // promoter_threshold 10, genes of 11 bases
+  scenario::Evolution e = scenario::defaults().evolution;  // promoter_threshold 10, genes of 11 bases
   Population p(2);
   p[0].genome = {0, 1, 1, 2, 1, 0, 100, 0, 100, 6, 50, 50, 50};  // one gene
   p[0].born = 1;

@@ -205,5 +205,37 @@ TEST(ScenarioKeys, ValidateChecksAScenarioBuiltInCode) {
   EXPECT_THROW(validate(s), ScenarioError);
 }
 
+TEST(ScenarioKeys, EveryListKeyHasACodecThatWritesWhatItReads) {
+  const Scenario s = load_text(
+      "initial_poses: [[1, 2, 90], [3, 4, -45]]\nrobots: 2\nobstacles: [{disc: [0, 50, 5]}]\n"
+      "group_betas: [5, 1]\nradial_betas: [9, 4, 2]\nevolution: {genome: [1, 2, 3]}\nagent_command: [robot_agent, -v]\n",
+      "lists.yaml");
+  for (const KeySpec& k : keys()) {
+    if (k.type != KeyType::kList) continue;
+    SCOPED_TRACE(std::string(k.name));
+    const ListCodec& c = list_codec(k);
+    ASSERT_NE(c.read, nullptr);
+    ASSERT_NE(c.emit, nullptr);
+    ASSERT_NE(c.check, nullptr);
+    EXPECT_FALSE(c.check(s).has_value());
+  }
+  EXPECT_EQ(to_yaml(load_text(to_yaml(s), "back.yaml")), to_yaml(s));
+  EXPECT_EQ(s.initial_poses.size(), 2u);
+  EXPECT_EQ(s.beta_matrix, Scenario::radial_matrix(RadialPreset::kTopologyA, {9, 4, 2}));
+  EXPECT_EQ(load_text("obstacles: thesis_gaps\n", "gaps.yaml").obstacles.size(), thesis_gaps().size());
+}
+
+TEST(ScenarioKeys, TheChoiceNamesAreTheRows) {
+  // to_string and choice_text read the row whose member is of that enum.
+  EXPECT_EQ(std::string(to_string(Algorithm::kEvolution)), "evolution");
+  EXPECT_EQ(std::string(to_string(Algorithm::kBasic)), "basic");
+  EXPECT_EQ(std::string(to_string(Mode::kRealtime)), "realtime");
+  EXPECT_EQ(std::string(to_string(RadialPreset::kCustom)), "custom");
+  EXPECT_EQ(std::string(to_string(MessageLoss::kPerBroadcast)), "per_broadcast");
+  EXPECT_EQ(std::string(to_string(static_cast<Algorithm>(42))), "?");
+  EXPECT_EQ(std::string(choice_text(typeid(int), 0)), "?");
+  EXPECT_EQ(std::string(choice_text(typeid(Spin), 1)), "arc");
+}
+
 }  // namespace
 }  // namespace swarm::scenario
