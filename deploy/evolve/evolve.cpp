@@ -152,7 +152,11 @@ Config parse_config(const std::string& yaml_text, const std::string& origin, con
   if (auto n = root["steps_per_run"]) c.steps_per_run = r.integer("steps_per_run", n, 1, int64_t{1} << 40);
   if (auto n = root["seed"]) c.seed = static_cast<uint64_t>(r.integer("seed", n, 0, int64_t{1} << 62));
   if (auto n = root["jobs"]) c.jobs = static_cast<int>(r.integer("jobs", n, 1, 256));
-  if (auto n = root["robots"]) c.robots = static_cast<int>(r.integer("robots", n, 1, 5000));
+  if (auto n = root["robots"]) {
+    constexpr auto robots = scenario::key_spec("robots");  // the scenario key's bounds
+    c.robots = static_cast<int>(
+        r.integer("robots", n, static_cast<int64_t>(robots.lo), static_cast<int64_t>(robots.hi)));
+  }
   if (auto n = root["fitness_samples"]) c.fitness_samples = static_cast<int>(r.integer("fitness_samples", n, 1, 1000000));
   if (auto n = root["set"]) {
     if (!n.IsSequence()) r.fail("set", n, "expected a list of key=value strings");

@@ -17,6 +17,7 @@
 #include "launcher/export_mcap.hpp"
 #include "launcher/fault_cli.hpp"
 #include "launcher/run.hpp"
+#include "scenario/scenario.hpp"
 #include "sweep/runner.hpp"
 #include "launcher/ssh_fleet.hpp"
 
@@ -105,6 +106,9 @@ int swarm_main(int argc, char** argv) {
                     "KIND key=value ... (values read as YAML; at=STEP, default the next step), or one YAML flow map")
       ->required();
   fault->add_option("--timeout", fault_timeout, "seconds to wait for the world's answer")->check(swarm::cli::in_range(0.1, 3600));
+  auto* keys = app.add_subcommand("keys", "every scenario key: type, default, bounds or choices, what it does");
+  bool keys_as_json = false;
+  keys->add_flag("--json", keys_as_json, "as JSON, for tools: [{name, type, default, lo, hi, choices, doc}, ...]");
   // Tools that live beside the launcher: it hands the command line over to them.
   // Their own --help shows their options: it is handed over too.
   auto* watch = app.add_subcommand("watch", "follow a running run: its latest measures on one refreshing line");
@@ -154,6 +158,7 @@ int swarm_main(int argc, char** argv) {
     std::cerr << "swarm: cannot run " << args[0] << "\n";
     return swarm::exit_code::kFailed;
   }
+  if (*keys) return std::cout << (keys_as_json ? swarm::scenario::keys_json() : swarm::scenario::keys_text()), 0;
   if (*agents) {
     if (stop_on_eof) swarm::launcher::stop_on_stdin_eof();
     agents_opt.bin_dir = swarm::launcher::tool_dir();

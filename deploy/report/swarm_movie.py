@@ -35,9 +35,7 @@ def read_frames(run_dir):
 
 
 def _obstacles(scenario):
-    obs = scenario.get("obstacles") or []
-    if obs == "thesis_gaps":
-        return [("disc", x, 150.0, 40.0) for x in (-160.0, 0.0, 160.0)]
+    obs = scenario.get("obstacles") or []  # a run's scenario.yaml has `thesis_gaps` resolved into its discs
     out = []
     for o in obs:
         if isinstance(o, dict) and "disc" in o:
@@ -53,9 +51,9 @@ def write_movie(run, out_dir, plt, subtitle):
     from matplotlib.lines import Line2D
 
     s = run.scenario
-    comm = float(s.get("comm_range", 40))
-    body = float(s.get("body_radius", 2))
-    step_ms = float(s.get("step_ms", 10))
+    comm = float(run.key("comm_range"))
+    body = float(run.key("body_radius"))
+    step_ms = float(run.key("step_ms"))
     frames = read_frames(run.path)
     if not frames:
         raise ValueError(f"{run.path}/poses.csv: no poses")

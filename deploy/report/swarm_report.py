@@ -97,6 +97,15 @@ class Run:
             except ValueError:
                 self.summary = {}
 
+    def key(self, dotted):
+        """A scenario key's value: a run's scenario.yaml is the resolved scenario and lists every key."""
+        value = self.scenario
+        for part in dotted.split("."):
+            if not isinstance(value, dict) or part not in value:
+                raise BadInput(f"{self.path}/scenario.yaml: no key {dotted} (a run's scenario.yaml lists every key)")
+            value = value[part]
+        return value
+
     def poses_at(self, wanted):
         """{step: [pose dict, ...]} for the steps in `wanted` (one pass over poses.csv)."""
         out = {s: [] for s in wanted}
@@ -394,9 +403,7 @@ RED = "#d62728"
 
 def _obstacles(scenario):
     """Obstacles of a scenario as ('disc', x, y, r) and ('polygon', [(x, y), ...])."""
-    obs = scenario.get("obstacles") or []
-    if obs == "thesis_gaps":
-        return [("disc", x, 150.0, 40.0) for x in (-160.0, 0.0, 160.0)]
+    obs = scenario.get("obstacles") or []  # a run's scenario.yaml has `thesis_gaps` resolved into its discs
     out = []
     for o in obs:
         if isinstance(o, dict) and "disc" in o:
@@ -410,8 +417,8 @@ def _obstacles(scenario):
 def snapshot_svg(run, step, poses, row, sub=None):
     """The SVG text of the swarm of `run` at `step`; `row` is its metrics row (dict), `sub` the scenario line."""
     s = run.scenario
-    comm = float(s.get("comm_range", 40))
-    body = float(s.get("body_radius", 2))
+    comm = float(run.key("comm_range"))
+    body = float(run.key("body_radius"))
     algorithm = str(s.get("algorithm", ""))
     uses_groups = algorithm in ("concentric", "radial")
     robots = []

@@ -324,4 +324,76 @@ std::optional<std::string> scalar_problem(const KeySpec& k, const Scenario& s) {
   return std::nullopt;
 }
 
+namespace {
+
+const char* type_name(KeyType t) {
+  switch (t) {
+    case KeyType::kInt:
+      return "int";
+    case KeyType::kReal:
+      return "real";
+    case KeyType::kBool:
+      return "bool";
+    case KeyType::kChoice:
+      return "choice";
+    case KeyType::kList:
+      return "list";
+  }
+  return "?";
+}
+
+std::string json_string(std::string_view v) {
+  std::string out = "\"";
+  for (char c : v) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+/// A key's default as the written scenario has it.
+std::string default_text(const KeySpec& k) {
+  if (auto t = scalar_text(k, defaults())) return *t;
+  YAML::Emitter e;
+  e << YAML::Flow;
+  list_codec(k).emit(e, defaults());
+  return e.c_str();
+}
+
+}  // namespace
+
+std::string keys_json() {
+  std::string out = "[\n";
+  for (const KeySpec& k : keys()) {
+    out += std::string(&k == kKeys ? "" : ",\n") + "  {\"name\": " + json_string(k.name) +
+           ", \"type\": " + json_string(type_name(k.type)) +
+           ", \"default\": " + json_string(default_text(k));
+    if (k.type == KeyType::kInt || k.type == KeyType::kReal)
+      out += ", \"lo\": " + shortest(k.lo) + ", \"hi\": " + shortest(k.hi);
+    if (k.type == KeyType::kChoice) {
+      out += ", \"choices\": [";
+      const auto names = split_choices(k.choices);
+      for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + json_string(names[i]);
+      out += "]";
+    }
+    if (!k.follows.empty()) out += ", \"follows\": " + json_string(k.follows);
+    if (!k.alias.empty()) out += ", \"alias\": " + json_string(k.alias);
+    out += ", \"doc\": " + json_string(k.doc) + "}";
+  }
+  return out + "\n]\n";
+}
+
+std::string keys_text() {
+  std::string out;
+  for (const KeySpec& k : keys()) {
+    out += std::string(k.name) + " (" + type_name(k.type) + ", default " + default_text(k);
+    if (k.type == KeyType::kInt || k.type == KeyType::kReal)
+      out += ", " + shortest(k.lo) + " to " + shortest(k.hi);
+    if (k.type == KeyType::kChoice) out += ", " + choice_list(k.choices);
+    if (!k.follows.empty()) out += ", unset: " + std::string(k.follows);
+    out += "): " + std::string(k.doc) + "\n";
+  }
+  return out;
+}
+
 }  // namespace swarm::scenario

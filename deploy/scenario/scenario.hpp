@@ -244,6 +244,15 @@ struct Scenario {
   double effective_start_radius() const;
 };
 
+/// The key table as JSON (`swarm keys --json`), the description the tools
+/// outside C++ read: [{"name", "type" (int, real, bool, choice, list), "default"
+/// (as the written scenario has it), "lo", "hi" (numbers), "choices" (a
+/// choice's names), "doc", "follows", "alias" (when set)}, ...].
+std::string keys_json();
+
+/// The key table as text, one key a line (`swarm keys`).
+std::string keys_text();
+
 /// The obstacles of `obstacles: thesis_gaps`.
 std::vector<Obstacle> thesis_gaps();
 

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/assert.hpp"
+#include "scenario/keys.hpp"
 #include "scenario/yaml_text.hpp"
 
 namespace swarm::sweep {
@@ -84,13 +86,21 @@ void bind_value(sqlite3_stmt* st, int i, const std::string& type, const std::opt
 }  // namespace
 
 const std::vector<std::pair<std::string, std::string>>& main_keys() {
-  static const std::vector<std::pair<std::string, std::string>> keys = {
-      {"algorithm", "TEXT"},     {"robots", "INTEGER"},          {"steps", "INTEGER"},
-      {"seed", "INTEGER"},       {"mode", "TEXT"},               {"alpha", "REAL"},
-      {"beta", "REAL"},          {"cadence", "INTEGER"},         {"comm_range", "REAL"},
-      {"sample_interval", "INTEGER"}, {"noise.level", "REAL"},   {"noise.message_loss", "REAL"},
-      {"noise.actuator", "REAL"}, {"noise.light", "REAL"},       {"noise.ir", "REAL"},
-      {"speed_ratio", "REAL"}};
+  static const auto keys = [] {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (std::string_view name : {"algorithm", "robots", "steps", "seed", "mode", "alpha", "beta", "cadence",
+                                  "comm_range", "sample_interval", "noise.level", "noise.message_loss",
+                                  "noise.actuator", "noise.light", "noise.ir", "speed_ratio"}) {
+      const scenario::KeySpec* k = scenario::find_key(name);
+      SWARM_ASSERT(k != nullptr);
+      // The column's type is the key's (keys.hpp): integers INTEGER, numbers REAL, choices TEXT.
+      const char* type = k->type == scenario::KeyType::kInt    ? "INTEGER"
+                         : k->type == scenario::KeyType::kReal ? "REAL"
+                                                               : "TEXT";
+      out.emplace_back(std::string(name), type);
+    }
+    return out;
+  }();
   return keys;
 }
 

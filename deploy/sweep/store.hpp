@@ -15,7 +15,7 @@ struct sqlite3;
 
 namespace swarm::sweep {
 
-/// The main scenario keys recorded in `runs`, with their SQLite types.
+/// The main scenario keys recorded in `runs`, with their SQLite types (from the key table).
 const std::vector<std::pair<std::string, std::string>>& main_keys();
 /// Their values (YAML text) in a resolved scenario (scenario::to_yaml).
 std::map<std::string, std::string> main_values(const std::string& scenario_yaml);

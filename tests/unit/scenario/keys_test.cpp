@@ -237,5 +237,23 @@ TEST(ScenarioKeys, TheChoiceNamesAreTheRows) {
   EXPECT_EQ(std::string(choice_text(typeid(Spin), 1)), "arc");
 }
 
+TEST(ScenarioKeys, TheDescriptionListsEveryKeyAsWritten) {
+  const std::string json = keys_json();
+  const std::string text = keys_text();
+  for (const KeySpec& k : keys()) {
+    SCOPED_TRACE(std::string(k.name));
+    EXPECT_NE(json.find("{\"name\": \"" + std::string(k.name) + "\", "), std::string::npos);
+    EXPECT_NE(text.find(std::string(k.name) + " ("), std::string::npos);
+  }
+  const std::string comm_range =
+      "{\"name\": \"comm_range\", \"type\": \"real\", \"default\": \"40\", \"lo\": 0.001, \"hi\": 1e+06, ";
+  EXPECT_NE(json.find(comm_range), std::string::npos) << json;
+  EXPECT_NE(json.find("\"type\": \"choice\", \"default\": \"lockstep\", \"choices\": [\"lockstep\", \"realtime\"]"),
+            std::string::npos);
+  EXPECT_NE(json.find("\"name\": \"group_betas\", \"type\": \"list\", \"default\": \"[7, 3, 1]\""), std::string::npos);
+  EXPECT_NE(json.find("\"follows\": \"noise.level\""), std::string::npos);
+  EXPECT_NE(text.find("mode (choice, default lockstep, lockstep or realtime): "), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace swarm::scenario

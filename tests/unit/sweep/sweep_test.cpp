@@ -317,6 +317,13 @@ TEST(SweepStore, ColumnTypesAndMainScenarioValues) {
   EXPECT_EQ(v.at("noise.level"), "0.02");
   EXPECT_EQ(v.at("noise.ir"), "0");
   EXPECT_EQ(v.count("cadence"), 0u);
+  // The main keys are typed as the key table types them: alpha and beta are integers.
+  const std::map<std::string, std::string> types(main_keys().begin(), main_keys().end());
+  EXPECT_EQ(types.at("alpha"), "INTEGER");
+  EXPECT_EQ(types.at("beta"), "INTEGER");
+  EXPECT_EQ(types.at("comm_range"), "REAL");
+  EXPECT_EQ(types.at("algorithm"), "TEXT");
+  EXPECT_EQ(types.at("noise.level"), "REAL");
 }
 
 }  // namespace
