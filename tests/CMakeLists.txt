@@ -39,6 +39,7 @@ add_dependencies(unit_tests
   agent_sdk_test
   agent_readings_test
   scenario_keys_test
+  text_file_test
 )
 add_dependencies(unit_tests provenance_test evolve_example_test)  # provenance; deploy/EVOLVE.yaml
 

@@ -1,6 +1,9 @@
 #include "evolve/evolve.hpp"
+#include "common/csv.hpp"
+#include "common/text_file.hpp"
 #include "scenario/yaml_text.hpp"
 #include "scenario/yaml_input.hpp"
+#include "scenario/yaml_read.hpp"
 
 #include <signal.h>
 #include <yaml-cpp/yaml.h>
@@ -35,71 +38,21 @@ using scenario::ScenarioError;
 constexpr std::size_t kMaxGenome = 100000;  // the scenario's limit on evolution.genome
 constexpr uint64_t kInitialPurpose = 100, kBreedPurpose = 101, kRunPurpose = 102;
 
-/// The scenario's one-line form of a value, cut short: genomes are long.
+/// The checked reader of scenario files, with values cut short in error lines: genomes are long.
+class Reader : public scenario::FieldReader {
+ public:
+  explicit Reader(std::string origin) : FieldReader(std::move(origin), 80) {}
+};
+
+/// The scenario's one-line form of a value, cut short as the Reader's.
 std::string describe(const YAML::Node& n) {
   std::string out = scenario::describe(n);
   if (out.size() > 80) out = out.substr(0, 77) + "...";
   return out;
 }
 
-class Reader {
- public:
-  explicit Reader(std::string origin) : origin_(std::move(origin)) {}
-  [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& why) const {
-    throw ScenarioError(origin_ + ": key '" + key + "': value '" + value + "': " + why);
-  }
-  [[noreturn]] void fail(const std::string& key, const YAML::Node& n, const std::string& why) const {
-    fail(key, describe(n), why);
-  }
-  int64_t integer(const std::string& key, const YAML::Node& n, int64_t lo, int64_t hi) const {
-    int64_t v = 0;
-    if (!n.IsScalar()) fail(key, n, "expected an integer");
-    try {
-      v = n.as<int64_t>();
-    } catch (const YAML::Exception&) {
-      fail(key, n, "expected an integer");
-    }
-    if (v < lo || v > hi) fail(key, n, "out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return v;
-  }
-  double real(const std::string& key, const YAML::Node& n, double lo, double hi) const {
-    double v = 0;
-    if (!n.IsScalar()) fail(key, n, "expected a number");
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, n, "expected a number");
-    }
-    if (!std::isfinite(v) || v < lo || v > hi) {
-      std::ostringstream os;
-      os << "out of range [" << lo << ", " << hi << "]";
-      fail(key, n, os.str());
-    }
-    return v;
-  }
-  std::string text(const std::string& key, const YAML::Node& n) const {
-    if (!n.IsScalar()) fail(key, n, "expected a string");
-    return n.Scalar();
-  }
-
- private:
-  std::string origin_;
-};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char ch : line) {
-    if (ch == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else if (ch != '\r') {
-      cur += ch;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
+/// A row of metrics.csv.
+std::vector<std::string> split(const std::string& line) { return csv::split_row(line); }
 
 double field(const std::vector<std::string>& row, int col) {
   if (col < 0 || static_cast<std::size_t>(col) >= row.size() || row[static_cast<std::size_t>(col)].empty()) return 0.0;
@@ -487,24 +440,8 @@ namespace {
 std::atomic<int> g_stop{0};
 void on_signal(int sig) { g_stop = sig; }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) throw std::runtime_error("cannot read " + p.string());
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void write_atomic(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
-}
+using text_file::read_text;
+using text_file::write_atomic;
 
 fs::path population_path(const fs::path& dir, int g) { return dir / ("population-" + std::to_string(g) + ".json"); }
 

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "common/exit_codes.hpp"
+#include "common/text_file.hpp"
 #include "dds/dds.hpp"
 #include "launcher/agents.hpp"
 #include "launcher/cyclone_config.hpp"
@@ -24,13 +25,8 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return {};
-  std::stringstream b;
-  b << in.rdbuf();
-  return b.str();
-}
+/// A file's text; "" when it cannot be read (not a run folder, or not yet).
+std::string read_text(const fs::path& p) { return text_file::read_text_if(p).value_or(""); }
 
 bool matched(dds_entity_t writer, dds_entity_t reader) {
   dds_publication_matched_status_t w{};

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <set>
 #include <sstream>
@@ -18,14 +19,23 @@ namespace swarm::scenario {
 
 class FieldReader {
  public:
-  explicit FieldReader(std::string origin) : origin_(std::move(origin)) {}
+  /// `value_limit` > 0: a value longer than this is cut in error lines
+  /// (its first value_limit - 3 characters and "..."; a genome is long).
+  explicit FieldReader(std::string origin, std::size_t value_limit = 0)
+      : origin_(std::move(origin)), value_limit_(value_limit) {}
 
   /// The source named in every error line.
   const std::string& origin() const { return origin_; }
 
+  [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& why) const {
+    throw ScenarioError(origin_ + ": key '" + key + "': value '" + value + "': " + why);
+  }
+
   [[noreturn]] void fail(const std::string& key, const YAML::Node& value,
                          const std::string& why) const {
-    throw ScenarioError(origin_ + ": key '" + key + "': value '" + describe(value) + "': " + why);
+    std::string text = describe(value);
+    if (value_limit_ > 3 && text.size() > value_limit_) text = text.substr(0, value_limit_ - 3) + "...";
+    fail(key, text, why);
   }
 
   template <class T>
@@ -60,6 +70,12 @@ class FieldReader {
     return scalar<bool>(key, n, "true or false");
   }
 
+  /// A scalar as written.
+  std::string text(const std::string& key, const YAML::Node& n) const {
+    if (!n.IsScalar()) fail(key, n, "expected a string");
+    return n.Scalar();
+  }
+
   void map_keys(const std::string& key, const YAML::Node& n, const std::set<std::string>& known) const {
     if (!n.IsMap()) fail(key, n, "expected a map");
     for (const auto& kv : n) {
@@ -72,6 +88,7 @@ class FieldReader {
 
  protected:
   std::string origin_;
+  std::size_t value_limit_ = 0;
 };
 
 }  // namespace swarm::scenario

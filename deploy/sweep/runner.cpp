@@ -18,6 +18,7 @@
 
 #include "common/exit_codes.hpp"
 #include "common/progress.hpp"
+#include "common/text_file.hpp"
 #include "scenario/scenario.hpp"
 #include "sweep/pool.hpp"
 #include "sweep/store.hpp"
@@ -29,24 +30,9 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return "";
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void write_atomic(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
-}
+/// A file's text; "" when it cannot be read (a run that left no such file).
+std::string read_text(const fs::path& p) { return text_file::read_text_if(p).value_or(""); }
+using text_file::write_atomic;
 
 std::string default_dir() {
   const std::time_t t = std::time(nullptr);

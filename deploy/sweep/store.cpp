@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "common/assert.hpp"
+#include "common/csv.hpp"
 #include "scenario/keys.hpp"
 #include "scenario/yaml_text.hpp"
 
@@ -39,33 +40,7 @@ bool is_number(const std::string& t) {
   return end == t.c_str() + t.size() && std::isfinite(v);
 }
 
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quote = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char ch = line[i];
-    if (quote) {
-      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cur += '"';
-        ++i;
-      } else if (ch == '"') {
-        quote = false;
-      } else {
-        cur += ch;
-      }
-    } else if (ch == '"') {
-      quote = true;
-    } else if (ch == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else if (ch != '\r') {
-      cur += ch;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
+using csv::split_row;
 
 /// Binds a value of a declared type.
 void bind_value(sqlite3_stmt* st, int i, const std::string& type, const std::optional<std::string>& v) {
@@ -252,7 +227,7 @@ void Store::add(int run_id, const Cell& c, const RunResult& r, const std::map<st
       std::istringstream in(metrics_csv);
       std::string line;
       std::getline(in, line);
-      const auto header = split_csv_line(line);
+      const auto header = split_row(line);
       std::string ins = "INSERT INTO samples (run_id", qs = "?";
       for (const auto& h : header) {
         const std::string col = column_name(h);
@@ -266,7 +241,7 @@ void Store::add(int run_id, const Cell& c, const RunResult& r, const std::map<st
       }
       while (std::getline(in, line)) {
         if (line.empty() || line == "\r") continue;
-        const auto f = split_csv_line(line);
+        const auto f = split_row(line);
         sqlite3_reset(st);
         sqlite3_bind_int64(st, 1, run_id);
         for (std::size_t i = 0; i < header.size(); ++i) {

@@ -17,7 +17,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/csv.hpp"
 #include "scenario/yaml_input.hpp"
+#include "scenario/yaml_read.hpp"
 #include "scenario/yaml_text.hpp"
 
 namespace swarm::sweep {
@@ -38,30 +40,10 @@ std::string value_text(const YAML::Node& n) {
   return out;
 }
 
-class Reader {
+/// The checked reader of scenario files, with values cut short in error lines, and the sweep's seeds.
+class Reader : public scenario::FieldReader {
  public:
-  explicit Reader(std::string origin) : origin_(std::move(origin)) {}
-  [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& why) const {
-    throw ScenarioError(origin_ + ": key '" + key + "': value '" + value + "': " + why);
-  }
-  [[noreturn]] void fail(const std::string& key, const YAML::Node& n, const std::string& why) const {
-    fail(key, value_text(n), why);
-  }
-  int64_t integer(const std::string& key, const YAML::Node& n, int64_t lo, int64_t hi) const {
-    if (!n.IsScalar()) fail(key, n, "expected an integer");
-    int64_t v = 0;
-    try {
-      v = n.as<int64_t>();
-    } catch (const YAML::Exception&) {
-      fail(key, n, "expected an integer");
-    }
-    if (v < lo || v > hi) fail(key, n, "out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return v;
-  }
-  std::string text(const std::string& key, const YAML::Node& n) const {
-    if (!n.IsScalar()) fail(key, n, "expected a string");
-    return n.Scalar();
-  }
+  explicit Reader(std::string origin) : FieldReader(std::move(origin), 80) {}
   /// A list of seeds, "a-b", or {from: a, to: b}.
   std::vector<uint64_t> seeds(const std::string& key, const YAML::Node& n) const {
     std::vector<uint64_t> out;
@@ -110,9 +92,6 @@ class Reader {
     }
     return out;
   }
-
- private:
-  std::string origin_;
 };
 
 /// Keys the sweep sets on every run itself.
@@ -265,14 +244,7 @@ std::string Windowed::column() const {
 std::map<std::string, double> windowed_values(const std::vector<Windowed>& ws, const std::string& metrics_csv) {
   std::istringstream in(metrics_csv);
   std::string line;
-  const auto split = [](const std::string& l) {
-    std::vector<std::string> out;
-    std::string cell;
-    std::istringstream ls(l);
-    while (std::getline(ls, cell, ',')) out.push_back(cell);
-    if (!l.empty() && l.back() == ',') out.emplace_back();
-    return out;
-  };
+  const auto split = [](const std::string& l) { return csv::split_row(l); };
   if (!std::getline(in, line)) return {};
   const auto header = split(line);
   std::map<std::string, std::size_t> col;
@@ -696,15 +668,7 @@ std::string number(double v) {
   return std::string(buf, res.ptr);
 }
 
-std::string csv_field(const std::string& v) {
-  if (v.find_first_of(",\"\n\r") == std::string::npos) return v;
-  std::string out = "\"";
-  for (char ch : v) {
-    if (ch == '"') out += '"';
-    out += ch;
-  }
-  return out + "\"";
-}
+std::string csv_field(const std::string& v) { return csv::field(v); }
 
 std::vector<std::string> measure_names(const std::vector<RunResult>& rs) {
   std::set<std::string> names;

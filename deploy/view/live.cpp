@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/text_file.hpp"
 #include "dds/dds.hpp"
 
 namespace swarm::view {
@@ -15,12 +16,8 @@ namespace fs = std::filesystem;
 using wire::Entity;
 using wire::TopicKind;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+/// A file's text; "" when it cannot be read (the run has not written it yet).
+std::string read_text(const fs::path& p) { return text_file::read_text_if(p).value_or(""); }
 
 /// The partition of the world's view stream (world_server/dds/view_stream.hpp).
 constexpr const char* kViewPartition = "swarm_view";

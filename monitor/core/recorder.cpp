@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/csv.hpp"
+
 namespace swarm::monitor {
 namespace {
 
@@ -63,15 +65,7 @@ const std::string& poses_header() {
   return h;
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
+std::string csv_field(const std::string& s) { return csv::field(s); }
 
 Recorder::Recorder(const Options& o) : dir_(o.dir), measures_(o.measures), columns_(metrics_columns(o.measures)) {
   for (const auto& c : columns_) header_ += (header_.empty() ? "" : ",") + c.name;

@@ -21,3 +21,8 @@ add_executable(view_host_test view_host_test.cpp)
 target_include_directories(view_host_test PRIVATE ${PROJECT_SOURCE_DIR}/deploy)
 target_link_libraries(view_host_test PRIVATE GTest::gtest_main swarm_warnings)
 gtest_discover_tests(view_host_test)
+
+# Whole text files (read, write atomically) and CSV rows: idl/common/common/text_file.hpp, csv.hpp.
+add_executable(text_file_test text_file_test.cpp csv_test.cpp)
+target_link_libraries(text_file_test PRIVATE swarm_common GTest::gtest_main swarm_warnings)
+gtest_discover_tests(text_file_test)
