@@ -1,13 +1,9 @@
 include(GoogleTest)
 # Each area has its own folder of unit tests.
 foreach(area monitor world agent scenario evolve launcher sweep)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}/CMakeLists.txt)
-    add_subdirectory(unit/${area})
-  endif()
+  add_subdirectory(unit/${area})
 endforeach()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
-  add_subdirectory(integration)
-endif()
+add_subdirectory(integration)
 # A swarm spread over several hosts: launcher units, swarm agents, the netns harness.
 add_subdirectory(distributed)
 add_subdirectory(bench)
@@ -57,3 +53,10 @@ if(SWARM_ANALYSE_PYTHON3)
            COMMAND ${SWARM_ANALYSE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/experiments/record_test.py $<TARGET_FILE:swarm>)
   set_tests_properties(experiments_record_test PROPERTIES LABELS record TIMEOUT 120)
 endif()
+
+# The walls between folders: every #include allowed by the table of
+# .ci/check_includes.py (which folder may include which; a core never an edge,
+# a process never another's folder), and a planted crossing it must catch.
+add_test(NAME include_walls_test COMMAND python3 ${PROJECT_SOURCE_DIR}/.ci/check_includes.py --root ${PROJECT_SOURCE_DIR})
+add_test(NAME include_walls_self_test COMMAND python3 ${PROJECT_SOURCE_DIR}/.ci/check_includes.py --self-test)
+set_tests_properties(include_walls_test include_walls_self_test PROPERTIES TIMEOUT 60)
