@@ -1,4 +1,4 @@
-// monitor: measures the swarm from ground truth and records the run (DESIGN.md 1).
+// monitor: measures the swarm from ground truth and records the run (monitor/README.md).
 #include <CLI/CLI.hpp>
 #include <common/cli.hpp>
 #include <spdlog/spdlog.h>

@@ -1,4 +1,4 @@
-// world_server: owns time and physics and is the radio medium (DESIGN.md 1).
+// world_server: owns time and physics and is the radio medium (world_server/README.md).
 #include <CLI/CLI.hpp>
 #include <common/cli.hpp>
 #include <spdlog/spdlog.h>

@@ -1,4 +1,4 @@
-// The scenario: every tunable value of a run (SPEC.md section 1), loaded and
+// The scenario: every tunable value of a run (README "Running a swarm", deploy/scenario/README.md), loaded and
 // validated once, then passed around as an immutable value.
 #pragma once
 
@@ -22,7 +22,7 @@ class ScenarioError : public std::runtime_error {
 };
 
 enum class Mode { kLockstep, kRealtime };
-/// The algorithm family (SPEC.md 2.2).
+/// The algorithm family (robot_agent/README.md "The algorithms").
 enum class Algorithm {
   kBasic,
   kAlpha,
@@ -35,13 +35,13 @@ enum class Algorithm {
   kEvolution
 };
 
-/// radial: where the 3x3 preference matrix comes from (SPEC.md 2.2, thesis ch. 6.1).
+/// radial: where the 3x3 preference matrix comes from (robot_agent/README.md "The algorithms", thesis ch. 6.1).
 enum class RadialPreset { kTopologyA, kTopologyB, kCustom };
 
 /// beta_matrix[own group][lost robot's group].
 using BetaMatrix = std::array<std::array<int, 3>, 3>;
 
-/// The evolution-beta-algorithm's genotype-phenotype mechanism (SPEC.md 2.2,
+/// The evolution-beta-algorithm's genotype-phenotype mechanism (robot_agent/README.md,
 /// thesis ch. 6.3). The thesis gives the mechanism, not its constants: every
 /// value below is [chosen] unless noted.
 struct Evolution {
@@ -81,7 +81,7 @@ struct InitialPose {
 };
 
 /// Noise probabilities after resolution: each is the source's own value if set,
-/// else the level (IR defaults to 0, see SPEC.md 2.3).
+/// else the level (IR defaults to 0, see robot_agent/README.md "Noise the robot lives with").
 struct Noise {
   double level{};
   double message_loss{};
@@ -131,7 +131,7 @@ struct Readings {
   /// side of the U-turn is drawn at random, one draw per BACK.
   BackTurn back_turn{};
   /// true: a round that ends while the avoidance layer holds the motors loses
-  /// its decision (SPEC.md 2.1); false: the BACK or RANDOM turn is kept, paused,
+  /// its decision (robot_agent/README.md "Two layers"); false: the BACK or RANDOM turn is kept, paused,
   /// and runs once avoidance lets go.
   bool spin_discards_decision{};
   /// A neighbour is counted as lost after this many consecutive rounds unheard.
@@ -217,7 +217,7 @@ struct Scenario {
   /// The fault timeline (scenario/faults.hpp), in the order given.
   std::vector<Fault> faults;
 
-  // Algorithm-specific keys (SPEC.md 2.2).
+  // Algorithm-specific keys (robot_agent/README.md "The algorithms").
   /// concentric: beta per group. Three values: group = id mod 3. Two: group 0
   /// (id mod 3 = 0, one third) takes the first, the rest (two thirds) the second.
   /// One: every robot.

@@ -1,4 +1,4 @@
-// Edge and vertex connectivity of the communication graph (SPEC.md section 4):
+// Edge and vertex connectivity of the communication graph (monitor/README.md "The measures"):
 // unit-capacity augmenting paths, each flow counted only up to the best cut
 // found so far, after a linear-time check for bridges and cut vertices.
 #include <algorithm>

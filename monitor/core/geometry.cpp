@@ -1,4 +1,4 @@
-// Pure geometry and graph measures of a swarm (SPEC.md section 4).
+// Pure geometry and graph measures of a swarm (monitor/README.md "The measures").
 #include "monitor/core/geometry.hpp"
 
 #include "common/numbers.hpp"

@@ -1,4 +1,4 @@
-// Pure geometry and graph measures of a swarm (SPEC.md section 4). No DDS.
+// Pure geometry and graph measures of a swarm (monitor/README.md "The measures"). No DDS.
 // Positions are in units; the communication graph has an edge between two
 // robots whose centres are within `range` (inclusive).
 #pragma once

@@ -1,4 +1,4 @@
-// The monitor's measures of one run (SPEC.md section 4), from ground truth
+// The monitor's measures of one run (monitor/README.md "The measures"), from ground truth
 // snapshots. Pure: no DDS, no files.
 #pragma once
 
@@ -69,7 +69,7 @@ struct Column {
   bool integer = false;  ///< integer (or 0/1) values; else real
 };
 
-/// The columns of metrics.csv, in order: the 21 base columns of DESIGN.md 1,
+/// The columns of metrics.csv, in order: the 21 base columns (monitor/README.md "metrics.csv columns"),
 /// then the optional ones of `m` (see README "The run folder").
 std::vector<Column> metrics_columns(const MeasureSet& m);
 /// The 21 base columns' names, in order.

@@ -1,4 +1,4 @@
-// Writes a run folder's record (DESIGN.md section 1): metrics.csv, poses.csv,
+// Writes a run folder's record (README "The run folder"): metrics.csv, poses.csv,
 // events.csv, run.sqlite, and the monitor's state file. The output of one
 // snapshot is one unit: commit() ends it with the database transaction, the
 // CSV flushes, then the state file (written atomically) that records where

@@ -1,4 +1,4 @@
-// The robot's controller (SPEC.md 2.1, 2.2): a pure function of its observation
+// The robot's controller (robot_agent/README.md "Two layers", "The algorithms"): a pure function of its observation
 // and its memory. It knows no DDS, no clock and no position; the same code runs
 // in the agent process and in unit tests.
 //
@@ -154,7 +154,7 @@ struct RoundContext {
 Reaction react(const ControllerParams& p, const std::map<int, Message>& current,
                const std::set<int>& old_ids, int last_k, const RoundContext& ctx = {});
 
-/// The beta threshold applied to a lost robot (SPEC.md 2.2: concentric by own
+/// The beta threshold applied to a lost robot (robot_agent/README.md "The algorithms": concentric by own
 /// group, radial by the matrix [own group][lost robot's group]).
 double beta_for(const ControllerParams& p, const RoundContext& ctx, int lost);
 

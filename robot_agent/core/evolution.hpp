@@ -1,4 +1,4 @@
-// The evolution-beta-algorithm's genotype-phenotype mechanism (SPEC.md 2.2,
+// The evolution-beta-algorithm's genotype-phenotype mechanism (robot_agent/README.md "The algorithms",
 // thesis ch. 6.3, fig. 6.40): pure functions on a robot's vector of
 // transcription-factor (TF) concentrations, kept on the simplex (sum 1).
 //

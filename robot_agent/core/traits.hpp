@@ -1,4 +1,4 @@
-// What distinguishes the nine algorithms (SPEC.md 2.2), as one table: every
+// What distinguishes the nine algorithms (robot_agent/README.md "The algorithms"), as one table: every
 // place of the controller that depends on the algorithm asks its traits
 // instead of switching over the algorithm.
 #pragma once

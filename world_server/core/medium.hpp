@@ -213,7 +213,7 @@ struct IrReading {
 
 /// Noise-free IR reading of robot i. Another robot j triggers the sensor whose
 /// sector holds the bearing of j's centre when centres are within `ir_range`
-/// (SPEC.md 2). An obstacle triggers the sector holding the bearing of its
+/// (world_server/README.md "The sensors"). An obstacle triggers the sector holding the bearing of its
 /// closest point when that point lies within ir_range - body_radius of i's centre.
 /// Bearings are relative to poses[i].theta, wrapped to (-pi, pi]; bearings in
 /// (90, 135] degrees (either side) trigger nothing. A robot or obstacle covering

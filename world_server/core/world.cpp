@@ -243,7 +243,7 @@ void World::advance() {
       v *= 1.0 + r.manoeuvre_v_err;
       w *= 1.0 + r.manoeuvre_w_err;
     } else if (p > 0.0 && r.alive) {
-      // Relative error on the distance and on the angle travelled (SPEC.md 2.3).
+      // Relative error on the distance and on the angle travelled (robot_agent/README.md "Noise the robot lives with").
       std::uniform_real_distribution<double> err(-p, p);
       v *= 1.0 + err(r.actuator_rng);
       w *= 1.0 + err(r.actuator_rng);

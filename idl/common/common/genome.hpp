@@ -1,4 +1,4 @@
-// How a genome of the evolution-beta-algorithm is read into genes (SPEC.md 2.2,
+// How a genome of the evolution-beta-algorithm is read into genes (robot_agent/README.md "The algorithms",
 // thesis ch. 6.3): shared by the agent, which expresses the genes
 // (robot_agent/core/evolution.hpp), and `swarm evolve`, which counts them
 // (deploy/evolve). Header-only; plain numbers in, so that neither needs the other.
