@@ -93,8 +93,11 @@ def sources(root):
     try:
         out = subprocess.run(["git", "-C", root, "ls-files", "--cached", "--others", "--exclude-standard"],
                              capture_output=True, text=True, check=True).stdout.split("\n")
-    except (OSError, subprocess.CalledProcessError):
-        out = [os.path.relpath(os.path.join(d, f), root) for d, _, fs in os.walk(root) for f in fs]
+    except (OSError, subprocess.CalledProcessError):  # not a git checkout: every file but build folders'
+        out = []
+        for d, dirs, fs in os.walk(root):
+            dirs[:] = [x for x in dirs if not x.startswith(("build", ".")) and x != "node_modules"]
+            out += [os.path.relpath(os.path.join(d, f), root) for f in fs]
     return sorted(p for p in out if p.endswith(SOURCE) and "/node_modules/" not in p and os.path.isfile(os.path.join(root, p)))
 
 
