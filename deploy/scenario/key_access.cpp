@@ -62,18 +62,21 @@ Binding bind(Get get, const ListCodec* codec) {
   }
 }
 
-// One binding per row of keys.hpp, in the table's order.
+// One binding per row of keys.hpp, in the table's order. Built on first use,
+// not at start-up: a Scenario made by another file's static initializer finds
+// it ready.
 #define SWARM_BIND(name, type, def, lo, hi, choices, member, codec, doc, def_text, follows, alias) \
-  bind<KeyType::type>(                                                                             \
-      [](Scenario & s) -> auto& { return s.member; }, &codecs::codec),
-const Binding kBindings[] = {SWARM_SCENARIO_KEYS(SWARM_BIND)};
+  bind<KeyType::type>([](Scenario& s) -> auto& { return s.member; }, &codecs::codec),
+const std::vector<Binding>& bindings() {
+  static const std::vector<Binding> b = {SWARM_SCENARIO_KEYS(SWARM_BIND)};
+  return b;
+}
 #undef SWARM_BIND
-static_assert(std::size(kBindings) == std::size(kKeys));
 
 const Binding& binding_of(const KeySpec& k) {
   const auto i = static_cast<std::size_t>(&k - kKeys);
-  SWARM_ASSERT(i < std::size(kKeys));
-  return kBindings[i];
+  SWARM_ASSERT(i < std::size(kKeys) && bindings().size() == std::size(kKeys));
+  return bindings()[i];
 }
 
 const Ref& ref_of(const KeySpec& k) {
