@@ -10,6 +10,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/assert.hpp"
+#include "common/csv.hpp"
+#include "scenario/keys.hpp"
 #include "scenario/yaml_text.hpp"
 
 namespace swarm::sweep {
@@ -37,33 +40,7 @@ bool is_number(const std::string& t) {
   return end == t.c_str() + t.size() && std::isfinite(v);
 }
 
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quote = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char ch = line[i];
-    if (quote) {
-      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cur += '"';
-        ++i;
-      } else if (ch == '"') {
-        quote = false;
-      } else {
-        cur += ch;
-      }
-    } else if (ch == '"') {
-      quote = true;
-    } else if (ch == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else if (ch != '\r') {
-      cur += ch;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
+using csv::split_row;
 
 /// Binds a value of a declared type.
 void bind_value(sqlite3_stmt* st, int i, const std::string& type, const std::optional<std::string>& v) {
@@ -84,13 +61,21 @@ void bind_value(sqlite3_stmt* st, int i, const std::string& type, const std::opt
 }  // namespace
 
 const std::vector<std::pair<std::string, std::string>>& main_keys() {
-  static const std::vector<std::pair<std::string, std::string>> keys = {
-      {"algorithm", "TEXT"},     {"robots", "INTEGER"},          {"steps", "INTEGER"},
-      {"seed", "INTEGER"},       {"mode", "TEXT"},               {"alpha", "REAL"},
-      {"beta", "REAL"},          {"cadence", "INTEGER"},         {"comm_range", "REAL"},
-      {"sample_interval", "INTEGER"}, {"noise.level", "REAL"},   {"noise.message_loss", "REAL"},
-      {"noise.actuator", "REAL"}, {"noise.light", "REAL"},       {"noise.ir", "REAL"},
-      {"speed_ratio", "REAL"}};
+  static const auto keys = [] {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (std::string_view name : {"algorithm", "robots", "steps", "seed", "mode", "alpha", "beta", "cadence",
+                                  "comm_range", "sample_interval", "noise.level", "noise.message_loss",
+                                  "noise.actuator", "noise.light", "noise.ir", "speed_ratio"}) {
+      const scenario::KeySpec* k = scenario::find_key(name);
+      SWARM_ASSERT(k != nullptr);
+      // The column's type is the key's (keys.hpp): integers INTEGER, numbers REAL, choices TEXT.
+      const char* type = k->type == scenario::KeyType::kInt    ? "INTEGER"
+                         : k->type == scenario::KeyType::kReal ? "REAL"
+                                                               : "TEXT";
+      out.emplace_back(std::string(name), type);
+    }
+    return out;
+  }();
   return keys;
 }
 
@@ -242,7 +227,7 @@ void Store::add(int run_id, const Cell& c, const RunResult& r, const std::map<st
       std::istringstream in(metrics_csv);
       std::string line;
       std::getline(in, line);
-      const auto header = split_csv_line(line);
+      const auto header = split_row(line);
       std::string ins = "INSERT INTO samples (run_id", qs = "?";
       for (const auto& h : header) {
         const std::string col = column_name(h);
@@ -256,7 +241,7 @@ void Store::add(int run_id, const Cell& c, const RunResult& r, const std::map<st
       }
       while (std::getline(in, line)) {
         if (line.empty() || line == "\r") continue;
-        const auto f = split_csv_line(line);
+        const auto f = split_row(line);
         sqlite3_reset(st);
         sqlite3_bind_int64(st, 1, run_id);
         for (std::size_t i = 0; i < header.size(); ++i) {
