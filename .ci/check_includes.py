@@ -46,10 +46,13 @@ RULES = {
     "robot_agent/examples": CORES + ["robot_agent/sdk", "robot_agent/core"],
     "robot_agent/main.cpp": CORES + ["robot_agent/core", "robot_agent/dds"],
     # the tools of deploy/: the launcher's binary `swarm` dispatches to sweep and evolve
+    "deploy/process": CORES,  # child processes for every tool: spawn, reap, pool, capture
     "deploy/evolve": CORES,
-    "deploy/sweep": CORES,
+    "deploy/sweep": CORES + ["deploy/process"],
     "deploy/view": CORES + ["idl/dds"],
-    "deploy/launcher": CORES + ["idl/dds", "deploy/evolve", "deploy/sweep"],
+    "deploy/launcher": CORES + ["idl/dds", "deploy/evolve", "deploy/sweep", "deploy/placement", "deploy/process"],
+    # where the launcher's agents go (SSH, Slurm, local): part of the launcher's binary
+    "deploy/placement": CORES + ["idl/dds", "deploy/launcher", "deploy/process"],
     "deploy/export": [],
     "deploy/report": [],
     "deploy/python": [],
@@ -63,6 +66,8 @@ RULES = {
 KNOWN = {
     ("deploy/evolve/evolve.cpp", "deploy/launcher"): "the child processes (launcher/process.hpp) serve evolve too",
     ("monitor/watch_main.cpp", "deploy/launcher"): "swarm_watch reads the run's Cyclone configuration",
+    ("deploy/view/live.cpp", "monitor/core"): "the live view draws the delivered graph's components with the monitor's "
+                                              "own function (to move into a core both may include)",
 }
 
 ROOTS = ["", "deploy", "idl/common", "idl"]  # the include roots of the build, in order
