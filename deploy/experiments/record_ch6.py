@@ -191,8 +191,10 @@ def radial_tables(runs):
 def radial_size_claims(runs, at60):
     """at60: radial.yaml's runs (60 robots), whose preferred beta 3 cells complete the sizes."""
     pref = _second("radial_betas", 1)
-    every = with_column(runs, "pref_beta", pref) + [r for r in with_column(at60, "pref_beta", pref)
-                                                     if float(r["pref_beta"]) == 3]
+    # radial_size.yaml fixes radial_betas [7, 3, 1] (not a column of its runs.csv)
+    # (and radial.yaml fixes 60 robots)
+    at60 = with_column(with_column(at60, "pref_beta", pref), "robots", lambda r: 60.0)
+    every = with_column(runs, "pref_beta", lambda r: 3.0) + [r for r in at60 if float(r["pref_beta"]) == 3]
     a = [r for r in every if r["radial_preset"] == "topology_a"]
     b = [r for r in every if r["radial_preset"] == "topology_b"]
     cells_a = _cells_order(a, ["robots"], ["mindist_0_1_over_first10"])
