@@ -16,11 +16,11 @@ vary:
   robots: [7, 10, 20, 40, 60, 100]
 seeds: 1-5
 steps: 100000
-measures: [area, area_lower, area_upper]
+measures: [area, area_packed, area_upper]
 windows:
   connected: final
   area: whole
-  area_lower: whole
+  area_packed: whole
   area_upper: whole
   area_per_robot: whole
 quick: {seeds: [1], steps: 3000}

@@ -10,10 +10,10 @@ zip:
   noise.ir: [0, 0.02, 0.05, 0.1]
 seeds: 1-5
 steps: 100000
-measures: [area, area_lower, area_upper]
+measures: [area, area_packed, area_upper]
 windows:
   connected: final
   area: whole
-  area_lower: whole
+  area_packed: whole
   area_upper: whole
 quick: {seeds: [1], steps: 3000}

@@ -67,10 +67,11 @@ def derive_brittleness(rows):
 
 def derive_area_bounds(rows):
     """4.56: the share of samples (after step 0) where the area is above the upper estimate or
-    below the lower one."""
-    rs = [r for r in rows if r["step"] != "0" and r.get("area_upper", "") != "" and r.get("area_lower", "") != ""]
+    below the lower one (the monitor's area_packed, the thesis's appendix B estimate)."""
+    low = "area_packed" if rows and "area_packed" in rows[0] else "area_lower"  # its name before 2026-12-18
+    rs = [r for r in rows if r["step"] != "0" and r.get("area_upper", "") != "" and r.get(low, "") != ""]
     return {"area_above_upper_share": _share(rs, lambda r: float(r["area"]) > float(r["area_upper"])),
-            "area_below_lower_share": _share(rs, lambda r: float(r["area"]) < float(r["area_lower"]))}
+            "area_below_packed_share": _share(rs, lambda r: float(r["area"]) < float(r[low]))}
 
 
 # Per experiment, columns computed from each run's metrics.csv when it is collected (beside the

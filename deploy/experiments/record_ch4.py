@@ -57,7 +57,7 @@ def localisation_noise_tables(runs):
 
 # ------------------------------------------------------------------ area estimators (4.53-4.57)
 
-AREA_COLS = ["area_lower_whole", "area_whole", "area_upper_whole", "area_above_upper_share", "area_below_lower_share"]
+AREA_COLS = ["area_packed_whole", "area_whole", "area_upper_whole", "area_above_upper_share", "area_below_packed_share"]
 AREA_HEADS = ["lower estimate", "area", "upper estimate", "samples above the upper", "samples below the lower"]
 
 
@@ -67,20 +67,20 @@ def _per_robot(col):
 
 def area_estimators_claims(runs):
     rs = with_column(runs, "upper_per_robot", _per_robot("area_upper_whole"))
-    rs = with_column(rs, "lower_per_robot", _per_robot("area_lower_whole"))
+    rs = with_column(rs, "lower_per_robot", _per_robot("area_packed_whole"))
     outside = [r for r in runs if r.get("area_above_upper_share", "") not in ("", None)]
-    k = sum(1 for r in outside if float(r["area_above_upper_share"]) + float(r["area_below_lower_share"]) > 0)
+    k = sum(1 for r in outside if float(r["area_above_upper_share"]) + float(r["area_below_packed_share"]) > 0)
     c_beta_u = no_trend(runs, "beta", "area_upper_whole", -1, "the contraction with beta is not seen in the estimators",
                         "4.55", within="robots")
-    c_beta_l = no_trend(runs, "beta", "area_lower_whole", -1, "", "4.55", within="robots")
-    return [below(runs, "area_lower_whole", "area_whole", "averaged over a run, the lower estimate is below the area",
+    c_beta_l = no_trend(runs, "beta", "area_packed_whole", -1, "", "4.55", within="robots")
+    return [below(runs, "area_packed_whole", "area_whole", "averaged over a run, the lower estimate is below the area",
                   "4.53"),
             below(runs, "area_whole", "area_upper_whole", "... and the upper estimate above it", "4.53"),
             trend(rs, "robots", "upper_per_robot", +1, "normalised, the upper bound rises with size (opposite to the area)",
                   "4.54", within="beta", over="upper estimate / robots"),
             trend(rs, "robots", "lower_per_robot", -1, "the lower bound follows the area per robot's fall only slightly",
                   "4.54", within="beta", over="lower estimate / robots"),
-            Claim("4.55", c_beta_u.words, f"{c_beta_u.rule}; and the same for area_lower_whole",
+            Claim("4.55", c_beta_u.words, f"{c_beta_u.rule}; and the same for area_packed_whole",
                   f"upper: {c_beta_u.ours}; lower: {c_beta_l.ours}", c_beta_u.holds and c_beta_l.holds),
             Claim("4.56", "during a run the estimators are not strict bounds",
                   "in at least half of the runs, at least one sample (after step 0) with the area above the upper or "
@@ -94,7 +94,7 @@ def area_estimators_tables(runs):
 def area_noise_claims(runs):
     return [no_difference(runs, "noise.level", "area_upper_whole", "noise has no substantial influence on the upper estimate",
                           "4.57"),
-            no_difference(runs, "noise.level", "area_lower_whole", "... nor on the lower estimate", "4.57"),
+            no_difference(runs, "noise.level", "area_packed_whole", "... nor on the lower estimate", "4.57"),
             no_difference(runs, "noise.level", "area_whole", "which corresponds to the area itself in the presence of noise",
                           "4.57")]
 

@@ -15,8 +15,8 @@ vary:
   robots: [7]
 seeds: [1]
 steps: 100000
-measures: [area, area_lower, area_upper]
-windows: {connected: final, area: whole, area_lower: whole, area_upper: whole, area_per_robot: whole}
+measures: [area, area_packed, area_upper]
+windows: {connected: final, area: whole, area_packed: whole, area_upper: whole, area_per_robot: whole}
 quick:
   seeds: [1]
   steps: 3000
