@@ -406,7 +406,7 @@ EXPERIMENTS = {
     "area_vs_cadence": ("cadence.yaml", area_vs_cadence_tables, area_vs_cadence_claims, "area x cadence (fig. 4.48)",
                         "cadence"),
     "real_robots": ("real_robots.yaml", real_robots_tables, lambda runs: real_robots_claims(runs, read_runs("beta")),
-                    "the real-robot chapter, emulated (figs. 4.26-4.36)"),
+                    "the real-robot chapter, emulated (figs. 4.26-4.36, 4.49-4.51)"),
     "real_robots_turn": ("real_robots_turn.yaml", real_robots_turn_tables, real_robots_turn_claims,
                          "the real robots' turning speed (ch. 4.3.4's hypothesis)"),
     "transition": ("transition.py", transition_tables, transition_claims,
