@@ -36,9 +36,7 @@ using progress::duration_text;
 
 namespace detail {
 
-/// A file's text; "" when it cannot be read (a run that left no such file).
 std::string read_text(const fs::path& p) { return text_file::read_text_if(p).value_or(""); }
-using text_file::write_atomic;
 
 std::string default_dir() {
   const std::time_t t = std::time(nullptr);

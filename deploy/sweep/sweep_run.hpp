@@ -17,6 +17,7 @@
 
 #include "common/exit_codes.hpp"
 #include "common/progress.hpp"
+#include "common/text_file.hpp"
 #include "process/process.hpp"
 #include "sweep/runner.hpp"
 #include "sweep/store.hpp"
@@ -27,9 +28,10 @@ namespace swarm::sweep::detail {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+/// A file's text; "" when it cannot be read (a run that left no such file).
 std::string read_text(const fs::path& p);
-/// Written to a temporary file beside it, then renamed. Throws std::runtime_error.
-void write_atomic(const fs::path& p, const std::string& text);
+/// Written to a temporary file beside it, then renamed (common/text_file.hpp).
+using text_file::write_atomic;
 std::string default_dir();
 
 using progress::duration_text;
