@@ -163,8 +163,8 @@ def no_difference(runs, x, y, claim_words, figure, within=None, over="", **where
     return Claim(figure, claim_words, rule, f"tau {tau:+.2f}, p {pv(p)}, {n} runs", n >= MIN_RUNS and p >= ALPHA)
 
 
-def below(runs, a, b, claim_words, figure, over="", **where):
-    """Holds when a < b in significantly more runs than a > b (paired; two-sided sign test, p < ALPHA)."""
+def paired_counts(runs, a, b, **where):
+    """(runs with a < b, runs with a > b) among those matching `where`; ties and missing values left out."""
     lo = hi = 0
     for r in runs:
         if matches(r, where):
@@ -172,11 +172,28 @@ def below(runs, a, b, claim_words, figure, over="", **where):
             if va is None or vb is None or va == vb:
                 continue
             lo, hi = lo + (va < vb), hi + (va > vb)
+    return lo, hi
+
+
+def below(runs, a, b, claim_words, figure, over="", **where):
+    """Holds when a < b in significantly more runs than a > b (paired; two-sided sign test, p < ALPHA)."""
+    lo, hi = paired_counts(runs, a, b, **where)
     p = sign_test(lo, lo + hi)
     cond = ", ".join(f"{k} {v if isinstance(v, str) else g(v)}" for k, v in where.items())
     scope = "; ".join(s for s in (over, cond) if s)
     rule = f"{a} < {b} in more runs than not{' (' + scope + ')' if scope else ''}, sign test p < {ALPHA}"
     return Claim(figure, claim_words, rule, f"{lo} of {lo + hi} runs, p {pv(p)}", lo > hi and p < ALPHA)
+
+
+def beyond(runs, column, threshold, claim_words, figure, words, above=True, note=""):
+    """Holds when column > threshold (above) or <= threshold (not above) in significantly more runs
+    than not (two-sided sign test, p < ALPHA). `note` explains the comparison in the rule's words."""
+    v = values(runs, column)
+    k = sum(1 for x in v if (x > threshold) == above)
+    p = sign_test(k, len(v))
+    rule = (f"{column} {'>' if above else '<='} {g(threshold)}{note} in more runs than not ({words}), "
+            f"sign test p < {ALPHA}")
+    return Claim(figure, claim_words, rule, f"{k} of {len(v)}, p {pv(p)}", k > len(v) - k and p < ALPHA)
 
 
 def fewer(runs_a, runs_b, column, claim_words, figure, words_a, words_b):

@@ -53,8 +53,7 @@ def derived(runs, how):
     if how == "split":
         return with_column(runs, "split_step", record_ch4._split)
     if how in ("gap2", "gap3"):
-        rs = with_column(runs, "low_beta" if how == "gap2" else "mid_beta", record_ch6._second("group_betas", 1))
-        return with_column(rs, "gap", record_ch6._diff("group1_distance_last10", "group0_distance_last10"))
+        return record_ch6._groups(runs, "low_beta" if how == "gap2" else "mid_beta", connected=False)
     if how == "pref":
         return with_column(runs, "pref_beta", record_ch6._second("radial_betas", 1))
     return runs

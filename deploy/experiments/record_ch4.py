@@ -2,9 +2,8 @@
 selection, the real-robot chapter emulated, the beta transition), for record.py.
 Each rule below was written before its sweep's results were seen.
 """
-from claims import (Claim, below, cell_table, connected_only, fewer, levels, matches, mean, mean_sd, no_difference,
-                    no_trend, trend, values, with_column, g, pv, ALPHA)
-from stats import sign_test
+from claims import (Claim, below, cell_table, connected_only, fewer, levels, mean_sd, no_difference,
+                    no_trend, trend, values, with_column, g, ALPHA)
 
 
 def _sep(r):

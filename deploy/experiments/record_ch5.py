@@ -4,9 +4,8 @@ Progress is the centroid's northward move toward the beacon since step 0 (the
 monitor's `progress`), taken at the run's end (`progress_final`), as ch. 5.3
 takes it. Each rule below was written before its sweep's results were seen.
 """
-from claims import (Claim, below, cell_table, connected_only, few, fewer, levels, matches, mean, most,
-                    no_difference, no_trend, trend, values, with_column, g, pv, ALPHA)
-from stats import sign_test
+from claims import (beyond, cell_table, connected_only, few, levels, matches, most, no_difference, no_trend, trend,
+                    with_column)
 
 # The thesis's obstacles (`obstacles: thesis_gaps`): discs of radius 40 centred on the line y = 150.
 # A swarm whose centroid ends more than 190 north of its start has passed them.
@@ -15,12 +14,7 @@ PAST_GAPS = 190.0
 
 def _moves(runs, claim_words, figure, words, threshold=0.0):
     """Holds when progress_final > threshold in significantly more runs than not (sign test)."""
-    v = values(runs, "progress_final")
-    up = sum(1 for x in v if x > threshold)
-    down = sum(1 for x in v if x <= threshold)
-    p = sign_test(up, up + down)
-    return Claim(figure, claim_words, f"progress_final > {g(threshold)} in more runs than not ({words}), sign test p < {ALPHA}",
-                 f"{up} of {up + down}, p {pv(p)}", up > down and p < ALPHA)
+    return beyond(runs, "progress_final", threshold, claim_words, figure, words)
 
 
 def taxis_claims(runs):
@@ -67,12 +61,9 @@ def taxis_obstacles_claims(runs, free):
     out.append(_moves(through, "swarms of 10 and 20 robots at beta = 2 move through the obstacles", "5.9",
                       "beta 2, 10 and 20 robots, connected at the end", PAST_GAPS))
     trapped = [r for r in ok if float(r["beta"]) == 3 and float(r["robots"]) > 7]
-    v = values(trapped, "progress_final")
-    stuck = sum(1 for x in v if x <= PAST_GAPS)
-    p = sign_test(stuck, len(v))
-    out.append(Claim("5.9", "at beta = 3, swarms larger than N = 7 are trapped in front of the gaps",
-                     f"progress_final <= {g(PAST_GAPS)} in more runs than not (beta 3, > 7 robots, connected at the end), "
-                     f"sign test p < {ALPHA}", f"{stuck} of {len(v)}, p {pv(p)}", stuck > len(v) - stuck and p < ALPHA))
+    out.append(beyond(trapped, "progress_final", PAST_GAPS,
+                      "at beta = 3, swarms larger than N = 7 are trapped in front of the gaps", "5.9",
+                      "beta 3, > 7 robots, connected at the end", above=False))
     n7 = [r for r in both if float(r["robots"]) == 7 and float(r["beta"]) == 3]
     out.append(trend(n7, "obstacles", "progress_final", +1, "N = 7 at beta = 3 progresses better with than without obstacles",
                      "5.9", over="7 robots, beta 3, with (1) and without (0) obstacles"))

@@ -9,8 +9,8 @@ sweep's results were seen.
 """
 import json
 
-from claims import (MIN_RUNS, Claim, below, cell_table, connected_only, fewer, levels, matches, mean, no_difference, no_trend,
-                    ordered, trend, values, with_column, g, pv, ALPHA)
+from claims import (MIN_RUNS, Claim, below, beyond, cell_table, connected_only, fewer, levels, matches, mean,
+                    no_difference, no_trend, ordered, paired_counts, trend, values, with_column, g, pv, ALPHA)
 from stats import sign_test
 
 
@@ -44,10 +44,15 @@ def _cells_order(runs, keys, columns):
 
 # ------------------------------------------------------------------ concentric, two groups (6.8-6.10)
 
-def _two(runs, connected=True):
-    rs = connected_only(runs) if connected else runs
-    rs = with_column(rs, "low_beta", _second("group_betas", 1))
+def _groups(runs, beta_name, connected=True):
+    """Runs (those connected at the end, unless connected is False) with the second group's beta as
+    `beta_name` and the gap, group 1's distance to the centroid minus group 0's."""
+    rs = with_column(connected_only(runs) if connected else runs, beta_name, _second("group_betas", 1))
     return with_column(rs, "gap", _diff("group1_distance_last10", "group0_distance_last10"))
+
+
+def _two(runs, connected=True):
+    return _groups(runs, "low_beta", connected)
 
 
 def concentric_claims(runs):
@@ -87,8 +92,7 @@ def concentric_noise_tables(runs):
 # ------------------------------------------------------------------ concentric, three groups (6.11-6.13)
 
 def _three(runs, connected=True):
-    rs = with_column(connected_only(runs) if connected else runs, "mid_beta", _second("group_betas", 1))
-    return with_column(rs, "gap", _diff("group1_distance_last10", "group0_distance_last10"))
+    return _groups(runs, "mid_beta", connected)
 
 
 def concentric3_claims(runs):
@@ -134,11 +138,7 @@ def _radial(runs):
 
 
 def _above_start(runs, column, claim_words, figure, over):
-    v = values(runs, column)
-    up = sum(1 for x in v if x > 1)
-    p = sign_test(up, len(v))
-    return Claim(figure, claim_words, f"{column} > 1 (the last sample above the first 10's mean) in more runs than not"
-                 f" ({over}), sign test p < {ALPHA}", f"{up} of {len(v)}, p {pv(p)}", up > len(v) - up and p < ALPHA)
+    return beyond(runs, column, 1.0, claim_words, figure, over, note=" (the last sample above the first 10's mean)")
 
 
 def radial_claims(runs):
@@ -165,12 +165,7 @@ def _similar_pairs(a):
     against the next, two-sided sign tests, all p >= ALPHA)."""
     ps, words, counts = [], [], []
     for x, y in (("0_1", "1_2"), ("1_2", "0_2"), ("0_1", "0_2")):
-        lo = hi = 0
-        for r in a:
-            va, vb = r.get(f"mindist_{x}_last10", ""), r.get(f"mindist_{y}_last10", "")
-            if va in ("", None) or vb in ("", None) or float(va) == float(vb):
-                continue
-            lo, hi = lo + (float(va) < float(vb)), hi + (float(va) > float(vb))
+        lo, hi = paired_counts(a, f"mindist_{x}_last10", f"mindist_{y}_last10")
         p = sign_test(lo, lo + hi)
         ps.append(p)
         counts.append(lo + hi)
