@@ -68,14 +68,21 @@ def mean_text(v, spec):
     return format(sum(v) / len(v), spec) if v else "-"
 
 
+def sd(v):
+    """The sample standard deviation (n - 1), or None for fewer than 2 values."""
+    if len(v) < 2:
+        return None
+    m = sum(v) / len(v)
+    return math.sqrt(sum((a - m) ** 2 for a in v) / (len(v) - 1))
+
+
 def mean_sd(v):
     if not v:
         return "-"
     m = sum(v) / len(v)
     if len(v) < 2:
         return f"{m:.2f}"
-    sd = math.sqrt(sum((a - m) ** 2 for a in v) / (len(v) - 1))
-    return f"{m:.2f} ± {sd:.2f}"
+    return f"{m:.2f} ± {sd(v):.2f}"
 
 
 def share(runs, column, **where):

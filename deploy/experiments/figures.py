@@ -14,7 +14,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import record  # noqa: E402
-from claims import levels, matches, mean, values, with_column  # noqa: E402
+from claims import levels, matches, mean, sd, values, with_column  # noqa: E402
 
 SIZE = (10, 4)
 DPI = 110
@@ -72,13 +72,8 @@ def draw(name, plt):
         sel = [r for r in runs if series is None or matches(r, {series: sv})]
         pool = [r for r in sel if r.get("connected_final") == "1"] if connected else sel
         label = f"{WORDS.get(series, series)} {sv if isinstance(sv, str) else record.g(sv)}" if series else None
-        m = [mean(values(pool, y, **{x: v})) for v in xs]
-        sd = []
-        for v in xs:
-            vs = values(pool, y, **{x: v})
-            mu = mean(vs)
-            sd.append((sum((q - mu) ** 2 for q in vs) / (len(vs) - 1)) ** 0.5 if len(vs) > 1 else 0)
-        pts = [(i, mm, s) for i, (mm, s) in enumerate(zip(m, sd)) if mm is not None]
+        per_x = [values(pool, y, **{x: v}) for v in xs]
+        pts = [(i, mean(vs), sd(vs) or 0) for i, vs in enumerate(per_x) if vs]
         a.errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts], marker="o", capsize=3, label=label)
         share = []
         for v in xs:

@@ -46,13 +46,6 @@ def _share(rows, test):
     return sum(1 for r in rows if test(r)) / len(rows) if rows else None
 
 
-def _sd(v):
-    if len(v) < 2:
-        return None
-    m = sum(v) / len(v)
-    return math.sqrt(sum((a - m) ** 2 for a in v) / (len(v) - 1))
-
-
 def _connected_rows(rows):
     return [r for r in rows if r.get("connected") == "1" and r.get("edge_connectivity", "") != ""]
 
@@ -62,7 +55,7 @@ def derive_brittleness(rows):
     (edge connectivity 1) and the standard deviation of edge connectivity."""
     c = _connected_rows(rows)
     return {"bridge_share": _share(c, lambda r: float(r["edge_connectivity"]) <= 1),
-            "edge_connectivity_sd": _sd([float(r["edge_connectivity"]) for r in c])}
+            "edge_connectivity_sd": sd([float(r["edge_connectivity"]) for r in c])}
 
 
 def derive_area_bounds(rows):
@@ -510,9 +503,8 @@ def cells_csv(name):
         row = list(key) + [str(len(rs)), str(sum(int(r["successful"]) for r in rs if r["successful"] != ""))]
         for m in measures:
             v = [num(r, m) for r in rs if num(r, m) is not None]
-            m_ = sum(v) / len(v) if v else None
-            sd = math.sqrt(sum((a - m_) ** 2 for a in v) / (len(v) - 1)) if len(v) > 1 else None
-            row += [repr(round(m_, 12)) if m_ is not None else "", repr(round(sd, 12)) if sd is not None else ""]
+            m_, s_ = mean(v), sd(v)
+            row += [repr(round(m_, 12)) if m_ is not None else "", repr(round(s_, 12)) if s_ is not None else ""]
         w.writerow(row)
     return out.getvalue()
 
