@@ -5,9 +5,9 @@
 # connectivity rises with beta (6.26, 6.27) and, for ratio 10, drops with
 # size, with fewer finished runs (6.28); "the normalised area is very
 # similar for both values", with no decrease for increasing beta (6.31).
-# Reduced grid for compute: sizes 10, 20, 40 and beta 1, 2, 3 (the thesis's
-# sizes and betas are not legible in the text), 3 runs per point (the
-# thesis: 5), 500,000 steps, noise 2 %.
+# Reduced grid: sizes 10, 20, 40 and beta 1, 2, 3 (the thesis's
+# sizes and betas are not legible in the text), 5 runs per point (as
+# the thesis), 500,000 steps, noise 2 %.
 title: "axis formation: speed ratio -10 and 10 against swarm size and beta"
 base: ../scenarios/axis.yaml
 set: {cadence: 100, noise: {level: 0.02}, sample_interval: 5000}
@@ -15,7 +15,7 @@ vary:
   speed_ratio: [-10, 10]
   beta: [1, 2, 3]
   robots: [10, 20, 40]
-seeds: 1-3
+seeds: 1-5
 steps: 500000
 measures: [axial_ratio, edge_connectivity, area_per_robot]
 windows:

@@ -71,7 +71,7 @@ THESIS_GRIDS = {
                          "fixed": {"cadence": "100", "noise.level": "0.02", "steps": "500000"}, "seeds": 5},
     # Fig. 6.10 (n = 60, line 4708) and 6.13 (n = 20, line 4757).
     "concentric_noise.yaml": {"noise.level": ["0", "0.05", "0.1"],
-                              "fixed": {"robots": "60", "group_betas": "[7, 1]", "steps": "500000"}, "seeds": 3},
+                              "fixed": {"robots": "60", "group_betas": "[7, 1]", "steps": "500000"}, "seeds": 5},
     "concentric3_noise.yaml": {"noise.level": ["0", "0.05", "0.1"],
                                "fixed": {"robots": "20", "group_betas": "[7, 3, 1]", "steps": "500000"}, "seeds": 5},
     # Ch. 6.1.4 (lines 4770-4800): topologies A and B, n = 60 (6.15, 6.18), sizes (6.16, 6.19), noise.
@@ -80,15 +80,15 @@ THESIS_GRIDS = {
     "radial_size.yaml": {"radial_preset": ["topology_a", "topology_b"], "robots": ["20", "40"],
                          "fixed": {"radial_betas": "[7, 3, 1]", "steps": "500000"}, "seeds": 5},
     "radial_noise.yaml": {"radial_preset": ["topology_a", "topology_b"], "noise.level": ["0", "0.05", "0.1"],
-                          "fixed": {"robots": "60", "radial_betas": "[7, 3, 1]", "steps": "500000"}, "seeds": 3},
+                          "fixed": {"robots": "60", "radial_betas": "[7, 3, 1]", "steps": "500000"}, "seeds": 5},
     # Table 6.24 (lines 4913-4922) and fig. 6.32's axis (-20 ... 20, line 4984), N = 20 and 60.
     "axis.yaml": {"speed_ratio": ["-20", "-10", "-5", "-2", "0", "2", "5", "10", "20"],
                   "fixed": {"robots": "20", "beta": "2", "noise.level": "0.02", "steps": "500000"}, "seeds": 5},
-    "axis60.yaml": {"speed_ratio": ["-20", "-10", "0", "10", "20"],
+    "axis60.yaml": {"speed_ratio": ["-20", "-10", "-5", "-2", "0", "2", "5", "10", "20"],
                     "fixed": {"robots": "60", "beta": "2", "noise.level": "0.02", "steps": "500000"}, "seeds": 5},
-    # Figs. 6.25-6.31 (lines 4925-4960), reduced (the file says so): 3 sizes x 3 betas x 3 runs.
+    # Figs. 6.25-6.31 (lines 4925-4960), reduced (the file says so): 3 sizes x 3 betas x 5 runs.
     "axis_size_beta.yaml": {"speed_ratio": ["-10", "10"], "beta": ["1", "2", "3"], "robots": ["10", "20", "40"],
-                            "fixed": {"noise.level": "0.02", "steps": "500000"}, "seeds": 3},
+                            "fixed": {"noise.level": "0.02", "steps": "500000"}, "seeds": 5},
     "axis_noise.yaml": {"speed_ratio": ["-10", "10"], "noise.level": NOISE4,
                         "fixed": {"robots": "20", "beta": "2", "steps": "500000"}, "seeds": 5},
     # Table 4.26 (lines 3154-3168): 2, 4, 6, 7 robots; beta 0-6; cadence 50-200; r = 2.5 (line 3352).
