@@ -16,8 +16,10 @@ sys.path.insert(0, HERE)
 import record  # noqa: E402
 from claims import levels, matches, mean, sd, values, with_column  # noqa: E402
 
-SIZE = (10, 4)
-DPI = 110
+sys.path.insert(0, os.path.join(HERE, "..", "report"))
+import figure_style  # noqa: E402  (one size, resolution and the same words as the reports)
+
+SIZE, DPI = figure_style.SIZE, figure_style.DPI
 
 # name: (x key, series key or None, y column, y words, connected runs only, derive) where derive adds columns
 FIGURES = {
@@ -40,9 +42,22 @@ FIGURES = {
     "transition": None,
     "evolution": None,
 }
-WORDS = {"robots": "swarm size", "noise.level": "noise", "beta": "beta", "label": "noise on", "low_beta": "lower beta",
-         "mid_beta": "middle beta", "pref_beta": "preferred beta", "radial_preset": "topology",
-         "speed_ratio": "speed ratio", "turn_rate": "turn rate (degrees a step)"}
+# The record's own columns in words; scenario keys are figure_style.key_words'.
+COLUMN_WORDS = {"label": "noise on", "low_beta": "lower beta", "mid_beta": "middle beta", "pref_beta": "preferred beta",
+                "radial_preset": "topology", "turn_rate": "turn rate (degrees per step)"}
+
+
+# Values in words (a legend "noise on every source", "topology A").
+VALUE_WORDS = {"all": "every source", "radio_2": "all but the radio (message loss 0.02)",
+               "topology_a": "A", "topology_b": "B"}
+
+
+def words_of(key):
+    return COLUMN_WORDS.get(key) or figure_style.key_words(key)
+
+
+def value_words(v):
+    return VALUE_WORDS.get(v, v) if isinstance(v, str) else record.g(v)
 
 
 def derived(runs, how):
@@ -71,7 +86,7 @@ def draw(name, plt):
     for sv in (levels(runs, series) if series else [None]):
         sel = [r for r in runs if series is None or matches(r, {series: sv})]
         pool = [r for r in sel if r.get("connected_final") == "1"] if connected else sel
-        label = f"{WORDS.get(series, series)} {sv if isinstance(sv, str) else record.g(sv)}" if series else None
+        label = f"{words_of(series)} {value_words(sv)}" if series else None
         per_x = [values(pool, y, **{x: v}) for v in xs]
         pts = [(i, mean(vs), sd(vs) or 0) for i, vs in enumerate(per_x) if vs]
         a.errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts], marker="o", capsize=3, label=label)
@@ -84,14 +99,18 @@ def draw(name, plt):
     for ax in (a, b):
         ax.set_xticks(range(len(xs)))
         ax.set_xticklabels([record.g(v) if not isinstance(v, str) else v for v in xs])
-        ax.set_xlabel(WORDS.get(x, x))
-        if series:
-            ax.legend(fontsize=8)
+        ax.set_xlabel(words_of(x))
     a.set_ylabel(words + ("\n(runs connected at the end)" if connected else ""), fontsize=9)
     b.set_ylabel("share of runs connected at the end", fontsize=9)
     b.set_ylim(-0.05, 1.05)
     fig.suptitle(record.EXPERIMENTS[name][3])
-    fig.tight_layout()
+    if series:  # one legend for both panels, below them, where it covers no point
+        handles, labels = b.get_legend_handles_labels()
+        fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 4), fontsize=8, frameon=False)
+        rows = -(-len(labels) // 4)
+        fig.tight_layout(rect=(0, 0.045 * rows + 0.02, 1, 1))
+    else:
+        fig.tight_layout()
     return fig
 
 
@@ -110,8 +129,9 @@ def draw_series(name, runs, plt):
             ax.plot(steps, [mean(by.get(s, [])) for s in steps])
             for t in (100000, 300000):
                 ax.axvline(t, color="grey", linestyle=":")
-            ax.set_xlabel("step (beta 1, then 20 from 100,000, then 1 from 300,000)")
+            ax.set_xlabel("step")
             ax.set_ylabel(f"{words}, mean over the chains")
+        fig.supxlabel("beta 1, then 20 from step 100,000 (dotted), then 1 from step 300,000 (dotted)", fontsize=9)
     else:  # evolution
         gens = [float(r["generation"]) for r in runs]
         a.plot(gens, [float(r["best"]) for r in runs], label="best")

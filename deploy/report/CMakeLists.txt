@@ -3,3 +3,5 @@ configure_file(swarm_report.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/swarm_report.py
 # The figures of a swarm sweep folder (swarm_report.py hands such a folder over to it).
 configure_file(sweep_report.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/sweep_report.py COPYONLY)
 configure_file(swarm_movie.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/swarm_movie.py COPYONLY)
+# One size, resolution and the same words for every figure (both reports and deploy/experiments/figures.py).
+configure_file(figure_style.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/figure_style.py COPYONLY)

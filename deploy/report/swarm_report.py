@@ -40,6 +40,9 @@ import os
 import re
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import figure_style  # noqa: E402  (beside this file, in the source tree and in the build's bin/)
+
 try:
     import yaml
 except ImportError:  # pragma: no cover - reported as an error in main()
@@ -244,9 +247,9 @@ def subtitle(runs):
 # --------------------------------------------------------------------------
 # Plots of the measures over time
 
-# One size and resolution for every figure, a run's or a sweep's (sweep_report.py).
-FIGURE_SIZE = (8.0, 4.6)
-FIGURE_DPI = 110
+# One size and resolution for every figure the project draws (figure_style.py).
+FIGURE_SIZE = figure_style.SIZE
+FIGURE_DPI = figure_style.DPI
 
 # Families of measures, one figure each: (file name, title, y label, columns).
 # Columns absent from a run are skipped; a column in no family gets its own.
@@ -757,7 +760,6 @@ def main(argv=None):
     # A swarm sweep folder: its figures come from sweep_report.py, beside this file.
     args_in = sys.argv[1:] if argv is None else argv
     if args_in and os.path.isfile(os.path.join(args_in[0], "sweep.json")):
-        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
         import sweep_report
         return sweep_report.main(args_in)
     args = parse_args(argv)

@@ -28,22 +28,20 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import figure_style  # noqa: E402  (beside this file, in the source tree and in the build's bin/)
+
 DEFAULT_MEASURES = ["edge_connectivity", "vertex_connectivity", "area", "area_per_robot"]
-# Every figure of a report, a run's or a sweep's: one size and resolution (880 x 506 px).
-FIGURE_SIZE = (8.0, 4.6)
-FIGURE_DPI = 110
+# Every figure the project draws: one size and resolution (figure_style.py).
+FIGURE_SIZE = figure_style.SIZE
+FIGURE_DPI = figure_style.DPI
 ODOMETRY = [("forward", "forward"), ("turn", "turning"), ("reverse", "reversing"), ("stop", "stopped")]
+# Measures in words; scenario keys are figure_style.key_words'.
 LABELS = {
     "edge_connectivity": "edge connectivity",
     "vertex_connectivity": "vertex connectivity",
     "area": "area covered",
     "area_per_robot": "area per robot",
-    "noise.level": "noise level",
-    "noise.message_loss": "message loss",
-    "noise.actuator": "actuator noise",
-    "noise.light": "light noise",
-    "noise.ir": "IR noise",
-    "robots": "swarm size",
     "swarm_distance": "mean distance to the centroid",
     "insider_distance": "insiders' distance to the centroid",
     "outsider_distance": "outsiders' distance to the centroid",
@@ -59,7 +57,7 @@ class BadInput(Exception):
 
 
 def label(key):
-    return LABELS.get(key, key.replace("_", " "))
+    return LABELS.get(key) or figure_style.key_words(key)
 
 
 def _float(text):
@@ -373,7 +371,6 @@ table{{border-collapse:collapse;font-size:12px}} td,th{{border:1px solid #ccc;pa
 
 def main(argv=None):
     # Bad arguments: one line and exit 2, --version: as swarm report's own (swarm_report.py beside this file).
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     from swarm_report import OneLineParser, version_line
     parser = OneLineParser(prog="swarm report", description="Figures of a swarm sweep folder: measures against parameters.")
     parser.add_argument("sweep", metavar="SWEEP_DIR", help="a swarm sweep --out folder")

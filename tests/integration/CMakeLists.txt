@@ -172,6 +172,13 @@ if(SWARM_SYSTEM_PYTHON3)
                    --report ${PROJECT_SOURCE_DIR}/deploy/report/swarm_report.py
                    --tmp ${CMAKE_BINARY_DIR}/test-runs/report_rules)
   set_tests_properties(report_rules_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 900 SKIP_RETURN_CODE 77)
+  # Every figure of swarm_report.py, sweep_report.py and the record's figures.py: one size, ticks at the
+  # swept values, words, no overlapping labels, axes fitted to the data.
+  add_test(NAME figure_rules_test
+           COMMAND ${SWARM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/figure_rules_test.py
+                   --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} --source ${PROJECT_SOURCE_DIR}
+                   --tmp ${CMAKE_BINARY_DIR}/test-runs/figure_rules)
+  set_tests_properties(figure_rules_test PROPERTIES LABELS integration TIMEOUT 900 SKIP_RETURN_CODE 77)
 endif()
 
 # swarm view in a real browser (Debian's chromium, puppeteer-core from npm in
