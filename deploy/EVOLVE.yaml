@@ -1,4 +1,4 @@
-# An example for `swarm evolve deploy/EVOLVE.yaml [--out DIR] [--jobs J] [--resume]`:
+# An example for `swarm evolve deploy/EVOLVE.yaml [--out DIR] [--jobs J] [--engine E] [--resume]`:
 # the genetic algorithm of the evolution-beta algorithm (thesis ch. 6.3) over
 # real lockstep `swarm run`s. Every key is optional; the default is on the right
 # where this example differs (deploy/launcher/evolve.hpp has them all and the
@@ -20,3 +20,4 @@ jobs: 2                 # swarm runs at once (--jobs overrides it)
 robots: 20              # default: the base scenario's
 fitness_samples: 10     # fitness: mean axial ratio over the last 10 metrics rows x entropy
 set: [sample_interval=5000]  # extra --set for every run (not seed, steps, robots, mode or the genome)
+engine: processes       # processes (real swarm runs) | inprocess (swarm_floor: same records, cheaper); --engine overrides it

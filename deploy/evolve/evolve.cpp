@@ -82,7 +82,8 @@ Config parse_config(const std::string& yaml_text, const std::string& origin, con
   if (!root.IsMap()) r.fail("", root, "expected a map of keys");
   static const std::set<std::string> known = {"base", "population", "elite", "offspring", "crossover_rate",
                                               "mutation_rate", "genome_length", "generations", "runs_per_genome",
-                                              "steps_per_run", "seed", "jobs", "robots", "fitness_samples", "set"};
+                                              "steps_per_run", "seed", "jobs", "robots", "fitness_samples", "set",
+                                              "engine"};
   for (const auto& kv : root) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : describe(kv.first);
     if (!known.count(key)) r.fail(key, kv.second, "unknown key");
@@ -109,6 +110,10 @@ Config parse_config(const std::string& yaml_text, const std::string& origin, con
     constexpr auto robots = scenario::key_spec("robots");  // the scenario key's bounds
     c.robots = static_cast<int>(
         r.integer("robots", n, static_cast<int64_t>(robots.lo), static_cast<int64_t>(robots.hi)));
+  }
+  if (auto n = root["engine"]) {
+    c.engine = r.text("engine", n);
+    if (c.engine != "processes" && c.engine != "inprocess") r.fail("engine", n, "expected processes or inprocess");
   }
   if (auto n = root["fitness_samples"]) c.fitness_samples = static_cast<int>(r.integer("fitness_samples", n, 1, 1000000));
   if (auto n = root["set"]) {
@@ -158,6 +163,7 @@ std::string config_json(const Config& c) {
   j["robots"] = c.robots ? nlohmann::json(*c.robots) : nlohmann::json(nullptr);
   j["fitness_samples"] = c.fitness_samples;
   j["set"] = c.set;
+  j["engine"] = c.engine;
   return j.dump(2) + "\n";
 }
 
@@ -179,6 +185,7 @@ Config config_from_json(const std::string& text) {
   if (!j.at("robots").is_null()) c.robots = j.at("robots").get<int>();
   c.fitness_samples = j.at("fitness_samples").get<int>();
   c.set = j.at("set").get<std::vector<std::string>>();
+  c.engine = j.value("engine", std::string("processes"));
   return c;
 }
 
@@ -456,6 +463,27 @@ std::optional<double> reuse(const fs::path& run_dir, uint64_t seed, int window) 
   }
 }
 
+/// One evaluation run: a real `swarm run`, or `swarm_floor` (beside it) with the same scenario.
+std::vector<std::string> run_command(const Config& c, const std::string& swarm_exe, const std::string& dir,
+                                     uint64_t seed, const std::string& genome) {
+  std::vector<std::string> argv;
+  if (c.engine == "inprocess") {
+    argv = {(fs::path(swarm_exe).parent_path() / "swarm_floor").string(), c.base, "--out", dir};
+  } else {
+    argv = {swarm_exe, "run", c.base, "--out", dir, "--quiet"};
+  }
+  argv.insert(argv.end(), {"--seed", std::to_string(seed), "--steps", std::to_string(c.steps_per_run)});
+  if (c.engine == "inprocess") {
+    argv.insert(argv.end(), {"--set", "mode=lockstep"});
+  } else {
+    argv.insert(argv.end(), {"--mode", "lockstep"});
+  }
+  if (c.robots) argv.insert(argv.end(), {"--robots", std::to_string(*c.robots)});
+  for (const auto& s : c.set) argv.insert(argv.end(), {"--set", s});
+  argv.insert(argv.end(), {"--set", "evolution.genome=" + genome});
+  return argv;
+}
+
 /// Evaluates every genome of generation g (adds its runs to the sums).
 /// Returns 0, or the exit code to end with.
 int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& dir, const Options& opt) {
@@ -491,19 +519,8 @@ int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& 
       std::error_code ec;
       fs::remove_all(t.dir, ec);
       fs::create_directories(t.dir, ec);
-      std::vector<std::string> argv = {opt.swarm_exe, "run", c.base, "--out", t.dir.string(), "--quiet",
-                                       "--seed", std::to_string(t.seed), "--steps", std::to_string(c.steps_per_run),
-                                       "--mode", "lockstep"};
-      if (c.robots) {
-        argv.push_back("--robots");
-        argv.push_back(std::to_string(*c.robots));
-      }
-      for (const auto& s : c.set) {
-        argv.push_back("--set");
-        argv.push_back(s);
-      }
-      argv.push_back("--set");
-      argv.push_back("evolution.genome=" + genome_text(pop[static_cast<std::size_t>(t.genome)].genome));
+      const std::string genome = genome_text(pop[static_cast<std::size_t>(t.genome)].genome);
+      const auto argv = run_command(c, opt.swarm_exe, t.dir.string(), t.seed, genome);
       try {
         running[kids.spawn(argv, {}, (t.dir / "launcher.log").string())] = k;
       } catch (const std::exception& e) {
@@ -567,6 +584,12 @@ int evolve(const Options& opt) {
         throw ScenarioError("--jobs: key 'jobs': value '" + std::to_string(*opt.jobs) + "': out of range [1, 256]");
       }
       c.jobs = *opt.jobs;
+    }
+    if (opt.engine) {
+      if (*opt.engine != "processes" && *opt.engine != "inprocess") {
+        throw ScenarioError("--engine: key 'engine': value '" + *opt.engine + "': expected processes or inprocess");
+      }
+      c.engine = *opt.engine;
     }
     std::vector<std::string> over = {"steps=" + std::to_string(c.steps_per_run), "mode=lockstep"};
     if (c.robots) over.push_back("robots=" + std::to_string(*c.robots));

@@ -1,6 +1,7 @@
 // `swarm evolve`: the genetic algorithm of the evolution-beta-algorithm
 // (robot_agent/README.md "The algorithms", thesis ch. 6.3.2, table 6.41). Every genome is tested by real
-// `swarm run` processes (lockstep); its fitness comes from their metrics.csv.
+// `swarm run` processes (lockstep), or by `swarm_floor` with `engine: inprocess` (the same records);
+// its fitness comes from their metrics.csv.
 //
 // The GA core (configuration, fitness, selection, crossover, mutation, the
 // per-generation statistics, the population file) is pure and unit-tested
@@ -72,6 +73,9 @@ struct Config {
   std::optional<int> robots;           ///< default: the base scenario's
   int fitness_samples = 10;            ///< window: the last rows of metrics.csv [chosen]
   std::vector<std::string> set;        ///< extra "key=value" for every run (swarm run --set)
+  /// processes: every run a real `swarm run`; inprocess: `swarm_floor` (the same cores in one
+  /// process, byte-identical records: evolve_integration_test compares the two engines' evolutions).
+  std::string engine = "processes";
 };
 
 /// Parses EVOLVE.yaml text; `origin` names it in errors; a relative `base` is
@@ -81,7 +85,7 @@ Config parse_config(const std::string& yaml_text, const std::string& origin, con
 Config load_config(const std::string& path);
 /// The configuration as JSON text (one object), for DIR/evolve.json.
 std::string config_json(const Config& c);
-/// The first key (other than generations and jobs) whose value differs, or "".
+/// The first key (other than generations, jobs and engine) whose value differs, or "".
 std::string config_mismatch(const Config& stored, const Config& now);
 Config config_from_json(const std::string& text);
 
@@ -155,6 +159,7 @@ struct Options {
   std::string config;                ///< EVOLVE.yaml
   std::optional<std::string> out;    ///< DIR
   std::optional<int> jobs;           ///< overrides the file's jobs
+  std::optional<std::string> engine; ///< overrides the file's engine
   bool resume = false;
   std::string swarm_exe;             ///< the launcher to run (tool_dir() + "/swarm")
 };

@@ -98,6 +98,9 @@ int swarm_main(int argc, char** argv) {
   evolve->add_option("config", evo.config, "EVOLVE.yaml")->required();
   evolve->add_option("--out", evo.out, "evolution folder (default runs/evolve-<time>-<pid>)");
   evolve->add_option("--jobs", evo.jobs, "swarm runs at once (overrides the file's jobs)")->check(swarm::cli::in_range(1, 256));
+  evolve->add_option("--engine", evo.engine,
+                     "processes (every run a real swarm run; the file's default) or inprocess (swarm_floor: the same "
+                     "cores in one process, the same records)");
   evolve->add_flag("--resume", evo.resume, "continue after the folder's last complete generation");
   swarm::sweep::Options sweep_opt;
   auto* sweep = swarm::sweep::add_command(app, sweep_opt);

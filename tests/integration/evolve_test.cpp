@@ -68,6 +68,23 @@ TEST(Evolve, TinyGaCompletesAndResumesToTheSameResult) {
   ASSERT_EQ(fit_a.size(), 4u);
   expect_no_process_left(a);
 
+  // The same evolution with --engine inprocess (swarm_floor): the same generations, every run's
+  // record byte for byte the real runs'.
+  r = run_swarm({"evolve", write_config(a, 2), "--out", a + "/floor", "--engine", "inprocess"}, 200.0);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_EQ(read_file(a + "/floor/generations.csv"), read_file(a + "/ga/generations.csv"));
+  for (int g = 1; g <= 2; ++g) {
+    for (int i = 0; i < 4; ++i) {
+      const auto rel = "/gen-" + std::to_string(g) + "/genome-" + std::to_string(i) + "/run-0/";
+      for (const char* f : {"metrics.csv", "poses.csv"}) {
+        const auto real = read_file(a + "/ga" + rel + f);
+        EXPECT_FALSE(real.empty()) << rel << f;
+        EXPECT_EQ(read_file(a + "/floor" + rel + f), real) << rel << f << " differs between the engines";
+      }
+    }
+  }
+  EXPECT_NE(read_file(a + "/floor/evolve.json").find("\"engine\": \"inprocess\""), std::string::npos);
+
   // The same evolution stopped after generation 1, then resumed to 2.
   const auto b = fresh_dir("evolve-b");
   r = run_swarm({"evolve", write_config(b, 1), "--out", b + "/ga"}, 200.0);
@@ -115,6 +132,11 @@ TEST(Evolve, BadConfigIsOneLineAndExit2) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("f.yaml: key 'mutation': value '0.1': unknown key"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  std::ofstream(d + "/g.yaml") << "base: " << SWARM_SCENARIOS_DIR << "/evolution.yaml\nengine: floor\n";
+  r = run_swarm({"evolve", d + "/g.yaml", "--out", d + "/ga"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("g.yaml: key 'engine': value 'floor': expected processes or inprocess"), std::string::npos)
+      << r.err;
 }
 
 TEST(Evolve, SigintStopsEveryRunAndExits130) {
