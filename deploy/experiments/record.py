@@ -67,9 +67,58 @@ def derive_area_bounds(rows):
             "area_below_packed_share": _share(rs, lambda r: float(r["area"]) < float(r[low]))}
 
 
+def _components(points, r):
+    """The components of the range graph (centre distance <= r, as the monitor's): lists of indices."""
+    parent = list(range(len(points)))
+
+    def root(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for i, (xi, yi) in enumerate(points):
+        for j in range(i + 1, len(points)):
+            xj, yj = points[j]
+            if (xi - xj) ** 2 + (yi - yj) ** 2 <= r * r:
+                parent[root(i)] = root(j)
+    groups = {}
+    for i in range(len(points)):
+        groups.setdefault(root(i), []).append(i)
+    return list(groups.values())
+
+
+def derive_lost(run_dir, row):
+    """Figs. 4.37-4.41's "which robot gets lost": the robots outside the largest component of the range
+    graph at the first split (the monitor's disconnected_at, a multiple of pose_interval), from the
+    run's poses.csv and its scenario's comm_range. lost: their ids, space separated; empty without a
+    split, or when two components tie for the largest."""
+    step = row.get("disconnected_at", "")
+    if row.get("status") != "completed" or step == "":
+        return {"lost": "", "lost_count": ""}
+    import yaml
+    with open(os.path.join(run_dir, "scenario.yaml")) as f:
+        r = float((yaml.safe_load(f) or {}).get("comm_range", 40))
+    ids, points = [], []
+    with open(os.path.join(run_dir, "poses.csv"), newline="") as f:
+        for p in csv.DictReader(f):
+            if p["step"] == step and p.get("alive", "1") == "1":
+                ids.append(int(p["robot"]))
+                points.append((float(p["x"]), float(p["y"])))
+    if not points:
+        raise ValueError(f"{run_dir}: no poses at step {step} (disconnected_at)")
+    comps = sorted(_components(points, r), key=len, reverse=True)
+    if len(comps) < 2 or len(comps[0]) == len(comps[1]):
+        return {"lost": "", "lost_count": "0" if len(comps) < 2 else ""}
+    lost = sorted(ids[i] for c in comps[1:] for i in c)
+    return {"lost": " ".join(str(i) for i in lost), "lost_count": str(len(lost))}
+
+
 # Per experiment, columns computed from each run's metrics.csv when it is collected (beside the
 # sweep's windowed measures): name -> [function(metrics rows) -> {column: value}].
 DERIVED = {"beta": [derive_brittleness], "area_estimators": [derive_area_bounds], "area_noise": [derive_area_bounds]}
+# The same from the whole run folder: name -> [function(run folder, results row) -> {column: value}].
+DERIVED_RUN = {"real_robots_lost": [derive_lost]}
 
 
 def collect(name, sweep_dir, check_dirs=()):
@@ -93,6 +142,8 @@ def collect(name, sweep_dir, check_dirs=()):
                 extra.update({k: ("" if v is None else repr(round(v, 12))) for k, v in fn(_metrics_rows(metrics)).items()})
             else:
                 extra.update({k: "" for k in fn([]).keys()})
+        for fn in DERIVED_RUN.get(name, []):
+            extra.update(fn(os.path.join(sweep_dir, r["run_dir"]), r))
         r.update(extra)
         derived = list(extra) if extra else derived
     out_dir = os.path.join(DATA, name)
@@ -381,7 +432,7 @@ def cadence_tables(runs):
 from record_ch4 import (area_estimators_claims, area_estimators_tables, area_noise_claims,  # noqa: E402
                         area_noise_tables, localisation_claims, localisation_noise_claims, localisation_noise_tables,
                         localisation_tables, real_robots_claims, real_robots_tables, real_robots_turn_claims,
-                        real_robots_turn_tables, transition_claims, transition_tables, area_vs_noise_claims,
+                        real_robots_turn_tables, real_robots_lost_claims, real_robots_lost_tables, transition_claims, transition_tables, area_vs_noise_claims,
                         area_vs_noise_tables, area_vs_cadence_claims, area_vs_cadence_tables)
 from record_ch5 import (taxis_claims, taxis_noise_claims, taxis_noise_tables, taxis_obstacles_claims,  # noqa: E402
                         taxis_obstacles_tables, taxis_tables)
@@ -400,6 +451,8 @@ EXPERIMENTS = {
                         "cadence"),
     "real_robots": ("real_robots.yaml", real_robots_tables, lambda runs: real_robots_claims(runs, read_runs("beta")),
                     "the real-robot chapter, emulated (figs. 4.26-4.36, 4.49-4.51)"),
+    "real_robots_lost": ("real_robots.yaml", real_robots_lost_tables, real_robots_lost_claims,
+                         "the real robots' differential loss (figs. 4.37-4.41)"),
     "real_robots_turn": ("real_robots_turn.yaml", real_robots_turn_tables, real_robots_turn_claims,
                          "the real robots' turning speed (ch. 4.3.4's hypothesis)"),
     "transition": ("transition.py", transition_tables, transition_claims,

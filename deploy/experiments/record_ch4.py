@@ -3,7 +3,8 @@ selection, the real-robot chapter emulated, the beta transition), for record.py.
 Each rule below was written before its sweep's results were seen.
 """
 from claims import (Claim, below, cell_table, connected_only, fewer, levels, mean_sd, no_difference,
-                    no_trend, trend, values, with_column, g, ALPHA)
+                    no_trend, pv, trend, values, with_column, g, ALPHA, MIN_RUNS)
+from stats import chi_square_uniform
 
 
 def _sep(r):
@@ -141,6 +142,44 @@ def real_robots_tables(runs):
     return cell_table(rs, ["label", "robots", "beta", "cadence"], ["split_step", "edge_connectivity_whole",
                                                                    "forward_whole", "turn_whole", "area_per_robot_whole"],
                       ["first split (step)", "edge connectivity", "forward", "turn", "area per robot"], connected=False)
+
+
+def _first_lost(runs, robots):
+    """Per robot id, the runs of `robots` robots whose first split left that robot alone outside the
+    largest component (lost_count 1): one observation per run."""
+    counts = [0] * robots
+    for r in runs:
+        if int(float(r["robots"])) == robots and r.get("lost_count") == "1":
+            counts[int(r["lost"])] += 1
+    return counts
+
+
+def real_robots_lost_claims(runs):
+    """Figs. 4.37-4.41: on the real robots "some robots get lost more often" (the thesis suspects their
+    hardware: processors, IR towers' calibration, the avoidance sensors' interference and placement).
+    The emulated robots are identical, so the rule asks whether the algorithm alone makes some robots
+    the lost ones: Pearson's chi-square over the 7-robot runs whose first split left one robot alone."""
+    counts = _first_lost(runs, 7)
+    chi2, p = chi_square_uniform(counts)
+    n = sum(counts)
+    return [Claim("4.37-4.41", "some robots get lost more often than others (7 robots)",
+                  f"the robot left alone at the first split is not equally likely to be any of the 7: chi-square "
+                  f"over the runs whose first split left one robot alone, p < {ALPHA}",
+                  f"{n} runs, per robot {'/'.join(str(c) for c in counts)}, chi-square {chi2:.2f}, p {pv(p)}",
+                  n >= MIN_RUNS and p < ALPHA)]
+
+
+def real_robots_lost_tables(runs):
+    lines = ["Robot left alone at the first split, per robot id (runs whose first split left one robot alone):",
+             "", "| robots | runs with a split | one robot alone | " + " | ".join(f"robot {i}" for i in range(7)) + " |",
+             "|---|---|---|" + "---|" * 7]
+    for n in sorted({int(float(r["robots"])) for r in runs}):
+        rs = [r for r in runs if int(float(r["robots"])) == n]
+        split = sum(1 for r in rs if r.get("disconnected_at", "") != "")
+        counts = _first_lost(runs, n)
+        cells = [str(counts[i]) if i < n else "" for i in range(7)]
+        lines.append(f"| {n} | {split} | {sum(counts)} | " + " | ".join(cells) + " |")
+    return lines
 
 
 def real_robots_turn_claims(runs):

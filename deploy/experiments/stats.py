@@ -4,6 +4,8 @@
                                      tables no likelier than the one seen
   kendall(x, y)                      Kendall's tau-b and its two-sided p (normal
                                      approximation with the tie-corrected variance)
+  chi_square_uniform(counts)         Pearson's chi-square test that counts share one
+                                     probability (k - 1 degrees of freedom)
 """
 import math
 
@@ -94,3 +96,48 @@ def sign_test(k, n):
     probs = [math.exp(_log_choose(n, a) - n * math.log(2)) for a in range(n + 1)]
     seen = probs[k]
     return min(1.0, sum(q for q in probs if q <= seen * (1 + 1e-9)))
+
+
+def _upper_gamma_q(a, x):
+    """The regularised upper incomplete gamma function Q(a, x) (series below a + 1, continued fraction
+    above it, as in Numerical Recipes' gammq)."""
+    if x <= 0:
+        return 1.0
+    gln = math.lgamma(a)
+    if x < a + 1:
+        term = total = 1.0 / a
+        ap = a
+        for _ in range(10000):
+            ap += 1
+            term *= x / ap
+            total += term
+            if abs(term) < abs(total) * 1e-15:
+                break
+        return max(0.0, 1.0 - total * math.exp(-x + a * math.log(x) - gln))
+    b = x + 1 - a
+    c, d = 1.0 / 1e-300, 1.0 / b
+    h = d
+    for i in range(1, 10000):
+        an = -i * (i - a)
+        b += 2
+        d = an * d + b
+        d = 1e-300 if abs(d) < 1e-300 else d
+        c = b + an / c
+        c = 1e-300 if abs(c) < 1e-300 else c
+        d = 1.0 / d
+        delta = d * c
+        h *= delta
+        if abs(delta - 1) < 1e-15:
+            break
+    return math.exp(-x + a * math.log(x) - gln) * h
+
+
+def chi_square_uniform(counts):
+    """(chi-square, p) of Pearson's test that every category is equally likely; (0.0, 1.0) with fewer
+    than 2 categories or no count."""
+    k, n = len(counts), sum(counts)
+    if k < 2 or n == 0:
+        return 0.0, 1.0
+    e = n / k
+    chi2 = sum((c - e) ** 2 / e for c in counts)
+    return chi2, _upper_gamma_q((k - 1) / 2, chi2 / 2)

@@ -195,6 +195,20 @@ class SignTest(unittest.TestCase):
         self.assertEqual(stats.sign_test(0, 0), 1.0)
 
 
+class ChiSquare(unittest.TestCase):
+    def test_against_scipy(self):
+        # scipy.stats.chisquare(counts): statistic and p below.
+        for counts, chi2, p in (([20, 5, 5, 5, 5, 5, 5], 27.0, 0.00014480755349931913),
+                                ([31, 29, 35, 30, 28, 33, 34], 1.3272727272727274, 0.9701325789942089),
+                                ([12, 3], 5.4, 0.02013675155034633),
+                                ([40, 31, 25, 30, 38, 27, 29], 5.909090909090909, 0.4334505459917354)):
+            c2, pv = stats.chi_square_uniform(counts)
+            self.assertAlmostEqual(c2, chi2, places=10)
+            self.assertAlmostEqual(pv, p, places=10)
+        self.assertEqual(stats.chi_square_uniform([5]), (0.0, 1.0))
+        self.assertEqual(stats.chi_square_uniform([0, 0, 0]), (0.0, 1.0))
+
+
 class Rules(unittest.TestCase):
     """The rules of claims.py on runs made up so that the answer is known."""
 
