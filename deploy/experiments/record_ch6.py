@@ -76,7 +76,7 @@ def concentric_tables(runs):
 
 
 def concentric_noise_claims(runs):
-    ok = _two(runs)
+    ok = connected_only(runs)  # group_betas is fixed here ([7, 1]): no lower beta to derive
     return [ordered(_cells_order(runs, ["noise.level"], ["group0_distance_last10", "group1_distance_last10"]),
                     "the influence of noise on the segregation is limited (n = 60)", "6.10",
                     "at every noise level, group 0's mean distance below group 1's (connected at the end)"),
