@@ -119,6 +119,8 @@ def derive_lost(run_dir, row):
 DERIVED = {"beta": [derive_brittleness], "area_estimators": [derive_area_bounds], "area_noise": [derive_area_bounds]}
 # The same from the whole run folder: name -> [function(run folder, results row) -> {column: value}].
 DERIVED_RUN = {"real_robots_lost": [derive_lost]}
+# Derived columns that are not numbers (no mean in cells.csv).
+TEXT_COLUMNS = {"lost"}
 
 
 def collect(name, sweep_dir, check_dirs=()):
@@ -543,7 +545,7 @@ def cells_csv(name):
     with open(os.path.join(DATA, name, "runs.csv"), newline="") as f:
         header = next(csv.reader(f))
     keys = header[:header.index("seed")]
-    measures = header[header.index("disconnected_at") + 1:]
+    measures = [m for m in header[header.index("disconnected_at") + 1:] if m not in TEXT_COLUMNS]
     groups = {}
     for r in runs:
         groups.setdefault(tuple(r[k] for k in keys), []).append(r)
