@@ -118,7 +118,7 @@ def derive_lost(run_dir, row):
 # sweep's windowed measures): name -> [function(metrics rows) -> {column: value}].
 DERIVED = {"beta": [derive_brittleness], "area_estimators": [derive_area_bounds], "area_noise": [derive_area_bounds]}
 # The same from the whole run folder: name -> [function(run folder, results row) -> {column: value}].
-DERIVED_RUN = {"real_robots_lost": [derive_lost]}
+DERIVED_RUN = {"real_robots_lost": [derive_lost], "real_robots_lost_replication": [derive_lost]}
 # Derived columns that are not numbers (no mean in cells.csv).
 TEXT_COLUMNS = {"lost"}
 
@@ -455,6 +455,10 @@ EXPERIMENTS = {
                     "the real-robot chapter, emulated (figs. 4.26-4.36, 4.49-4.51)"),
     "real_robots_lost": ("real_robots.yaml", real_robots_lost_tables, real_robots_lost_claims,
                          "the real robots' differential loss (figs. 4.37-4.41)"),
+    "real_robots_lost_replication": ("real_robots_lost_replication.yaml",
+                                     lambda runs: real_robots_lost_tables(runs, fixed=7),
+                                     lambda runs: real_robots_lost_claims(runs, fixed=7),
+                                     "the real robots' differential loss, fresh seeds (figs. 4.37-4.41)"),
     "real_robots_turn": ("real_robots_turn.yaml", real_robots_turn_tables, real_robots_turn_claims,
                          "the real robots' turning speed (ch. 4.3.4's hypothesis)"),
     "transition": ("transition.py", transition_tables, transition_claims,

@@ -144,22 +144,27 @@ def real_robots_tables(runs):
                       ["first split (step)", "edge connectivity", "forward", "turn", "area per robot"], connected=False)
 
 
-def _first_lost(runs, robots):
+def _size(r, fixed):
+    return int(float(r["robots"])) if "robots" in r else fixed
+
+
+def _first_lost(runs, robots, fixed=None):
     """Per robot id, the runs of `robots` robots whose first split left that robot alone outside the
-    largest component (lost_count 1): one observation per run."""
+    largest component (lost_count 1): one observation per run. fixed: the size of runs without a
+    robots column (a sweep file that sets it)."""
     counts = [0] * robots
     for r in runs:
-        if int(float(r["robots"])) == robots and r.get("lost_count") == "1":
+        if _size(r, fixed) == robots and r.get("lost_count") == "1":
             counts[int(r["lost"])] += 1
     return counts
 
 
-def real_robots_lost_claims(runs):
+def real_robots_lost_claims(runs, fixed=None):
     """Figs. 4.37-4.41: on the real robots "some robots get lost more often" (the thesis suspects their
     hardware: processors, IR towers' calibration, the avoidance sensors' interference and placement).
     The emulated robots are identical, so the rule asks whether the algorithm alone makes some robots
     the lost ones: Pearson's chi-square over the 7-robot runs whose first split left one robot alone."""
-    counts = _first_lost(runs, 7)
+    counts = _first_lost(runs, 7, fixed)
     chi2, p = chi_square_uniform(counts)
     n = sum(counts)
     return [Claim("4.37-4.41", "some robots get lost more often than others (7 robots)",
@@ -169,14 +174,14 @@ def real_robots_lost_claims(runs):
                   n >= MIN_RUNS and p < ALPHA)]
 
 
-def real_robots_lost_tables(runs):
+def real_robots_lost_tables(runs, fixed=None):
     lines = ["Robot left alone at the first split, per robot id (runs whose first split left one robot alone):",
              "", "| robots | runs with a split | one robot alone | " + " | ".join(f"robot {i}" for i in range(7)) + " |",
              "|---|---|---|" + "---|" * 7]
-    for n in sorted({int(float(r["robots"])) for r in runs}):
-        rs = [r for r in runs if int(float(r["robots"])) == n]
+    for n in sorted({_size(r, fixed) for r in runs}):
+        rs = [r for r in runs if _size(r, fixed) == n]
         split = sum(1 for r in rs if r.get("disconnected_at", "") != "")
-        counts = _first_lost(runs, n)
+        counts = _first_lost(runs, n, fixed)
         cells = [str(counts[i]) if i < n else "" for i in range(7)]
         lines.append(f"| {n} | {split} | {sum(counts)} | " + " | ".join(cells) + " |")
     return lines
