@@ -39,8 +39,24 @@ FIGURES = {
     "axis": ("speed_ratio", None, "axial_ratio_second_half", "axial ratio (second half)", True, None),
     "axis60": ("speed_ratio", None, "axial_ratio_second_half", "axial ratio (second half)", True, None),
     "axis_noise": ("noise.level", "speed_ratio", "axial_ratio_second_half", "axial ratio (second half)", True, None),
+    "cadence": ("cadence", "beta", "edge_connectivity_whole", "edge connectivity (whole run)", False, None),
+    "alpha": ("alpha", "robots", "edge_connectivity_whole", "edge connectivity (whole run)", False, None),
+    "alpha_size": ("robots", None, "edge_connectivity_whole", "edge connectivity (whole run)", False, None),
+    "area_vs_noise": ("noise.level", "beta", "area_per_robot_whole", "area per robot (whole run)", False, None),
+    "area_vs_cadence": ("cadence", "beta", "area_per_robot_whole", "area per robot (whole run)", False, None),
+    "real_robots": ("beta", None, "split_step", "first split (step), 7 robots", False, "real_beta"),
+    "concentric_noise": ("noise.level", None, "gap", "group 1's minus group 0's distance to the centroid", True,
+                         "gap_fixed"),
+    "concentric3_noise": ("noise.level", None, "gap", "group 1's minus group 0's distance to the centroid", True,
+                          "gap_fixed"),
+    "radial_size": ("robots", "radial_preset", "mindist_0_2_last10", "mean minimum distance, groups 0-2", True, None),
+    "radial_noise": ("noise.level", "radial_preset", "mindist_0_2_last10", "mean minimum distance, groups 0-2", True,
+                     None),
+    "axis_size_beta": ("robots", "speed_ratio", "axial_ratio_second_half", "axial ratio (second half), betas 1-3",
+                       True, None),
     "transition": None,
     "evolution": None,
+    "real_robots_lost": None,
 }
 # The record's own columns in words; scenario keys are figure_style.key_words'.
 COLUMN_WORDS = {"label": "noise on", "low_beta": "lower beta", "mid_beta": "middle beta", "pref_beta": "preferred beta",
@@ -69,6 +85,10 @@ def derived(runs, how):
         return with_column(runs, "split_step", record_ch4._split)
     if how in ("gap2", "gap3"):
         return record_ch6._groups(runs, "low_beta" if how == "gap2" else "mid_beta", connected=False)
+    if how == "real_beta":  # the 7-robot beta rows of table 4.26
+        return with_column([r for r in runs if r["label"] == "beta"], "split_step", record_ch4._split)
+    if how == "gap_fixed":  # group_betas fixed by the file: the gap alone
+        return with_column(runs, "gap", record_ch6._diff("group1_distance_last10", "group0_distance_last10"))
     if how == "pref":
         return with_column(runs, "pref_beta", record_ch6._second("radial_betas", 1))
     return runs
@@ -132,6 +152,18 @@ def draw_series(name, runs, plt):
             ax.set_xlabel("step")
             ax.set_ylabel(f"{words}, mean over the chains")
         fig.supxlabel("beta 1, then 20 from step 100,000 (dotted), then 1 from step 300,000 (dotted)", fontsize=9)
+    elif name == "real_robots_lost":
+        import record_ch4
+        again = record.read_runs("real_robots_lost_replication")
+        for ax, rs, fixed, words in ((a, runs, None, "the record's 7-robot runs (seeds 1-20)"),
+                                     (b, again, 7, "fresh seeds 21-420 (beta 2, cadence 100)")):
+            counts = record_ch4._first_lost(rs, 7, fixed)
+            ax.bar(range(7), counts)
+            ax.set_xticks(range(7))
+            ax.set_xticklabels([str(i) for i in range(7)])
+            ax.set_xlabel("robot")
+            ax.set_ylabel("runs whose first split left it alone", fontsize=9)
+            ax.set_title(words, fontsize=9)
     else:  # evolution
         gens = [float(r["generation"]) for r in runs]
         a.plot(gens, [float(r["best"]) for r in runs], label="best")

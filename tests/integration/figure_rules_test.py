@@ -233,8 +233,10 @@ def record_figures(a, inspector):
         drawn += 1
         if spec is not None:
             x = spec[0]
-            with open(os.path.join(exp, "data", name, "runs.csv"), newline="") as f:
-                rows = list(csv.DictReader(f))
+            with open(os.path.join(exp, "data", record.data_of(name), "runs.csv"), newline="") as f:
+                rows = [r for r in csv.DictReader(f) if r["status"] == "completed"]
+            if spec[5] == "real_beta":
+                rows = [r for r in rows if r["label"] == "beta"]
             if x in rows[0]:
                 want = sorted({r[x] for r in rows}, key=float)
                 for k, ax in enumerate(fig.axes):
