@@ -56,6 +56,7 @@ FIGURES = {
                        True, None),
     "transition": None,
     "evolution": None,
+    "evolution_p90": None,
     "real_robots_lost": None,
 }
 # The record's own columns in words; scenario keys are figure_style.key_words'.

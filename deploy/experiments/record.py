@@ -498,6 +498,8 @@ EXPERIMENTS = {
                    "axis formation x noise (figs. 6.36-6.39)"),
     "evolution": ("evolution/evolve.yaml", ch6.evolution_tables, ch6.evolution_claims,
                   "evolution, reduced (fig. 6.42)"),
+    "evolution_p90": ("evolution/evolve_p90.yaml", ch6.evolution_tables, ch6.evolution_claims,
+                      "evolution at the thesis's population, 50 generations (fig. 6.42)"),
 }
 
 
