@@ -170,7 +170,8 @@ def collect_evolution(name, evolve_dir):
     (the genome itself left out), with the fixed columns (seed: the GA's seed; successful empty)."""
     import json
     with open(os.path.join(evolve_dir, "evolve.json")) as f:
-        seed = json.load(f).get("seed", "")
+        plan = json.load(f)
+    seed, engine = plan.get("seed", ""), plan.get("engine", "processes")  # no engine: before inprocess existed
     with open(os.path.join(evolve_dir, "generations.csv"), newline="") as f:
         rows = list(csv.DictReader(f))
     measures = [c for c in rows[0] if c not in ("generation", "best_genome")] if rows else []
@@ -180,7 +181,7 @@ def collect_evolution(name, evolve_dir):
         w = csv.writer(f, lineterminator="\n")
         w.writerow(["generation"] + RUN_FIXED + measures)
         for r in rows:
-            w.writerow([r["generation"], seed, "processes", "completed", "", ""] + [r[m] for m in measures])
+            w.writerow([r["generation"], seed, engine, "completed", "", ""] + [r[m] for m in measures])
     return len(rows)
 
 
