@@ -48,7 +48,7 @@ RULES = {
     # the tools of deploy/: the launcher's binary `swarm` dispatches to sweep and evolve
     "deploy/process": CORES,  # child processes for every tool: spawn, reap, pool, capture
     "deploy/evolve": CORES,
-    "deploy/sweep": CORES + ["deploy/process"],
+    "deploy/sweep": CORES + ["deploy/process", "monitor/core"],  # measures and windows name metrics.csv's columns
     "deploy/view": CORES + ["idl/dds"],
     "deploy/launcher": CORES + ["idl/dds", "deploy/evolve", "deploy/sweep", "deploy/placement", "deploy/process"],
     # where the launcher's agents go (SSH, Slurm, local): part of the launcher's binary

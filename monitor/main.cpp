@@ -22,9 +22,10 @@ int main(int argc, char** argv) {
   swarm::monitor::MonitorOptions opt;
   app.add_option("--scenario", scenario_path, "resolved scenario file")->required();
   app.add_option("--run-dir", opt.run_dir, "run folder")->required();
-  app.add_option("--domain", opt.domain, "DDS domain id");
+  app.add_option("--domain", opt.domain, "DDS domain id")->check(swarm::cli::in_range(0, 230));
   app.add_option("--lease", opt.lease_s, "participant lease, seconds")->check(swarm::cli::in_range(0.01, 600));
-  app.add_option("--world-timeout", opt.world_timeout_s, "seconds to wait for the world");
+  app.add_option("--world-timeout", opt.world_timeout_s, "seconds to wait for the world")
+      ->check(swarm::cli::in_range(0.1, 86400));
   app.add_flag("--resume", opt.resume,
                "carry on the record of --run-dir after a crash: cut it back to the last recorded snapshot, "
                "restore the measures' memory and skip the snapshots already recorded");
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
   app.add_option("--add-event", add_kind,
                  "add one event row (this kind) to the record of --run-dir once its monitor has ended, and exit: "
                  "no DDS; the record is carried on as --resume does");
-  app.add_option("--step", add_step, "with --add-event: the row's step");
+  app.add_option("--step", add_step, "with --add-event: the row's step")->check(swarm::cli::in_range(-1, 1e9));
   app.add_option("--detail", add_detail, "with --add-event: the row's detail");
   swarm::cli::add_version(app, "monitor");
   if (const auto rc = swarm::cli::parse(app, argc, argv, "monitor")) return *rc;  // bad arguments: one line, 2

@@ -21,15 +21,17 @@ int main(int argc, char** argv) {
   swarm::world::NodeOptions opt;
   app.add_option("--scenario", scenario_path, "resolved scenario file")->required();
   app.add_option("--run-dir", opt.run_dir, "run folder")->required();
-  app.add_option("--domain", opt.domain, "DDS domain id");
+  app.add_option("--domain", opt.domain, "DDS domain id")->check(swarm::cli::in_range(0, 230));
   app.add_option("--lease", opt.lease_s, "participant lease, seconds")->check(swarm::cli::in_range(0.01, 600));
-  app.add_option("--shard-size", opt.shard_size, "agents per DDS domain (shard k on domain + k)");
+  app.add_option("--shard-size", opt.shard_size, "agents per DDS domain (shard k on domain + k)")
+      ->check(swarm::cli::in_range(1, 5000));
   std::string delivery = "at-decision";
   app.add_option("--realtime-delivery", delivery, "realtime radio deliveries: immediate or at-decision")
       ->check(CLI::IsMember({"immediate", "at-decision"}));
   app.add_option("--startup-timeout", opt.startup_timeout_s, "seconds to wait for every agent")
       ->check(swarm::cli::in_range(0.1, 86400));
-  app.add_option("--launch-epoch", opt.launch_epoch_s, "launcher start, seconds since the epoch");
+  app.add_option("--launch-epoch", opt.launch_epoch_s, "launcher start, seconds since the epoch")
+      ->check(swarm::cli::in_range(0, 1e11));
   swarm::cli::add_version(app, "world_server");
   if (const auto rc = swarm::cli::parse(app, argc, argv, "world_server")) return *rc;  // bad arguments: one line, 2
   opt.defer_deliveries = delivery == "at-decision";

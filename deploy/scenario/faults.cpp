@@ -372,6 +372,11 @@ Fault parse_fault_words(const std::vector<std::string>& words, const std::string
         throw ScenarioError(origin + ": key '" + words[i] + "': value '': expected key=value");
       }
       const std::string key = words[i].substr(0, eq), text = words[i].substr(eq + 1);
+      if (n[key]) {
+        // p=0.0 p=0.5: which one was meant is not ours to guess (a file's twice-given key is refused too).
+        throw ScenarioError(origin + ": key '" + key + "': value '" + text + "': given twice" +
+                            (key == "kind" ? " (the first word is the kind)" : ""));
+      }
       n[key] = parse_yaml(text, origin, key);
     }
   }

@@ -66,6 +66,17 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
 }
 
 Scenario parse(YAML::Node root, const std::string& origin, const std::vector<std::string>& overrides) {
+  if (!overrides.empty() && root.IsDefined() && !root.IsNull()) {
+    // The file's own values are checked as the file gives them, before anything
+    // overrides them: a bad `robots:` is the file's error even with --robots 5,
+    // and a file whose root is not a map is named, not yaml-cpp's operator[].
+    // Each scalar key on its own (type and bounds); what depends on several keys
+    // (poses for robots, faults' ids) is checked once, on the merged tree.
+    const FieldReader own(origin);
+    check_known_keys(own, root);
+    Scenario scratch;
+    read_scalar_keys(own, root, scratch);
+  }
   for (const auto& o : overrides) apply_override(root, o);
   return read_tree(FieldReader(overrides.empty() ? origin : origin + " (with --set)"), root);
 }

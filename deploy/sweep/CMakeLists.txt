@@ -3,7 +3,7 @@
 find_package(SQLite3 REQUIRED)
 add_library(swarm_sweep_core STATIC sweep.cpp slurm.cpp)
 target_include_directories(swarm_sweep_core PUBLIC ${PROJECT_SOURCE_DIR}/deploy)
-target_link_libraries(swarm_sweep_core PUBLIC swarm_scenario PRIVATE yaml-cpp nlohmann_json::nlohmann_json swarm_warnings)
+target_link_libraries(swarm_sweep_core PUBLIC swarm_scenario PRIVATE swarm_monitor_core yaml-cpp nlohmann_json::nlohmann_json swarm_warnings)
 
 add_library(swarm_sweep STATIC runner.cpp slurm_run.cpp store.cpp)
 target_include_directories(swarm_sweep PUBLIC ${PROJECT_SOURCE_DIR}/deploy)

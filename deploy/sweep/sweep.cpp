@@ -18,6 +18,8 @@
 #include <stdexcept>
 
 #include "common/csv.hpp"
+#include "common/suggest.hpp"
+#include "monitor/core/metrics.hpp"
 #include "scenario/yaml_input.hpp"
 #include "scenario/yaml_read.hpp"
 #include "scenario/yaml_text.hpp"
@@ -343,6 +345,28 @@ std::map<std::string, double> windowed_values(const std::vector<Windowed>& ws, c
 
 // ---------------------------------------------------------------- the sweep file
 
+namespace {
+
+/// Every column a run's metrics.csv may have (the widest set of optional
+/// measures: a beacon, three groups, localisation), its step aside: what a
+/// measure or a window may name.
+const std::set<std::string>& metric_names() {
+  static const std::set<std::string> names = [] {
+    std::set<std::string> out;
+    monitor::MeasureSet widest;
+    widest.taxis = true;
+    widest.groups = monitor::kGroupCount;
+    widest.localisation = true;
+    for (const auto& c : monitor::metrics_columns(widest)) {
+      if (c.name != "step") out.insert(c.name);
+    }
+    return out;
+  }();
+  return names;
+}
+
+}  // namespace
+
 Sweep parse(const std::string& yaml_text, const std::string& origin, const std::string& file_dir) {
   Reader r(origin);
   YAML::Node root = scenario::parse_yaml(yaml_text, origin);
@@ -425,7 +449,14 @@ Sweep parse(const std::string& yaml_text, const std::string& origin, const std::
   }
   if (auto n = root["measures"]) {
     if (!n.IsSequence()) r.fail("measures", n, "expected a list of metric names");
-    for (std::size_t i = 0; i < n.size(); ++i) s.measures.push_back(r.text("measures[" + std::to_string(i) + "]", n[i]));
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string key = "measures[" + std::to_string(i) + "]";
+      const std::string m = r.text(key, n[i]);
+      if (m != "wall_s" && !metric_names().count(m)) {
+        r.fail(key, n[i], "not a measure of a run (a column of metrics.csv, or wall_s)" + suggest::did_you_mean(m, metric_names()));
+      }
+      s.measures.push_back(m);
+    }
   }
   if (auto n = root["windows"]) {
     if (!n.IsMap()) r.fail("windows", n, "expected a map of measures to a window or a list of windows");
@@ -433,6 +464,9 @@ Sweep parse(const std::string& yaml_text, const std::string& origin, const std::
     for (const auto& kv : n) {
       const std::string m = kv.first.Scalar();
       const std::string where = "windows." + m;
+      if (!metric_names().count(m)) {
+        r.fail(where, kv.second, "not a column of metrics.csv" + suggest::did_you_mean(m, metric_names()));
+      }
       std::vector<std::string> texts;
       if (kv.second.IsSequence()) {
         for (std::size_t i = 0; i < kv.second.size(); ++i) texts.push_back(r.text(where + "[" + std::to_string(i) + "]", kv.second[i]));

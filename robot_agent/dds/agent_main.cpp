@@ -56,7 +56,7 @@ int agent_main(int argc, char** argv, const ProgramInfo& info, const BrainFactor
   AgentOptions opt;
   app.add_option("--scenario", scenario_path, "the run's resolved scenario file (RUN_DIR/scenario.yaml)")->required();
   app.add_option("--id", opt.id, "robot id, 0 .. robots - 1")->required();
-  app.add_option("--domain", opt.domain, "DDS domain id of the robot's shard");
+  app.add_option("--domain", opt.domain, "DDS domain id of the robot's shard")->check(cli::in_range(0, 230));
   app.add_option("--lease", opt.lease_s, "participant lease, seconds")->check(cli::in_range(0.01, 600));
   if (info.own_arguments) {
     app.allow_extras();

@@ -4,6 +4,7 @@
 // `swarm` alone lists its commands; swarm watch / swarm report --help show the
 // tools' own options.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -170,6 +171,17 @@ TEST(Cli, EveryBadArgumentIsOneLineAndExitTwo) {
       {"monitor", {"--lease", "nan"}, "monitor: --lease: value 'nan'"},
       {"robot_agent", {"--lease", "-1", "--id", "0"}, "--lease: value '-1'"},
       {"swarm_watch", {"r", "--timeout", "nan"}, "--timeout: value 'nan'"},
+      {"swarm", {"run", "--lease", "-1"}, "--lease: value '-1': out of range [0.01, 600]"},
+      {"swarm", {"run", "--lease", "1e308"}, "--lease: value '1e308': out of range [0.01, 600]"},
+      {"swarm", {"run", "--startup-timeout", "nan"}, "--startup-timeout: value 'nan': out of range"},
+      {"swarm", {"run", "--shard-size", "0"}, "--shard-size: value '0': out of range [1, 5000]"},
+      // The processes the launcher starts check their numbers too (a launcher of another build, a hand).
+      {"world_server", {"--scenario", "s.yaml", "--run-dir", dir, "--domain", "-5"}, "--domain: value '-5': out of range [0, 230]"},
+      {"world_server", {"--scenario", "s.yaml", "--run-dir", dir, "--shard-size", "0"}, "--shard-size: value '0'"},
+      {"world_server", {"--scenario", "s.yaml", "--run-dir", dir, "--launch-epoch", "nan"}, "--launch-epoch: value 'nan'"},
+      {"monitor", {"--scenario", "s.yaml", "--run-dir", dir, "--world-timeout", "nan"}, "--world-timeout: value 'nan'"},
+      {"monitor", {"--scenario", "s.yaml", "--run-dir", dir, "--domain", "231"}, "--domain: value '231'"},
+      {"robot_agent", {"--scenario", "s.yaml", "--id", "0", "--domain", "-1"}, "--domain: value '-1'"},
       {"swarm", {"runn"}, "swarm: 'runn' is not a command; did you mean 'run'?"},
       {"swarm", {"run", "--set", "betta=3"}, "key 'betta': value '3': unknown key; did you mean 'beta'?"},
       {"swarm", {"run", "--set", "noise.levle=0.1"}, "unknown key; did you mean 'level'?"},
@@ -189,6 +201,90 @@ TEST(Cli, EveryBadArgumentIsOneLineAndExitTwo) {
     EXPECT_NE(r.err.find(c.needle), std::string::npos) << shown << ":\n" << r.err;
     EXPECT_EQ(r.out, "") << shown;
   }
+}
+
+/// Every input file, whichever command reads it, passes one checked path: a
+/// regular file of bounded size and depth whose own values are checked, else
+/// one line naming the file, the key and the value, exit 2, nothing started.
+TEST(Cli, EveryInputFilesEdgesAreOneLineExitTwoAndStartNothing) {
+  const auto dir = fresh_dir("cli_files");
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name) << text;
+    return dir + "/" + name;
+  };
+  const std::string fifo = dir + "/fifo.yaml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const std::string folder = dir + "/folder.yaml";
+  fs::create_directories(folder);
+  const std::string big = write("big.yaml", "robots: 5\n# " + std::string(1 << 20, 'x') + "\n");
+  std::string deep_text = "a: ";
+  for (int i = 0; i < 40; ++i) deep_text += "[";
+  for (int i = 0; i < 40; ++i) deep_text += "]";
+  const std::string deep = write("deep.yaml", deep_text + "\n");
+  const std::string scalar = write("scalar.yaml", "5\n");
+  const std::string bad_robots = write("bad_robots.yaml", "robots: -3\nsteps: 100\n");
+  const std::string complex_hosts = write("complex_hosts.yaml", "? [a, b]\n: 1\n");
+  const std::string measures = write("measures.yaml", "seeds: [1]\nsteps: 100\nset: {robots: 3}\nmeasures: [edge_conectivity]\n");
+  const std::string windows = write("windows.yaml", "seeds: [1]\nsteps: 100\nset: {robots: 3}\nwindows: {arae: final}\n");
+  // A run folder as swarm fault reads it (its scenario), no run behind it.
+  fs::create_directories(dir + "/ended");
+  write("ended/scenario.yaml", "robots: 3\n");
+  struct Case {
+    std::vector<std::string> args;
+    std::string needle;
+  };
+  std::vector<Case> cases;
+  int out = 0;
+  auto run_out = [&] { return dir + "/out" + std::to_string(out++); };
+  for (const auto& [file, why] : std::vector<std::pair<std::string, std::string>>{
+           {fifo, "not a regular file"}, {"/dev/zero", "not a regular file"}, {folder, "not a regular file"},
+           {big, "larger than 1048576 bytes"}, {deep, "nested deeper than 32 levels"}}) {
+    const bool whole = why.rfind("nested", 0) != 0;  // a read error names the file as the value
+    auto needle = [&](const std::string& key) {
+      if (whole) return file + ": key '" + key + "': value '" + file + "': ";
+      return file + ": key '" + (key == "(file)" ? "(file)." : "") + "a[0][0][0]";  // the path into the tree
+    };
+    cases.push_back({{"run", file, "--out", run_out()}, needle("scenario")});
+    cases.push_back({{"run", file, "--out", run_out()}, why});
+    cases.push_back({{"sweep", file, "--out", run_out()}, needle("sweep")});
+    cases.push_back({{"evolve", file, "--out", run_out()}, needle("config")});
+    cases.push_back({{"run", "--hosts", file, "--out", run_out()}, needle("(file)")});
+    cases.push_back({{"run", "--hosts", file, "--out", run_out()}, why});
+  }
+  // A scenario whose root is no map: the file named, whatever overrides it.
+  for (const std::vector<std::string>& o : std::vector<std::vector<std::string>>{
+           {}, {"--set", "beta=2"}, {"--robots", "3"}, {"--steps", "10"}, {"--seed", "4"}, {"--mode", "realtime"}}) {
+    std::vector<std::string> args = {"run", scalar, "--out", run_out()};
+    args.insert(args.end(), o.begin(), o.end());
+    cases.push_back({args, scalar + ": key '': value '5': expected a map"});
+  }
+  // The file's own value is checked even where an option overrides it.
+  cases.push_back({{"run", bad_robots, "--robots", "5", "--out", run_out()},
+                   bad_robots + ": key 'robots': value '-3': out of range [1, 5000]"});
+  cases.push_back({{"run", bad_robots, "--set", "robots=5", "--out", run_out()}, bad_robots + ": key 'robots': value '-3'"});
+  cases.push_back({{"run", "--hosts", complex_hosts, "--out", run_out()},
+                   complex_hosts + ": key '(file).?': value '[a, b]': a key must be a plain name"});
+  cases.push_back({{"fault", dir + "/ended", "loss", "p=0.0", "p=0.5"}, "swarm fault: key 'p': value '0.5': given twice"});
+  cases.push_back({{"fault", dir + "/ended", "loss", "kind=delay"}, "key 'kind': value 'delay': given twice"});
+  cases.push_back({{"sweep", measures, "--out", run_out()},
+                   measures + ": key 'measures[0]': value 'edge_conectivity': not a measure of a run"});
+  cases.push_back({{"sweep", measures, "--out", run_out()}, "did you mean 'edge_connectivity'?"});
+  cases.push_back({{"sweep", windows, "--out", run_out()}, windows + ": key 'windows.arae': value 'final': not a column of metrics.csv"});
+  // A good sweep file with bad numbers beside it.
+  const std::string sweep = write("sweep.yaml", "seeds: [1]\nsteps: 100\nset: {robots: 3}\n");
+  cases.push_back({{"sweep", sweep, "--jobs", "0", "--out", run_out()}, "--jobs: key 'jobs': value '0': out of range [1, 256]"});
+  cases.push_back({{"sweep", sweep, "--check-per-cell", "-5", "--out", run_out()}, "--check-per-cell: key 'check_per_cell': value '-5'"});
+  for (const auto& c : cases) {
+    std::string shown = "swarm";
+    for (const auto& a : c.args) shown += " " + a;
+    const auto r = run_swarm(c.args, 30.0);
+    EXPECT_EQ(r.code, 2) << shown << ": " << r.err;
+    EXPECT_EQ(lines_of(r.err), 1u) << shown << ":\n" << r.err;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << shown << ":\n" << r.err;
+    EXPECT_EQ(r.err.find("yaml-cpp"), std::string::npos) << shown << ": yaml-cpp's own words:\n" << r.err;
+  }
+  for (int i = 0; i < out; ++i) EXPECT_FALSE(fs::exists(dir + "/out" + std::to_string(i))) << "out" << i << " was made";
+  EXPECT_TRUE(processes_with(dir).empty()) << "a process of a refused command still runs";
 }
 
 }  // namespace

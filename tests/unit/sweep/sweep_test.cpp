@@ -219,72 +219,78 @@ TEST(SweepStats, CellsCountSuccessesAndAverageAllAndSuccessfulRuns) {
             (std::vector<std::string>{"001_beta-2", "2", "3", "1", "1", "1", "1", "4", "", "4", ""}));
 }
 
-// A synthetic metrics.csv: 8 samples every 1,000 steps; `x` is 1, 2, ..., 8
-// and `y` has an empty sample (a measure not defined at step 3000).
+// A synthetic metrics.csv: 8 samples every 1,000 steps; `area` is 1, 2, ..., 8
+// and `progress` has an empty sample (a measure not defined at step 3000).
 const char* kMetrics =
-    "step,connected,x,y\n"
+    "step,connected,area,progress\n"
     "0,1,1,10\n1000,1,2,10\n2000,1,3,20\n3000,1,4,\n4000,1,5,30\n5000,1,6,30\n6000,1,7,40\n7000,1,8,50\n";
 
 TEST(SweepWindows, EachWindowIsTheValueComputedByHand) {
   const auto s = parse_text(
-      "seeds: [1]\nwindows:\n  x: [whole, last:3, second_half, final, minus_first:2, over_first:2]\n"
-      "  y: [whole, last:4, second_half, minus_first:3]\n");
+      "seeds: [1]\nwindows:\n  area: [whole, last:3, second_half, final, minus_first:2, over_first:2]\n"
+      "  progress: [whole, last:4, second_half, minus_first:3]\n");
   ASSERT_EQ(s.windows.size(), 10u);
-  EXPECT_EQ(s.windows[1].column(), "x_last3");
+  EXPECT_EQ(s.windows[1].column(), "area_last3");
   EXPECT_EQ(s.windows[1].window_text(), "last:3");
-  EXPECT_EQ(s.windows[2].column(), "x_second_half");
-  EXPECT_EQ(s.windows[5].column(), "x_over_first2");
+  EXPECT_EQ(s.windows[2].column(), "area_second_half");
+  EXPECT_EQ(s.windows[5].column(), "area_over_first2");
   const auto v = windowed_values(s.windows, kMetrics);
-  EXPECT_DOUBLE_EQ(v.at("x_whole"), 4.5);                   // (1 + ... + 8) / 8
-  EXPECT_DOUBLE_EQ(v.at("x_last3"), 7.0);                   // (6 + 7 + 8) / 3
-  EXPECT_DOUBLE_EQ(v.at("x_second_half"), 6.5);             // steps >= 3500: 5, 6, 7, 8
-  EXPECT_DOUBLE_EQ(v.at("x_final"), 8.0);
-  EXPECT_DOUBLE_EQ(v.at("x_minus_first2"), 8.0 - 1.5);      // the last minus the mean of 1 and 2
-  EXPECT_DOUBLE_EQ(v.at("x_over_first2"), 8.0 / 1.5);
-  EXPECT_DOUBLE_EQ(v.at("y_whole"), 190.0 / 7.0);           // the empty sample is not counted
-  EXPECT_DOUBLE_EQ(v.at("y_last4"), (30.0 + 30 + 40 + 50) / 4);
-  EXPECT_DOUBLE_EQ(v.at("y_second_half"), (30.0 + 30 + 40 + 50) / 4);
-  EXPECT_DOUBLE_EQ(v.at("y_minus_first3"), 50.0 - 40.0 / 3.0);
+  EXPECT_DOUBLE_EQ(v.at("area_whole"), 4.5);                   // (1 + ... + 8) / 8
+  EXPECT_DOUBLE_EQ(v.at("area_last3"), 7.0);                   // (6 + 7 + 8) / 3
+  EXPECT_DOUBLE_EQ(v.at("area_second_half"), 6.5);             // steps >= 3500: 5, 6, 7, 8
+  EXPECT_DOUBLE_EQ(v.at("area_final"), 8.0);
+  EXPECT_DOUBLE_EQ(v.at("area_minus_first2"), 8.0 - 1.5);      // the last minus the mean of 1 and 2
+  EXPECT_DOUBLE_EQ(v.at("area_over_first2"), 8.0 / 1.5);
+  EXPECT_DOUBLE_EQ(v.at("progress_whole"), 190.0 / 7.0);           // the empty sample is not counted
+  EXPECT_DOUBLE_EQ(v.at("progress_last4"), (30.0 + 30 + 40 + 50) / 4);
+  EXPECT_DOUBLE_EQ(v.at("progress_second_half"), (30.0 + 30 + 40 + 50) / 4);
+  EXPECT_DOUBLE_EQ(v.at("progress_minus_first3"), 50.0 - 40.0 / 3.0);
 }
 
 TEST(SweepWindows, TooFewSamplesOrAnAbsentMeasureGiveNoValue) {
-  const auto s = parse_text("seeds: [1]\nwindows: {x: [last:9, minus_first:8, last:8], absent: final}\n");
+  const auto s = parse_text("seeds: [1]\nwindows: {area: [last:9, minus_first:8, last:8], insider_share: final}\n");
   const auto v = windowed_values(s.windows, kMetrics);
-  EXPECT_EQ(v.count("x_last9"), 0u);
-  EXPECT_EQ(v.count("x_minus_first8"), 0u);  // no sample after the baseline
-  EXPECT_DOUBLE_EQ(v.at("x_last8"), 4.5);
-  EXPECT_EQ(v.count("absent_final"), 0u);
-  EXPECT_THROW(windowed_values(s.windows, "step,x\n0,1,2\n"), std::runtime_error);
-  EXPECT_THROW(windowed_values(s.windows, "step,x\n0,one\n"), std::runtime_error);
+  EXPECT_EQ(v.count("area_last9"), 0u);
+  EXPECT_EQ(v.count("area_minus_first8"), 0u);  // no sample after the baseline
+  EXPECT_DOUBLE_EQ(v.at("area_last8"), 4.5);
+  EXPECT_EQ(v.count("insider_share_final"), 0u);
+  EXPECT_THROW(windowed_values(s.windows, "step,area\n0,1,2\n"), std::runtime_error);
+  EXPECT_THROW(windowed_values(s.windows, "step,area\n0,one\n"), std::runtime_error);
 }
 
 TEST(SweepWindows, OdometryOfASampleWithoutWheelTimeIsNoSample) {
   // Step 0 has no wheel time: its shares are written as 0, as the monitor writes them.
-  const std::string m = "step,forward,turn,reverse,stop,x\n0,0,0,0,0,0\n1000,0.5,0.5,0,0,1\n2000,0.75,0.25,0,0,2\n";
-  const auto s = parse_text("seeds: [1]\nwindows: {forward: [whole, last:2], turn: whole, x: whole}\n");
+  const std::string m = "step,forward,turn,reverse,stop,area\n0,0,0,0,0,0\n1000,0.5,0.5,0,0,1\n2000,0.75,0.25,0,0,2\n";
+  const auto s = parse_text("seeds: [1]\nwindows: {forward: [whole, last:2], turn: whole, area: whole}\n");
   const auto v = windowed_values(s.windows, m);
   EXPECT_DOUBLE_EQ(v.at("forward_whole"), 0.625);
   EXPECT_DOUBLE_EQ(v.at("forward_last2"), 0.625);
   EXPECT_DOUBLE_EQ(v.at("turn_whole"), 0.375);
-  EXPECT_DOUBLE_EQ(v.at("x_whole"), 1.0);  // not an odometry share: step 0 counts
+  EXPECT_DOUBLE_EQ(v.at("area_whole"), 1.0);  // not an odometry share: step 0 counts
 }
 
 TEST(SweepWindows, BadWindowsAreOneLine) {
-  EXPECT_EQ(error_of("seeds: [1]\nwindows: {x: last}\n"),
-            "s.yaml: key 'windows.x': value 'last': expected last:K with K a sample count from 1 to 1000000");
-  EXPECT_EQ(error_of("seeds: [1]\nwindows: {x: last:0}\n"),
-            "s.yaml: key 'windows.x': value 'last:0': expected last:K with K a sample count from 1 to 1000000");
-  EXPECT_EQ(error_of("seeds: [1]\nwindows: {x: final:3}\n"), "s.yaml: key 'windows.x': value 'final:3': final takes no sample count");
-  EXPECT_EQ(error_of("seeds: [1]\nwindows: {x: middle}\n"),
-            "s.yaml: key 'windows.x': value 'middle': unknown window (expected whole, last:K, second_half, final, "
+  EXPECT_EQ(error_of("seeds: [1]\nwindows: {area: last}\n"),
+            "s.yaml: key 'windows.area': value 'last': expected last:K with K a sample count from 1 to 1000000");
+  EXPECT_EQ(error_of("seeds: [1]\nwindows: {area: last:0}\n"),
+            "s.yaml: key 'windows.area': value 'last:0': expected last:K with K a sample count from 1 to 1000000");
+  EXPECT_EQ(error_of("seeds: [1]\nwindows: {area: final:3}\n"), "s.yaml: key 'windows.area': value 'final:3': final takes no sample count");
+  EXPECT_EQ(error_of("seeds: [1]\nwindows: {area: middle}\n"),
+            "s.yaml: key 'windows.area': value 'middle': unknown window (expected whole, last:K, second_half, final, "
             "minus_first:K or over_first:K)");
-  EXPECT_EQ(error_of("seeds: [1]\nwindows: {x: [final, final]}\n"), "s.yaml: key 'windows.x': value 'final': a window given twice");
+  EXPECT_EQ(error_of("seeds: [1]\nwindows: {area: [final, final]}\n"), "s.yaml: key 'windows.area': value 'final': a window given twice");
+  EXPECT_EQ(error_of("seeds: [1]\nwindows: {arae: final}\n"),
+            "s.yaml: key 'windows.arae': value 'final': not a column of metrics.csv; did you mean 'area'?");
+  EXPECT_EQ(error_of("seeds: [1]\nmeasures: [area, edge_conectivity]\n"),
+            "s.yaml: key 'measures[1]': value 'edge_conectivity': not a measure of a run (a column of metrics.csv, or "
+            "wall_s); did you mean 'edge_connectivity'?");
+  EXPECT_NO_THROW(parse_text("seeds: [1]\nmeasures: [wall_s, mindist_2_0, insider_share, progress, group2_distance_sd]\n"));
   EXPECT_EQ(error_of("seeds: [1]\nwindows: [x]\n"),
             "s.yaml: key 'windows': value '[x]': expected a map of measures to a window or a list of windows");
 }
 
 TEST(SweepWindows, CellsCarryTheWindowedValuesUnderTheWindowsName) {
-  const auto s = parse_text("vary: {beta: [1]}\nseeds: 1-2\nwindows: {x: last:2}\n");
+  const auto s = parse_text("vary: {beta: [1]}\nseeds: 1-2\nwindows: {area: last:2}\n");
   const auto cs = cells(s);
   std::vector<RunResult> rs;
   for (uint64_t seed : {1u, 2u}) {
@@ -293,15 +299,15 @@ TEST(SweepWindows, CellsCarryTheWindowedValuesUnderTheWindowsName) {
     r.seed = seed;
     r.status = "completed";
     r.successful = true;
-    std::string m = "step,x\n0,0\n1000," + std::to_string(seed) + "\n2000," + std::to_string(3 * seed) + "\n";
+    std::string m = "step,area\n0,0\n1000," + std::to_string(seed) + "\n2000," + std::to_string(3 * seed) + "\n";
     add_windows(s, m, r);
     rs.push_back(r);
   }
-  EXPECT_DOUBLE_EQ(rs[0].means.at("x_last2"), 2.0);  // (1 + 3) / 2
-  EXPECT_DOUBLE_EQ(rs[1].means.at("x_last2"), 4.0);  // (2 + 6) / 2
+  EXPECT_DOUBLE_EQ(rs[0].means.at("area_last2"), 2.0);  // (1 + 3) / 2
+  EXPECT_DOUBLE_EQ(rs[1].means.at("area_last2"), 4.0);  // (2 + 6) / 2
   const auto cel = table(cells_csv(s, cs, rs));
   ASSERT_EQ(cel.size(), 2u);
-  EXPECT_EQ(cel[0][7], "x_last2_mean");
+  EXPECT_EQ(cel[0][7], "area_last2_mean");
   EXPECT_EQ(cel[1][7], "3");
   EXPECT_NE(plan_json(s, {}).find("\"window\": \"last:2\""), std::string::npos);
 }
