@@ -275,6 +275,12 @@ int run(const RunOptions& opt) {
   LauncherFacts f;
   f.outcome = r.sup.finish(j.value("completed", false));
   f.robot_program = robot_program_name(s);
+  // A start-up that timed out: the world's own line (what lagged), not only its exit code.
+  if (f.outcome.status == "failed") {
+    if (const auto why = world_startup_failure(dir->path())) {
+      f.outcome.message = "world_server: " + *why + " (see " + plan.log("world.log") + ")";
+    }
+  }
   // Agents that failed on their own: the program's first error line, here rather than in agents.log only.
   if (f.outcome.status == "failed" && r.sup.agents_exited_early() > 0) {
     const std::string said = first_error_line(dir->path() / "logs" / "agents.log", f.robot_program);

@@ -86,6 +86,12 @@ std::string first_error_line(const fs::path& agents_log, const std::string& prog
   return fallback;
 }
 
+std::optional<std::string> world_startup_failure(const fs::path& dir) {
+  const auto w = read_world_stats(dir);
+  if (!w || !w->contains("startup_failure") || !(*w)["startup_failure"].is_string()) return std::nullopt;
+  return (*w)["startup_failure"].get<std::string>();
+}
+
 std::string RunProgress::line(double elapsed_s, bool last) {
   char buf[256];
   if (!read_) {
@@ -234,6 +240,13 @@ void merge_summary(nlohmann::json& j, const fs::path& dir, const LauncherFacts& 
   // the world decided nothing on the wall clock (no robot lost, hung or given up).
   j["seed_determined"] = false;
   if (w) {
+    // How many agents said hello; a start-up that failed: how long it was waited
+    // for (the monitor never saw a first step, so it has no start-up time).
+    if (w->contains("agents_joined")) j["agents_joined"] = w->value("agents_joined", 0);
+    if (w->contains("startup_failure")) {
+      j["startup_s"] = w->value("startup_s", 0.0);
+      j["startup_failure"] = w->value("startup_failure", "");
+    }
     j["world_cpu_share"] = w->value("cpu_share", 0.0);
     // Lockstep: the world's CPU per agent it woke (a frame out, an answer in).
     const auto wakes = w->value("agent_wakes", 0.0);

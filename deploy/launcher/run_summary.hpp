@@ -81,6 +81,10 @@ std::string robot_program_name(const scenario::Scenario& s);
 /// line, or a line with "error" in it; "" when there is none.
 std::string first_error_line(const fs::path& agents_log, const std::string& program);
 
+/// Why the world's start-up failed (its world_stats.json's one line: the
+/// timeout, how many agents joined, which role lagged); nothing when it did not.
+std::optional<std::string> world_startup_failure(const fs::path& dir);
+
 /// DIR/summary.json as the monitor left it (an object with the scenario's keys
 /// and successful = false when there is none or it is unreadable).
 nlohmann::json read_monitor_summary(const fs::path& dir, const scenario::Scenario& s);

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -192,6 +193,63 @@ TEST(Startup, AnAgentThatNeverSaysHelloIsLostAtStepZeroAfterTheStartupTimeout) {
   EXPECT_EQ(j.value("status", ""), "completed");
   EXPECT_EQ(j.value("alive", 0), 3);
   EXPECT_TRUE(processes_with(run + "/scenario.yaml --id 1 ").empty()) << "the stopped agent was left behind";
+}
+
+/// A start-up that cannot finish: the world gives up at its timeout, exits 3
+/// (no crash), and the summary says how long it waited, how many joined and
+/// which role lagged; nothing is left running.
+void expect_truthful_failed_startup(const std::string& run, const Result& r, double timeout_s, int joined,
+                                    const std::string& lagging) {
+  EXPECT_EQ(r.code, 1) << r.err;
+  const auto world_log = read_file(run + "/logs/world.log");
+  EXPECT_EQ(world_log.find("exited with code 139"), std::string::npos);
+  const auto j = summary_of(run);
+  EXPECT_EQ(j.value("status", ""), "failed");
+  EXPECT_GE(j.value("startup_s", 0.0), timeout_s) << "the start-up was waited for at least its timeout";
+  EXPECT_EQ(j.value("agents_joined", -1), joined);
+  const std::string message = j.value("message", "");
+  EXPECT_NE(message.find("world_server: start-up timed out after " + std::to_string(static_cast<int>(timeout_s)) + " s: " +
+                         std::to_string(joined) + " of 4 agents joined"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("; lagging: " + lagging), std::string::npos) << message;
+  EXPECT_EQ(message.find("code 139"), std::string::npos) << message;
+  EXPECT_NE(r.err.find("lagging: " + lagging), std::string::npos) << "the launcher's last line says what lagged:\n" << r.err;
+  char shown[64];
+  std::snprintf(shown, sizeof shown, "(start-up %.2f s)", j.value("startup_s", 0.0));
+  EXPECT_NE(r.out.find(shown), std::string::npos) << "the printed summary gives the real start-up:\n" << r.out;
+  EXPECT_TRUE(eventually([&] { return processes_with(run + "/").empty(); }, 30.0)) << "a process of the run was left behind";
+}
+
+TEST(Startup, AStartUpThatCannotFinishFailsWithATruthfulSummaryAgentsLagging) {
+  const auto dir = fresh_dir("iso-startup-agents");
+  const std::string run = dir + "/run";
+  Result r;
+  {
+    TestFault fault("*:stop");  // every agent stops itself before its hello
+    r = run_swarm({"run", "--robots", "4", "--steps", "2000", "--startup-timeout", "5", "--out", run}, 240.0);
+  }
+  expect_truthful_failed_startup(run, r, 5.0, 0, "4 agents not ready");
+}
+
+TEST(Startup, AStartUpThatCannotFinishFailsWithATruthfulSummaryMonitorLagging) {
+  const auto dir = fresh_dir("iso-startup-monitor");
+  const std::string run = dir + "/run";
+  const pid_t launcher = start_swarm({"run", "--robots", "4", "--steps", "2000", "--startup-timeout", "10", "--out", run}, dir);
+  // The monitor frozen as it starts (a loaded machine that never schedules it): its lease lapses.
+  pid_t monitor = 0;
+  ASSERT_TRUE(eventually([&] {
+    const auto ps = processes_with("/monitor --scenario " + run + "/");
+    if (ps.empty()) return false;
+    monitor = ps.front();
+    return kill(monitor, SIGSTOP) == 0;
+  }, 120.0));
+  Result r;
+  r.code = wait_swarm(launcher, 240.0);
+  r.out = read_file(dir + "/launcher.out");
+  r.err = read_file(dir + "/launcher.err");
+  kill(monitor, SIGCONT);
+  expect_truthful_failed_startup(run, r, 10.0, 4, "the monitor");
 }
 
 // ------------------------------------------------------------------ restarts

@@ -266,9 +266,15 @@ Stepper::StartupStatus Stepper::startup(double now_s, const std::vector<char>& r
   if (now_s - startup_from_s_ <= opt_.startup_timeout_s) return out;
   if (!others || static_cast<int>(missing.size()) + given_up_count_ == n_) {
     out.state = Startup::kFailed;
+    // Which role the start-up waited for, so that the line says what lagged.
+    std::string lagging;
+    const auto lag = [&](const std::string& who) { lagging += (lagging.empty() ? "" : ", ") + who; };
+    if (!missing.empty()) lag(std::to_string(missing.size()) + " agent" + (missing.size() == 1 ? "" : "s") + " not ready");
+    if (!peers.monitor) lag("the monitor");
+    if (peers.launchers == 0) lag("the launcher");
     out.message = "start-up timed out after " + g(opt_.startup_timeout_s) + " s: " + std::to_string(present_) + " of " +
                   std::to_string(n_) + " agents joined, monitor " + (peers.monitor ? "present" : "absent") +
-                  ", launchers " + std::to_string(peers.launchers);
+                  ", launchers " + std::to_string(peers.launchers) + "; lagging: " + lagging;
     return out;
   }
   for (int i : missing) {

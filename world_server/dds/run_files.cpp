@@ -40,7 +40,17 @@ void write_world_stats(const std::string& run_dir, const WorldStats& st) {
     out << sep << '"' << topic << "\": " << count;
     sep = ", ";
   }
-  out << "}, \"seed_determined\": " << (st.seed_determined ? "true" : "false") << "}\n";
+  out << "}, \"seed_determined\": " << (st.seed_determined ? "true" : "false") << ", \"startup_s\": " << st.startup_s
+      << ", \"agents_joined\": " << st.agents_joined;
+  if (!st.startup_failure.empty()) {
+    out << ", \"startup_failure\": \"";
+    for (const char c : st.startup_failure) {
+      if (c == '"' || c == '\\') out << '\\' << c;
+      else if (static_cast<unsigned char>(c) >= 0x20) out << c;
+    }
+    out << '"';
+  }
+  out << "}\n";
   out.close();
   if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) std::remove(tmp.c_str());
 }

@@ -36,6 +36,9 @@ struct WorldStats {
   std::uint64_t agent_wakes = 0;
   std::map<std::string, std::uint64_t> rejected;  ///< messages rejected, by topic
   bool seed_determined = false;
+  double startup_s = 0.0;       ///< launch to the first step, or to the start-up's failure
+  int agents_joined = 0;        ///< robots that said hello
+  std::string startup_failure;  ///< why the start-up failed, one line ("" when it did not)
 };
 
 /// Writes RUN_DIR/world_stats.json.

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <memory>
 #include <csignal>
 #include <optional>
 #include <thread>
@@ -247,6 +248,14 @@ int Node::start_up() {
     publish(st.orders);
     if (st.state == Stepper::Startup::kFailed) {
       spdlog::error("world_server: {}", st.message);
+      // The launcher's summary tells the truth of a start-up that never finished:
+      // how long it was waited for, how many joined and what lagged.
+      WorldStats stats;
+      stats.rejected = core_.rejected();
+      stats.startup_s = opt_.launch_epoch_s > 0 ? epoch_now() - opt_.launch_epoch_s : now();
+      stats.agents_joined = core_.present();
+      stats.startup_failure = st.message;
+      write_world_stats(opt_.run_dir, stats);
       return 3;
     }
     if (st.state == Stepper::Startup::kStarted) return -1;
@@ -331,8 +340,8 @@ void Node::finish(bool interrupted) {
   const double w = wall();
   auto rejected = core_.rejected();
   if (desk_.rejected() > 0) rejected["swarm_fault"] += desk_.rejected();
-  write_world_stats(opt_.run_dir, WorldStats{world_.step(), w, process_cpu_s() - cpu_at_start_, world_.wakes(),
-                                             rejected, core_.seed_determined() && !interrupted});
+  write_world_stats(opt_.run_dir, WorldStats{world_.step(), w, process_cpu_s() - cpu_at_start_, world_.wakes(), rejected,
+                                             core_.seed_determined() && !interrupted, startup_s_, core_.present(), ""});
   dds_wait_for_acks(snap_writer_.get(), DDS_SECS(10));
   spdlog::info("world_server: {} at step {} after {:.2f} s wall", interrupted ? "interrupted" : "completed",
                world_.step(), wall());
@@ -371,8 +380,13 @@ int Node::run() {
 }  // namespace
 
 int run_world(const scenario::Scenario& s, const NodeOptions& opt, const std::atomic<bool>& stop) {
-  Node node(s, opt, stop);
-  return node.run();
+  auto node = std::make_unique<Node>(s, opt, stop);
+  const int rc = node->run();
+  // A failed start leaves DDS busy with hundreds of peers mid-discovery: its
+  // teardown is not waited on (main.cpp exits at once with rc). The Node, and
+  // with it every participant, was destroyed here before main could skip it.
+  if (rc != 0) static_cast<void>(node.release());
+  return rc;
 }
 
 }  // namespace swarm::world

@@ -167,7 +167,13 @@ TEST(Stepper, StartUpFailsWhenNobodyComesOrEveryAgentExited) {
   Rig timeout;
   const auto st = timeout.core.startup(10.5, std::vector<char>(3, 0), Peers{true, 1});
   EXPECT_EQ(st.state, Stepper::Startup::kFailed);
-  EXPECT_EQ(st.message, "start-up timed out after 10 s: 0 of 3 agents joined, monitor present, launchers 1");
+  EXPECT_EQ(st.message, "start-up timed out after 10 s: 0 of 3 agents joined, monitor present, launchers 1; lagging: 3 agents not ready");
+  // Every agent ready but nobody to record the run: the monitor lagged.
+  Rig no_monitor;
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(no_monitor.core.on_hello(0, hello(i, 100 + i, i)), Verdict::kJoined);
+  const auto alone = no_monitor.core.startup(10.5, no_monitor.reads(), Peers{false, 1});
+  EXPECT_EQ(alone.state, Stepper::Startup::kFailed);
+  EXPECT_EQ(alone.message, "start-up timed out after 10 s: 3 of 3 agents joined, monitor absent, launchers 1; lagging: the monitor");
   Rig exited;
   for (int i = 0; i < 3; ++i) exited.core.on_exit(ProcessExit{i, 100 + i, 9});
   EXPECT_EQ(exited.core.startup(0.1, exited.reads(), Peers{true, 1}).state, Stepper::Startup::kFailed);
