@@ -23,6 +23,7 @@
 #include "common/cli.hpp"
 #include "common/exit_codes.hpp"
 #include "view/host_check.hpp"
+#include "view/shown_paths.hpp"
 #include "view/live.hpp"
 #include "view/replay.hpp"
 
@@ -62,11 +63,19 @@ struct Run {
   std::unique_ptr<swarm::view::LiveRun> live;  // joined on the first live request
 };
 
-/// A run folder as the API shows it: as given when relative, else its name (no absolute paths of this machine).
-std::string shown(const std::string& dir) {
-  const fs::path p = fs::path(dir).lexically_normal();
-  if (p.is_relative()) return p.string();
-  return p.has_filename() ? p.filename().string() : p.parent_path().filename().string();
+/// Text of the record as the API gives it: no absolute path of this machine (shown_paths.hpp).
+std::string shown_text(const Run& r, const std::string& text) {
+  return swarm::view::without_paths(text, swarm::view::dir_spellings(r.dir), swarm::view::shown_dir(r.dir));
+}
+
+/// Every event's detail without absolute paths (a failed run's "see RUN/logs/world.log").
+void strip_paths(const Run& r, nlohmann::json& events) {
+  if (!events.is_array()) return;
+  const auto spellings = swarm::view::dir_spellings(r.dir);
+  const auto name = swarm::view::shown_dir(r.dir);
+  for (auto& e : events) {
+    if (e.contains("detail") && e["detail"].is_string()) e["detail"] = swarm::view::without_paths(e["detail"].get<std::string>(), spellings, name);
+  }
 }
 
 }  // namespace
@@ -138,8 +147,8 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const auto& r = *runs[k];
       list.push_back({{"index", k},
-                      {"dir", shown(r.dir)},
-                      {"name", fs::path(r.dir).filename().string()},
+                      {"dir", swarm::view::shown_dir(r.dir)},
+                      {"name", fs::path(swarm::view::shown_dir(r.dir)).filename().string()},
                       {"finished", swarm::view::finished(r.dir)},
                       {"scenario", r.scenario}});
     }
@@ -149,15 +158,12 @@ int main(int argc, char** argv) {
     Run* r = run_of(req, res);
     if (!r) return;
     try {
-      send(res, swarm::view::replay_json(r->dir));
+      auto j = swarm::view::replay_json(r->dir);
+      strip_paths(*r, j["events"]);
+      send(res, j);
     } catch (const std::exception& e) {
       res.status = 404;
-      std::string why = e.what();
-      const std::string name = shown(r->dir);
-      for (auto at = why.find(r->dir); at != std::string::npos; at = why.find(r->dir, at + name.size())) {
-        why.replace(at, r->dir.size(), name);
-      }
-      send(res, {{"error", why}});
+      send(res, {{"error", shown_text(*r, e.what())}});
     }
   });
   server.Get(R"(/api/run/(\d+)/live)", [&](const httplib::Request& req, httplib::Response& res) {
@@ -169,6 +175,7 @@ int main(int argc, char** argv) {
     std::lock_guard<std::mutex> lock(r->mu);
     if (!r->live) r->live = std::make_unique<swarm::view::LiveRun>(r->dir);
     auto j = r->live->state(arg("m"), arg("e"));
+    strip_paths(*r, j["events"]);
     j["finished"] = swarm::view::finished(r->dir);
     send(res, j);
   });

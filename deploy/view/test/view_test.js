@@ -146,6 +146,12 @@ async function main() {
     const rc = await lock.done;
     check(rc === 0, `lockstep run exits 0 (${rc}) ${rc ? lock.out : ""}`);
     const rows = poses(repDir);
+    // A row naming files by absolute paths, as a failed run's run_failed does ("see RUN/logs/world.log"),
+    // added the one way the record takes a row from outside its monitor.
+    const added = start(path.join(bin, "monitor"), ["--scenario", path.join(repDir, "scenario.yaml"), "--run-dir", repDir,
+      "--add-event", "run_failed", "--step", "3000", "--detail", `planted: see ${repDir}/logs/world.log and /etc/hostname`]);
+    const addedRc = await added.done;
+    check(addedRc === 0, `monitor --add-event exits 0 (${addedRc}) ${addedRc ? added.out : ""}`);
     const view = start(swarm, ["view", repDir]);
     const url2 = await viewUrl(view);
     // The Host check (DNS rebinding) and no absolute path of this machine in the API.
@@ -153,6 +159,12 @@ async function main() {
     const own = await getWithHost(port, `127.0.0.1:${port}`, "/api/runs");
     check(own.status === 200, `/api/runs for Host 127.0.0.1:${port} answers 200 (${own.status})`);
     check(!own.body.includes(tmp) && !/"dir":"\//.test(own.body), `/api/runs names no absolute path (${own.body.slice(0, 120)})`);
+    // Nor the record's own text: the planted row comes with the run's name and file names only.
+    const replayApi = await getWithHost(port, `127.0.0.1:${port}`, "/api/run/0/replay");
+    const planted = replayApi.status === 200 ? JSON.parse(replayApi.body).events.find((e) => e.kind === "run_failed") : undefined;
+    check(planted && planted.detail === "planted: see replay/logs/world.log and hostname",
+      `/api/run/0/replay's events name no absolute path (${planted ? planted.detail : replayApi.status})`);
+    check(!replayApi.body.includes(tmp) && !replayApi.body.includes("/etc/"), "/api/run/0/replay names no absolute path anywhere");
     const rebound = await getWithHost(port, `evil.example:${port}`, "/api/runs");
     check(rebound.status === 403 && !rebound.body.includes("scenario"), `/api/runs for Host evil.example is refused (${rebound.status})`);
     const page403 = await getWithHost(port, `evil.example:${port}`, "/");
