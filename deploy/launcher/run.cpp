@@ -275,8 +275,14 @@ int run(const RunOptions& opt) {
   LauncherFacts f;
   f.outcome = r.sup.finish(j.value("completed", false));
   f.robot_program = robot_program_name(s);
+  // A run folder that filled up: the children's own lines are lost with it (their logs are there).
+  const bool full = f.outcome.status != "completed" && file_system_full(dir->path());
+  if (full) {
+    f.outcome.message += (f.outcome.message.empty() ? "" : "; ") + std::string("no space left on device: the file system of ") +
+                         dir->path().string() + " is full (its logs may end early)";
+  }
   // A start-up that timed out: the world's own line (what lagged), not only its exit code.
-  if (f.outcome.status == "failed") {
+  if (f.outcome.status == "failed" && !full) {
     if (const auto why = world_startup_failure(dir->path())) {
       f.outcome.message = "world_server: " + *why + " (see " + plan.log("world.log") + ")";
     }

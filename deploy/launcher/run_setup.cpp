@@ -3,9 +3,13 @@
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <cctype>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -59,6 +63,21 @@ int hold_run_dir(const fs::path& dir, std::string& why) {
 
 }  // namespace
 
+std::string error_text(int err) {
+  if (err == ENOSPC || err == EDQUOT) return "no space left on device";
+  if (err == 0) return "a write failed";
+  std::string t = std::strerror(err);
+  if (!t.empty()) t[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(t[0])));
+  return t;
+}
+
+bool file_system_full(const fs::path& dir) {
+  struct statvfs st {};
+  if (statvfs(dir.c_str(), &st) != 0) return false;
+  const auto free_bytes = static_cast<unsigned long long>(st.f_bavail) * st.f_frsize;
+  return free_bytes < 64 * 1024;  // not even a CSV row and a SQLite page more
+}
+
 double epoch_now() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
@@ -67,13 +86,16 @@ void write_file(const fs::path& p, const std::string& text) {
   // Whole or not at all: a reader (or a full disk, or a kill) never leaves half a file under the name.
   const fs::path tmp = p.string() + ".tmp";
   {
+    errno = 0;
     std::ofstream out(tmp, std::ios::trunc);
     out << text;
     out.flush();
+    if (out) out.close();
     if (!out) {
+      const int err = errno;  // the failed write's (ENOSPC on a full disk)
       std::error_code ec;
       fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + p.string() + " (is the disk full?)");
+      throw std::runtime_error("cannot write " + p.string() + ": " + error_text(err));
     }
   }
   std::error_code ec;

@@ -20,6 +20,10 @@ double epoch_now();
 /// Writes `text` to `p` whole or not at all (a temporary file beside it, then
 /// renamed); throws std::runtime_error naming the file.
 void write_file(const fs::path& p, const std::string& text);
+/// An errno as an error line says it: "no space left on device" for ENOSPC and EDQUOT.
+std::string error_text(int err);
+/// True when the file system holding `dir` has (almost) no space left.
+bool file_system_full(const fs::path& dir);
 /// 128 random bits in hex: the run's id (SWARM_RUN_ID).
 std::string new_run_id();
 /// Writes the run's id and secret (common/vouch.hpp) to `p`, two lines, readable

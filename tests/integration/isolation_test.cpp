@@ -4,15 +4,19 @@
 // concurrent runs on one host do not disturb each other.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -137,6 +141,54 @@ TEST(RunFolder, AKilledLaunchersFolderIsIncompleteAndAnEmptyOutIsRefused) {
   EXPECT_EQ(empty.code, 2) << empty.err;
   EXPECT_EQ(lines(empty.err), 1) << empty.err;
   EXPECT_NE(empty.err.find("--out: value '': "), std::string::npos) << empty.err;
+}
+
+/// A tmpfs of its own for one test (root only), unmounted however the test ends.
+struct SmallTmpfs {
+  std::string path;
+  std::string why_not;  ///< empty when mounted
+  SmallTmpfs(const std::string& at, const std::string& size) : path(at) {
+    fs::create_directories(path);
+    if (geteuid() != 0) {
+      why_not = "not root: a tmpfs cannot be mounted";
+    } else if (mount("tmpfs", path.c_str(), "tmpfs", MS_NOSUID | MS_NODEV, ("size=" + size + ",mode=0755").c_str()) != 0) {
+      why_not = std::string("mount -t tmpfs: ") + std::strerror(errno);
+    }
+  }
+  ~SmallTmpfs() {
+    if (why_not.empty()) umount2(path.c_str(), MNT_DETACH);
+  }
+};
+
+TEST(RunFolder, AFullDiskEndsTheRunWithNoHalfSummaryAndSaysSo) {
+  const auto dir = fresh_dir("iso-full-disk");
+  SmallTmpfs disk(dir + "/disk", "1m");
+  if (!disk.why_not.empty()) GTEST_SKIP() << disk.why_not;
+  const std::string run = disk.path + "/run";
+  // 20 robots' poses over 100,000 steps are about 1.1 MB in poses.csv alone, as much in run.sqlite.
+  const auto r = run_swarm({"run", "--robots", "20", "--steps", "100000", "--out", run}, 240.0);
+  EXPECT_NE(r.code, 0) << r.err;
+  EXPECT_NE(r.code, 128 + SIGSEGV) << r.err;
+  if (fs::exists(run + "/summary.json")) {
+    const std::string text = read_file(run + "/summary.json");
+    ASSERT_FALSE(text.empty()) << "a 0-byte summary.json";
+    nlohmann::json j;
+    ASSERT_NO_THROW(j = nlohmann::json::parse(text)) << text;
+    EXPECT_TRUE(j.contains("status")) << text;
+  }
+  EXPECT_FALSE(fs::exists(run + "/summary.json.tmp"));
+  if (fs::exists(run + "/progress")) {
+    EXPECT_FALSE(read_file(run + "/progress").empty()) << "a 0-byte progress";
+  }
+  // The cause, in one line that names the file or the folder.
+  std::string said;
+  std::istringstream lines_of_err(r.err);
+  for (std::string line; std::getline(lines_of_err, line);) {
+    if (line.find("no space left on device") != std::string::npos && line.find(run) != std::string::npos) said = line;
+  }
+  EXPECT_FALSE(said.empty()) << "no line says the disk is full:\n" << r.err;
+  std::cerr << "said: " << said << "\n";
+  EXPECT_TRUE(eventually([&] { return processes_with(run + "/").empty(); }, 30.0)) << "a process of the run was left behind";
 }
 
 // ------------------------------------------------------------------ start-up

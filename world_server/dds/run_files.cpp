@@ -21,11 +21,15 @@ void Progress::maybe_write(std::int64_t step, std::int64_t steps, int alive, boo
   if (!force && now - last_ < std::chrono::milliseconds(250)) return;
   last_ = now;
   const std::string tmp = path_ + ".tmp";
+  bool ok = false;
   {
     std::ofstream out(tmp);
     out << step << ' ' << steps << ' ' << alive << '\n';
+    out.close();
+    ok = static_cast<bool>(out);
   }
-  std::rename(tmp.c_str(), path_.c_str());
+  // A full disk leaves the last whole line, never an empty file under the name.
+  if (!ok || std::rename(tmp.c_str(), path_.c_str()) != 0) std::remove(tmp.c_str());
 }
 
 void write_world_stats(const std::string& run_dir, const WorldStats& st) {
