@@ -281,8 +281,9 @@ int run(const RunOptions& opt) {
     f.outcome.message += (f.outcome.message.empty() ? "" : "; ") + std::string("no space left on device: the file system of ") +
                          dir->path().string() + " is full (its logs may end early)";
   }
-  // A start-up that timed out: the world's own line (what lagged), not only its exit code.
-  if (f.outcome.status == "failed" && !full) {
+  // A start-up that timed out: the world's own line (what lagged), not only its exit code
+  // (a failure already told better, such as agents that refused their input, is kept).
+  if (f.outcome.status == "failed" && !full && f.outcome.message.rfind("world_server exited with code", 0) == 0) {
     if (const auto why = world_startup_failure(dir->path())) {
       f.outcome.message = "world_server: " + *why + " (see " + plan.log("world.log") + ")";
     }
