@@ -275,6 +275,19 @@ int run(const RunOptions& opt) {
   LauncherFacts f;
   f.outcome = r.sup.finish(j.value("completed", false));
   f.robot_program = robot_program_name(s);
+  // A run folder that filled up: the children's own lines are lost with it (their logs are there).
+  const bool full = f.outcome.status != "completed" && file_system_full(dir->path());
+  if (full) {
+    f.outcome.message += (f.outcome.message.empty() ? "" : "; ") + std::string("no space left on device: the file system of ") +
+                         dir->path().string() + " is full (its logs may end early)";
+  }
+  // A start-up that timed out: the world's own line (what lagged), not only its exit code
+  // (a failure already told better, such as agents that refused their input, is kept).
+  if (f.outcome.status == "failed" && !full && f.outcome.message.rfind("world_server exited with code", 0) == 0) {
+    if (const auto why = world_startup_failure(dir->path())) {
+      f.outcome.message = "world_server: " + *why + " (see " + plan.log("world.log") + ")";
+    }
+  }
   // Agents that failed on their own: the program's first error line, here rather than in agents.log only.
   if (f.outcome.status == "failed" && r.sup.agents_exited_early() > 0) {
     const std::string said = first_error_line(dir->path() / "logs" / "agents.log", f.robot_program);

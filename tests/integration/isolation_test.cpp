@@ -4,14 +4,19 @@
 // concurrent runs on one host do not disturb each other.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -138,6 +143,54 @@ TEST(RunFolder, AKilledLaunchersFolderIsIncompleteAndAnEmptyOutIsRefused) {
   EXPECT_NE(empty.err.find("--out: value '': "), std::string::npos) << empty.err;
 }
 
+/// A tmpfs of its own for one test (root only), unmounted however the test ends.
+struct SmallTmpfs {
+  std::string path;
+  std::string why_not;  ///< empty when mounted
+  SmallTmpfs(const std::string& at, const std::string& size) : path(at) {
+    fs::create_directories(path);
+    if (geteuid() != 0) {
+      why_not = "not root: a tmpfs cannot be mounted";
+    } else if (mount("tmpfs", path.c_str(), "tmpfs", MS_NOSUID | MS_NODEV, ("size=" + size + ",mode=0755").c_str()) != 0) {
+      why_not = std::string("mount -t tmpfs: ") + std::strerror(errno);
+    }
+  }
+  ~SmallTmpfs() {
+    if (why_not.empty()) umount2(path.c_str(), MNT_DETACH);
+  }
+};
+
+TEST(RunFolder, AFullDiskEndsTheRunWithNoHalfSummaryAndSaysSo) {
+  const auto dir = fresh_dir("iso-full-disk");
+  SmallTmpfs disk(dir + "/disk", "1m");
+  if (!disk.why_not.empty()) GTEST_SKIP() << disk.why_not;
+  const std::string run = disk.path + "/run";
+  // 20 robots' poses over 100,000 steps are about 1.1 MB in poses.csv alone, as much in run.sqlite.
+  const auto r = run_swarm({"run", "--robots", "20", "--steps", "100000", "--out", run}, 240.0);
+  EXPECT_NE(r.code, 0) << r.err;
+  EXPECT_NE(r.code, 128 + SIGSEGV) << r.err;
+  if (fs::exists(run + "/summary.json")) {
+    const std::string text = read_file(run + "/summary.json");
+    ASSERT_FALSE(text.empty()) << "a 0-byte summary.json";
+    nlohmann::json j;
+    ASSERT_NO_THROW(j = nlohmann::json::parse(text)) << text;
+    EXPECT_TRUE(j.contains("status")) << text;
+  }
+  EXPECT_FALSE(fs::exists(run + "/summary.json.tmp"));
+  if (fs::exists(run + "/progress")) {
+    EXPECT_FALSE(read_file(run + "/progress").empty()) << "a 0-byte progress";
+  }
+  // The cause, in one line that names the file or the folder.
+  std::string said;
+  std::istringstream lines_of_err(r.err);
+  for (std::string line; std::getline(lines_of_err, line);) {
+    if (line.find("no space left on device") != std::string::npos && line.find(run) != std::string::npos) said = line;
+  }
+  EXPECT_FALSE(said.empty()) << "no line says the disk is full:\n" << r.err;
+  std::cerr << "said: " << said << "\n";
+  EXPECT_TRUE(eventually([&] { return processes_with(run + "/").empty(); }, 30.0)) << "a process of the run was left behind";
+}
+
 // ------------------------------------------------------------------ start-up
 
 TEST(Startup, AnAgentDeadBeforeItsHelloIsLostAtStepZeroWithoutWaitingTheTimeout) {
@@ -192,6 +245,63 @@ TEST(Startup, AnAgentThatNeverSaysHelloIsLostAtStepZeroAfterTheStartupTimeout) {
   EXPECT_EQ(j.value("status", ""), "completed");
   EXPECT_EQ(j.value("alive", 0), 3);
   EXPECT_TRUE(processes_with(run + "/scenario.yaml --id 1 ").empty()) << "the stopped agent was left behind";
+}
+
+/// A start-up that cannot finish: the world gives up at its timeout, exits 3
+/// (no crash), and the summary says how long it waited, how many joined and
+/// which role lagged; nothing is left running.
+void expect_truthful_failed_startup(const std::string& run, const Result& r, double timeout_s, int joined,
+                                    const std::string& lagging) {
+  EXPECT_EQ(r.code, 1) << r.err;
+  const auto world_log = read_file(run + "/logs/world.log");
+  EXPECT_EQ(world_log.find("exited with code 139"), std::string::npos);
+  const auto j = summary_of(run);
+  EXPECT_EQ(j.value("status", ""), "failed");
+  EXPECT_GE(j.value("startup_s", 0.0), timeout_s) << "the start-up was waited for at least its timeout";
+  EXPECT_EQ(j.value("agents_joined", -1), joined);
+  const std::string message = j.value("message", "");
+  EXPECT_NE(message.find("world_server: start-up timed out after " + std::to_string(static_cast<int>(timeout_s)) + " s: " +
+                         std::to_string(joined) + " of 4 agents joined"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("; lagging: " + lagging), std::string::npos) << message;
+  EXPECT_EQ(message.find("code 139"), std::string::npos) << message;
+  EXPECT_NE(r.err.find("lagging: " + lagging), std::string::npos) << "the launcher's last line says what lagged:\n" << r.err;
+  char shown[64];
+  std::snprintf(shown, sizeof shown, "(start-up %.2f s)", j.value("startup_s", 0.0));
+  EXPECT_NE(r.out.find(shown), std::string::npos) << "the printed summary gives the real start-up:\n" << r.out;
+  EXPECT_TRUE(eventually([&] { return processes_with(run + "/").empty(); }, 30.0)) << "a process of the run was left behind";
+}
+
+TEST(Startup, AStartUpThatCannotFinishFailsWithATruthfulSummaryAgentsLagging) {
+  const auto dir = fresh_dir("iso-startup-agents");
+  const std::string run = dir + "/run";
+  Result r;
+  {
+    TestFault fault("*:stop");  // every agent stops itself before its hello
+    r = run_swarm({"run", "--robots", "4", "--steps", "2000", "--startup-timeout", "5", "--out", run}, 240.0);
+  }
+  expect_truthful_failed_startup(run, r, 5.0, 0, "4 agents not ready");
+}
+
+TEST(Startup, AStartUpThatCannotFinishFailsWithATruthfulSummaryMonitorLagging) {
+  const auto dir = fresh_dir("iso-startup-monitor");
+  const std::string run = dir + "/run";
+  const pid_t launcher = start_swarm({"run", "--robots", "4", "--steps", "2000", "--startup-timeout", "10", "--out", run}, dir);
+  // The monitor frozen as it starts (a loaded machine that never schedules it): its lease lapses.
+  pid_t monitor = 0;
+  ASSERT_TRUE(eventually([&] {
+    const auto ps = processes_with("/monitor --scenario " + run + "/");
+    if (ps.empty()) return false;
+    monitor = ps.front();
+    return kill(monitor, SIGSTOP) == 0;
+  }, 120.0));
+  Result r;
+  r.code = wait_swarm(launcher, 240.0);
+  r.out = read_file(dir + "/launcher.out");
+  r.err = read_file(dir + "/launcher.err");
+  kill(monitor, SIGCONT);
+  expect_truthful_failed_startup(run, r, 10.0, 4, "the monitor");
 }
 
 // ------------------------------------------------------------------ restarts

@@ -21,11 +21,15 @@ void Progress::maybe_write(std::int64_t step, std::int64_t steps, int alive, boo
   if (!force && now - last_ < std::chrono::milliseconds(250)) return;
   last_ = now;
   const std::string tmp = path_ + ".tmp";
+  bool ok = false;
   {
     std::ofstream out(tmp);
     out << step << ' ' << steps << ' ' << alive << '\n';
+    out.close();
+    ok = static_cast<bool>(out);
   }
-  std::rename(tmp.c_str(), path_.c_str());
+  // A full disk leaves the last whole line, never an empty file under the name.
+  if (!ok || std::rename(tmp.c_str(), path_.c_str()) != 0) std::remove(tmp.c_str());
 }
 
 void write_world_stats(const std::string& run_dir, const WorldStats& st) {
@@ -40,7 +44,17 @@ void write_world_stats(const std::string& run_dir, const WorldStats& st) {
     out << sep << '"' << topic << "\": " << count;
     sep = ", ";
   }
-  out << "}, \"seed_determined\": " << (st.seed_determined ? "true" : "false") << "}\n";
+  out << "}, \"seed_determined\": " << (st.seed_determined ? "true" : "false") << ", \"startup_s\": " << st.startup_s
+      << ", \"agents_joined\": " << st.agents_joined;
+  if (!st.startup_failure.empty()) {
+    out << ", \"startup_failure\": \"";
+    for (const char c : st.startup_failure) {
+      if (c == '"' || c == '\\') out << '\\' << c;
+      else if (static_cast<unsigned char>(c) >= 0x20) out << c;
+    }
+    out << '"';
+  }
+  out << "}\n";
   out.close();
   if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) std::remove(tmp.c_str());
 }
