@@ -8,6 +8,7 @@
 #include <csignal>
 
 #include "common/exit_codes.hpp"
+#include "monitor/core/measures.hpp"
 #include "monitor/core/recording.hpp"
 #include "monitor/dds/monitor_node.hpp"
 
@@ -37,6 +38,15 @@ int main(int argc, char** argv) {
                  "no DDS; the record is carried on as --resume does");
   app.add_option("--step", add_step, "with --add-event: the row's step");
   app.add_option("--detail", add_detail, "with --add-event: the row's detail");
+  // The measures' table for the reports and the view (the build writes it to measures.json).
+  app.add_flag_callback(
+         "--measures-json",
+         [] {
+           std::fputs(swarm::monitor::measures_json().c_str(), stdout);
+           throw CLI::Success();
+         },
+         "print every measure (column, type, when a run has it, mean, unit, words) as JSON, and exit")
+      ->trigger_on_parse();
   swarm::cli::add_version(app, "monitor");
   if (const auto rc = swarm::cli::parse(app, argc, argv, "monitor")) return *rc;  // bad arguments: one line, 2
   std::signal(SIGINT, on_signal);

@@ -50,6 +50,10 @@ from typing import Iterable
 import pandas as pd
 import yaml
 
+import sys  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import swarm_measures  # noqa: E402  (beside this file)
+
 __all__ = ["Run", "load", "collect", "flatten", "is_sweep", "run_id", "read_metrics", "read_poses", "read_events",
            "read_scenario", "read_summary"]
 
@@ -111,9 +115,8 @@ def _complete_lines(path: str) -> io.StringIO:
 def read_metrics(run_dir: str) -> pd.DataFrame:
     """metrics.csv: empty fields (a measure that does not exist) are NaN."""
     df = pd.read_csv(_complete_lines(_path(run_dir, "metrics.csv")))
-    for c in ("step", "robots", "alive", "components", "largest", "connected", "coherent",
-              "edge_connectivity", "vertex_connectivity"):
-        if c in df.columns and df[c].notna().all():
+    for c in df.columns:  # the integer measures of the monitor's table
+        if swarm_measures.is_integer(c) and df[c].notna().all():
             df[c] = df[c].astype("int64")
     return df
 

@@ -3,3 +3,5 @@ configure_file(swarm_report.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/swarm_report.py
 # The figures of a swarm sweep folder (swarm_report.py hands such a folder over to it).
 configure_file(sweep_report.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/sweep_report.py COPYONLY)
 configure_file(swarm_movie.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/swarm_movie.py COPYONLY)
+# The monitor's table of measures, read by both reports (measures.json comes from monitor's build).
+configure_file(${PROJECT_SOURCE_DIR}/deploy/python/swarm_measures.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/swarm_measures.py COPYONLY)

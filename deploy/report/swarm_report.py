@@ -40,6 +40,11 @@ import os
 import re
 import sys
 
+# swarm_measures.py: beside this file in the build's binary folder, in ../python in the source tree.
+_HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path[:0] = [_HERE, os.path.join(_HERE, "..", "python")]
+import swarm_measures  # noqa: E402
+
 try:
     import yaml
 except ImportError:  # pragma: no cover - reported as an error in main()
@@ -276,52 +281,35 @@ FAMILIES = [
 # Columns drawn in a family only beside the family's own measures.
 REFERENCES = {"swarm_distance"}
 
-# Whole-number measures: robots, components, links.
-COUNTS = {"robots", "alive", "largest", "components", "delivered_components", "edge_connectivity",
-          "vertex_connectivity", "delivered_edge_connectivity"}
-# Measures bounded to [0, 1]: flags (0 or 1 per sample) and shares.
-FLAGS = {"connected", "coherent"}
-SHARES = {"forward", "turn", "reverse", "stop", "insider_share", "outsider_share"}
-# Measures that can be negative (all others are counts, areas, distances or ratios: >= 0).
-SIGNED = {"centroid_x", "centroid_y", "progress"}
+# The measures' types, units and words: the monitor's table (deploy/python/swarm_measures.py).
+def _is_flag(column):
+    return swarm_measures.unit(column) == "flag"
+
+
+def _is_bounded(column):
+    """Flags (0 or 1 per sample) and shares: within [0, 1]."""
+    return swarm_measures.unit(column) in ("flag", "share")
+
+
+def _is_count(column):
+    """Whole-number measures: robots, components, links."""
+    return swarm_measures.is_integer(column) and not _is_flag(column)
+
+
 # Measures about the beacon: left out when no run has one.
 BEACON = {"progress", "beacon_distance"}
-
-LABELS = {
-    "robots": "robots", "alive": "robots alive", "largest": "largest component (robots)",
-    "components": "components (count)", "connected": "connected", "coherent": "coherent",
-    "delivered_components": "delivered components (count)",
-    "delivered_edge_connectivity": "delivered edge connectivity (links)",
-    "edge_connectivity": "edge connectivity (links)", "vertex_connectivity": "vertex connectivity (robots)",
-    "area": "covered area (units²)", "area_upper": "covered area, upper estimate (units²)",
-    "area_packed": "covered area were neighbours packed at the IR range (units²)", "area_per_robot": "covered area per robot (units²)",
-    "centroid_x": "centroid x (units)", "centroid_y": "centroid y (units)",
-    "progress": "progress toward the beacon (units)", "beacon_distance": "distance to the beacon (units)",
-    "axial_ratio": "axial ratio (north-south extent / east-west extent)",
-    "forward": "moving forward", "turn": "turning", "reverse": "reversing", "stop": "stopped",
-    "swarm_distance": "whole swarm (units)", "insider_share": "insiders", "outsider_share": "outsiders",
-    "insider_distance": "insiders (units)", "outsider_distance": "outsiders (units)",
-}
 
 
 def label_of(column):
     """A measure's name in words, with its unit."""
-    if column in LABELS:
-        return LABELS[column]
-    if column.startswith("group") and column.endswith("_distance") and column[5:-9].isdigit():
-        return f"group {column[5:-9]} (units)"
-    if column.startswith("mindist_"):
-        parts = column.split("_")
-        if len(parts) == 3:
-            return f"group {parts[1]} to group {parts[2]} (units)"
-    return column.replace("_", " ")
+    return swarm_measures.label(column, with_unit=True)
 
 
 def _clip(values, column):
     """Band edges kept within the measure's range."""
-    if column in FLAGS or column in SHARES:
+    if _is_bounded(column):
         return [min(1.0, max(0.0, v)) if math.isfinite(v) else v for v in values]
-    if column in SIGNED:
+    if swarm_measures.can_be_negative(column):
         return values
     return [max(0.0, v) if math.isfinite(v) else v for v in values]
 
@@ -389,7 +377,7 @@ def plot_measures(runs, out_dir, plt):
             continue
         fig, ax = plt.subplots(figsize=FIGURE_SIZE, dpi=FIGURE_DPI)
         colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-        bounded = all(c in FLAGS or c in SHARES for c in cols)
+        bounded = all(_is_bounded(c) for c in cols)
         for k, c in enumerate(cols):
             colour = colours[k % len(colours)]
             steps, series = _aligned(runs, c)
@@ -415,7 +403,7 @@ def plot_measures(runs, out_dir, plt):
             if several:
                 for s_ in series:
                     ax.plot(steps, s_, color=colour, alpha=0.25, linewidth=0.8)
-                if c in FLAGS:
+                if _is_flag(c):
                     # A flag across runs: the share of runs where it holds, no band.
                     ax.plot(steps, mean, color=colour, linewidth=1.8, label=f"{label} (share of {len(runs)} runs)")
                     continue
@@ -441,7 +429,7 @@ def plot_measures(runs, out_dir, plt):
         shade_faults(ax, runs)
         if bounded:
             ax.set_ylim(-0.03, 1.03)
-        elif all(c in COUNTS for c in cols):
+        elif all(_is_count(c) for c in cols):
             # Counts: whole-number ticks, from 0 to just above the largest value drawn.
             from matplotlib.ticker import MaxNLocator
             top = max((v for c in cols for r in runs for v in r.data.get(c, []) if math.isfinite(v)), default=1.0)

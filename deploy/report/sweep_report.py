@@ -28,27 +28,23 @@ import math
 import os
 import sys
 
+# swarm_measures.py: beside this file in the build's binary folder, in ../python in the source tree.
+_HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path[:0] = [_HERE, os.path.join(_HERE, "..", "python")]
+import swarm_measures  # noqa: E402
+
 DEFAULT_MEASURES = ["edge_connectivity", "vertex_connectivity", "area", "area_per_robot"]
 # Every figure of a report, a run's or a sweep's: one size and resolution (880 x 506 px).
 FIGURE_SIZE = (8.0, 4.6)
 FIGURE_DPI = 110
-ODOMETRY = [("forward", "forward"), ("turn", "turning"), ("reverse", "reversing"), ("stop", "stopped")]
+# The scenario keys' words; a measure's come from the monitor's table (swarm_measures).
 LABELS = {
-    "edge_connectivity": "edge connectivity",
-    "vertex_connectivity": "vertex connectivity",
-    "area": "area covered",
-    "area_per_robot": "area per robot",
     "noise.level": "noise level",
     "noise.message_loss": "message loss",
     "noise.actuator": "actuator noise",
     "noise.light": "light noise",
     "noise.ir": "IR noise",
     "robots": "swarm size",
-    "swarm_distance": "mean distance to the centroid",
-    "insider_distance": "insiders' distance to the centroid",
-    "outsider_distance": "outsiders' distance to the centroid",
-    "axial_ratio": "axial ratio",
-    "progress": "progress toward the beacon",
 }
 SUBTITLE_KEYS = ["algorithm", "robots", "beta", "alpha", "cadence", "noise.level", "noise.message_loss",
                  "noise.actuator", "noise.light", "noise.ir", "steps", "mode", "speed_ratio"]
@@ -59,7 +55,13 @@ class BadInput(Exception):
 
 
 def label(key):
-    return LABELS.get(key, key.replace("_", " "))
+    """A scenario key or a measure in words."""
+    return LABELS.get(key) or swarm_measures.label(key)
+
+
+def odometry():
+    """The odometry shares (averaged over the rows with robot-steps): (column, words)."""
+    return [(m["name"], m["label"]) for m in swarm_measures.table() if m["mean"] == "odometry_rows"]
 
 
 def _float(text):
@@ -298,7 +300,7 @@ def draw(sweep, out_dir, plt, x_key=None, line_key=None):
             fig.suptitle(f"odometry against {label(x_key)}", fontsize=11)
             for ax, (lv, rows) in zip(axes[0], line_items):
                 rows = sorted(rows, key=lambda r: _sort_key(r[x_key]))
-                for col, name_ in ODOMETRY:
+                for col, name_ in odometry():
                     pts = [(xs[r[x_key]], _float(r[f"{col}_mean_successful"]), _float(r[f"{col}_sd_successful"]),
                             r["successful"]) for r in rows]
                     pts = [p for p in pts if p[1] == p[1]]

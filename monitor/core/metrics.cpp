@@ -32,7 +32,31 @@ std::vector<Point> alive_positions(const std::vector<RobotSample>& robots) {
   return pts;
 }
 
-constexpr std::size_t kBaseColumns = 21;
+bool present(When w, const MeasureSet& m) {
+  switch (w) {
+    case When::kAlways: return true;
+    case When::kTaxis: return m.taxis;
+    case When::kSpread: return m.swarm_spread();
+    case When::kPerGroup:
+    case When::kPerPair: return m.groups > 0;
+    case When::kLocalisation: return m.localisation;
+  }
+  return false;
+}
+
+/// A per-group or per-pair name with its group numbers.
+std::string with_groups(const char* pattern, int g, int h) {
+  std::string out;
+  for (const char* c = pattern; *c; ++c) {
+    if (c[0] == '{' && (c[1] == 'g' || c[1] == 'h') && c[2] == '}') {
+      out += std::to_string(c[1] == 'g' ? g : h);
+      c += 2;
+    } else {
+      out += *c;
+    }
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -85,95 +109,36 @@ MeasureSet measures_for(const scenario::Scenario& s) {
   return m;
 }
 
-const std::vector<std::string>& base_metrics_columns() {
-  static const std::vector<std::string> cols = {
-      "step", "robots", "alive", "components", "largest", "connected", "coherent",
-      "edge_connectivity", "vertex_connectivity", "area", "area_per_robot", "area_upper",
-      "area_packed", "centroid_x", "centroid_y", "beacon_distance", "axial_ratio", "forward",
-      "turn", "reverse", "stop"};
-  return cols;
-}
-
 std::vector<Column> metrics_columns(const MeasureSet& m) {
+  const auto& table = measure_table();
   std::vector<Column> cols;
-  const auto& base = base_metrics_columns();
-  for (std::size_t i = 0; i < base.size(); ++i) cols.push_back({base[i], i <= 8});  // step .. vertex_connectivity
-  if (m.taxis) cols.push_back({"progress"});
-  if (m.swarm_spread()) {
-    cols.push_back({"swarm_distance"});
-    cols.push_back({"swarm_distance_sd"});
-  }
-  for (int g = 0; g < m.groups; ++g) {
-    cols.push_back({"group" + std::to_string(g) + "_distance"});
-    cols.push_back({"group" + std::to_string(g) + "_distance_sd"});
-  }
-  for (int g = 0; g < m.groups; ++g) {
-    for (int h = 0; h < m.groups; ++h) {
-      if (g == h) continue;
-      const std::string pair = std::to_string(g) + "_" + std::to_string(h);
-      cols.push_back({"mindist_" + pair});
-      cols.push_back({"mindist_" + pair + "_baseline"});
+  for (std::size_t i = 0; i < table.size();) {
+    const When when = table[i].when;
+    if (when != When::kPerGroup && when != When::kPerPair) {
+      if (present(when, m)) cols.push_back({table[i].name, table[i].integer, &table[i], 0});
+      ++i;
+      continue;
     }
-  }
-  if (m.localisation) {
-    for (const char* c : {"insider_share", "outsider_share", "insider_distance", "insider_distance_sd",
-                          "outsider_distance", "outsider_distance_sd"}) {
-      cols.push_back({c});
+    // A block of per-group (per-pair) measures: each group's (pair's) columns together.
+    std::size_t end = i;
+    while (end < table.size() && table[end].when == when) ++end;
+    for (int g = 0; g < m.groups; ++g) {
+      for (int h = 0; h < (when == When::kPerPair ? m.groups : 1); ++h) {
+        if (when == When::kPerPair && g == h) continue;
+        const auto index = static_cast<std::size_t>(when == When::kPerPair ? g * m.groups + h : g);
+        for (std::size_t k = i; k < end; ++k) {
+          cols.push_back({with_groups(table[k].name, g, h), table[k].integer, &table[k], index});
+        }
+      }
     }
+    i = end;
   }
-  cols.push_back({"delivered_components", true});
-  cols.push_back({"delivered_edge_connectivity", true});
   return cols;
 }
 
 std::vector<double> metrics_numbers(const MetricsRow& r, const MeasureSet& m) {
-  std::vector<double> v = {static_cast<double>(r.step),
-                           static_cast<double>(r.robots),
-                           static_cast<double>(r.alive),
-                           static_cast<double>(r.components),
-                           static_cast<double>(r.largest),
-                           r.connected ? 1.0 : 0.0,
-                           r.coherent ? 1.0 : 0.0,
-                           static_cast<double>(r.edge_connectivity),
-                           static_cast<double>(r.vertex_connectivity),
-                           r.area,
-                           r.area_per_robot,
-                           r.area_upper,
-                           r.area_packed,
-                           r.centroid_x,
-                           r.centroid_y,
-                           r.beacon_distance,
-                           r.axial_ratio,
-                           r.forward,
-                           r.turn,
-                           r.reverse,
-                           r.stop};
-  auto at = [](const std::vector<double>& xs, std::size_t i) { return i < xs.size() ? xs[i] : kNoValue; };
-  if (m.taxis) v.push_back(r.progress);
-  if (m.swarm_spread()) {
-    v.push_back(r.swarm_distance);
-    v.push_back(r.swarm_distance_sd);
-  }
-  const auto groups = static_cast<std::size_t>(m.groups);
-  for (std::size_t g = 0; g < groups; ++g) {
-    v.push_back(at(r.group_distance, g));
-    v.push_back(at(r.group_distance_sd, g));
-  }
-  for (std::size_t g = 0; g < groups; ++g) {
-    for (std::size_t h = 0; h < groups; ++h) {
-      if (g == h) continue;
-      v.push_back(at(r.mindist, g * groups + h));
-      v.push_back(at(r.mindist_baseline, g * groups + h));
-    }
-  }
-  if (m.localisation) {
-    for (double x : {r.insider_share, r.outsider_share, r.insider_distance, r.insider_distance_sd,
-                     r.outsider_distance, r.outsider_distance_sd}) {
-      v.push_back(x);
-    }
-  }
-  v.push_back(static_cast<double>(r.delivered_components));
-  v.push_back(static_cast<double>(r.delivered_edge_connectivity));
+  std::vector<double> v;
+  for (const auto& c : metrics_columns(m)) v.push_back(c.measure->value(r, c.index));
   return v;
 }
 
@@ -340,40 +305,42 @@ void MetricsTracker::optional_measures(MetricsRow& r, const std::vector<RobotSam
   }
 }
 
+std::map<std::string, double> RunMeans::zero_sums() {
+  std::map<std::string, double> sums;
+  for (const auto& m : measure_table()) {
+    if (m.mean == Mean::kEveryRow || m.mean == Mean::kOdometryRows) sums[m.name] = 0.0;
+  }
+  return sums;
+}
+
 void RunMeans::add(const MetricsRow& r, bool has_odometry, const MeasureSet& m) {
   ++rows;
-  edge_connectivity += r.edge_connectivity;
-  vertex_connectivity += r.vertex_connectivity;
-  area += r.area;
-  area_per_robot += r.area_per_robot;
-  area_upper += r.area_upper;
-  area_packed += r.area_packed;
-  largest += r.largest;
-  components += r.components;
-  if (has_odometry) {
-    ++odometry_rows;
-    forward += r.forward;
-    turn += r.turn;
-    reverse += r.reverse;
-    stop += r.stop;
-  }
-  axial_ratio += r.axial_ratio;
-  beacon_distance += r.beacon_distance;
-
+  if (has_odometry) ++odometry_rows;
   const auto cols = metrics_columns(m);
-  const auto nums = metrics_numbers(r, m);
-  const std::size_t extra = cols.size() - kBaseColumns;
-  if (extra_names.size() != extra) {
-    extra_names.clear();
-    for (std::size_t i = kBaseColumns; i < cols.size(); ++i) extra_names.push_back(cols[i].name);
-    extra_sum.assign(extra, 0.0);
-    extra_count.assign(extra, 0);
+  std::vector<std::size_t> extra;  // the columns averaged where they have a value
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    if (cols[i].measure->mean == Mean::kRowsWithValue) extra.push_back(i);
   }
-  for (std::size_t i = 0; i < extra; ++i) {
-    const double v = nums[kBaseColumns + i];
-    if (std::isnan(v)) continue;
-    extra_sum[i] += v;
-    ++extra_count[i];
+  if (extra_names.size() != extra.size()) {
+    extra_names.clear();
+    for (std::size_t i : extra) extra_names.push_back(cols[i].name);
+    extra_sum.assign(extra.size(), 0.0);
+    extra_count.assign(extra.size(), 0);
+  }
+  std::size_t k = 0;
+  for (const auto& c : cols) {
+    const Mean mean = c.measure->mean;
+    if (mean == Mean::kNone || (mean == Mean::kOdometryRows && !has_odometry)) continue;
+    const double v = c.measure->value(r, c.index);
+    if (mean != Mean::kRowsWithValue) {
+      value[c.name] += v;
+      continue;
+    }
+    if (!std::isnan(v)) {
+      extra_sum[k] += v;
+      ++extra_count[k];
+    }
+    ++k;
   }
 }
 
@@ -381,14 +348,9 @@ void RunMeans::finish() {
   for (std::size_t i = 0; i < extra_sum.size(); ++i) {
     extra_sum[i] = extra_count[i] > 0 ? extra_sum[i] / extra_count[i] : kNoValue;
   }
-  if (rows == 0) return;
-  const double n = rows;
-  for (double* v : {&edge_connectivity, &vertex_connectivity, &area, &area_per_robot, &area_upper,
-                    &area_packed, &largest, &components, &axial_ratio, &beacon_distance}) {
-    *v /= n;
-  }
-  if (odometry_rows > 0) {
-    for (double* v : {&forward, &turn, &reverse, &stop}) *v /= odometry_rows;
+  for (const auto& m : measure_table()) {
+    const int n = m.mean == Mean::kEveryRow ? rows : m.mean == Mean::kOdometryRows ? odometry_rows : 0;
+    if (n > 0) value[m.name] /= n;
   }
 }
 

@@ -2,15 +2,16 @@
 // snapshots. Pure: no DDS, no files.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "monitor/core/geometry.hpp"
+#include "monitor/core/measures.hpp"
 #include "scenario/scenario.hpp"
 
 namespace swarm::monitor {
@@ -77,15 +78,16 @@ MeasureSet measures_for(const scenario::Scenario& s);
 /// One column of metrics.csv.
 struct Column {
   std::string name;
-  bool integer = false;  ///< integer (or 0/1) values; else real
+  bool integer = false;              ///< integer (or 0/1) values; else real
+  const Measure* measure = nullptr;  ///< its row of measure_table()
+  std::size_t index = 0;             ///< the group, or g * groups + h, of a per-group or per-pair measure
 };
 
-/// The columns of metrics.csv, in order: the 21 base columns (monitor/README.md "metrics.csv columns"),
-/// then the optional ones of `m` (see README "The run folder"), then the delivered graph's
+/// The columns of metrics.csv, in the order of measure_table(), those of the run's
+/// MeasureSet: the 21 base columns (monitor/README.md "metrics.csv columns"), then the
+/// optional ones of `m` (see README "The run folder"), then the delivered graph's
 /// delivered_components and delivered_edge_connectivity.
 std::vector<Column> metrics_columns(const MeasureSet& m);
-/// The 21 base columns' names, in order.
-const std::vector<std::string>& base_metrics_columns();
 
 /// One row of metrics.csv.
 struct MetricsRow {
@@ -184,51 +186,23 @@ class MetricsTracker {
 };
 
 /// Run means of the rows that count (those before the run was declared
-/// disconnected). Holds running sums until finish().
+/// disconnected), each measure as measure_table() says (Measure::mean). Holds
+/// running sums until finish().
 struct RunMeans {
   int rows = 0;
   int odometry_rows = 0;  ///< rows with robot-steps since the previous row (not the first)
-  double edge_connectivity = 0.0;
-  double vertex_connectivity = 0.0;
-  double area = 0.0;
-  double area_per_robot = 0.0;
-  double area_upper = 0.0;
-  double area_packed = 0.0;
-  double largest = 0.0;
-  double components = 0.0;
-  double forward = 0.0;
-  double turn = 0.0;
-  double reverse = 0.0;
-  double stop = 0.0;
-  double axial_ratio = 0.0;
-  double beacon_distance = 0.0;
-  /// The optional columns (after the base ones): name, sum and count of the
-  /// rows where the column has a value.
+  /// The measures averaged over every row or over the odometry rows (Mean::kEveryRow,
+  /// Mean::kOdometryRows), by name: every one of them, from 0.
+  std::map<std::string, double> value = zero_sums();
+  /// The measures averaged over the rows where they have a value (Mean::kRowsWithValue),
+  /// the run's columns of them in order: name, sum and count.
   std::vector<std::string> extra_names;
   std::vector<double> extra_sum;
   std::vector<int> extra_count;
   void add(const MetricsRow& r, bool has_odometry, const MeasureSet& m);
-  /// Turns sums into means (an optional column without values: NaN).
+  /// Turns sums into means (an extra column without values: NaN).
   void finish();
+  static std::map<std::string, double> zero_sums();
 };
-
-/// RunMeans' per-row quantities by their metrics.csv names: the one list that
-/// monitor.state and summary.json are written and read by.
-inline constexpr std::array<std::pair<const char*, double RunMeans::*>, 14> kRunMeanFields = {{
-    {"edge_connectivity", &RunMeans::edge_connectivity},
-    {"vertex_connectivity", &RunMeans::vertex_connectivity},
-    {"area", &RunMeans::area},
-    {"area_per_robot", &RunMeans::area_per_robot},
-    {"area_upper", &RunMeans::area_upper},
-    {"area_packed", &RunMeans::area_packed},
-    {"largest", &RunMeans::largest},
-    {"components", &RunMeans::components},
-    {"forward", &RunMeans::forward},
-    {"turn", &RunMeans::turn},
-    {"reverse", &RunMeans::reverse},
-    {"stop", &RunMeans::stop},
-    {"axial_ratio", &RunMeans::axial_ratio},
-    {"beacon_distance", &RunMeans::beacon_distance},
-}};
 
 }  // namespace swarm::monitor

@@ -25,7 +25,7 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 nlohmann::json means_json(const RunMeans& m) {
   nlohmann::json j = {{"rows", m.rows}};
-  for (const auto& [name, field] : kRunMeanFields) j[name] = number(m.*field);
+  for (const auto& [name, mean] : m.value) j[name] = number(mean);
   for (std::size_t i = 0; i < m.extra_names.size(); ++i) j[m.extra_names[i]] = number(m.extra_sum[i]);
   return j;
 }

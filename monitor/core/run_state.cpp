@@ -60,7 +60,7 @@ std::string state_to_json(const MonitorState& s) {
                 {"extra_names", m.extra_names},
                 {"extra_sum", numbers(m.extra_sum)},
                 {"extra_count", m.extra_count}};
-  for (const auto& [name, field] : kRunMeanFields) j["means"][name] = m.*field;
+  for (const auto& [name, sum] : m.value) j["means"][name] = sum;
   j["marks"] = {{"metrics_bytes", s.marks.metrics_bytes},
                 {"poses_bytes", s.marks.poses_bytes},
                 {"events_bytes", s.marks.events_bytes},
@@ -104,7 +104,7 @@ MonitorState state_from_json(const std::string& text) {
     const json& m = get(j, "means");
     s.means.rows = get(m, "rows").get<int>();
     s.means.odometry_rows = get(m, "odometry_rows").get<int>();
-    for (const auto& [key, member] : kRunMeanFields) s.means.*member = get(m, key).get<double>();
+    for (auto& [key, sum] : s.means.value) sum = get(m, key.c_str()).get<double>();
     s.means.extra_names = get(m, "extra_names").get<std::vector<std::string>>();
     s.means.extra_sum = numbers_from(get(m, "extra_sum"));
     s.means.extra_count = get(m, "extra_count").get<std::vector<int>>();

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "monitor/core/measures.hpp"
+
 namespace swarm::monitor {
 namespace {
 
@@ -12,10 +14,6 @@ std::string number(double v, const char* format) {
   char buf[64];
   std::snprintf(buf, sizeof buf, format, v);
   return buf;
-}
-
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 }  // namespace
@@ -41,16 +39,11 @@ std::string watch_line(const std::vector<std::string>& columns, const std::vecto
   if (!std::isnan(delivered)) line += " (radio " + number(delivered, "%.0f") + ")";
   const double coherent = value("coherent");
   line += std::string("  coherent ") + (std::isnan(coherent) ? "-" : coherent != 0.0 ? "yes" : "no");
-  line += "  edge " + number(value("edge_connectivity"), "%.0f");
-  line += "  vertex " + number(value("vertex_connectivity"), "%.0f");
-  line += "  area " + number(value("area"), "%.0f");
-  line += "  axial " + number(value("axial_ratio"), "%.3g");
-  line += "  forward " + number(value("forward"), "%.2f");
-  // The optional columns come after the 21 base ones.
-  for (std::size_t i = 21; i < columns.size() && i < values.size(); ++i) {
-    const std::string& name = columns[i];
-    if (ends_with(name, "_sd") || ends_with(name, "_baseline") || name.rfind("delivered_", 0) == 0) continue;
-    line += "  " + name + " " + number(values[i], ends_with(name, "_share") ? "%.2f" : "%.1f");
+  // Then each column the table shows on the line (measure_table(): watch_format), in order.
+  for (std::size_t i = 0; i < columns.size() && i < values.size(); ++i) {
+    const Measure* m = measure_of(columns[i]);
+    if (!m || !m->watch_format) continue;
+    line += "  " + (m->watch_word ? std::string(m->watch_word) : columns[i]) + " " + number(values[i], m->watch_format);
   }
   if (width > 0 && line.size() > width) line.resize(width);
   return line;

@@ -8,14 +8,16 @@
 const STATES = ["forward", "back", "random", "spin", "reverse", "escape", "stop"];
 const STATE_COLOURS = ["#2b7bba", "#d7301f", "#f0a30a", "#7b3294", "#8c510a", "#1a9850", "#555555"];
 const GROUP_COLOURS = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e"];
-const PLOTS = [
-  ["components", "components"],
-  ["delivered_components", "delivered components (what the radio carried)"],
-  ["edge_connectivity", "edge connectivity (ground truth)"],
-  ["vertex_connectivity", "vertex connectivity (ground truth)"],
-  ["area", "covered area (units²)"],
-  ["alive", "robots alive"],
-];
+// The measures drawn beside each run; their words come from the monitor's table
+// (measures.json, written by the build beside this page: monitor --measures-json).
+const PLOTS = ["components", "delivered_components", "edge_connectivity", "vertex_connectivity", "area", "alive"];
+let MEASURES = [];
+function labelOf(col) {
+  const m = MEASURES.find((q) => new RegExp(q.pattern).test(col));
+  if (!m) return col.replaceAll("_", " ");
+  const unit = ["share", "flag", "step"].includes(m.unit) || m.label.includes(m.unit) ? "" : ` (${m.unit})`;
+  return m.label + unit;
+}
 const TRAIL = 30;  // samples kept per robot for its trail
 const PART_COLOURS = ["#1f78b4", "#e66101", "#33a02c", "#b2182b", "#6a3d9a", "#b15928"];
 const FAULT_SHADE = "rgba(255,140,0,0.22)";  // a fault in force, on the timeline and every plot
@@ -95,7 +97,8 @@ function makeRun(info) {
   const right = el("div", "right");
   const panel = el("div", "panel", "click a robot");
   right.append(panel);
-  run.plots = PLOTS.map(([col, label]) => {
+  run.plots = PLOTS.map((col) => {
+    const label = labelOf(col);
     const c = el("canvas", "plot");
     c.width = 300;
     c.height = 54;
@@ -611,6 +614,11 @@ async function start() {
   $("back").addEventListener("click", () => stepBy(-1));
   document.addEventListener("dblclick", (ev) => { if (ev.target.classList.contains("world")) resetZoom(); });
   $("fwd").addEventListener("click", () => stepBy(1));
+  try {
+    MEASURES = (await (await fetch("measures.json")).json()).measures;
+  } catch (e) {
+    MEASURES = [];  // the columns' names stand for their words
+  }
   const infos = await (await fetch("api/runs")).json();
   view.runs = infos.map(makeRun);
   for (const run of view.runs) if (run.mode === "replay") await loadReplay(run);

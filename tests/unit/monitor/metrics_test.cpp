@@ -62,7 +62,6 @@ TEST(MetricsColumns, BaseColumnsFirstAndInOrder) {
       "step", "robots", "alive", "components", "largest", "connected", "coherent", "edge_connectivity",
       "vertex_connectivity", "area", "area_per_robot", "area_upper", "area_packed", "centroid_x",
       "centroid_y", "beacon_distance", "axial_ratio", "forward", "turn", "reverse", "stop"};
-  EXPECT_EQ(base_metrics_columns(), base);
   auto with_delivered = base;
   with_delivered.insert(with_delivered.end(), {"delivered_components", "delivered_edge_connectivity"});
   EXPECT_EQ(names(MeasureSet{}), with_delivered);
@@ -383,7 +382,7 @@ TEST(MonitorStateJson, RoundTripsEveryField) {
   s.tracker.start_centroid_y = -3.25;
   s.tracker.mindist_baseline = {kNoValue, 0.1, 1.0 / 3.0};
   s.means.rows = 2;
-  s.means.area = 12345.678901234567;
+  s.means.value["area"] = 12345.678901234567;
   s.means.extra_names = {"progress"};
   s.means.extra_sum = {0.1 + 0.2};
   s.means.extra_count = {2};
@@ -401,13 +400,38 @@ TEST(MonitorStateJson, RoundTripsEveryField) {
   EXPECT_TRUE(t.final_seen);
   EXPECT_EQ(t.resumes, 3);
   EXPECT_EQ(t.tracker, s.tracker);
-  EXPECT_EQ(t.means.area, s.means.area) << "doubles come back bit for bit";
+  EXPECT_EQ(t.means.value, s.means.value) << "doubles come back bit for bit";
   EXPECT_EQ(t.means.extra_sum, s.means.extra_sum);
   EXPECT_EQ(t.means.extra_names, s.means.extra_names);
   EXPECT_EQ(t.marks, s.marks);
   EXPECT_EQ(t.wakes, 99u);
   EXPECT_THROW(state_from_json("{\"version\": 1}"), std::runtime_error);
   EXPECT_THROW(state_from_json("not json"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace swarm::monitor
+
+namespace swarm::monitor {
+namespace {
+
+TEST(MeasureTable, EveryColumnHasItsMeasureAndTheMeansKeepTheirNames) {
+  // Every column of the fullest run belongs to one row of the table, by name.
+  for (const auto& c : metrics_columns(MeasureSet{true, kGroupCount, true})) {
+    ASSERT_NE(c.measure, nullptr) << c.name;
+    EXPECT_EQ(measure_of(c.name), c.measure) << c.name;
+    EXPECT_EQ(c.integer, c.measure->integer) << c.name;
+  }
+  EXPECT_EQ(measure_of("no_such_measure"), nullptr);
+  // summary.json's and monitor.state's 14 means by name (the run folder's contract).
+  std::vector<std::string> names;
+  for (const auto& [name, sum] : RunMeans{}.value) names.push_back(name);
+  EXPECT_EQ(names, (std::vector<std::string>{"area", "area_packed", "area_per_robot", "area_upper", "axial_ratio",
+                                             "beacon_distance", "components", "edge_connectivity", "forward",
+                                             "largest", "reverse", "stop", "turn", "vertex_connectivity"}));
+  const std::string json = measures_json();
+  EXPECT_NE(json.find("\"name\": \"mindist_{g}_{h}_baseline\""), std::string::npos);
+  EXPECT_NE(json.find("\"pattern\": \"^group[0-9]_distance$\""), std::string::npos);
 }
 
 }  // namespace
