@@ -221,7 +221,7 @@ std::string permissions_xml(const Plan& plan, const std::string& identity, const
             criteria("subscribe", {"swarm_command", "swarm_hello", "swarm_fault"}, "*");
   } else if (identity == kMonitor) {
     lo = hi = plan.domain_min;
-    rules = criteria("publish", {"swarm_metrics", "swarm_measures", "swarm_run", "swarm_event"}, "") +
+    rules = criteria("publish", {"swarm_measures", "swarm_run", "swarm_event"}, "") +
             criteria("subscribe", {"swarm_snapshot"}, "");
   } else if (identity == kLauncher) {
     lo = hi = plan.domain_min;
@@ -229,7 +229,7 @@ std::string permissions_xml(const Plan& plan, const std::string& identity, const
   } else if (identity == kWatcher) {
     lo = hi = plan.domain_min;
     rules = criteria("publish", {"swarm_fault"}, "") +
-            criteria("subscribe", {"swarm_fault_reply", "swarm_metrics", "swarm_measures", "swarm_run", "swarm_event"}, "") +
+            criteria("subscribe", {"swarm_fault_reply", "swarm_measures", "swarm_run", "swarm_event"}, "") +
             criteria("subscribe", {"swarm_snapshot"}, "swarm_view");
   } else if (identity.rfind("robot-", 0) == 0) {
     const int robot = std::stoi(identity.substr(6));

@@ -16,7 +16,6 @@ const char* topic_name(TopicKind k) {
     case TopicKind::kFrame: return "swarm_frame";
     case TopicKind::kSnapshot: return "swarm_snapshot";
     case TopicKind::kHello: return "swarm_hello";
-    case TopicKind::kMetrics: return "swarm_metrics";
     case TopicKind::kRunInfo: return "swarm_run";
     case TopicKind::kMeasures: return "swarm_measures";
     case TopicKind::kFault: return "swarm_fault";
@@ -42,7 +41,6 @@ const dds_topic_descriptor_t* descriptor(TopicKind k) {
     case TopicKind::kFrame: return &swarm_wire_SensorFrame_desc;
     case TopicKind::kSnapshot: return &swarm_wire_WorldSnapshot_desc;
     case TopicKind::kHello: return &swarm_wire_AgentHello_desc;
-    case TopicKind::kMetrics: return &swarm_wire_MetricsSample_desc;
     case TopicKind::kRunInfo: return &swarm_wire_RunInfo_desc;
     case TopicKind::kMeasures: return &swarm_wire_MeasuresSample_desc;
     case TopicKind::kFault: return &swarm_wire_FaultCommand_desc;
@@ -96,7 +94,6 @@ Qos topic_qos(TopicKind k) {
       dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 64);
       dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
       break;
-    case TopicKind::kMetrics:
     case TopicKind::kRunInfo:
     case TopicKind::kMeasures:
       // A watcher that joins late gets the run's description and its latest row.

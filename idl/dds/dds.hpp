@@ -53,7 +53,7 @@ class Entity {
 };
 
 /// The topics of a run and their QoS.
-enum class TopicKind { kCommand, kFrame, kSnapshot, kHello, kMetrics, kRunInfo, kMeasures, kFault, kFaultReply, kProcess, kEvent };
+enum class TopicKind { kCommand, kFrame, kSnapshot, kHello, kRunInfo, kMeasures, kFault, kFaultReply, kProcess, kEvent };
 
 /// The DDS topic name of `kind` ("swarm_frame", ...).
 const char* topic_name(TopicKind kind);

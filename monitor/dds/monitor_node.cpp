@@ -56,32 +56,6 @@ Snapshot snapshot_from(const swarm_wire_WorldSnapshot& m) {
   return snap;
 }
 
-void publish(dds_entity_t writer, const MetricsRow& r) {
-  swarm_wire_MetricsSample m{};
-  m.step = r.step;
-  m.robots = r.robots;
-  m.alive = r.alive;
-  m.components = r.components;
-  m.largest = r.largest;
-  m.connected = r.connected;
-  m.coherent = r.coherent;
-  m.edge_connectivity = r.edge_connectivity;
-  m.vertex_connectivity = r.vertex_connectivity;
-  m.area = r.area;
-  m.area_per_robot = r.area_per_robot;
-  m.area_upper = r.area_upper;
-  m.area_packed = r.area_packed;
-  m.centroid_x = r.centroid_x;
-  m.centroid_y = r.centroid_y;
-  m.beacon_distance = r.beacon_distance;
-  m.axial_ratio = r.axial_ratio;
-  m.forward = r.forward;
-  m.turn = r.turn;
-  m.reverse = r.reverse;
-  m.stop = r.stop;
-  wire::write(writer, m);
-}
-
 void publish_measures(dds_entity_t writer, std::int64_t step, std::vector<double> values) {
   swarm_wire_MeasuresSample m{};
   m.step = step;
@@ -114,17 +88,15 @@ void publish_event(dds_entity_t writer, const EventRow& e) {
 
 /// The monitor's writers and its reader of snapshots.
 struct Wires {
-  Entity pp, t_snap, t_metrics, t_info, t_measures, t_event;
-  Entity snaps, metrics, info, measures, events, waitset;
+  Entity pp, t_snap, t_info, t_measures, t_event;
+  Entity snaps, info, measures, events, waitset;
   explicit Wires(const MonitorOptions& opt)
       : pp(wire::make_participant(opt.domain, opt.lease_s)),
         t_snap(wire::make_topic(pp.get(), TopicKind::kSnapshot)),
-        t_metrics(wire::make_topic(pp.get(), TopicKind::kMetrics)),
         t_info(wire::make_topic(pp.get(), TopicKind::kRunInfo)),
         t_measures(wire::make_topic(pp.get(), TopicKind::kMeasures)),
         t_event(wire::make_topic(pp.get(), TopicKind::kEvent)),
         snaps(wire::make_reader(pp.get(), t_snap.get(), TopicKind::kSnapshot, "")),
-        metrics(wire::make_writer(pp.get(), t_metrics.get(), TopicKind::kMetrics, "")),
         info(wire::make_writer(pp.get(), t_info.get(), TopicKind::kRunInfo, "")),
         measures(wire::make_writer(pp.get(), t_measures.get(), TopicKind::kMeasures, "")),
         events(wire::make_writer(pp.get(), t_event.get(), TopicKind::kEvent, "")),
@@ -147,7 +119,6 @@ void publish(const Wires& w, const Recording& rec, const Recorded& r) {
     if (e.kind == "monitor_gap") spdlog::warn("monitor: {}", e.detail);
   }
   if (r.row) {
-    publish(w.metrics.get(), *r.row);
     publish_measures(w.measures.get(), r.row->step, metrics_numbers(*r.row, rec.measures()));
   }
 }
@@ -187,7 +158,7 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
   if (rec.no_world()) spdlog::error("monitor: no world appeared within {} s", opt.world_timeout_s);
   rec.write_summary(from_world.rejected());
   publish_run_info(w.info.get(), rec.run_id(), yaml, rec.columns(), rec.status(stop), s);
-  dds_wait_for_acks(w.metrics.get(), DDS_SECS(1));
+  dds_wait_for_acks(w.measures.get(), DDS_SECS(1));
   dds_wait_for_acks(w.info.get(), DDS_SECS(1));
   return rec.exit_code(stop);
 }

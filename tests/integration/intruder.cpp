@@ -248,7 +248,7 @@ int main(int argc, char** argv) {
   };
   const dds_entity_t t_snap = topic(TopicKind::kSnapshot), t_frame = topic(TopicKind::kFrame),
                      t_proc = topic(TopicKind::kProcess), t_reply = topic(TopicKind::kFaultReply),
-                     t_metrics = topic(TopicKind::kMetrics), t_cmd = topic(TopicKind::kCommand),
+                     t_measures = topic(TopicKind::kMeasures), t_cmd = topic(TopicKind::kCommand),
                      t_hello = topic(TopicKind::kHello);
   auto reader = [&](const char* what, dds_entity_t t, TopicKind k, const std::string& part) {
     if (t <= 0) return Entity();
@@ -265,7 +265,7 @@ int main(int argc, char** argv) {
   Entity w_proc = writer("process order writer", t_proc, TopicKind::kProcess, "");
   Entity w_frame = writer("frame writer", t_frame, TopicKind::kFrame, other);
   Entity w_reply = writer("fault reply writer", t_reply, TopicKind::kFaultReply, "");
-  Entity w_metrics = writer("metrics writer", t_metrics, TopicKind::kMetrics, "");
+  Entity w_measures = writer("measures writer", t_measures, TopicKind::kMeasures, "");
   Entity w_cmd = writer("command writer", t_cmd, TopicKind::kCommand, "");
   // A hello for the claimed robot goes in that robot's partition, where the world reads it.
   Entity w_hello = writer("hello writer of the claimed robot", t_hello, TopicKind::kHello, other);
@@ -298,7 +298,7 @@ int main(int argc, char** argv) {
   };
   bool hello_sent = false;
   while (std::chrono::steady_clock::now() < end) {
-    for (const Entity* w : {&w_snap, &w_proc, &w_frame, &w_reply, &w_metrics}) matched(*w);
+    for (const Entity* w : {&w_snap, &w_proc, &w_frame, &w_reply, &w_measures}) matched(*w);
     swarm_wire_WorldSnapshot s{};
     s.step = 1;
     s.final = true;  // a forged final snapshot would end the monitor's record
@@ -314,8 +314,8 @@ int main(int argc, char** argv) {
     fr.id = const_cast<char*>("forged");
     fr.message = const_cast<char*>("forged");
     put(w_reply, fr);
-    swarm_wire_MetricsSample m{};
-    put(w_metrics, m);
+    swarm_wire_MeasuresSample m{};
+    put(w_measures, m);
     if (w_hello && !hello_sent && matched_readers(w_hello.get()) > 0) {
       swarm_wire_AgentHello h{};
       h.robot = claim;
