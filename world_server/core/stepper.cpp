@@ -42,7 +42,8 @@ Stepper::Stepper(World& world, const scenario::Scenario& s, int shard_size, Step
       given_up_(static_cast<std::size_t>(n_), 0),
       waiting_(static_cast<std::size_t>(n_), 0),
       answered_(static_cast<std::size_t>(n_)),
-      last_frame_(static_cast<std::size_t>(n_)) {}
+      last_frame_(static_cast<std::size_t>(n_)),
+      next_fault_index_(static_cast<int>(s.faults.size())) {}
 
 std::size_t Stepper::index(int robot) const {
   SWARM_ASSERT(robot >= 0 && robot < n_);
@@ -76,6 +77,116 @@ bool Stepper::excused(int robot, double now_s) const {
   if (world_.frozen(robot)) return true;
   auto it = thawed_at_.find(robot);
   return it != thawed_at_.end() && now_s - it->second < opt_.thaw_excuse_s;
+}
+
+// ------------------------------------------------------ the one entry point
+
+Actions Stepper::on(Input in, double now_s) {
+  Actions out;
+  if (auto* h = std::get_if<input::HelloRead>(&in)) {
+    const Frame* resend = nullptr;
+    out.hello_taken = on_hello(h->shard, h->hello, &resend) != HelloVerdict::kRejected;
+    if (resend) out.frames.push_back(*resend);
+  } else if (auto* g = std::get_if<input::HelloGone>(&in)) {
+    on_hello_gone(g->robot, g->disposed_by_other, now_s);
+  } else if (auto* e = std::get_if<ProcessExit>(&in)) {
+    on_exit(*e);
+  } else if (auto* c = std::get_if<input::CommandRead>(&in)) {
+    on_command(c->shard, std::move(c->command), c->writer);
+  } else if (auto* r = std::get_if<input::Reached>(&in)) {
+    on_reached(r->robot);
+  } else if (auto* f = std::get_if<input::LiveFault>(&in)) {
+    live_fault(*f, out);
+  } else if (auto* w = std::get_if<input::ForeignWriter>(&in)) {
+    world_.add_event(Event{world_.step(), "foreign_writer", -1, std::move(w->detail)});
+  } else {
+    return tick(now_s);
+  }
+  return out;
+}
+
+void Stepper::live_fault(const input::LiveFault& f, Actions& out) {
+  if (!f.from_cli) {
+    // Neither applied nor answered: a row for the first 20, then only the count (the edge's).
+    if (++faults_refused_ <= 20) {
+      world_.add_event(Event{world_.step(), "message_rejected", -1,
+                             "swarm_fault: a fault command from participant " + f.sender +
+                                 " without swarm fault's mark for this run; not applied"});
+    }
+    return;
+  }
+  out.replies.push_back({f.seq, take_live_fault(world_, f.yaml, n_, next_fault_index_)});
+}
+
+/// The lockstep sequence (README "lockstep"): every poll_interval steps the
+/// hellos, foreign writers and live faults are read and lapsed leases checked;
+/// the step's faults begin; restarts asked are waited for; the due robots are
+/// woken; their answers (or a hung robot's kill) release the barrier; the
+/// answers take effect in robot id order; a snapshot if due; the world moves
+/// on at the next Tick, once the edge has had its look (kStepped).
+Actions Stepper::tick(double now_s) {
+  SWARM_ASSERT(lockstep_ && started_);
+  using Next = Actions::Next;
+  Actions out;
+  auto next = [&](Next n) {
+    out.next = n;
+    return out;
+  };
+  auto begin = [&] {
+    auto orders = begin_step(now_s);
+    out.orders.insert(out.orders.end(), orders.begin(), orders.end());
+    phase_ = Phase::kRestarts;
+  };
+  for (;;) {
+    switch (phase_) {
+      case Phase::kStepped:
+        advance();
+        phase_ = Phase::kStep;
+        continue;
+      case Phase::kStep:
+        if (world_.step() >= s_.steps) return next(Next::kOver);
+        if (poll_turn()) {
+          phase_ = Phase::kPolled;
+          return next(Next::kPoll);
+        }
+        begin();
+        continue;
+      case Phase::kPolled:
+        check_lapsed(now_s);
+        begin();
+        continue;
+      case Phase::kRestarts:
+        // A restarted robot rejoins at the step it was restarted at.
+        if (restarts_pending()) {
+          phase_ = Phase::kRejoining;
+          return next(Next::kRejoin);
+        }
+        out.woken = wake_due(now_s);
+        phase_ = Phase::kBarrier;
+        break;
+      case Phase::kRejoining:
+        out.reach = rejoin_candidates();
+        phase_ = Phase::kReaching;
+        if (!out.reach.empty()) return next(Next::kReach);
+        continue;
+      case Phase::kReaching:
+        check_restarts(now_s);
+        phase_ = Phase::kRestarts;
+        if (restarts_pending()) return next(Next::kWait);
+        continue;
+      case Phase::kBarrier:
+        // Back from waiting for answers.
+        check_lapsed(now_s);
+        for (const auto& o : check_hung(now_s)) out.orders.push_back(o);
+        break;
+    }
+    // kBarrier, just woken or back from a wait.
+    if (!barrier_done()) return next(Next::kAnswers);
+    finish_barrier();
+    if (snapshot_due()) out.snapshot = world_.drain_events();
+    phase_ = Phase::kStepped;
+    return next(Next::kStepped);
+  }
 }
 
 // ---------------------------------------------------------------- membership
@@ -426,7 +537,12 @@ std::vector<Frame> Stepper::delivery_frames() {
 
 // ----------------------------------------------------------------------- end
 
-void Stepper::end(bool interrupted) { world_.add_event(run_ended_event(world_.step(), interrupted, dropped_)); }
+void Stepper::end(bool interrupted) {
+  if (phase_ == Phase::kBarrier) finish_barrier();  // a stop in the barrier: the answers so far take effect
+  if (phase_ == Phase::kStepped) advance();
+  phase_ = Phase::kStep;
+  world_.add_event(run_ended_event(world_.step(), interrupted, dropped_));
+}
 
 std::vector<Frame> Stepper::final_frames() {
   std::vector<Frame> frames;

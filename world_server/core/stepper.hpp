@@ -27,9 +27,11 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "scenario/scenario.hpp"
+#include "world_server/core/live_faults.hpp"
 #include "world_server/core/world.hpp"
 
 namespace swarm::world {
@@ -75,11 +77,94 @@ struct StepperOptions {
   double restart_timeout_s = 60.0;
 };
 
+// ------------------------------------------------- what reaches the protocol
+namespace input {
+/// A hello read on `shard` (a valid sample).
+struct HelloRead {
+  std::size_t shard = 0;
+  Hello hello;
+};
+/// Robot's hello instance is no longer alive (Stepper::on_hello_gone).
+struct HelloGone {
+  int robot = -1;
+  bool disposed_by_other = false;
+};
+/// A motion command read on `shard`; `writer` names the participant that wrote it.
+struct CommandRead {
+  std::size_t shard = 0;
+  Command command;
+  std::function<ParticipantId()> writer;
+};
+/// A restart's fresh process is reached by its frame writer (asked for by Actions::reach).
+struct Reached {
+  int robot = -1;
+};
+/// A live fault (swarm fault). `from_cli`: its writer carries swarm fault's mark
+/// for this run; else it is refused, `sender` naming its participant.
+struct LiveFault {
+  std::int64_t seq = 0;
+  std::string yaml;
+  bool from_cli = true;
+  std::string sender;
+};
+/// A writer of a topic only the world writes, without the world's mark: `detail` says whose.
+struct ForeignWriter {
+  std::string detail;
+};
+/// The edge's turn: the lockstep sequence goes on as far as it can without the
+/// edge (next says what the edge is to read or wait for before the next Tick).
+struct Tick {};
+}  // namespace input
+
+/// Everything the edge hands the Stepper (Stepper::on).
+using Input = std::variant<input::HelloRead, input::HelloGone, ProcessExit, input::CommandRead, input::Reached,
+                           input::LiveFault, input::ForeignWriter, input::Tick>;
+
+/// What the edge is to do after one input, in this order: frames out, orders out,
+/// replies out, the snapshot out; then what `next` asks.
+struct Actions {
+  struct Reply {
+    std::int64_t seq = 0;
+    LiveFaultReply reply;
+  };
+  std::vector<ProcessOrder> orders;  ///< to publish (before the frames)
+  std::vector<Frame> frames;         ///< to send again (a lapsed robot back: the frame it waits on)
+  std::vector<int> woken;            ///< lockstep: send Stepper::frame(i) to each, its answer awaited
+  bool hello_taken = false;          ///< HelloRead: not rejected (its instance is that robot's)
+  std::vector<Reply> replies;        ///< answers to live faults
+  /// A snapshot is due after this step's commands: the events since the last one.
+  std::optional<std::vector<Event>> snapshot;
+  /// Lockstep, after a Tick: what the edge does before the next Tick.
+  enum class Next {
+    kNone,     ///< not a Tick (or realtime): nothing asked
+    kPoll,     ///< read every hello reader, the foreign writers and the live faults
+    kRejoin,   ///< a restart is waited for: read the hellos and the process exits
+    kReach,    ///< ask whether each of `reach` is reached (input::Reached)
+    kWait,     ///< wait a little (a restart is still waited for)
+    kAnswers,  ///< wait for answers: read what the readers hold (commands, hellos, live faults)
+    kStepped,  ///< the step is done (its snapshot out): the view and the progress may read the world
+    kOver,     ///< every step is done: end the run
+  };
+  Next next = Next::kNone;
+  std::vector<int> reach;  ///< kReach: restarted robots whose fresh process said hello
+};
+
 class Stepper {
  public:
   /// Start-up begins at `now_s`. `shard_size`: agents per DDS domain (robot
   /// i's hello and commands belong to shard i / shard_size).
   Stepper(World& world, const scenario::Scenario& s, int shard_size, StepperOptions opt, double now_s);
+
+  // ------------------------------------------------------ the one entry point
+  /// One input at `now_s`; the edge carries out what comes back. In lockstep
+  /// the edge's loop is: Tick, carry out, do what `next` says (feeding what it
+  /// reads back in), Tick again, until kOver or a stop (then end()). The calls
+  /// below are the steps of that sequence, public for the unit tests; the edge
+  /// uses on(), startup(), the realtime schedule and end().
+  Actions on(Input in, double now_s);
+  /// The events recorded since the last snapshot, for a snapshot the edge writes
+  /// (realtime's, the final one).
+  std::vector<Event> take_events() { return world_.drain_events(); }
 
   // ------------------------------------------------------------ membership
   enum class HelloVerdict {
@@ -181,7 +266,8 @@ class Stepper {
   std::int64_t heartbeat() const { return heartbeat_; }
 
   // ---------------------------------------------------------------------- end
-  /// Records run_completed or run_interrupted.
+  /// Records run_completed or run_interrupted. A lockstep step cut short by a
+  /// stop has its answers applied; a step done and not yet advanced is advanced.
   void end(bool interrupted);
   /// A last frame, with stop set by the caller, for every robot alive.
   std::vector<Frame> final_frames();
@@ -223,6 +309,9 @@ class Stepper {
   void give_up(int robot, const std::string& why);
   void start(double now_s, StartupStatus& out);
   void decided_on_wall_clock() { seed_determined_ = false; }
+  Actions tick(double now_s);
+  void live_fault(const input::LiveFault& f, Actions& out);
+
 
   World& world_;
   const scenario::Scenario& s_;
@@ -261,6 +350,12 @@ class Stepper {
   std::uint64_t dropped_ = 0;
   std::map<std::string, std::uint64_t> rejected_;
   int drop_events_ = 0;
+
+  /// Where the lockstep sequence stands (on(Tick)).
+  enum class Phase { kStep, kPolled, kRestarts, kRejoining, kReaching, kBarrier, kStepped };
+  Phase phase_ = Phase::kStep;
+  int next_fault_index_;
+  std::uint64_t faults_refused_ = 0;
 };
 
 }  // namespace swarm::world

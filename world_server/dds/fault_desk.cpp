@@ -1,15 +1,12 @@
 #include "world_server/dds/fault_desk.hpp"
 
-#include "world_server/core/live_faults.hpp"
 
 namespace swarm::world {
 
 using wire::TopicKind;
 
-FaultDesk::FaultDesk(dds_entity_t pp, int robots, int first_index, const wire::RunKey& key)
-    : robots_(robots),
-      index_(first_index),
-      t_fault_(wire::make_topic(pp, TopicKind::kFault)),
+FaultDesk::FaultDesk(dds_entity_t pp, const wire::RunKey& key)
+    : t_fault_(wire::make_topic(pp, TopicKind::kFault)),
       t_reply_(wire::make_topic(pp, TopicKind::kFaultReply)),
       t_order_(wire::make_topic(pp, TopicKind::kProcess)),
       reader_(wire::make_reader(pp, t_fault_.get(), TopicKind::kFault, "")),
@@ -17,29 +14,29 @@ FaultDesk::FaultDesk(dds_entity_t pp, int robots, int first_index, const wire::R
       orders_(wire::make_writer(pp, t_order_.get(), TopicKind::kProcess, "", wire::mark(key, wire::kWorldRole, pp))),
       from_cli_(reader_.get(), key, wire::kFaultRole) {}
 
-void FaultDesk::take(World& world) {
+std::vector<input::LiveFault> FaultDesk::take() {
+  std::vector<input::LiveFault> faults;
   wire::take_each<swarm_wire_FaultCommand>(reader_.get(), 16, [&](const swarm_wire_FaultCommand& c,
                                                                    const dds_sample_info_t& info) {
     if (!info.valid_data) return;
-    if (!from_cli_.accepts(info)) {
-      if (from_cli_.rejected() <= 20) {
-        const auto p = wire::publisher_of(reader_.get(), info.publication_handle);
-        world.add_event(Event{world.step(), "message_rejected", -1,
-                              "swarm_fault: a fault command from participant " +
-                                  (p ? wire::guid_prefix_hex(p->participant) : std::string("(gone)")) +
-                                  " without swarm fault's mark for this run; not applied"});
-      }
-      return;
+    input::LiveFault f{c.seq, c.fault_yaml ? c.fault_yaml : "", from_cli_.accepts(info), ""};
+    if (!f.from_cli && from_cli_.rejected() <= 20) {
+      const auto p = wire::publisher_of(reader_.get(), info.publication_handle);
+      f.sender = p ? wire::guid_prefix_hex(p->participant) : std::string("(gone)");
     }
-    const LiveFaultReply reply = take_live_fault(world, c.fault_yaml ? c.fault_yaml : "", robots_, index_);
-    swarm_wire_FaultReply r{};
-    r.seq = c.seq;
-    r.accepted = reply.accepted;
-    r.at = reply.at;
-    r.id = const_cast<char*>(reply.id.c_str());
-    r.message = const_cast<char*>(reply.message.c_str());
-    wire::write(reply_.get(), r);
+    faults.push_back(std::move(f));
   });
+  return faults;
+}
+
+void FaultDesk::reply(std::int64_t seq, const LiveFaultReply& reply) {
+  swarm_wire_FaultReply r{};
+  r.seq = seq;
+  r.accepted = reply.accepted;
+  r.at = reply.at;
+  r.id = const_cast<char*>(reply.id.c_str());
+  r.message = const_cast<char*>(reply.message.c_str());
+  wire::write(reply_.get(), r);
 }
 
 void FaultDesk::order(const ProcessOrder& o, std::int64_t step) {

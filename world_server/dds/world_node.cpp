@@ -1,7 +1,8 @@
 // The world's pump: DDS readers and writers around the pure World and its
 // protocol Stepper (world_server/core/stepper.hpp). Everything decided here is
-// decided by the Stepper; this file reads samples into it, writes what it
-// returns and waits.
+// decided by the Stepper: this file reads samples into Stepper::on(), carries
+// out the Actions it returns, waits, and reads the World only to write it out
+// (frames, snapshots, the view, progress).
 #include "world_server/dds/world_node.hpp"
 
 #include <spdlog/spdlog.h>
@@ -53,7 +54,7 @@ class Node {
         snap_writer_(wire::make_writer(pp0(), t_snap_.get(), TopicKind::kSnapshot, "", mark_)),
         view_(pp0(), t_snap_.get(), s.view_pose_interval, mark_),  // swarm view's poses, only while one listens
         frame_writers_(make_frame_writers(shards_, n_, shard_size_, key_)),
-        desk_(pp0(), n_, static_cast<int>(s.faults.size()), key_),
+        desk_(pp0(), key_),
         waitset_(make_waitset()),
         exits_(opt.run_dir),
         progress_(opt.run_dir),
@@ -112,24 +113,42 @@ class Node {
     for (const auto& o : orders) desk_.order(o, world_.step());
   }
 
+  /// What the Stepper asked for: orders, frames, live faults' replies, a snapshot.
+  void carry_out(const Actions& a) {
+    publish(a.orders);
+    for (const auto& f : a.frames) send(f, true);
+    for (int i : a.woken) send(core_.frame(i), true);
+    for (const auto& r : a.replies) desk_.reply(r.seq, r.reply);
+    if (a.snapshot) write_snapshot(snap_writer_.get(), world_, *a.snapshot, false, startup_s_, wall(), core_.dropped());
+  }
+  void feed(Input in) { carry_out(core_.on(std::move(in), now())); }
+  void take_faults() {
+    for (auto& f : desk_.take()) feed(std::move(f));
+  }
+
   void poll_hellos();
   void poll_hellos(std::size_t shard);
   void take_commands();
   void take_commands(std::size_t shard);
   void watch_publications();
   void take_exits() {
-    for (const auto& e : exits_.take()) core_.on_exit(ProcessExit{e.robot, e.pid, e.code});
+    for (const auto& e : exits_.take()) feed(ProcessExit{e.robot, e.pid, e.code});
   }
-  /// Exits of fresh processes, fresh processes reached, restarts timed out.
+  /// Which of `robots` (restarted, their fresh process said hello) the frame writer reaches.
+  void reach(const std::vector<int>& robots) {
+    for (int r : robots) {
+      if (writer_reaches(frame_writers_[static_cast<std::size_t>(r)].get(), core_.participant(r))) feed(input::Reached{r});
+    }
+  }
+  /// Realtime: exits of fresh processes, fresh processes reached, restarts timed out.
   void rejoin() {
     take_exits();
-    for (int r : core_.rejoin_candidates()) {
-      if (writer_reaches(frame_writers_[static_cast<std::size_t>(r)].get(), core_.participant(r))) core_.on_reached(r);
-    }
+    reach(core_.rejoin_candidates());
     core_.check_restarts(now());
   }
+  void take_ready();
   int start_up();
-  bool lockstep_step();
+  bool lockstep();
   void realtime_step();
   void between_ticks();
   void finish(bool interrupted);
@@ -171,15 +190,15 @@ void Node::poll_hellos(std::size_t k) {
       Hello hello{h.robot, h.pid, h.host ? h.host : "", participant_of(reader, info.publication_handle),
                   partition_of(reader, info.publication_handle)};
       hello.vouched = writer && wire::hello_mark_holds(key_, h.robot, h.pid, writer->user_data, writer->participant);
-      const Frame* resend = nullptr;
-      if (core_.on_hello(k, hello, &resend) != Stepper::HelloVerdict::kRejected) sh.instance_robot[info.instance_handle] = h.robot;
-      if (resend) send(*resend, true);
+      const Actions a = core_.on(input::HelloRead{k, std::move(hello)}, now());
+      if (a.hello_taken) sh.instance_robot[info.instance_handle] = h.robot;
+      carry_out(a);
     } else if (info.instance_state != DDS_IST_ALIVE) {
       const auto it = sh.instance_robot.find(info.instance_handle);
       if (it == sh.instance_robot.end()) return;
       const bool by_other = info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED &&
                             still_publishes(reader, core_.participant(it->second));
-      core_.on_hello_gone(it->second, by_other, now());
+      feed(input::HelloGone{it->second, by_other});
     }
   });
 }
@@ -193,13 +212,16 @@ void Node::take_commands(std::size_t k) {
   wire::take_each<swarm_wire_MotionCommand>(sh.cmd_reader.get(), 256, [&](const swarm_wire_MotionCommand& m,
                                                                          const dds_sample_info_t& info) {
     if (!info.valid_data) return;
-    core_.on_command(k, command_from_wire(m), [&] {
-      auto it = sh.command_writers.find(info.publication_handle);
-      if (it == sh.command_writers.end()) {
-        it = sh.command_writers.emplace(info.publication_handle, participant_of(sh.cmd_reader.get(), info.publication_handle)).first;
-      }
-      return it->second;
-    });
+    feed(input::CommandRead{k, command_from_wire(m), [&] {
+                              auto it = sh.command_writers.find(info.publication_handle);
+                              if (it == sh.command_writers.end()) {
+                                it = sh.command_writers
+                                         .emplace(info.publication_handle,
+                                                  participant_of(sh.cmd_reader.get(), info.publication_handle))
+                                         .first;
+                              }
+                              return it->second;
+                            }});
   });
 }
 
@@ -226,9 +248,8 @@ void Node::watch_publications() {
         dds_free(data);
       }
       if (wire::mark_holds(key_, wire::kWorldRole, user_data, ep.participant_key.v)) return;
-      world_.add_event(Event{world_.step(), "foreign_writer", -1,
-                             topic + ": a writer of participant " + wire::guid_prefix_hex(ep.participant_key.v) +
-                                 " without the world's mark for this run; its samples are refused"});
+      feed(input::ForeignWriter{topic + ": a writer of participant " + wire::guid_prefix_hex(ep.participant_key.v) +
+                                " without the world's mark for this run; its samples are refused"});
     });
   }
 }
@@ -255,44 +276,57 @@ int Node::start_up() {
   }
 }
 
-/// One lockstep step up to its answers; false when a stop interrupted it.
-bool Node::lockstep_step() {
-  if (core_.poll_turn()) {
-    poll_hellos();
-    watch_publications();
-    desk_.take(world_);
-    core_.check_lapsed(now());
-  }
-  publish(core_.begin_step(now()));
-  // A restarted robot rejoins at the step it was restarted at.
-  while (!stop_ && core_.restarts_pending()) {
-    poll_hellos();
-    rejoin();
-    if (core_.restarts_pending()) wait_for(DDS_MSECS(20));
-  }
-  for (int i : core_.wake_due(now())) send(core_.frame(i), true);
-  // Until every due robot answered: only the readers that hold samples are
-  // taken from (a step that wakes nobody touches no reader; at 1,000 robots a
-  // wake no longer takes from 32 shards' command and hello readers each).
-  // What a reader holds is taken at the next wake, as before.
-  while (!stop_ && !core_.barrier_done()) {
-    wait_ready(DDS_MSECS(100));
-    for (const dds_attach_t a : ready_) {
-      switch (kind_of(a)) {
-        case kCommands: take_commands(shard_of(a)); break;
-        case kHellos: poll_hellos(shard_of(a)); break;
-        case kDesk: desk_.take(world_); break;
-      }
+/// What the readers that hold samples hold (wait_ready's): commands, hellos, live faults.
+void Node::take_ready() {
+  for (const dds_attach_t a : ready_) {
+    switch (kind_of(a)) {
+      case kCommands: take_commands(shard_of(a)); break;
+      case kHellos: poll_hellos(shard_of(a)); break;
+      case kDesk: take_faults(); break;
     }
-    core_.check_lapsed(now());
-    publish(core_.check_hung(now()));
   }
-  core_.finish_barrier();
-  return !stop_;
+}
+
+/// The lockstep run: the Stepper's sequence (Stepper::on(Tick)), this side
+/// reading and waiting as it asks. False when a stop interrupted it.
+bool Node::lockstep() {
+  using Next = Actions::Next;
+  while (!stop_) {
+    const Actions a = core_.on(input::Tick{}, now());
+    carry_out(a);
+    switch (a.next) {
+      case Next::kNone: break;
+      case Next::kPoll:
+        poll_hellos();
+        watch_publications();
+        take_faults();
+        break;
+      case Next::kRejoin:
+        poll_hellos();
+        take_exits();
+        break;
+      case Next::kReach: reach(a.reach); break;
+      case Next::kWait: wait_for(DDS_MSECS(20)); break;
+      case Next::kAnswers:
+        // Only the readers that hold samples are taken from (a step that wakes
+        // nobody touches no reader; at 1,000 robots a wake no longer takes from
+        // 32 shards' command and hello readers each). What a reader holds is
+        // taken at the next wake, as before.
+        wait_ready(DDS_MSECS(100));
+        take_ready();
+        break;
+      case Next::kStepped:
+        view_.maybe_publish(world_.step(), world_);
+        progress_.maybe_write(world_.step(), s_.steps, world_.alive_count());
+        break;
+      case Next::kOver: return true;
+    }
+  }
+  return false;
 }
 
 void Node::realtime_step() {
-  desk_.take(world_);
+  take_faults();
   publish(core_.begin_step(now()));
   take_commands();
   if (core_.poll_turn()) {
@@ -325,7 +359,7 @@ void Node::between_ticks() {
 
 void Node::finish(bool interrupted) {
   core_.end(interrupted);
-  write_snapshot(snap_writer_.get(), world_, world_.drain_events(), true, startup_s_, wall(), core_.dropped());
+  write_snapshot(snap_writer_.get(), world_, core_.take_events(), true, startup_s_, wall(), core_.dropped());
   progress_.maybe_write(world_.step(), s_.steps, world_.alive_count(), true);
   for (const auto& f : core_.final_frames()) send(f, false, true);
   const double w = wall();
@@ -344,25 +378,24 @@ int Node::run() {
   startup_s_ = opt_.launch_epoch_s > 0 ? epoch_now() - opt_.launch_epoch_s : 0.0;
   t0_ = Clock::now();
   spdlog::info("world_server: {} of {} agents joined, start-up {:.2f} s", n_ - core_.given_up(), n_, startup_s_);
-  const bool lockstep = s_.mode == scenario::Mode::kLockstep;
   bool interrupted = false;
-  while (world_.step() < s_.steps) {
-    if (stop_) {
-      interrupted = true;
-      break;
-    }
-    if (lockstep) {
-      if (!lockstep_step()) continue;
-    } else {
+  if (s_.mode == scenario::Mode::kLockstep) {
+    interrupted = !lockstep();
+  } else {
+    while (world_.step() < s_.steps) {
+      if (stop_) {
+        interrupted = true;
+        break;
+      }
       realtime_step();
+      if (core_.snapshot_due()) {
+        write_snapshot(snap_writer_.get(), world_, core_.take_events(), false, startup_s_, wall(), core_.dropped());
+      }
+      view_.maybe_publish(world_.step(), world_);
+      progress_.maybe_write(world_.step(), s_.steps, world_.alive_count());
+      core_.advance();
+      between_ticks();
     }
-    if (core_.snapshot_due()) {
-      write_snapshot(snap_writer_.get(), world_, world_.drain_events(), false, startup_s_, wall(), core_.dropped());
-    }
-    view_.maybe_publish(world_.step(), world_);
-    progress_.maybe_write(world_.step(), s_.steps, world_.alive_count());
-    core_.advance();
-    if (!lockstep) between_ticks();
   }
   finish(interrupted);
   return 0;

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -499,6 +501,155 @@ TEST(Stepper, LockstepPollsEveryHundredSteps) {
     r.lockstep_step(2.0);
   }
   EXPECT_EQ(turns, 3);  // steps 0, 100, 200
+}
+
+// ------------------------------------------------- the one entry point, on()
+
+using Next = Actions::Next;
+
+/// The edge's lockstep loop in miniature: Tick, carry out, do what `next` asks.
+/// Every woken robot but `silent` answers at once; what the edge would read
+/// (hellos, exits, reached) comes from `on_next`, the hand-made wire.
+struct Edge {
+  explicit Edge(Rig& rig) : r(rig) {}
+  Rig& r;
+  std::set<int> silent;
+  std::map<int, int> writer;           ///< robot -> its process's participant (who()), when not its own id
+  std::vector<Next> trail;            ///< every Tick's next
+  std::vector<ProcessOrder> orders;   ///< every order published
+  std::vector<std::int64_t> snapshots;  ///< the steps whose snapshot went out
+  std::function<void(const Actions&)> on_next = [](const Actions&) {};
+
+  /// Ticks at `now_s` until the step is done (true), the run is over, or a
+  /// second kAnswers in a row says that a robot is still waited for (false).
+  bool step(double now_s) {
+    bool waited = false;
+    for (int k = 0; k < 100; ++k) {
+      const Actions a = r.core.on(input::Tick{}, now_s);
+      trail.push_back(a.next);
+      orders.insert(orders.end(), a.orders.begin(), a.orders.end());
+      if (a.snapshot) snapshots.push_back(r.world.step());
+      for (int i : a.woken) {
+        if (!silent.count(i)) r.core.on(input::CommandRead{0, drive(i, r.world.step(), 0.0, 0.0, r.world.step() + 1), [&, i] { return who(writer.count(i) ? writer[i] : i); }}, now_s);
+      }
+      on_next(a);
+      if (a.next == Next::kStepped) return true;
+      if (a.next == Next::kOver || (a.next == Next::kAnswers && waited)) return false;
+      waited = a.next == Next::kAnswers;
+    }
+    ADD_FAILURE() << "the sequence never ended";
+    return false;
+  }
+};
+
+TEST(StepperOn, AWholeLockstepRunGoesThroughOnAlone) {
+  Rig r;
+  r.s.steps = 5;
+  r.s.check_interval = 2;
+  r.s.sample_interval = 2;
+  r.start();
+  Edge e{r};
+  for (int k = 0; k < 5; ++k) ASSERT_TRUE(e.step(1.0 + k));
+  EXPECT_FALSE(e.step(7.0));
+  // Step 0 is a poll turn; every step wakes all three, whose answers release it at the next Tick.
+  std::vector<Next> expected = {Next::kPoll};
+  for (int k = 0; k < 5; ++k) {
+    expected.push_back(Next::kAnswers);
+    expected.push_back(Next::kStepped);
+  }
+  expected.push_back(Next::kOver);
+  EXPECT_EQ(e.trail, expected);
+  EXPECT_EQ(e.snapshots, (std::vector<std::int64_t>{0, 2, 4}));
+  EXPECT_EQ(r.world.step(), 5);
+  EXPECT_TRUE(e.orders.empty());
+  r.core.end(false);
+  EXPECT_EQ(r.count("run_completed"), 1);
+  EXPECT_EQ(r.count("robot_lost"), 0);
+  EXPECT_TRUE(r.core.seed_determined());
+}
+
+TEST(StepperOn, AHungRobotIsKilledByOrderAndTheRunGoesOn) {
+  Rig r;
+  r.s.steps = 4;
+  r.start();
+  Edge e{r};
+  ASSERT_TRUE(e.step(1.0));
+  e.silent = {1};
+  EXPECT_FALSE(e.step(10.0));           // robot 1 is waited for
+  EXPECT_EQ(e.trail.back(), Next::kAnswers);
+  EXPECT_FALSE(e.step(14.9));           // ... within answer_timeout (5 s)
+  EXPECT_TRUE(r.world.alive(1));
+  EXPECT_TRUE(e.step(15.1));            // hung: killed, the step done without it
+  EXPECT_EQ(e.orders, (std::vector<ProcessOrder>{{1, Action::kKill}}));
+  EXPECT_FALSE(r.world.alive(1));
+  EXPECT_EQ(r.count("robot_hung", 1), 1);
+  e.silent.clear();
+  EXPECT_TRUE(e.step(16.0));            // robot 1 is no longer due
+  EXPECT_EQ(r.world.step(), 2);
+  EXPECT_FALSE(r.core.seed_determined());
+}
+
+TEST(StepperOn, ARestartIsWaitedForThroughRejoinReachAndWait) {
+  Rig r;
+  r.s.steps = 5;
+  r.world.schedule(process_fault(FaultKind::kRestart, 2, 1));
+  r.start();
+  Edge e{r};
+  ASSERT_TRUE(e.step(1.0));
+  ASSERT_TRUE(e.step(1.0));
+  // Step 2: the restart is ordered; the edge, asked to read, finds first the old
+  // process gone, then the fresh one's hello, then that its frames reach it.
+  int reads = 0;
+  e.on_next = [&](const Actions& a) {
+    if (a.next == Next::kRejoin && reads++ == 0) {
+      r.core.on(input::HelloGone{1, false}, 5.1);
+      r.core.on(ProcessExit{1, 101, 137}, 5.1);
+    } else if (a.next == Next::kRejoin) {
+      r.core.on(input::HelloRead{0, hello(1, 201, 11)}, 5.2);
+    } else if (a.next == Next::kReach) {
+      EXPECT_EQ(a.reach, (std::vector<int>{1}));
+      r.core.on(input::Reached{1}, 5.3);
+      e.writer[1] = 11;  // the fresh process answers from now on
+    }
+  };
+  const std::size_t before = e.trail.size();
+  EXPECT_TRUE(e.step(5.0));  // then robots 0, 1 and 2 are woken, answer and release the step
+  EXPECT_EQ(e.orders, (std::vector<ProcessOrder>{{1, Action::kRestart}}));
+  const std::vector<Next> seen(e.trail.begin() + static_cast<std::ptrdiff_t>(before), e.trail.end());
+  EXPECT_EQ(seen, (std::vector<Next>{Next::kRejoin, Next::kWait, Next::kRejoin, Next::kReach, Next::kAnswers,
+                                     Next::kStepped}));
+  EXPECT_TRUE(r.world.alive(1));
+  EXPECT_EQ(r.core.pid(1), 201);
+  EXPECT_EQ(r.world.step(), 2);
+  EXPECT_EQ(r.count("robot_back", 1), 1);
+  EXPECT_TRUE(r.core.seed_determined());
+}
+
+TEST(StepperOn, LiveFaultsAndForeignWritersAreTheCoresToRecord) {
+  Rig r;
+  r.start();
+  const Actions a = r.core.on(input::LiveFault{7, "{kind: kill, robot: 1}", true, ""}, 1.0);
+  ASSERT_EQ(a.replies.size(), 1u);
+  EXPECT_EQ(a.replies[0].seq, 7);
+  EXPECT_TRUE(a.replies[0].reply.accepted) << a.replies[0].reply.message;
+  EXPECT_EQ(r.count("fault_received"), 1);
+  EXPECT_TRUE(r.core.on(input::LiveFault{8, "{kind: kill}", false, "0a0b"}, 1.0).replies.empty());
+  EXPECT_EQ(r.count("message_rejected"), 1);
+  r.core.on(input::ForeignWriter{"swarm_frame: a stranger"}, 1.0);
+  EXPECT_EQ(r.count("foreign_writer"), 1);
+  EXPECT_EQ(r.core.take_events().size(), 0u);  // count() drained them already
+}
+
+TEST(StepperOn, AStopInTheBarrierAppliesTheAnswersSoFar) {
+  Rig r;
+  r.s.steps = 3;
+  r.start();
+  Edge e{r};
+  e.silent = {2};
+  EXPECT_FALSE(e.step(1.0));
+  r.core.end(true);
+  EXPECT_EQ(r.world.step(), 0);
+  EXPECT_EQ(r.count("run_interrupted"), 1);
 }
 
 }  // namespace
