@@ -1,7 +1,8 @@
 // swarm_floor: the floor under `swarm run --mode lockstep` (issue "the floor").
 // It steps the same World core and the same Controllers in one process, without
-// DDS, following the lockstep protocol of world_server/dds/world_node.cpp and of
-// the agent edge (robot_agent/dds/agent_node.cpp), and records the snapshots
+// DDS, through the world's own protocol core (world::Stepper::on, as
+// world_server/dds/world_node.cpp drives it) and the agent edge's answers
+// (robot_agent/dds/agent_node.cpp), and records the snapshots
 // with the same monitor core, so that its poses.csv and metrics.csv are
 // byte-identical to those of a real lockstep run of the same scenario and seed.
 // Its wall time is what a run would cost with no processes and no middleware.
@@ -32,7 +33,7 @@
 #include "robot_agent/core/answer.hpp"
 #include "robot_agent/core/controller.hpp"
 #include "scenario/scenario.hpp"
-#include "world_server/core/lockstep.hpp"
+#include "world_server/core/stepper.hpp"
 #include "world_server/core/world.hpp"
 
 namespace {
@@ -99,14 +100,18 @@ monitor::RobotSample sample_of(const world::RobotTruth& t) {
   return r;
 }
 
-monitor::Snapshot snapshot_of(world::World& w, bool final, double wall_s) {
+/// A snapshot of the world with the events since the last one, without the rows
+/// only real processes have (agent_joined: their PIDs).
+monitor::Snapshot snapshot_of(const world::World& w, std::vector<world::Event> events, bool final, double wall_s) {
   monitor::Snapshot snap;
   snap.step = w.step();
   snap.final = final;
   snap.wall_s = wall_s;
   snap.wakes = w.wakes();
   for (const auto& t : w.truth()) snap.robots.push_back(sample_of(t));
-  for (auto& e : w.drain_events()) snap.events.push_back({e.step, std::move(e.kind), e.robot, std::move(e.detail)});
+  for (auto& e : events) {
+    if (e.kind != "agent_joined") snap.events.push_back({e.step, std::move(e.kind), e.robot, std::move(e.detail)});
+  }
   return snap;
 }
 
@@ -161,16 +166,6 @@ class Monitor {
   double seconds_ = 0.0;
 };
 
-/// Starts and ends the faults due at this step; a restarted robot's fresh
-/// process is back at once (the world's edge waits for it at this step).
-void begin_step(world::World& w, Agents& agents) {
-  for (const auto& o : w.begin_step()) {
-    if (o.action != world::ProcessOrder::Action::kRestart) continue;  // kill, stop, cont: the world has done it
-    agents.restart(o.robot);
-    w.revive(o.robot, "restarted");
-  }
-}
-
 struct Timing {
   double stepping_s = 0.0;  ///< the whole loop, recording included
   double monitor_s = 0.0;   ///< of which recording the snapshots
@@ -178,27 +173,62 @@ struct Timing {
   std::string status;       ///< completed (or what the monitor's rules say)
 };
 
-/// The lockstep run (world_node.cpp's run_world, lockstep branch).
+/// The agents' side of the protocol in process: robot i's process number k
+/// (0, then one more per restart) has its own participant and PID.
+struct Processes {
+  std::vector<int> generation;
+  world::ParticipantId participant(int i) const {
+    world::ParticipantId p{};
+    const int k = generation[static_cast<std::size_t>(i)];
+    for (int b = 0; b < 4; ++b) p[static_cast<std::size_t>(b)] = static_cast<unsigned char>(i >> (8 * b));
+    for (int b = 0; b < 4; ++b) p[static_cast<std::size_t>(4 + b)] = static_cast<unsigned char>(k >> (8 * b));
+    return p;
+  }
+  world::Hello hello(int i) const {
+    world::Hello h{i, 1 + i + generation[static_cast<std::size_t>(i)] * static_cast<long>(generation.size()), "floor",
+                   participant(i), "r"};
+    h.partition += std::to_string(i);
+    return h;
+  }
+};
+
+/// The lockstep run: world_node.cpp's loop around Stepper::on, every agent
+/// answering its frame at once, a restarted robot's fresh process back at once.
 Timing run(const scenario::Scenario& s, const std::string& dir) {
+  using Next = world::Actions::Next;
   world::World w(s);
   Agents agents(s);
   Monitor mon(s, dir);
-  std::vector<std::optional<world::Command>> answered(static_cast<std::size_t>(w.size()));
+  world::Stepper core(w, s, w.size(), world::StepperOptions{"floor", {}, true, 1e9, 30.0, 1e9}, 0.0);
+  Processes procs{std::vector<int>(static_cast<std::size_t>(w.size()), 0)};
+  for (int i = 0; i < w.size(); ++i) core.on(world::input::HelloRead{0, procs.hello(i)}, 0.0);
   const auto t0 = Clock::now();
-  w.add_event(world::run_started_event(s, w.size()));
-  while (w.step() < s.steps) {
-    begin_step(w, agents);
-    std::vector<int> due;
-    for (const auto& f : world::due_frames(w)) {
-      due.push_back(f.robot);
-      answered[static_cast<std::size_t>(f.robot)] = agents.answer(f);
+  core.startup(0.0, std::vector<char>(static_cast<std::size_t>(w.size()), 1), world::Peers{true, 1});
+  std::vector<int> restarting;
+  for (;;) {
+    world::Actions a = core.on(world::input::Tick{}, 0.0);
+    for (const auto& o : a.orders) {
+      if (o.action != world::ProcessOrder::Action::kRestart) continue;  // kill, stop, cont: the world has done it
+      agents.restart(o.robot);
+      restarting.push_back(o.robot);
     }
-    world::apply_answers(w, due, answered);
-    if (world::snapshot_due(s, w.step())) mon.record(snapshot_of(w, false, seconds_since(t0)));
-    w.advance();
+    for (int i : a.woken) {
+      core.on(world::input::CommandRead{0, agents.answer(core.frame(i)), [&procs, i] { return procs.participant(i); }},
+              0.0);
+    }
+    if (a.snapshot) mon.record(snapshot_of(w, std::move(*a.snapshot), false, seconds_since(t0)));
+    if (a.next == Next::kOver) break;
+    if (a.next == Next::kRejoin) {
+      for (int r : restarting) {
+        ++procs.generation[static_cast<std::size_t>(r)];
+        core.on(world::input::HelloRead{0, procs.hello(r)}, 0.0);
+      }
+      restarting.clear();
+    }
+    for (int r : a.reach) core.on(world::input::Reached{r}, 0.0);
   }
-  w.add_event(world::run_ended_event(w.step(), false, 0));
-  mon.record(snapshot_of(w, true, seconds_since(t0)));
+  core.end(false);
+  mon.record(snapshot_of(w, core.take_events(), true, seconds_since(t0)));
   return {seconds_since(t0), mon.seconds(), mon.summary(), mon.status()};
 }
 
