@@ -1,8 +1,9 @@
 // The parts of one lockstep step that need no DDS (README "lockstep"): which
 // frames go out, how the answers take effect, when a snapshot is due, and the
-// run's first and last events. The world's DDS edge (world_server/dds) and the
-// floor benchmark (tests/bench/floor.cpp) both step a World with these, the
-// edge moving frames and answers over the wire, the floor within one process.
+// run's first and last events. The Stepper's lockstep sequence (stepper.hpp,
+// on(Tick)) steps a World with these; the world's DDS edge and the floor
+// benchmark (tests/bench/floor.cpp) both drive that Stepper, the edge moving
+// frames and answers over the wire, the floor within one process.
 //
 // One step: begin_step() (faults), due_frames(), an answer from every robot
 // framed, apply_answers(), a snapshot if snapshot_due(), advance().
