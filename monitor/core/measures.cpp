@@ -17,7 +17,9 @@ constexpr auto V = Mean::kRowsWithValue;
 
 // clang-format off
 // name, integer, when, mean, unit, can be negative, label, watch format, watch word, value
-const std::vector<Measure> kMeasures = {
+// (built on first use: a RunMeans made during static initialisation still finds it)
+const std::vector<Measure>& table() {
+  static const std::vector<Measure> kMeasures = {
   {"step", true, A, Mean::kNone, "step", false, "step", nullptr, nullptr, SWARM_FIELD(step)},
   {"robots", true, A, Mean::kNone, "robots", false, "robots", nullptr, nullptr, SWARM_FIELD(robots)},
   {"alive", true, A, Mean::kNone, "robots", false, "robots alive", nullptr, nullptr, SWARM_FIELD(alive)},
@@ -54,7 +56,9 @@ const std::vector<Measure> kMeasures = {
   {"outsider_distance_sd", false, When::kLocalisation, V, "units", false, "outsiders' distance to the centroid, standard deviation", nullptr, nullptr, SWARM_FIELD(outsider_distance_sd)},
   {"delivered_components", true, A, V, "count", false, "delivered components", nullptr, nullptr, SWARM_FIELD(delivered_components)},
   {"delivered_edge_connectivity", true, A, V, "links", false, "delivered edge connectivity", nullptr, nullptr, SWARM_FIELD(delivered_edge_connectivity)},
-};
+  };
+  return kMeasures;
+}
 // clang-format on
 
 #undef SWARM_FIELD
@@ -98,10 +102,10 @@ std::string pattern_of(const std::string& name) {
 
 }  // namespace
 
-const std::vector<Measure>& measure_table() { return kMeasures; }
+const std::vector<Measure>& measure_table() { return table(); }
 
 const Measure* measure_of(const std::string& column) {
-  for (const auto& m : kMeasures) {
+  for (const auto& m : table()) {
     if (std::regex_match(column, std::regex(pattern_of(m.name)))) return &m;
   }
   return nullptr;
@@ -109,7 +113,7 @@ const Measure* measure_of(const std::string& column) {
 
 std::string measures_json() {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const auto& m : kMeasures) {
+  for (const auto& m : table()) {
     list.push_back({{"name", m.name},
                     {"pattern", pattern_of(m.name)},
                     {"integer", m.integer},
