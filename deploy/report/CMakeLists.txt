@@ -5,3 +5,5 @@ configure_file(sweep_report.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/sweep_report.py
 configure_file(swarm_movie.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/swarm_movie.py COPYONLY)
 # One size, resolution and the same words for every figure (both reports and deploy/experiments/figures.py).
 configure_file(figure_style.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/figure_style.py COPYONLY)
+# The monitor's table of measures, read by both reports (measures.json comes from monitor's build).
+configure_file(${PROJECT_SOURCE_DIR}/deploy/python/swarm_measures.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/swarm_measures.py COPYONLY)

@@ -28,26 +28,18 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import figure_style  # noqa: E402  (beside this file, in the source tree and in the build's bin/)
+# figure_style.py and swarm_measures.py: beside this file in the build's binary folder; in the source
+# tree, figure_style.py beside it and swarm_measures.py in ../python.
+_HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path[:0] = [_HERE, os.path.join(_HERE, "..", "python")]
+import figure_style  # noqa: E402
+import swarm_measures  # noqa: E402
 
 DEFAULT_MEASURES = ["edge_connectivity", "vertex_connectivity", "area", "area_per_robot"]
 # Every figure the project draws: one size and resolution (figure_style.py).
 FIGURE_SIZE = figure_style.SIZE
 FIGURE_DPI = figure_style.DPI
-ODOMETRY = [("forward", "forward"), ("turn", "turning"), ("reverse", "reversing"), ("stop", "stopped")]
-# Measures in words; scenario keys are figure_style.key_words'.
-LABELS = {
-    "edge_connectivity": "edge connectivity",
-    "vertex_connectivity": "vertex connectivity",
-    "area": "area covered",
-    "area_per_robot": "area per robot",
-    "swarm_distance": "mean distance to the centroid",
-    "insider_distance": "insiders' distance to the centroid",
-    "outsider_distance": "outsiders' distance to the centroid",
-    "axial_ratio": "axial ratio",
-    "progress": "progress toward the beacon",
-}
+# A measure's words come from the monitor's table (swarm_measures), a scenario key's from figure_style.
 SUBTITLE_KEYS = ["algorithm", "robots", "beta", "alpha", "cadence", "noise.level", "noise.message_loss",
                  "noise.actuator", "noise.light", "noise.ir", "steps", "mode", "speed_ratio"]
 
@@ -57,7 +49,15 @@ class BadInput(Exception):
 
 
 def label(key):
-    return LABELS.get(key) or figure_style.key_words(key)
+    """A measure or a scenario key in words."""
+    if swarm_measures.of(key) is not None:
+        return swarm_measures.label(key)
+    return figure_style.key_words(key)
+
+
+def odometry():
+    """The odometry shares (averaged over the rows with robot-steps): (column, words)."""
+    return [(m["name"], m["label"]) for m in swarm_measures.table() if m["mean"] == "odometry_rows"]
 
 
 def _float(text):
@@ -296,7 +296,7 @@ def draw(sweep, out_dir, plt, x_key=None, line_key=None):
             fig.suptitle(f"odometry against {label(x_key)}", fontsize=11)
             for ax, (lv, rows) in zip(axes[0], line_items):
                 rows = sorted(rows, key=lambda r: _sort_key(r[x_key]))
-                for col, name_ in ODOMETRY:
+                for col, name_ in odometry():
                     pts = [(xs[r[x_key]], _float(r[f"{col}_mean_successful"]), _float(r[f"{col}_sd_successful"]),
                             r["successful"]) for r in rows]
                     pts = [p for p in pts if p[1] == p[1]]
