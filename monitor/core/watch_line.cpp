@@ -30,7 +30,12 @@ std::string watch_line(const std::vector<std::string>& columns, const std::vecto
   const double step = value("step");
   std::string line = "step " + number(step, "%.0f");
   if (steps > 0 && !std::isnan(step)) {
-    line += "/" + std::to_string(steps) + " (" + number(100.0 * step / static_cast<double>(steps), "%.0f") + "%)";
+    // Appended piece by piece: GCC 12's -Wrestrict misreads the chained operator+ here (a false positive).
+    line += "/";
+    line += std::to_string(steps);
+    line += " (";
+    line += number(100.0 * step / static_cast<double>(steps), "%.0f");
+    line += "%)";
   }
   line += "  alive " + number(value("alive"), "%.0f") + "/" + number(value("robots"), "%.0f");
   line += "  components " + number(value("components"), "%.0f");
