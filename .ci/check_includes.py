@@ -41,7 +41,8 @@ RULES = {
     "monitor/watch_main.cpp": CORES + ["monitor/core", "monitor/dds", "idl/dds"],
     # the agent and its SDK
     "robot_agent/core": CORES,
-    "robot_agent/dds": CORES + ["robot_agent/core", "idl/dds"],
+    # robot_agent/dds/agent_main.cpp: the fork server's loop (deploy/process/fork_server.hpp)
+    "robot_agent/dds": CORES + ["robot_agent/core", "idl/dds", "deploy/process"],
     "robot_agent/sdk": CORES + ["robot_agent/core", "robot_agent/dds", "idl/dds"],
     "robot_agent/examples": CORES + ["robot_agent/sdk", "robot_agent/core"],
     "robot_agent/main.cpp": CORES + ["robot_agent/core", "robot_agent/dds"],

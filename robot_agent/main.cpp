@@ -6,7 +6,10 @@
 int main(int argc, char** argv) {
   using namespace swarm::agent;
   const ProgramInfo info{"robot_agent", "swarm robot agent: the built-in controller (the scenario's algorithm)", false};
-  return agent_main(argc, argv, info, [](const AgentSetup& a) -> std::unique_ptr<Brain> {
+  const BrainFactory make = [](const AgentSetup& a) -> std::unique_ptr<Brain> {
     return std::make_unique<BuiltinBrain>(a.id, ControllerParams::from(*a.scenario), a.seed);
-  });
+  };
+  // The launcher's fork server (launcher/fleet.cpp): each robot forked from here.
+  if (is_fork_server(argc, argv)) return agent_fork_server(argc, argv, info, make);
+  return agent_main(argc, argv, info, make);
 }

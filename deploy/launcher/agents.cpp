@@ -153,6 +153,7 @@ Slice read_slice(const AgentsOptions& opt, const fs::path& dir) {
   try {
     sl.s = scenario::load((dir / "scenario.yaml").string(), {});
     check_agent_command(sl.s.agent_command, opt.bin_dir, (dir / "scenario.yaml").string());
+    check_agent_spawn(opt.agent_spawn, sl.s.agent_command, opt.bin_dir);
   } catch (const scenario::ScenarioError& e) {
     throw InputError(e.what());
   }
@@ -189,7 +190,9 @@ void supervise_agents(Children& kids, AgentFleet& fleet, ProcessOrders& orders, 
                       const std::string& log, int& clean, int& early) {
   std::optional<Clock::time_point> asked;
   bool killed = false;
-  while (kids.count() > 0) {
+  // Until every agent has exited (the fork server, a child too, is no agent).
+  auto agents_left = [&] { return kids.count() - (kids.running(fleet.server_pid()) ? 1 : 0); };
+  while (agents_left() > 0) {
     if (stop_signal() != 0 && !asked) {
       // Ctrl-C or SIGTERM: the agents stop (exit 0) on SIGTERM.
       kids.signal_all(SIGTERM);
@@ -200,6 +203,7 @@ void supervise_agents(Children& kids, AgentFleet& fleet, ProcessOrders& orders, 
       killed = true;
     }
     for (const auto& e : kids.reap()) {
+      if (fleet.is_server(e.pid)) continue;
       if (e.code == 0 || orders.killed_by_order(e.pid)) ++clean;
       else ++early;
       // Heard by the world when it shares this folder (loopback, a shared file system).
@@ -247,6 +251,7 @@ int agents(const AgentsOptions& opt) {
   fc.lease_s = info.lease_s;
   fc.log = fs::absolute(dir / "logs" / (tag + ".log")).string();
   fc.nice = opt.agent_nice;
+  fc.spawn = opt.agent_spawn;
   const DdsLayout layout = distributed_layout(info, host);
   // A secured run: the folder's copy carries every agent's credentials (RUN_DIR/security).
   const std::string pki = fs::absolute(security::pki_dir(dir.string())).string();
@@ -295,6 +300,7 @@ int agents(const AgentsOptions& opt) {
   int clean = 0, early = 0;
   supervise_agents(kids, fleet, *orders, dir, fc.log, clean, early);
   orders->thaw_all(kids);
+  kids.stop_all(2.0);  // the fork server
   const int started = static_cast<int>(fleet.pids().size());
   const int never = static_cast<int>(ids.size()) - started;
   std::cout << "swarm agents: " << clean << " of " << ids.size() << " agents exited cleanly, " << early

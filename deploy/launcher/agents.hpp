@@ -47,6 +47,7 @@ struct AgentsOptions {
   std::optional<std::string> host;    ///< this host's interface address (default: the route to the world)
   std::optional<std::string> world;   ///< overrides distributed.json's world address
   int agent_nice = 0;
+  std::string agent_spawn = "auto";   ///< fork, exec or auto (launcher/fleet.hpp)
   std::string bin_dir;                ///< holds robot_agent
 };
 

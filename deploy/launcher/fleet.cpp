@@ -47,8 +47,65 @@ void check_agent_command(const std::vector<std::string>& command, const std::str
   }
 }
 
+bool forkable(const std::vector<std::string>& command, const std::string& bin_dir) {
+  if (command.size() != 1) return false;
+  const std::string exe = find_agent_program(command.front(), bin_dir);
+  const std::string builtin = find_agent_program("robot_agent", bin_dir);
+  std::error_code ec;
+  return !exe.empty() && !builtin.empty() && std::filesystem::equivalent(exe, builtin, ec);
+}
+
+void check_agent_spawn(const std::string& spawn, const std::vector<std::string>& command, const std::string& bin_dir) {
+  if (spawn != "fork" || forkable(command, bin_dir)) return;
+  std::string value;
+  for (const auto& w : command) value += (value.empty() ? "" : " ") + w;
+  throw scenario::ScenarioError("--agent-spawn: value 'fork': agent_command '" + value +
+                                "' is not the built-in robot_agent alone, the only program a fork server runs "
+                                "(--agent-spawn auto or exec starts it)");
+}
+
 AgentFleet::AgentFleet(Children& kids, FleetConfig config) : kids_(kids), config_(std::move(config)) {
   config_.shard_size = std::max(1, config_.shard_size);
+  forks_ = config_.spawn != "exec" && forkable(config_.agent_command, config_.bin_dir);
+}
+
+std::vector<std::string> AgentFleet::server_argv() const {
+  // A robot writes its command line over the server's argv area (fork_server.hpp):
+  // room for robot 0's and 16 more digits of id and domain.
+  std::size_t longest = 16;
+  for (const auto& w : argv(0)) longest += w.size() + 1;
+  const std::string exe = find_agent_program("robot_agent", config_.bin_dir);
+  std::vector<std::string> a = {exe, "--fork-server", "3"};
+  std::size_t used = 0;
+  for (const auto& w : a) used += w.size() + 1;
+  a.push_back(std::string(longest > used ? longest - used : 1, ' '));
+  return a;
+}
+
+process::ForkClient& AgentFleet::server() {
+  if (client_) {
+    if (!kids_.running(client_->server())) {
+      throw std::runtime_error("the agents' fork server (pid " + std::to_string(client_->server()) +
+                               ") has exited (see " + config_.log + ")");
+    }
+    return *client_;
+  }
+  // Its robots are orphaned to this process, which reaps them as its own children.
+  process::become_subreaper();
+  const auto [mine, theirs] = process::fork_socket();
+  process::Spawn s = kids_.prepare(server_argv(), {}, config_.log);
+  s.pass_fd = theirs;
+  pid_t pid = 0;
+  try {
+    pid = kids_.spawn(s);
+  } catch (...) {
+    close(mine);
+    close(theirs);
+    throw;
+  }
+  close(theirs);
+  client_ = std::make_unique<process::ForkClient>(mine, pid, "the agents' fork server");
+  return *client_;
 }
 
 std::vector<std::string> AgentFleet::argv(int robot) const {
@@ -71,10 +128,18 @@ pid_t AgentFleet::start(int robot) {
   // SWARM_IDENTITY names the robot's credentials in a secured run's configuration (launcher/security.hpp).
   // SIGTERM held until robot_agent has its handler: stopped during its start-up
   // (loading, argument parsing), an agent still exits 0, not by the signal.
-  const pid_t pid = kids_.spawn(argv(robot),
-                                {"CYCLONEDDS_URI=file://" + config_.shard_configs[k],
-                                 "SWARM_IDENTITY=robot-" + std::to_string(robot)},
-                                config_.log, config_.nice, /*hold_sigterm=*/true);
+  const std::vector<std::string> env = {"CYCLONEDDS_URI=file://" + config_.shard_configs[k],
+                                       "SWARM_IDENTITY=robot-" + std::to_string(robot)};
+  pid_t pid = 0;
+  if (forks_) {
+    // Forked by the fork server, as an exec from here would have started it.
+    auto& srv = server();
+    const auto a = argv(robot);
+    pid = srv.fork(process::request_for(kids_.prepare(a, env, config_.log, config_.nice, /*hold_sigterm=*/true)));
+    kids_.adopt(pid, a.front());
+  } else {
+    pid = kids_.spawn(argv(robot), env, config_.log, config_.nice, /*hold_sigterm=*/true);
+  }
   // An earlier PID keeps naming the robot, so that its exit, reaped later, is still the robot's.
   pid_[robot] = pid;
   robot_[pid] = robot;

@@ -7,11 +7,13 @@
 #include <sys/types.h>
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "launcher/process.hpp"
+#include "process/fork_server.hpp"
 #include "scenario/scenario.hpp"
 
 namespace swarm::launcher {
@@ -28,7 +30,19 @@ struct FleetConfig {
   std::vector<std::string> shard_configs;  ///< Cyclone XML file of each shard (absolute paths)
   std::string log;                         ///< every agent's output, appended
   int nice = 0;                            ///< scheduling niceness relative to the launcher
+  /// How agents start: "fork" (robot_agent --fork-server, started once, forks
+  /// each robot), "exec" (a fork and exec per robot), "auto" (fork for the
+  /// built-in robot_agent, exec for any other program).
+  std::string spawn = "auto";
 };
+
+/// True when `command` (agent_command) is the built-in robot_agent alone: the
+/// program a fork server can serve (any other program is exec'd).
+bool forkable(const std::vector<std::string>& command, const std::string& bin_dir);
+
+/// Throws ScenarioError ("--agent-spawn: value 'fork': why") when `spawn` cannot
+/// start `command`'s agents: fork asked for another program than robot_agent.
+void check_agent_spawn(const std::string& spawn, const std::vector<std::string>& command, const std::string& bin_dir);
 
 /// The file the fleet executes for `program` (agent_command's first word): a name
 /// without '/' is looked up in `bin_dir`, then in each folder of PATH; a path is
@@ -57,10 +71,22 @@ class AgentFleet {
   /// find_agent_program says), then --scenario, --id, --domain and --lease.
   std::vector<std::string> argv(int robot) const;
   const FleetConfig& config() const { return config_; }
+  /// True when the fleet's robots are forked by its fork server.
+  bool forks() const { return forks_; }
+  /// The fork server's PID (0: none started); it is one of the Children but runs no robot.
+  pid_t server_pid() const { return client_ ? client_->server() : 0; }
+  bool is_server(pid_t pid) const { return pid > 0 && pid == server_pid(); }
+  /// The fork server's argv: robot_agent --fork-server 3 and room for the longest robot command line.
+  std::vector<std::string> server_argv() const;
 
  private:
+  /// Starts the fork server on the first call; throws when it has exited since.
+  process::ForkClient& server();
+
   Children& kids_;
   FleetConfig config_;
+  bool forks_ = false;
+  std::unique_ptr<process::ForkClient> client_;
   std::map<int, pid_t> pid_;
   std::map<pid_t, int> robot_;
 };

@@ -56,6 +56,7 @@ FleetConfig fleet_config(const RunPlan& p) {
   }
   c.log = p.log("agents.log");
   c.nice = p.agent_nice;
+  c.spawn = p.agent_spawn;
   return c;
 }
 

@@ -37,6 +37,7 @@ struct RunPlan {
   int monitor_nice = 10;
   int agent_nice = 0;
   std::vector<std::string> agent_command = {"robot_agent"};  ///< the scenario's robot program and its arguments
+  std::string agent_spawn = "auto";  ///< fork, exec or auto (FleetConfig::spawn)
 
   /// RUN_DIR/scenario.yaml, the resolved scenario every child reads.
   std::string scenario() const;

@@ -55,6 +55,10 @@ int swarm_main(int argc, char** argv) {
       ->check(CLI::IsMember({"immediate", "at-decision"}));
   run->add_option("--agent-nice", opt.agent_nice, "scheduling niceness of agents relative to the world")
       ->check(swarm::cli::in_range(-20, 19));
+  run->add_option("--agent-spawn", opt.agent_spawn,
+                  "how agents start: fork (a fork server loaded once forks each robot_agent), exec (one exec per "
+                  "agent), or auto (default: fork for robot_agent, exec for any other agent_command)")
+      ->check(CLI::IsMember({"auto", "fork", "exec"}));
   run->add_option("--monitor-nice", opt.monitor_nice, "scheduling niceness of the monitor relative to the world")
       ->check(swarm::cli::in_range(-20, 19));
   run->add_flag("--quiet", opt.quiet, "no progress line, and no summary when the run completes (failures are still told)");
@@ -91,6 +95,8 @@ int swarm_main(int argc, char** argv) {
   agents->add_option("--world", agents_opt.world, "the world's address (default: the one in distributed.json)");
   agents->add_option("--agent-nice", agents_opt.agent_nice, "scheduling niceness of the agents")
       ->check(swarm::cli::in_range(-20, 19));
+  agents->add_option("--agent-spawn", agents_opt.agent_spawn, "how agents start: fork, exec or auto (as swarm run's)")
+      ->check(CLI::IsMember({"auto", "fork", "exec"}));
   bool stop_on_eof = false;
   agents->add_flag("--stop-on-stdin-eof", stop_on_eof, "stop when stdin closes (an SSH session of swarm run --hosts)");
   auto* evolve = app.add_subcommand("evolve", "the genetic algorithm of evolution-beta: swarm runs per genome, generations.csv");

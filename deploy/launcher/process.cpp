@@ -30,6 +30,11 @@ Children::~Children() {
 
 pid_t Children::spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env,
                       const std::string& log, int nice, bool hold_sigterm) {
+  return spawn(prepare(argv, env, log, nice, hold_sigterm));
+}
+
+process::Spawn Children::prepare(const std::vector<std::string>& argv, const std::vector<std::string>& env,
+                                 const std::string& log, int nice, bool hold_sigterm) const {
   // Die with the launcher, whatever kills it; keep Ctrl-C for the launcher to handle.
   process::Spawn s;
   s.argv = argv;
@@ -40,10 +45,19 @@ pid_t Children::spawn(const std::vector<std::string>& argv, const std::vector<st
   s.death_signal = SIGKILL;
   s.group = group_;
   s.ignore_sigint = true;
+  return s;
+}
+
+pid_t Children::spawn(const process::Spawn& s) {
   const pid_t pid = process::spawn(s);
   if (group_ == 0) group_ = pid;
-  running_[pid] = argv[0];
+  running_[pid] = s.argv.at(0);
   return pid;
+}
+
+void Children::adopt(pid_t pid, const std::string& name) {
+  if (group_ == 0) group_ = pid;
+  running_[pid] = name;
 }
 
 std::vector<Exit> Children::reap() {

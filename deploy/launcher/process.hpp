@@ -40,6 +40,16 @@ class Children {
   /// does not kill it by the default action. Only for programs that unblock it.
   pid_t spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env,
               const std::string& log, int nice = 0, bool hold_sigterm = false);
+  /// How spawn() would start that child (its group, death signal, SIGINT ignored):
+  /// for spawn(const Spawn&) with a change, or for a fork server's request.
+  process::Spawn prepare(const std::vector<std::string>& argv, const std::vector<std::string>& env,
+                         const std::string& log, int nice = 0, bool hold_sigterm = false) const;
+  /// Starts `s` (made by prepare()) as one of these children. Throws on failure.
+  pid_t spawn(const process::Spawn& s);
+  /// Counts `pid`, a child started by other means (a fork server's, orphaned
+  /// to this child subreaper), as one of these children: reaped, signalled and
+  /// stopped as the others.
+  void adopt(pid_t pid, const std::string& name);
   /// Reaps exited children without blocking.
   std::vector<Exit> reap();
   void signal(pid_t pid, int sig);

@@ -92,6 +92,8 @@ double agents_cpu_now(const Live& r) {
   for (const pid_t p : r.fleet.pids()) {
     if (r.kids.running(p)) cpu += cpu_s_so_far(p);
   }
+  // The fork server's own CPU (loading the libraries once, forking) is the agents' too.
+  if (r.kids.running(r.fleet.server_pid())) cpu += cpu_s_so_far(r.fleet.server_pid());
   return cpu;
 }
 
@@ -114,6 +116,11 @@ void reap(Live& r) {
     } else if (e.pid == r.monitor) {
       r.monitor_cpu_s = e.cpu_s;
       carry_out(r, r.sup.on_monitor_exit(e.code, now));
+    } else if (r.fleet.is_server(e.pid)) {
+      // No robot: a robot started after this fails with a line that names it.
+      r.agents_cpu_s += e.cpu_s;
+      std::ofstream(r.launcher_log, std::ios::app)
+          << "swarm: the agents' fork server (pid " << e.pid << ") exited with code " << e.code << "\n";
     } else {
       r.agents_cpu_s += e.cpu_s;
       r.sup.on_agent_exit(e.code, r.orders->killed_by_order(e.pid));
@@ -204,6 +211,7 @@ RunPlan plan_of(const RunOptions& opt, const scenario::Scenario& s, const fs::pa
   p.monitor_nice = opt.monitor_nice;
   p.agent_nice = opt.agent_nice;
   p.agent_command = s.agent_command;
+  p.agent_spawn = opt.agent_spawn;
   return p;
 }
 
@@ -220,7 +228,10 @@ int run(const RunOptions& opt) {
   try {
     s = scenario::load(opt.scenario, opt.overrides);
     // The robot program must be startable here before anything starts (none runs here without local ids).
-    if (!opt.distributed || !opt.local_ids.empty()) check_agent_command(s.agent_command, self_dir(), opt.scenario.value_or("(defaults)"));
+    if (!opt.distributed || !opt.local_ids.empty()) {
+      check_agent_command(s.agent_command, self_dir(), opt.scenario.value_or("(defaults)"));
+      check_agent_spawn(opt.agent_spawn, s.agent_command, self_dir());
+    }
     local_ids = local_ids_of(opt, s.robots);
     dir.emplace(opt, s);
   } catch (const scenario::ScenarioError& e) {

@@ -17,6 +17,8 @@ struct RunOptions {
   int agent_nice = 0;                   ///< > 0: agents yield to the world, which keeps time
   int monitor_nice = 10;                ///< the monitor has a queue; it may lag
   std::string realtime_delivery = "at-decision";  ///< or "immediate"
+  /// How this host's agents start (launcher/fleet.hpp): auto, fork or exec.
+  std::string agent_spawn = "auto";
   bool quiet = false;                   ///< no progress line
   /// "auto": while the run runs, ask the kernel for zero CPU wake-up latency
   /// (/dev/cpu_dma_latency, when this process may open it); "off": do not.

@@ -57,6 +57,10 @@ pid_t spawn(const Spawn& s) {
       const int null = open("/dev/null", O_RDONLY | O_CLOEXEC);
       if (null >= 0) dup2(null, STDIN_FILENO);
     }
+    if (s.pass_fd >= 0) {
+      if (s.pass_fd == 3) fcntl(3, F_SETFD, 0);
+      else dup2(s.pass_fd, 3);
+    }
     for (const auto& e : s.env) putenv(const_cast<char*>(e.c_str()));
     if (s.search_path) execvp(args[0], args.data());
     else execv(args[0], args.data());

@@ -34,6 +34,7 @@ struct Spawn {
   bool hold_sigterm = false;
   bool default_signals = false;   ///< SIGINT, SIGTERM, SIGHUP and SIGPIPE back to their default actions
   bool search_path = false;       ///< execvp (argv[0] looked up in PATH) instead of execv
+  int pass_fd = -1;               ///< handed to the child as its fd 3, without close-on-exec (a fork server's socket)
 };
 
 /// Starts `s`; returns the child's PID. Throws std::runtime_error when fork fails

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <common/cli.hpp>
 #include <common/exit_codes.hpp>
+#include <dds/ddsrt/random.h>
 #include <spdlog/spdlog.h>
 
 #include <atomic>
@@ -11,9 +12,13 @@
 #include <signal.h>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <thread>
+
+#include "process/fork_server.hpp"
 
 namespace swarm::agent {
 namespace {
@@ -103,6 +108,34 @@ int agent_main(int argc, char** argv, const ProgramInfo& info, const BrainFactor
     std::fprintf(stderr, "%s: an unexpected error\n", info.name.c_str());
     return exit_code::kFailed;
   }
+}
+
+bool is_fork_server(int argc, char** argv) { return argc >= 3 && std::string_view(argv[1]) == "--fork-server"; }
+
+int agent_fork_server(int argc, char** argv, const ProgramInfo& info, const BrainFactory& make) {
+  int fd = -1;
+  try {
+    fd = std::stoi(argv[2]);
+  } catch (const std::exception&) {
+  }
+  if (fd < 3) {
+    std::fprintf(stderr, "%s: --fork-server: value '%s': not a file descriptor the launcher passed (3 or more)\n",
+                 info.name.c_str(), argv[2]);
+    return exit_code::kBadInput;
+  }
+  // The argv area, where each robot writes its own command line (/proc/PID/cmdline).
+  char* title = argv[0];
+  const std::size_t title_size = static_cast<std::size_t>(argv[argc - 1] + std::strlen(argv[argc - 1]) + 1 - argv[0]);
+  return process::serve_forks(fd, title, title_size, [&](std::vector<std::string>& args) {
+    // Cyclone seeds its process-wide random generator once, when the library is
+    // loaded (ddsrt's constructor): here, in the server. Unseeded again, every
+    // robot would draw the same participant GUID.
+    ddsrt_random_init();
+    std::vector<char*> ptrs;
+    for (auto& a : args) ptrs.push_back(a.data());
+    ptrs.push_back(nullptr);
+    return agent_main(static_cast<int>(args.size()), ptrs.data(), info, make);
+  });
 }
 
 }  // namespace swarm::agent
