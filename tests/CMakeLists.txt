@@ -28,6 +28,7 @@ add_dependencies(unit_tests
   world_stepper_test
   world_noise_readings_test
   launcher_supervisor_test
+  fork_request_test
   vouch_test
   view_host_test
   progress_test

@@ -75,7 +75,7 @@ std::vector<std::string> AgentFleet::server_argv() const {
   std::size_t longest = 16;
   for (const auto& w : argv(0)) longest += w.size() + 1;
   const std::string exe = find_agent_program("robot_agent", config_.bin_dir);
-  std::vector<std::string> a = {exe, "--fork-server", "3"};
+  std::vector<std::string> a = {exe, "--fork-server", "3", "--scenario", config_.scenario};
   std::size_t used = 0;
   for (const auto& w : a) used += w.size() + 1;
   a.push_back(std::string(longest > used ? longest - used : 1, ' '));

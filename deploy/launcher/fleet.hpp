@@ -76,7 +76,8 @@ class AgentFleet {
   /// The fork server's PID (0: none started); it is one of the Children but runs no robot.
   pid_t server_pid() const { return client_ ? client_->server() : 0; }
   bool is_server(pid_t pid) const { return pid > 0 && pid == server_pid(); }
-  /// The fork server's argv: robot_agent --fork-server 3 and room for the longest robot command line.
+  /// The fork server's argv: robot_agent --fork-server 3 --scenario SCENARIO and room
+  /// for the longest robot command line.
   std::vector<std::string> server_argv() const;
 
  private:

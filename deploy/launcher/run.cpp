@@ -294,6 +294,7 @@ int run(const RunOptions& opt) {
   f.wall_s = std::chrono::duration<double>(Clock::now() - t_launch).count();
   f.domain = dds->layout().domain;
   f.agent_processes = static_cast<int>(r.fleet.pids().size());
+  if (f.agent_processes > 0) f.agent_spawn = r.fleet.forks() ? "fork" : "exec";
   f.distributed = opt.distributed;
   f.secure = dds->secure();
   f.local_ids = local_ids;

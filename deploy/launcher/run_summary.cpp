@@ -195,6 +195,7 @@ void merge_summary(nlohmann::json& j, const fs::path& dir, const LauncherFacts& 
   j["robot_program"] = f.robot_program;
   j["domain"] = f.domain;
   j["agent_processes"] = f.agent_processes;
+  if (!f.agent_spawn.empty()) j["agent_spawn"] = f.agent_spawn;
   j["distributed"] = f.distributed;
   j["security"] = f.secure ? "on" : "off";
   if (f.distributed) {

@@ -60,6 +60,7 @@ struct LauncherFacts {
   double wall_s = 0.0;
   int domain = 0;
   int agent_processes = 0;
+  std::string agent_spawn;     ///< how this host's agents started: "fork" (the fork server) or "exec"; "" none here
   bool distributed = false;
   bool secure = false;
   std::vector<int> local_ids;  ///< distributed only

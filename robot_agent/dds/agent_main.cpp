@@ -19,11 +19,32 @@
 #include <thread>
 
 #include "process/fork_server.hpp"
+#include "scenario/yaml_input.hpp"
 
 namespace swarm::agent {
 namespace {
 
 std::atomic<bool> g_stop{false};
+
+/// The fork server's scenario, loaded once before its first fork (agent_fork_server).
+struct Preloaded {
+  std::string path, text;
+  scenario::Scenario s;
+};
+const Preloaded* g_preloaded = nullptr;
+
+/// The scenario at `path`: the fork server's copy when the file still holds the
+/// text it was parsed from (the same text parses to the same Scenario), else loaded.
+scenario::Scenario scenario_at(const std::string& path) {
+  if (g_preloaded != nullptr && path == g_preloaded->path) {
+    try {
+      if (scenario::read_input_file(path, "scenario") == g_preloaded->text) return g_preloaded->s;
+    } catch (const scenario::ScenarioError&) {
+      // load() below says why, in its own words
+    }
+  }
+  return scenario::load(path, {});
+}
 void on_signal(int) { g_stop = true; }
 
 /// For tests only (tests/integration/isolation_test.cpp): with
@@ -79,7 +100,7 @@ int agent_main(int argc, char** argv, const ProgramInfo& info, const BrainFactor
   sigaddset(&term, SIGTERM);
   sigprocmask(SIG_UNBLOCK, &term, nullptr);
   try {
-    const auto s = scenario::load(scenario_path, {});
+    const scenario::Scenario s = scenario_at(scenario_path);
     if (opt.id < 0 || opt.id >= s.robots) {
       std::fprintf(stderr, "%s: --id %d is outside the run's robots 0..%d\n", info.name.c_str(), opt.id, s.robots - 1);
       return exit_code::kBadInput;
@@ -123,13 +144,27 @@ int agent_fork_server(int argc, char** argv, const ProgramInfo& info, const Brai
                  info.name.c_str(), argv[2]);
     return exit_code::kBadInput;
   }
+  // The run's scenario, parsed once here (each robot checks the file still holds it).
+  static Preloaded pre;
+  if (argc >= 5 && std::string_view(argv[3]) == "--scenario") {
+    try {
+      pre.path = argv[4];
+      pre.text = scenario::read_input_file(pre.path, "scenario");
+      pre.s = scenario::load_text(pre.text, pre.path, {});
+      g_preloaded = &pre;
+    } catch (const scenario::ScenarioError&) {
+      // each robot loads it and says what is wrong, as an exec'd one would
+    }
+  }
   // The argv area, where each robot writes its own command line (/proc/PID/cmdline).
   char* title = argv[0];
   const std::size_t title_size = static_cast<std::size_t>(argv[argc - 1] + std::strlen(argv[argc - 1]) + 1 - argv[0]);
   return process::serve_forks(fd, title, title_size, [&](std::vector<std::string>& args) {
     // Cyclone seeds its process-wide random generator once, when the library is
-    // loaded (ddsrt's constructor): here, in the server. Unseeded again, every
-    // robot would draw the same participant GUID.
+    // loaded (ddsrt's constructor): here, in the server. Its participant GUIDs
+    // come from a seed of their own (0.10's ddsi_iid_init reads /dev/urandom, for
+    // forks), but its other draws (entity handles, names, timed-event jitter)
+    // would repeat the same sequence in every robot: reseeded per robot.
     ddsrt_random_init();
     std::vector<char*> ptrs;
     for (auto& a : args) ptrs.push_back(a.data());

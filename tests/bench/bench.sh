@@ -2,7 +2,7 @@
 # Benchmarks of the emulator. Not part of ctest. Prints one line per figure:
 # "bench <name> <figure> <value> <unit>".
 #
-#   tests/bench/bench.sh [all|quick|anchors|startup|lockstep|big|floor|realtime|latency|monitor|faults] [BUILD_DIR]
+#   tests/bench/bench.sh [all|quick|anchors|startup|spawn|lockstep|big|floor|realtime|latency|monitor|faults] [BUILD_DIR]
 #
 # Every figure of ours is also printed as a ratio to an anchor measured in the
 # same invocation on the same machine ("bench ... ratio_..."), since seconds
@@ -20,7 +20,8 @@
 # 1.5 times the README's ratio (the cell after its `name` in the Performance
 # table) prints a WARNING line (figures are never a failure: this machine is
 # shared and noisy). Medians over REPEAT runs (default 3); realtime sizes from
-# SIZES (default "100 300 1000 2000").
+# SIZES (default "100 300 1000 2000"); spawn (the fork server against exec,
+# interleaved pairs) at SPAWN_SIZES (default "20 100").
 set -euo pipefail
 what=${1:-all}
 build=${2:-build}
@@ -128,6 +129,31 @@ startup() {  # robots: launch to first step, and the agents' CPU to it, median o
   local q; q=$(ratio "$c" "$A_STARTUP_MS")
   echo "bench startup_$n ratio_agent_startup_cpu_to_bare_participant $q"
   check_against_readme "startup_cpu_ratio_$n" "$q"
+}
+
+# Start-up with the agents' fork server against one exec per agent (swarm run --agent-spawn fork / exec):
+# REPEAT pairs of runs, interleaved (which goes first alternates), medians and their ratios.
+spawn_ab() {  # robots
+  local n=$1 fs=() es=() fc=() ec=()
+  anchors
+  for r in $(seq "$repeat"); do
+    local order="fork exec"
+    [ $((r % 2)) -eq 0 ] && order="exec fork"
+    for m in $order; do
+      "$bin/swarm" run --robots "$n" --steps 100 --seed "$r" --agent-spawn "$m" --out "$out/sp-$n-$m-$r" --quiet >/dev/null
+    done
+    fs+=("$(json "$out/sp-$n-fork-$r/summary.json" "round(j['startup_s'], 3)")")
+    es+=("$(json "$out/sp-$n-exec-$r/summary.json" "round(j['startup_s'], 3)")")
+    fc+=("$(json "$out/sp-$n-fork-$r/summary.json" "round(j['agent_cpu']['startup_s_per_agent'] * 1e3, 2)")")
+    ec+=("$(json "$out/sp-$n-exec-$r/summary.json" "round(j['agent_cpu']['startup_s_per_agent'] * 1e3, 2)")")
+  done
+  local f e a b
+  f=$(printf '%s\n' "${fs[@]}" | median); e=$(printf '%s\n' "${es[@]}" | median)
+  a=$(printf '%s\n' "${fc[@]}" | median); b=$(printf '%s\n' "${ec[@]}" | median)
+  echo "bench spawn_$n ratio_fork_to_exec_startup_s $(ratio "$f" "$e") (fork $f s, runs: ${fs[*]}; exec $e s, runs: ${es[*]})"
+  echo "bench spawn_$n ratio_fork_to_exec_agent_startup_cpu $(ratio "$a" "$b") (fork $a ms, runs: ${fc[*]}; exec $b ms, runs: ${ec[*]})"
+  echo "bench spawn_$n ratio_fork_agent_startup_cpu_to_bare_participant $(ratio "$a" "$A_STARTUP_MS")"
+  echo "bench spawn_$n ratio_exec_agent_startup_cpu_to_bare_participant $(ratio "$b" "$A_STARTUP_MS")"
 }
 
 # Realtime agents' CPU per agent per wall second of stepping, against a bare participant's idle CPU.
@@ -285,8 +311,9 @@ case "$what" in
   latency) latency ;;
   faults) faults ;;
   floor) floor 20 100000; floor 100 100000 ;;
+  spawn) for n in ${SPAWN_SIZES:-20 100}; do spawn_ab "$n"; done ;;
   monitor) monitor ;;
-  all) anchors; startup 20; rtcpu 20; startup 100; REPEAT=1 startup 1000; lockstep 20 100000; lockstep 100 100000; big
+  all) anchors; startup 20; rtcpu 20; startup 100; REPEAT=1 startup 1000; spawn_ab 20; spawn_ab 100; lockstep 20 100000; lockstep 100 100000; big
        floor 20 100000; floor 100 100000; monitor; for n in $sizes; do realtime "$n"; done; latency ;;
-  *) echo "usage: $0 [all|quick|anchors|startup|lockstep|big|floor|realtime|latency|monitor|faults] [BUILD_DIR]" >&2; exit 2 ;;
+  *) echo "usage: $0 [all|quick|anchors|startup|spawn|lockstep|big|floor|realtime|latency|monitor|faults] [BUILD_DIR]" >&2; exit 2 ;;
 esac

@@ -198,3 +198,14 @@ target_compile_definitions(users_integration_test PRIVATE
   SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
 add_dependencies(users_integration_test swarm world_server robot_agent monitor)
 gtest_discover_tests(users_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+
+# The agents' fork server (deploy/process/fork_server.hpp) over real processes:
+# forked and exec'd agents' records byte-identical, robots' own PIDs and
+# surroundings, one-line errors.
+add_executable(fork_server_integration_test harness.cpp fork_server_test.cpp)
+target_link_libraries(fork_server_integration_test PRIVATE swarm_process nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
+target_compile_definitions(fork_server_integration_test PRIVATE
+  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
+add_dependencies(fork_server_integration_test swarm world_server robot_agent monitor neighbour_keeper)
+gtest_discover_tests(fork_server_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)

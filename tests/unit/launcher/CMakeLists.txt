@@ -26,3 +26,7 @@ gtest_discover_tests(view_host_test)
 add_executable(text_file_test text_file_test.cpp csv_test.cpp)
 target_link_libraries(text_file_test PRIVATE swarm_common GTest::gtest_main swarm_warnings)
 gtest_discover_tests(text_file_test)
+# deploy/process/fork_server.hpp's pure part: the fork request's encoding and request_for.
+add_executable(fork_request_test fork_request_test.cpp)
+target_link_libraries(fork_request_test PRIVATE swarm_process GTest::gtest_main swarm_warnings)
+gtest_discover_tests(fork_request_test)
