@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -288,9 +289,9 @@ int agents(const AgentsOptions& opt) {
   std::cerr << "swarm agents: " << ids.size() << " agents (ids " << format_id_spec(ids) << ") at " << host
             << " for the world at " << info.world << ", domain " << info.domain << "; log " << fc.log << "\n";
   try {
-    for (int id : ids) {
-      if (stop_signal() != 0) break;
-      fleet.start(id);
+    for (std::size_t at = 0; at < ids.size() && stop_signal() == 0; at += 64) {
+      fleet.start_all({ids.begin() + static_cast<std::ptrdiff_t>(at),
+                       ids.begin() + static_cast<std::ptrdiff_t>(std::min(ids.size(), at + 64))});
     }
   } catch (const std::exception& e) {
     std::cerr << "swarm agents: " << e.what() << "\n";

@@ -120,30 +120,61 @@ std::vector<std::string> AgentFleet::argv(int robot) const {
   return a;
 }
 
-pid_t AgentFleet::start(int robot) {
+std::vector<std::string> AgentFleet::env(int robot) const {
   const auto k = static_cast<std::size_t>(shard_of(robot));
   if (robot < 0 || k >= config_.shard_configs.size()) {
     throw std::runtime_error("robot " + std::to_string(robot) + " has no shard configuration");
   }
   // SWARM_IDENTITY names the robot's credentials in a secured run's configuration (launcher/security.hpp).
+  return {"CYCLONEDDS_URI=file://" + config_.shard_configs[k], "SWARM_IDENTITY=robot-" + std::to_string(robot)};
+}
+
+void AgentFleet::record(int robot, pid_t pid) {
+  // An earlier PID keeps naming the robot, so that its exit, reaped later, is still the robot's.
+  pid_[robot] = pid;
+  robot_[pid] = robot;
+}
+
+pid_t AgentFleet::start(int robot) {
+  const auto e = env(robot);
   // SIGTERM held until robot_agent has its handler: stopped during its start-up
   // (loading, argument parsing), an agent still exits 0, not by the signal.
-  const std::vector<std::string> env = {"CYCLONEDDS_URI=file://" + config_.shard_configs[k],
-                                       "SWARM_IDENTITY=robot-" + std::to_string(robot)};
   pid_t pid = 0;
   if (forks_) {
     // Forked by the fork server, as an exec from here would have started it.
     auto& srv = server();
     const auto a = argv(robot);
-    pid = srv.fork(process::request_for(kids_.prepare(a, env, config_.log, config_.nice, /*hold_sigterm=*/true)));
+    pid = srv.fork(process::request_for(kids_.prepare(a, e, config_.log, config_.nice, /*hold_sigterm=*/true)));
     kids_.adopt(pid, a.front());
   } else {
-    pid = kids_.spawn(argv(robot), env, config_.log, config_.nice, /*hold_sigterm=*/true);
+    pid = kids_.spawn(argv(robot), e, config_.log, config_.nice, /*hold_sigterm=*/true);
   }
-  // An earlier PID keeps naming the robot, so that its exit, reaped later, is still the robot's.
-  pid_[robot] = pid;
-  robot_[pid] = robot;
+  record(robot, pid);
   return pid;
+}
+
+void AgentFleet::start_all(const std::vector<int>& robots) {
+  if (!forks_) {
+    for (int robot : robots) start(robot);
+    return;
+  }
+  auto& srv = server();
+  std::vector<process::ForkRequest> rs;
+  for (int robot : robots) {
+    rs.push_back(process::request_for(kids_.prepare(argv(robot), env(robot), config_.log, config_.nice, true)));
+  }
+  const auto forked = srv.fork_all(rs);
+  std::string error;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (forked[i].pid > 0) {
+      kids_.adopt(forked[i].pid, rs[i].argv.front());
+      record(robots[i], forked[i].pid);
+    } else if (error.empty()) {
+      error = "the agents' fork server (pid " + std::to_string(srv.server()) + "): robot " + std::to_string(robots[i]) +
+              ": " + forked[i].error;
+    }
+  }
+  if (!error.empty()) throw std::runtime_error(error);
 }
 
 std::optional<int> AgentFleet::robot_of(pid_t pid) const {

@@ -60,6 +60,9 @@ class AgentFleet {
 
   /// Starts robot's agent process (again, after it exited); returns its PID. Throws on failure.
   pid_t start(int robot);
+  /// Starts each of `robots` (the fork server's requests sent ahead of its
+  /// answers). Throws on the first failure, the robots started before it kept.
+  void start_all(const std::vector<int>& robots);
   /// The robot a PID of this fleet runs or ran (an earlier process of a restarted robot too).
   std::optional<int> robot_of(pid_t pid) const;
   /// The PID of robot's latest process (0: never started); it may have exited.
@@ -83,6 +86,8 @@ class AgentFleet {
  private:
   /// Starts the fork server on the first call; throws when it has exited since.
   process::ForkClient& server();
+  std::vector<std::string> env(int robot) const;
+  void record(int robot, pid_t pid);
 
   Children& kids_;
   FleetConfig config_;

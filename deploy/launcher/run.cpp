@@ -7,6 +7,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -165,9 +166,16 @@ void start_run(Live& r, const DdsLayout& layout, const std::string& launcher_xml
   // their discovery message (after most of their lease: 8 s for this launcher's).
   wait_for_world_ports(layout, 10.0);
   r.orders.emplace(layout.domain, launcher_xml);
-  for (int i : local_ids) {
-    if (stop_signal() != 0) break;
-    r.fleet.start(i);
+  const double t0 = r.now_s();
+  // In batches of 64, between which a stop signal is heard.
+  for (std::size_t at = 0; at < local_ids.size() && stop_signal() == 0; at += 64) {
+    r.fleet.start_all({local_ids.begin() + static_cast<std::ptrdiff_t>(at),
+                       local_ids.begin() + static_cast<std::ptrdiff_t>(std::min(local_ids.size(), at + 64))});
+  }
+  if (!local_ids.empty()) {
+    std::ofstream(r.launcher_log, std::ios::app)
+        << "swarm: " << r.fleet.pids().size() << " agents started (" << (r.fleet.forks() ? "fork server" : "exec")
+        << ") from " << t0 << " s to " << r.now_s() << " s after launch\n";
   }
 }
 

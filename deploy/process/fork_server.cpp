@@ -15,7 +15,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <sstream>
 #include <stdexcept>
+#include <algorithm>
 
 extern char** environ;
 
@@ -87,9 +89,17 @@ int thread_count() {
   return n;
 }
 
+bool send_all(int fd, const std::string& m) {
+  ssize_t n;
+  do {
+    n = send(fd, m.data(), m.size(), MSG_NOSIGNAL);
+  } while (n < 0 && errno == EINTR);
+  return n == static_cast<ssize_t>(m.size());
+}
+
 /// In the forked child, once its parent (the fork server's intermediate) has
 /// handed it to the reaper: everything an exec from the reaper would have given it.
-void become(const ForkRequest& r, char* title, std::size_t title_size) {
+void become(const ForkRequest& r, char* title, std::size_t title_size, int fd, std::uint64_t tag) {
   // The intermediate exits right after the fork; until the reaper has adopted
   // us a death signal would fire at the intermediate's exit.
   for (int i = 0; getppid() != r.reaper; ++i) {
@@ -102,6 +112,8 @@ void become(const ForkRequest& r, char* title, std::size_t title_size) {
   }
   prctl(PR_SET_PDEATHSIG, r.death_signal);
   if (getppid() != r.reaper) _exit(127);  // the requester died in between
+  // The answer, now that the requester may wait for this PID: from here on its child.
+  if (!send_all(fd, "pid " + std::to_string(getpid()) + " " + std::to_string(tag))) _exit(127);
   setpgid(0, r.group);
   for (int sig = 1; sig < NSIG; ++sig) {
     if (sig == SIGKILL || sig == SIGSTOP) continue;
@@ -113,10 +125,10 @@ void become(const ForkRequest& r, char* title, std::size_t title_size) {
   setpriority(PRIO_PROCESS, 0, r.niceness);
   if (!r.cwd.empty() && chdir(r.cwd.c_str()) != 0) die(("chdir " + r.cwd).c_str());
   if (!r.log.empty()) {
-    const int fd = open(r.log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd >= 0) {
-      dup2(fd, STDOUT_FILENO);
-      dup2(fd, STDERR_FILENO);
+    const int logfd = open(r.log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (logfd >= 0) {
+      dup2(logfd, STDOUT_FILENO);
+      dup2(logfd, STDERR_FILENO);
     }
   }
   const int null = open("/dev/null", O_RDONLY | O_CLOEXEC);
@@ -148,13 +160,6 @@ void become(const ForkRequest& r, char* title, std::size_t title_size) {
   sigprocmask(SIG_SETMASK, &mask, nullptr);
 }
 
-bool send_all(int fd, const std::string& m) {
-  ssize_t n;
-  do {
-    n = send(fd, m.data(), m.size(), MSG_NOSIGNAL);
-  } while (n < 0 && errno == EINTR);
-  return n == static_cast<ssize_t>(m.size());
-}
 
 }  // namespace
 
@@ -206,9 +211,10 @@ ForkRequest request_for(const Spawn& s) {
   return r;
 }
 
-std::string encode(const ForkRequest& r) {
+std::string encode(const ForkRequest& r, std::uint64_t tag) {
   std::string out;
   put(out, kMagic);
+  put(out, std::to_string(tag));
   put(out, static_cast<long long>(r.argv.size()));
   for (const auto& a : r.argv) put(out, a);
   put(out, static_cast<long long>(r.env.size()));
@@ -224,10 +230,12 @@ std::string encode(const ForkRequest& r) {
   return out;
 }
 
-std::optional<ForkRequest> decode(std::string_view message) {
+std::optional<ForkRequest> decode(std::string_view message, std::uint64_t* tag) {
   Reader in{message};
   ForkRequest r;
   if (in.field() != kMagic) return std::nullopt;
+  const auto t = in.number<std::uint64_t>();
+  if (tag != nullptr) *tag = t;
   r.argv = in.list();
   r.env = in.list();
   r.cwd = std::string(in.field());
@@ -251,28 +259,58 @@ ForkClient::~ForkClient() {
 }
 
 pid_t ForkClient::fork(const ForkRequest& r, double timeout_s) {
+  const auto f = fork_all({r}, timeout_s, 1).at(0);
+  if (f.pid <= 0) throw std::runtime_error(name_ + " (pid " + std::to_string(server_) + "): " + f.error);
+  return f.pid;
+}
+
+std::vector<ForkClient::Forked> ForkClient::fork_all(const std::vector<ForkRequest>& rs, double timeout_s,
+                                                     std::size_t window) {
   const std::string who = name_ + " (pid " + std::to_string(server_) + ")";
-  if (!send_all(fd_, encode(r))) throw std::runtime_error(who + " is gone: " + std::strerror(errno));
-  pollfd p{fd_, POLLIN, 0};
-  int ready;
-  do {
-    ready = poll(&p, 1, static_cast<int>(timeout_s * 1000));
-  } while (ready < 0 && errno == EINTR);
-  if (ready == 0) throw std::runtime_error(who + " did not answer within " + std::to_string(static_cast<int>(timeout_s)) + " s");
-  char buf[512];
-  ssize_t n;
-  do {
-    n = recv(fd_, buf, sizeof buf - 1, 0);
-  } while (n < 0 && errno == EINTR);
-  if (n <= 0) throw std::runtime_error(who + " is gone: it closed its socket without an answer (see its log)");
-  const std::string reply(buf, static_cast<std::size_t>(n));
-  if (reply.rfind("pid ", 0) == 0) {
-    pid_t pid = 0;
-    if (std::from_chars(reply.data() + 4, reply.data() + reply.size(), pid).ptr == reply.data() + reply.size() && pid > 0) {
-      return pid;
+  std::vector<Forked> out(rs.size());
+  // Tags of this call: first + i for request i (an answer of an earlier, failed call is dropped).
+  const std::uint64_t first = next_tag_;
+  next_tag_ += rs.size();
+  std::size_t sent = 0, answered = 0;
+  window = std::max<std::size_t>(1, window);
+  while (answered < rs.size()) {
+    while (sent < rs.size() && sent - answered < window) {
+      if (!send_all(fd_, encode(rs[sent], first + sent))) throw std::runtime_error(who + " is gone: " + std::strerror(errno));
+      ++sent;
     }
+    pollfd p{fd_, POLLIN, 0};
+    int ready;
+    do {
+      ready = poll(&p, 1, static_cast<int>(timeout_s * 1000));
+    } while (ready < 0 && errno == EINTR);
+    if (ready == 0) throw std::runtime_error(who + " did not answer within " + std::to_string(static_cast<int>(timeout_s)) + " s");
+    char buf[512];
+    ssize_t n;
+    do {
+      n = recv(fd_, buf, sizeof buf - 1, 0);
+    } while (n < 0 && errno == EINTR);
+    if (n <= 0) throw std::runtime_error(who + " is gone: it closed its socket without an answer (see its log)");
+    // "pid PID TAG" (from the child) or "error TAG WHY" (from the server).
+    std::istringstream in(std::string(buf, static_cast<std::size_t>(n)));
+    std::string kind;
+    std::uint64_t tag = 0;
+    long long pid = 0;
+    in >> kind;
+    if (kind == "pid") in >> pid >> tag;
+    else in >> tag;
+    if (!in || tag < first || tag >= first + rs.size() || (kind != "pid" && kind != "error")) continue;
+    auto& f = out[tag - first];
+    if (f.pid != 0 || !f.error.empty()) continue;  // answered already
+    if (kind == "pid" && pid > 0) {
+      f.pid = static_cast<pid_t>(pid);
+    } else {
+      std::string why;
+      std::getline(in >> std::ws, why);
+      f.error = kind == "pid" ? "a bad answer" : why;
+    }
+    ++answered;
   }
-  throw std::runtime_error(who + ": " + (reply.rfind("error ", 0) == 0 ? reply.substr(6) : "a bad answer '" + reply + "'"));
+  return out;
 }
 
 std::pair<int, int> fork_socket() {
@@ -295,6 +333,11 @@ int serve_forks(int fd, char* title, std::size_t title_size,
     std::fprintf(stderr, "fork server: %d threads before its first fork; it must have one (a fork copies only the caller)\n", n);
     return 1;
   }
+  // The middle processes are the kernel's to reap: no zombie, no wait here.
+  struct sigaction chld {};
+  chld.sa_handler = SIG_IGN;
+  sigemptyset(&chld.sa_mask);
+  sigaction(SIGCHLD, &chld, nullptr);
   std::vector<char> buf(kMaxMessage);
   for (;;) {
     ssize_t n;
@@ -306,51 +349,27 @@ int serve_forks(int fd, char* title, std::size_t title_size,
       std::fprintf(stderr, "fork server: recv: %s\n", std::strerror(errno));
       return 1;
     }
-    auto r = decode(std::string_view(buf.data(), static_cast<std::size_t>(n)));
+    std::uint64_t tag = 0;
+    auto r = decode(std::string_view(buf.data(), static_cast<std::size_t>(n)), &tag);
     if (!r) {
-      if (!send_all(fd, "error a malformed request")) return 1;
-      continue;
-    }
-    int pipefd[2];
-    if (pipe2(pipefd, O_CLOEXEC) != 0) {
-      if (!send_all(fd, std::string("error pipe: ") + std::strerror(errno))) return 1;
+      if (!send_all(fd, "error " + std::to_string(tag) + " a malformed request")) return 1;
       continue;
     }
     std::fflush(nullptr);  // nothing buffered is written twice
     const pid_t mid = ::fork();
     if (mid == 0) {
-      // The intermediate: forks the child, tells its PID, exits, so that the
-      // child is orphaned to the requester (a subreaper).
+      // The middle process: forks the child and exits, so that the child is
+      // orphaned to the requester (a subreaper).
       const pid_t kid = ::fork();
       if (kid == 0) {
-        close(pipefd[0]);
-        close(pipefd[1]);
-        become(*r, title, title_size);
+        // The child answers for itself, once adopted, then leaves the server's socket (become closes it).
+        become(*r, title, title_size, fd, tag);
         std::exit(run(r->argv));
       }
-      const int v = kid > 0 ? kid : -errno;
-      (void)!write(pipefd[1], &v, sizeof v);
+      if (kid < 0) (void)send_all(fd, "error " + std::to_string(tag) + " fork: " + std::strerror(errno));
       _exit(0);
     }
-    close(pipefd[1]);
-    int v = 0;
-    std::string reply;
-    if (mid < 0) {
-      reply = std::string("error fork: ") + std::strerror(errno);
-    } else {
-      ssize_t got;
-      do {
-        got = read(pipefd[0], &v, sizeof v);
-      } while (got < 0 && errno == EINTR);
-      int status = 0;
-      while (waitpid(mid, &status, 0) < 0 && errno == EINTR) {
-      }
-      if (got != static_cast<ssize_t>(sizeof v) || v == 0) reply = "error the intermediate process failed";
-      else if (v < 0) reply = std::string("error fork: ") + std::strerror(-v);
-      else reply = "pid " + std::to_string(v);
-    }
-    close(pipefd[0]);
-    if (!send_all(fd, reply)) return 1;
+    if (mid < 0 && !send_all(fd, "error " + std::to_string(tag) + " fork: " + std::strerror(errno))) return 1;
   }
 }
 

@@ -51,9 +51,10 @@ bool operator==(const ForkRequest& a, const ForkRequest& b);
 /// process as the reaper. s.argv is taken as it is.
 ForkRequest request_for(const Spawn& s);
 
-/// One message (length-prefixed fields); decode() is nullopt for anything else.
-std::string encode(const ForkRequest& r);
-std::optional<ForkRequest> decode(std::string_view message);
+/// One message (length-prefixed fields, `tag` first: the answer names it);
+/// decode() is nullopt for anything else.
+std::string encode(const ForkRequest& r, std::uint64_t tag = 0);
+std::optional<ForkRequest> decode(std::string_view message, std::uint64_t* tag = nullptr);
 
 /// The requester's side. The server runs with the other end of a socketpair
 /// (SOCK_SEQPACKET) as one of its file descriptors; this process must be a
@@ -71,12 +72,22 @@ class ForkClient {
   /// from now on). Throws std::runtime_error with one line (the server is gone,
   /// did not answer within `timeout_s`, or could not fork).
   pid_t fork(const ForkRequest& r, double timeout_s = 30.0);
+  /// One child per request, the requests sent ahead of the answers (at most
+  /// `window` outstanding), so that the server forks them back to back: for
+  /// each, its PID, or 0 and why not (`error`). Throws std::runtime_error with
+  /// one line when the server is gone or stops answering for `timeout_s`.
+  struct Forked {
+    pid_t pid = 0;
+    std::string error;
+  };
+  std::vector<Forked> fork_all(const std::vector<ForkRequest>& rs, double timeout_s = 30.0, std::size_t window = 16);
   pid_t server() const { return server_; }
 
  private:
   int fd_ = -1;
   pid_t server_ = 0;
   std::string name_;
+  std::uint64_t next_tag_ = 1;
 };
 
 /// A socketpair for a fork server: {this end, the server's end}, both close-on-exec
@@ -88,7 +99,10 @@ std::pair<int, int> fork_socket();
 void become_subreaper();
 
 /// The server: serves requests on `fd` until it closes (returns 0) or fails
-/// (returns 1, one line on stderr). A child runs `run(argv)` and exits with
+/// (returns 1, one line on stderr). It does not wait for a child: the child
+/// answers its request itself ("pid PID TAG", on the server's socket, which it
+/// closes then), and the middle processes are reaped by the kernel (SIGCHLD
+/// ignored here). A child runs `run(argv)` and exits with
 /// what it returns (std::exit: atexit handlers and static destructors, as a
 /// main that returns). `title` is this process's own argv area (argv[0] to the
 /// end of the last argument): a child writes its command line there, so that

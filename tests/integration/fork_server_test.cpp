@@ -93,7 +93,7 @@ TEST(ForkServer, ForkedAgentsRecordWhatExecdOnesDoKilledFrozenAndRestartedInclud
     EXPECT_NE(log.find("killed robot 3"), std::string::npos) << log;
     EXPECT_NE(log.find("froze robot 7"), std::string::npos) << log;
     EXPECT_NE(log.find("restarted robot 9"), std::string::npos) << log;
-    EXPECT_EQ(log.find("fork server"), std::string::npos) << log;
+    EXPECT_EQ(log.find("fork server (pid"), std::string::npos) << log;
   }
 }
 
