@@ -93,7 +93,9 @@ process::ForkClient& AgentFleet::server() {
   // Its robots are orphaned to this process, which reaps them as its own children.
   process::become_subreaper();
   const auto [mine, theirs] = process::fork_socket();
-  process::Spawn s = kids_.prepare(server_argv(), {}, config_.log);
+  // LD_BIND_NOW: every symbol bound once, in the server, not lazily in each robot
+  // (a robot's environment is the request's: without it).
+  process::Spawn s = kids_.prepare(server_argv(), {"LD_BIND_NOW=1"}, config_.log);
   s.pass_fd = theirs;
   pid_t pid = 0;
   try {

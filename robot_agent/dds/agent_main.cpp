@@ -18,6 +18,7 @@
 #include <string_view>
 #include <thread>
 
+#include "common/vouch.hpp"
 #include "process/fork_server.hpp"
 #include "scenario/yaml_input.hpp"
 
@@ -156,6 +157,9 @@ int agent_fork_server(int argc, char** argv, const ProgramInfo& info, const Brai
       // each robot loads it and says what is wrong, as an exec'd one would
     }
   }
+  // OpenSSL's first use (its configuration, providers, the HMAC that marks every
+  // message: common/vouch.hpp) made once, here, rather than in every robot.
+  (void)vouch::tag("fork server", {"warm-up"});
   // The argv area, where each robot writes its own command line (/proc/PID/cmdline).
   char* title = argv[0];
   const std::size_t title_size = static_cast<std::size_t>(argv[argc - 1] + std::strlen(argv[argc - 1]) + 1 - argv[0]);
