@@ -75,7 +75,7 @@ std::vector<std::string> AgentFleet::server_argv() const {
   std::size_t longest = 16;
   for (const auto& w : argv(0)) longest += w.size() + 1;
   const std::string exe = find_agent_program("robot_agent", config_.bin_dir);
-  std::vector<std::string> a = {exe, "--fork-server", "3", "--scenario", config_.scenario};
+  std::vector<std::string> a = {exe, "--fork-server", "3"};
   std::size_t used = 0;
   for (const auto& w : a) used += w.size() + 1;
   a.push_back(std::string(longest > used ? longest - used : 1, ' '));
@@ -95,7 +95,8 @@ process::ForkClient& AgentFleet::server() {
   const auto [mine, theirs] = process::fork_socket();
   // LD_BIND_NOW: every symbol bound once, in the server, not lazily in each robot
   // (a robot's environment is the request's: without it).
-  process::Spawn s = kids_.prepare(server_argv(), {"LD_BIND_NOW=1"}, config_.log);
+  process::Spawn s =
+      kids_.prepare(server_argv(), {"LD_BIND_NOW=1", "SWARM_FORK_SERVER_SCENARIO=" + config_.scenario}, config_.log);
   s.pass_fd = theirs;
   pid_t pid = 0;
   try {

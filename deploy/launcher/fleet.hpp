@@ -32,8 +32,9 @@ struct FleetConfig {
   int nice = 0;                            ///< scheduling niceness relative to the launcher
   /// How agents start: "fork" (robot_agent --fork-server, started once, forks
   /// each robot), "exec" (a fork and exec per robot), "auto" (fork for the
-  /// built-in robot_agent, exec for any other program).
-  std::string spawn = "auto";
+  /// built-in robot_agent, exec for any other program). The launcher's own
+  /// default is auto (--agent-spawn); a fleet made without saying execs.
+  std::string spawn = "exec";
 };
 
 /// True when `command` (agent_command) is the built-in robot_agent alone: the
@@ -79,8 +80,8 @@ class AgentFleet {
   /// The fork server's PID (0: none started); it is one of the Children but runs no robot.
   pid_t server_pid() const { return client_ ? client_->server() : 0; }
   bool is_server(pid_t pid) const { return pid > 0 && pid == server_pid(); }
-  /// The fork server's argv: robot_agent --fork-server 3 --scenario SCENARIO and room
-  /// for the longest robot command line.
+  /// The fork server's argv: robot_agent --fork-server 3 and room for the longest
+  /// robot command line (its environment names the scenario: SWARM_FORK_SERVER_SCENARIO).
   std::vector<std::string> server_argv() const;
 
  private:

@@ -146,10 +146,12 @@ int agent_fork_server(int argc, char** argv, const ProgramInfo& info, const Brai
     return exit_code::kBadInput;
   }
   // The run's scenario, parsed once here (each robot checks the file still holds it).
+  // (Named in the server's environment, not its command line, which names no run:
+  // counting a run's processes by its scenario's path counts robots only.)
   static Preloaded pre;
-  if (argc >= 5 && std::string_view(argv[3]) == "--scenario") {
+  if (const char* path = std::getenv("SWARM_FORK_SERVER_SCENARIO"); path != nullptr && *path != '\0') {
     try {
-      pre.path = argv[4];
+      pre.path = path;
       pre.text = scenario::read_input_file(pre.path, "scenario");
       pre.s = scenario::load_text(pre.text, pre.path, {});
       g_preloaded = &pre;

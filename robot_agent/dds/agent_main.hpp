@@ -43,12 +43,13 @@ struct ProgramInfo {
 /// `make` and runs the agent's edge. Returns the process exit code.
 int agent_main(int argc, char** argv, const ProgramInfo& info, const BrainFactory& make);
 
-/// `PROGRAM --fork-server FD [--scenario PATH] [ROOM]`: the launcher's fork server for this
+/// `PROGRAM --fork-server FD [ROOM]`: the launcher's fork server for this
 /// program's agents (deploy/process/fork_server.hpp, launcher/fleet.cpp). The
 /// libraries are loaded once, here; each request forks a robot process that
 /// runs agent_main with the request's command line and environment (its own
 /// DDS participant, made after the fork: no Cyclone entity or thread exists
-/// here); the scenario at PATH is parsed once, here. True when argv asks for it.
+/// here); the scenario named by SWARM_FORK_SERVER_SCENARIO is parsed once,
+/// here. True when argv asks for it.
 bool is_fork_server(int argc, char** argv);
 int agent_fork_server(int argc, char** argv, const ProgramInfo& info, const BrainFactory& make);
 

@@ -248,6 +248,9 @@ TEST(Forgery, SnapshotsOrdersFramesAndDisposesFromOthersAreRefusedAndTheRecordIs
   std::string xml = read_file(run + "/dds/watch.xml");
   std::string peers;
   for (int port : udp_ports_of(agent)) peers += "<Peer address=\"127.0.0.1:" + std::to_string(port) + "\"/>";
+  // And the launcher, the process orders' reader: a forked agent holds none of
+  // its sockets (an exec'd one inherited them, and with them its ports).
+  for (int port : udp_ports_of(pid)) peers += "<Peer address=\"127.0.0.1:" + std::to_string(port) + "\"/>";
   ASSERT_FALSE(peers.empty());
   xml.replace(xml.find("</Peers>"), 0, peers);
   std::ofstream(dir + "/forger.xml") << xml;

@@ -307,11 +307,14 @@ TEST_P(Forged, ACopiedRunIdForgesNoOrderFrameOrSnapshot) {
   const std::string& base = long_baseline();
   const pid_t pid = start_swarm(with(kLongRun, {"--security", on_off(secured), "--out", run}), dir);
   ASSERT_TRUE(eventually([&] { return fs::exists(run + "/progress"); }, 120.0));
-  // Peered with the world, the monitor and robot 5's agent (whose frame reader it targets).
+  // Peered with the world, the monitor, robot 5's agent (whose frame reader it
+  // targets) and the launcher (the process orders' reader: a forked agent holds
+  // none of its sockets, an exec'd one inherited them, and with them its ports).
   const pid_t agent = robot_agent_pid(run, 5);
   ASSERT_GT(agent, 0);
   std::string xml = outsider_xml(run, secured), peers;
   for (int port : udp_ports_of(agent)) peers += "<Peer address=\"127.0.0.1:" + std::to_string(port) + "\"/>";
+  for (int port : udp_ports_of(pid)) peers += "<Peer address=\"127.0.0.1:" + std::to_string(port) + "\"/>";
   xml.replace(xml.find("</Peers>"), 0, peers);
   const auto counts = intrude(dir, run, xml, 5, 6.0, "copy");
   const bool still_running = !fs::exists(run + "/summary.json");

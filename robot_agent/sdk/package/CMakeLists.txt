@@ -9,7 +9,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 # In dependency order: what the linker reads first needs what follows.
-set(SWARM_SDK_TARGETS swarm_sdk swarm_agent_edge swarm_agent_core swarm_scenario swarm_dds swarm_vouch swarm_version)
+set(SWARM_SDK_TARGETS swarm_sdk swarm_agent_edge swarm_agent_core swarm_scenario swarm_dds swarm_vouch swarm_process swarm_version)
 set(SWARM_SDK_LIBDIR ${CMAKE_INSTALL_LIBDIR}/swarm)
 set(SWARM_SDK_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/swarm)
 set(SWARM_SDK_LIBS ${SWARM_SDK_TARGETS})
