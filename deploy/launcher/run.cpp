@@ -7,6 +7,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -92,6 +93,8 @@ double agents_cpu_now(const Live& r) {
   for (const pid_t p : r.fleet.pids()) {
     if (r.kids.running(p)) cpu += cpu_s_so_far(p);
   }
+  // The fork server's own CPU (loading the libraries once, forking) is the agents' too.
+  if (r.kids.running(r.fleet.server_pid())) cpu += cpu_s_so_far(r.fleet.server_pid());
   return cpu;
 }
 
@@ -114,6 +117,11 @@ void reap(Live& r) {
     } else if (e.pid == r.monitor) {
       r.monitor_cpu_s = e.cpu_s;
       carry_out(r, r.sup.on_monitor_exit(e.code, now));
+    } else if (r.fleet.is_server(e.pid)) {
+      // No robot: a robot started after this fails with a line that names it.
+      r.agents_cpu_s += e.cpu_s;
+      std::ofstream(r.launcher_log, std::ios::app)
+          << "swarm: the agents' fork server (pid " << e.pid << ") exited with code " << e.code << "\n";
     } else {
       r.agents_cpu_s += e.cpu_s;
       r.sup.on_agent_exit(e.code, r.orders->killed_by_order(e.pid));
@@ -158,9 +166,16 @@ void start_run(Live& r, const DdsLayout& layout, const std::string& launcher_xml
   // their discovery message (after most of their lease: 8 s for this launcher's).
   wait_for_world_ports(layout, 10.0);
   r.orders.emplace(layout.domain, launcher_xml);
-  for (int i : local_ids) {
-    if (stop_signal() != 0) break;
-    r.fleet.start(i);
+  const double t0 = r.now_s();
+  // In batches of 64, between which a stop signal is heard.
+  for (std::size_t at = 0; at < local_ids.size() && stop_signal() == 0; at += 64) {
+    r.fleet.start_all({local_ids.begin() + static_cast<std::ptrdiff_t>(at),
+                       local_ids.begin() + static_cast<std::ptrdiff_t>(std::min(local_ids.size(), at + 64))});
+  }
+  if (!local_ids.empty()) {
+    std::ofstream(r.launcher_log, std::ios::app)
+        << "swarm: " << r.fleet.pids().size() << " agents started (" << (r.fleet.forks() ? "fork server" : "exec")
+        << ") from " << t0 << " s to " << r.now_s() << " s after launch\n";
   }
 }
 
@@ -204,6 +219,7 @@ RunPlan plan_of(const RunOptions& opt, const scenario::Scenario& s, const fs::pa
   p.monitor_nice = opt.monitor_nice;
   p.agent_nice = opt.agent_nice;
   p.agent_command = s.agent_command;
+  p.agent_spawn = opt.agent_spawn;
   return p;
 }
 
@@ -220,7 +236,10 @@ int run(const RunOptions& opt) {
   try {
     s = scenario::load(opt.scenario, opt.overrides);
     // The robot program must be startable here before anything starts (none runs here without local ids).
-    if (!opt.distributed || !opt.local_ids.empty()) check_agent_command(s.agent_command, self_dir(), opt.scenario.value_or("(defaults)"));
+    if (!opt.distributed || !opt.local_ids.empty()) {
+      check_agent_command(s.agent_command, self_dir(), opt.scenario.value_or("(defaults)"));
+      check_agent_spawn(opt.agent_spawn, s.agent_command, self_dir());
+    }
     local_ids = local_ids_of(opt, s.robots);
     dir.emplace(opt, s);
   } catch (const scenario::ScenarioError& e) {
@@ -296,6 +315,7 @@ int run(const RunOptions& opt) {
   f.wall_s = std::chrono::duration<double>(Clock::now() - t_launch).count();
   f.domain = dds->layout().domain;
   f.agent_processes = static_cast<int>(r.fleet.pids().size());
+  if (f.agent_processes > 0) f.agent_spawn = r.fleet.forks() ? "fork" : "exec";
   f.distributed = opt.distributed;
   f.secure = dds->secure();
   f.local_ids = local_ids;
