@@ -213,8 +213,9 @@ TEST(Security, IntruderWithAnAgentsCredentialsCannotWriteWhatIsNotItsOwn) {
 // vouches for its writers and hellos; with it, DDS Security does. Either way
 // no forgery is obeyed and the record equals the undisturbed run's.
 
-/// Long enough for the copy and fault cases' intruder to find the world and forge while the run goes on.
-const std::vector<std::string> kLongRun = {"run", "--robots", "10", "--steps", "400000", "--seed", "5", "--quiet"};
+/// Long enough for the copy and fault cases' intruder to find the world and forge while the run goes on
+/// (it forges for up to 6 s): on a quiet machine 400,000 steps took 4.8 s with forked agents, 5.9 s exec'd.
+const std::vector<std::string> kLongRun = {"run", "--robots", "10", "--steps", "800000", "--seed", "5", "--quiet"};
 
 const std::string& long_baseline() {
   static const std::string dir = [] {
