@@ -6,6 +6,8 @@
 #include <atomic>
 #include <cstdio>
 #include <csignal>
+#include <cstdlib>
+#include <cstring>
 
 #include "common/exit_codes.hpp"
 #include "monitor/core/measures.hpp"
@@ -57,6 +59,12 @@ int main(int argc, char** argv) {
     if (!add_kind.empty()) {
       swarm::monitor::add_event(s, opt.run_dir, {add_step, add_kind, -1, add_detail});
       return swarm::exit_code::kOk;
+    }
+    // For tests only (tests/integration/isolation_test.cpp): SWARM_TEST_BEFORE_HELLO=monitor:stop stops
+    // the monitor (SIGSTOP) before its participant exists, as a machine that never schedules it would.
+    if (const char* t = std::getenv("SWARM_TEST_BEFORE_HELLO"); t && std::strcmp(t, "monitor:stop") == 0) {
+      spdlog::error("monitor: SWARM_TEST_BEFORE_HELLO=monitor:stop: stop before its participant");
+      std::raise(SIGSTOP);
     }
     return swarm::monitor::run_monitor(s, opt, g_stop);
   } catch (const swarm::scenario::ScenarioError& e) {

@@ -287,20 +287,18 @@ TEST(Startup, AStartUpThatCannotFinishFailsWithATruthfulSummaryAgentsLagging) {
 TEST(Startup, AStartUpThatCannotFinishFailsWithATruthfulSummaryMonitorLagging) {
   const auto dir = fresh_dir("iso-startup-monitor");
   const std::string run = dir + "/run";
-  const pid_t launcher = start_swarm({"run", "--robots", "4", "--steps", "2000", "--startup-timeout", "10", "--out", run}, dir);
-  // The monitor frozen as it starts (a loaded machine that never schedules it): its lease lapses.
-  pid_t monitor = 0;
-  ASSERT_TRUE(eventually([&] {
-    const auto ps = processes_with("/monitor --scenario " + run + "/");
-    if (ps.empty()) return false;
-    monitor = ps.front();
-    return kill(monitor, SIGSTOP) == 0;
-  }, 120.0));
+  // The monitor stops itself before its participant exists (a loaded machine that never schedules
+  // it), whatever the speed of the agents' start-up: freezing it from here raced a fast start-up.
+  pid_t launcher = 0;
+  {
+    TestFault fault("monitor:stop");
+    launcher = start_swarm({"run", "--robots", "4", "--steps", "2000", "--startup-timeout", "10", "--out", run}, dir);
+  }
   Result r;
   r.code = wait_swarm(launcher, 240.0);
   r.out = read_file(dir + "/launcher.out");
   r.err = read_file(dir + "/launcher.err");
-  kill(monitor, SIGCONT);
+  for (const pid_t monitor : processes_with("/monitor --scenario " + run + "/")) kill(monitor, SIGCONT);
   expect_truthful_failed_startup(run, r, 10.0, 4, "the monitor");
 }
 
