@@ -24,6 +24,12 @@ add_test(NAME netns_distributed_test
                  ${CMAKE_BINARY_DIR}/test-runs/netns)
 set_tests_properties(netns_distributed_test PROPERTIES
   LABELS "integration;netns" RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77)
+# The same with case b, 20 % UDP loss on one agent host (flaky here: deploy/netns/netns_run.sh says why).
+add_test(NAME netns_loss_test
+         COMMAND ${CMAKE_COMMAND} -E env NETNS_LOSS=1 ${PROJECT_SOURCE_DIR}/deploy/netns/netns_run.sh
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_BINARY_DIR}/test-runs/netns-loss)
+set_tests_properties(netns_loss_test PROPERTIES
+  LABELS "long;netns" RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77)
 
 # swarm run --hosts: the hosts file and the id split (unit), bad hosts files on the command line.
 add_executable(hosts_test hosts_test.cpp)
