@@ -503,6 +503,7 @@ int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& 
   launcher::Children kids;
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
+  const char* program = c.engine == "inprocess" ? "swarm_floor" : "swarm run";  // in the messages
   auto fail_run = [&](std::size_t k, const std::string& why) {
     std::cerr << "swarm evolve: " << tasks[k].dir.string() << ": " << why << "; fitness 0\n";
   };
@@ -543,12 +544,12 @@ int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& 
           fail_run(k, ex.what());
         }
       } else if (e.code == exit_code::kBadInput) {
-        std::cerr << "swarm evolve: " << tasks[k].dir.string() << ": swarm run rejected its input (see "
+        std::cerr << "swarm evolve: " << tasks[k].dir.string() << ": " << program << " rejected its input (see "
                   << (tasks[k].dir / "launcher.log").string() << ")\n";
         kids.stop_all(30.0);
         return exit_code::kBadInput;
       } else {
-        fail_run(k, "swarm run exited with code " + std::to_string(e.code));
+        fail_run(k, std::string(program) + " exited with code " + std::to_string(e.code));
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
