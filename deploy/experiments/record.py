@@ -30,6 +30,9 @@ sys.path.insert(0, HERE)
 from claims import *  # noqa: E402,F401,F403  (the rules and helpers of every claim)
 from stats import fisher_two_sided  # noqa: E402
 
+sys.path.insert(0, os.path.join(HERE, "readings"))
+from forensics import components  # noqa: E402  (the range graph's components, centre distance <= r, smallest first)
+
 README = os.path.join(HERE, "README.md")
 DATA = os.path.join(HERE, "data")
 RUN_FIXED = ["seed", "engine", "status", "successful", "disconnected_at"]
@@ -67,27 +70,6 @@ def derive_area_bounds(rows):
             "area_below_packed_share": _share(rs, lambda r: float(r["area"]) < float(r[low]))}
 
 
-def _components(points, r):
-    """The components of the range graph (centre distance <= r, as the monitor's): lists of indices."""
-    parent = list(range(len(points)))
-
-    def root(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
-    for i, (xi, yi) in enumerate(points):
-        for j in range(i + 1, len(points)):
-            xj, yj = points[j]
-            if (xi - xj) ** 2 + (yi - yj) ** 2 <= r * r:
-                parent[root(i)] = root(j)
-    groups = {}
-    for i in range(len(points)):
-        groups.setdefault(root(i), []).append(i)
-    return list(groups.values())
-
-
 def derive_lost(run_dir, row):
     """Figs. 4.37-4.41's "which robot gets lost": the robots outside the largest component of the range
     graph at the first split (the monitor's disconnected_at, a multiple of pose_interval), from the
@@ -99,18 +81,17 @@ def derive_lost(run_dir, row):
     import yaml
     with open(os.path.join(run_dir, "scenario.yaml")) as f:
         r = float((yaml.safe_load(f) or {}).get("comm_range", 40))
-    ids, points = [], []
+    points = {}
     with open(os.path.join(run_dir, "poses.csv"), newline="") as f:
         for p in csv.DictReader(f):
             if p["step"] == step and p.get("alive", "1") == "1":
-                ids.append(int(p["robot"]))
-                points.append((float(p["x"]), float(p["y"])))
+                points[int(p["robot"])] = (float(p["x"]), float(p["y"]))
     if not points:
         raise ValueError(f"{run_dir}: no poses at step {step} (disconnected_at)")
-    comps = sorted(_components(points, r), key=len, reverse=True)
+    comps = components(points, r * r)[::-1]  # largest first
     if len(comps) < 2 or len(comps[0]) == len(comps[1]):
         return {"lost": "", "lost_count": "0" if len(comps) < 2 else ""}
-    lost = sorted(ids[i] for c in comps[1:] for i in c)
+    lost = sorted(i for c in comps[1:] for i in c)
     return {"lost": " ".join(str(i) for i in lost), "lost_count": str(len(lost))}
 
 
