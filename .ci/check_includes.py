@@ -48,9 +48,10 @@ RULES = {
     "robot_agent/main.cpp": CORES + ["robot_agent/core", "robot_agent/dds"],
     # the tools of deploy/: the launcher's binary `swarm` dispatches to sweep and evolve
     "deploy/process": CORES,  # child processes for every tool: spawn, reap, pool, capture
-    "deploy/evolve": CORES,
+    "deploy/evolve": CORES + ["deploy/process"],
     "deploy/sweep": CORES + ["deploy/process", "monitor/core"],  # measures and windows name metrics.csv's columns
-    "deploy/view": CORES + ["idl/dds"],
+    # the live view draws the delivered graph's components with the monitor's own pure function
+    "deploy/view": CORES + ["idl/dds", "monitor/core"],
     "deploy/launcher": CORES + ["idl/dds", "deploy/evolve", "deploy/sweep", "deploy/placement", "deploy/process"],
     # where the launcher's agents go (SSH, Slurm, local): part of the launcher's binary
     "deploy/placement": CORES + ["idl/dds", "deploy/launcher", "deploy/process"],
@@ -65,10 +66,6 @@ RULES = {
 
 # (including file, included folder): why it is still there.
 KNOWN = {
-    ("deploy/evolve/evolve.cpp", "deploy/launcher"): "the child processes (launcher/process.hpp) serve evolve too",
-    ("monitor/watch_main.cpp", "deploy/launcher"): "swarm_watch reads the run's Cyclone configuration",
-    ("deploy/view/live.cpp", "monitor/core"): "the live view draws the delivered graph's components with the monitor's "
-                                              "own function (to move into a core both may include)",
 }
 
 ROOTS = ["", "deploy", "idl/common", "idl"]  # the include roots of the build, in order

@@ -16,7 +16,7 @@
 #include <iostream>
 #include <thread>
 
-#include "launcher/cyclone_config.hpp"
+#include "dds/ports.hpp"
 #include "monitor/dds/watch_node.hpp"
 
 namespace {
@@ -78,8 +78,8 @@ int main(int argc, char** argv) {
   auto waiting = [&] {
     const auto now = std::chrono::steady_clock::now();
     return now < ports_until && now < give_up && !fs::exists(fs::path(opt.run_dir) / "summary.json") &&
-           !(swarm::launcher::udp_port_bound(swarm::launcher::discovery_port(opt.domain, 0)) &&
-             swarm::launcher::udp_port_bound(swarm::launcher::discovery_port(opt.domain, 1)));
+           !(swarm::wire::udp_port_bound(swarm::wire::discovery_port(opt.domain, 0)) &&
+             swarm::wire::udp_port_bound(swarm::wire::discovery_port(opt.domain, 1)));
   };
   while (waiting()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   setenv("CYCLONEDDS_URI", ("file://" + fs::absolute(config).string()).c_str(), 1);

@@ -27,7 +27,7 @@
 
 #include "common/exit_codes.hpp"
 #include "common/genome.hpp"
-#include "launcher/process.hpp"
+#include "process/children.hpp"
 
 namespace swarm::evolve {
 namespace {
@@ -500,7 +500,7 @@ int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& 
     }
   }
   std::vector<double> result(tasks.size(), 0.0);
-  launcher::Children kids;
+  process::Children kids;
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
   const char* program = c.engine == "inprocess" ? "swarm_floor" : "swarm run";  // in the messages
@@ -652,7 +652,7 @@ int evolve(const Options& opt) {
     return exit_code::kFailed;
   }
 
-  launcher::on_stop_signals(on_signal);
+  process::record_stop_signals(on_signal);
 
   if (last >= c.generations) {
     std::cout << "evolve " << dir.string() << ": " << last << " generations already done\n";

@@ -1,16 +1,10 @@
-# The launcher's set of children (process.hpp: Children, on deploy/process's
-# spawn and reap), shared with swarm evolve (deploy/evolve).
-add_library(swarm_children STATIC process.cpp)
-target_include_directories(swarm_children PUBLIC ${PROJECT_SOURCE_DIR}/deploy)
-target_link_libraries(swarm_children PUBLIC swarm_process PRIVATE swarm_warnings)
-
 # The launcher's pieces for spreading a run over hosts (unit-tested): Cyclone
 # configuration, id specs, distributed.json, the agent fleet, `swarm agents`.
 # Process faults (orders.cpp) and live faults (fault_cli.cpp) are the launcher's DDS edge.
 find_package(OpenSSL REQUIRED)
 add_library(swarm_launcher_core STATIC cyclone_config.cpp ids.cpp fleet.cpp agents.cpp orders.cpp fault_cli.cpp security.cpp hosts.cpp)
 target_include_directories(swarm_launcher_core PUBLIC ${PROJECT_SOURCE_DIR}/deploy)
-target_link_libraries(swarm_launcher_core PUBLIC swarm_children swarm_scenario swarm_dds PRIVATE nlohmann_json::nlohmann_json yaml-cpp OpenSSL::Crypto ${CMAKE_DL_LIBS} swarm_warnings)
+target_link_libraries(swarm_launcher_core PUBLIC swarm_process swarm_scenario swarm_dds PRIVATE nlohmann_json::nlohmann_json yaml-cpp OpenSSL::Crypto ${CMAKE_DL_LIBS} swarm_warnings)
 
 # swarm run's supervision rules (pure: no processes, no clock; unit-tested in tests/unit/launcher).
 add_library(swarm_supervisor STATIC supervisor.cpp)

@@ -23,7 +23,7 @@
 #include "launcher/fleet.hpp"
 #include "launcher/ids.hpp"
 #include "launcher/orders.hpp"
-#include "launcher/process.hpp"
+#include "process/children.hpp"
 #include "launcher/security.hpp"
 #include "scenario/scenario.hpp"
 
@@ -187,19 +187,19 @@ Slice read_slice(const AgentsOptions& opt, const fs::path& dir) {
 }
 
 /// Runs the fleet's agents until all have exited; counts the clean and the early exits.
-void supervise_agents(Children& kids, AgentFleet& fleet, ProcessOrders& orders, const fs::path& dir,
+void supervise_agents(process::Children& kids, AgentFleet& fleet, ProcessOrders& orders, const fs::path& dir,
                       const std::string& log, int& clean, int& early) {
   std::optional<Clock::time_point> asked;
   bool killed = false;
   // Until every agent has exited (the fork server, a child too, is no agent).
   auto agents_left = [&] { return kids.count() - (kids.running(fleet.server_pid()) ? 1 : 0); };
   while (agents_left() > 0) {
-    if (stop_signal() != 0 && !asked) {
+    if (process::stop_requested() != 0 && !asked) {
       // Ctrl-C or SIGTERM: the agents stop (exit 0) on SIGTERM.
       kids.signal_all(SIGTERM);
       asked = Clock::now();
     }
-    if (!killed && (stop_signals() >= 2 || (asked && Clock::now() - *asked > std::chrono::seconds(10)))) {
+    if (!killed && (process::stop_count() >= 2 || (asked && Clock::now() - *asked > std::chrono::seconds(10)))) {
       kids.signal_all(SIGKILL);
       killed = true;
     }
@@ -283,13 +283,13 @@ int agents(const AgentsOptions& opt) {
     return exit_code::kFailed;
   }
 
-  record_stop_signals();
-  Children kids;
+  process::record_stop_signals();
+  process::Children kids;
   AgentFleet fleet(kids, fc);
   std::cerr << "swarm agents: " << ids.size() << " agents (ids " << format_id_spec(ids) << ") at " << host
             << " for the world at " << info.world << ", domain " << info.domain << "; log " << fc.log << "\n";
   try {
-    for (std::size_t at = 0; at < ids.size() && stop_signal() == 0; at += 64) {
+    for (std::size_t at = 0; at < ids.size() && process::stop_requested() == 0; at += 64) {
       fleet.start_all({ids.begin() + static_cast<std::ptrdiff_t>(at),
                        ids.begin() + static_cast<std::ptrdiff_t>(std::min(ids.size(), at + 64))});
     }
@@ -306,8 +306,8 @@ int agents(const AgentsOptions& opt) {
   const int never = static_cast<int>(ids.size()) - started;
   std::cout << "swarm agents: " << clean << " of " << ids.size() << " agents exited cleanly, " << early
             << " early" << (never > 0 ? ", " + std::to_string(never) + " not started" : std::string())
-            << (stop_signal() != 0 ? " (interrupted)" : "") << "; log " << fc.log << "\n";
-  if (stop_signal() != 0) return exit_code::kInterrupted;
+            << (process::stop_requested() != 0 ? " (interrupted)" : "") << "; log " << fc.log << "\n";
+  if (process::stop_requested() != 0) return exit_code::kInterrupted;
   return early == 0 && never == 0 ? exit_code::kOk : exit_code::kFailed;
 }
 

@@ -36,8 +36,6 @@ bool udp_port_free(int port) {
 
 }  // namespace
 
-int discovery_port(int domain, int index) { return 7400 + 250 * domain + 10 + 2 * index; }
-
 int default_shard_size(int robots) {
   constexpr int kSmallest = 32, kMostDomains = 32;
   return std::max(kSmallest, (robots + kMostDomains - 1) / kMostDomains);
@@ -55,26 +53,6 @@ int highest_safe_domain(int ephemeral_low) {
   int d = 0;
   while (d + 1 <= kHighestDomain && discovery_port(d + 1, 1) + 1 < ephemeral_low) ++d;
   return d;
-}
-
-bool udp_port_bound(int port) {
-  // Read from the kernel's socket table, never by binding the port: a probe that
-  // binds, even for a moment, can make the world's own bind fail (seen once in
-  // a suite run: "failed to create unicast sockets").
-  for (const char* table : {"/proc/net/udp", "/proc/net/udp6"}) {
-    std::ifstream in(table);
-    std::string line;
-    std::getline(in, line);  // header
-    while (std::getline(in, line)) {
-      // "  sl  local_address rem_address ...": local_address is ADDR:PORT in hex.
-      std::istringstream f(line);
-      std::string sl, local;
-      if (!(f >> sl >> local)) continue;
-      const auto colon = local.rfind(':');
-      if (colon != std::string::npos && std::stoi(local.substr(colon + 1), nullptr, 16) == port) return true;
-    }
-  }
-  return false;
 }
 
 namespace {

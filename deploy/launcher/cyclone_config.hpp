@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "dds/ports.hpp"
+
 namespace swarm::launcher {
 
 enum class Role { kWorld, kMonitor, kAgent, kWatcher };
@@ -19,9 +21,8 @@ struct DdsLayout {
   std::string monitor_host = "127.0.0.1";
 };
 
-/// Unicast discovery port of the participant with `index` on `domain`
-/// (DDSI port mapping: 7400 + 250 domain + 10 + 2 index).
-int discovery_port(int domain, int index);
+using wire::discovery_port;  // dds/ports.hpp
+using wire::udp_port_bound;
 
 /// Agents per DDS domain when the user names none: 32, or more when a run would
 /// otherwise take more than 32 domains. Discovery within a domain costs about the
@@ -35,10 +36,6 @@ int first_ephemeral_port();
 /// The highest domain id all of whose fixed ports lie below `ephemeral_low`
 /// (101 for the kernel's default 32768).
 int highest_safe_domain(int ephemeral_low);
-
-/// True when some socket of this network namespace holds UDP `port` (read from
-/// /proc/net/udp and udp6; the port is never bound to find out).
-bool udp_port_bound(int port);
 
 /// The XML for one role; `shard` picks the agents' domain (domain + shard).
 /// The world's configuration covers every shard's domain. The watcher is a

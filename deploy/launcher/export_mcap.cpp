@@ -6,7 +6,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "launcher/process.hpp"
+#include "process/children.hpp"
 #include "launcher/run.hpp"
 
 namespace swarm::launcher {
@@ -24,7 +24,7 @@ std::string node_exe() {
 }
 
 int export_mcap(const std::string& run_dir, const std::string& mcap_file, const std::string& log, std::string& why) {
-  Children kids;
+  process::Children kids;
   pid_t pid = 0;
   try {
     pid = kids.spawn({node_exe(), tool_dir() + "/swarm_export.js", run_dir, "--mcap", mcap_file},

@@ -64,7 +64,7 @@ void check_agent_spawn(const std::string& spawn, const std::vector<std::string>&
                                 "(--agent-spawn auto or exec starts it)");
 }
 
-AgentFleet::AgentFleet(Children& kids, FleetConfig config) : kids_(kids), config_(std::move(config)) {
+AgentFleet::AgentFleet(process::Children& kids, FleetConfig config) : kids_(kids), config_(std::move(config)) {
   config_.shard_size = std::max(1, config_.shard_size);
   forks_ = config_.spawn != "exec" && forkable(config_.agent_command, config_.bin_dir);
 }

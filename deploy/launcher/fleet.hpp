@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "launcher/process.hpp"
+#include "process/children.hpp"
 #include "process/fork_server.hpp"
 #include "scenario/scenario.hpp"
 
@@ -57,7 +57,7 @@ void check_agent_command(const std::vector<std::string>& command, const std::str
 class AgentFleet {
  public:
   /// `kids` outlives the fleet and does the spawning, reaping and stopping.
-  AgentFleet(Children& kids, FleetConfig config);
+  AgentFleet(process::Children& kids, FleetConfig config);
 
   /// Starts robot's agent process (again, after it exited); returns its PID. Throws on failure.
   pid_t start(int robot);
@@ -90,7 +90,7 @@ class AgentFleet {
   std::vector<std::string> env(int robot) const;
   void record(int robot, pid_t pid);
 
-  Children& kids_;
+  process::Children& kids_;
   FleetConfig config_;
   bool forks_ = false;
   std::unique_ptr<process::ForkClient> client_;

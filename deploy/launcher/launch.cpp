@@ -60,6 +60,6 @@ FleetConfig fleet_config(const RunPlan& p) {
   return c;
 }
 
-pid_t start(Children& kids, const Command& c) { return kids.spawn(c.argv, c.env, c.log, c.nice); }
+pid_t start(process::Children& kids, const Command& c) { return kids.spawn(c.argv, c.env, c.log, c.nice); }
 
 }  // namespace swarm::launcher

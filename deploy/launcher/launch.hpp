@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "launcher/fleet.hpp"
-#include "launcher/process.hpp"
+#include "process/children.hpp"
 
 namespace swarm::launcher {
 
@@ -56,6 +56,6 @@ Command add_event_command(const RunPlan& p, long long step, const std::string& k
 FleetConfig fleet_config(const RunPlan& p);
 
 /// Starts `c`; returns its PID. Throws std::runtime_error.
-pid_t start(Children& kids, const Command& c);
+pid_t start(process::Children& kids, const Command& c);
 
 }  // namespace swarm::launcher

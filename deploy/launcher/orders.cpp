@@ -27,7 +27,7 @@ ProcessOrders::ProcessOrders(int domain, const std::string& config_xml) : dds_(s
 
 ProcessOrders::~ProcessOrders() = default;
 
-int ProcessOrders::serve(AgentFleet& fleet, Children& kids, const std::string& log) {
+int ProcessOrders::serve(AgentFleet& fleet, process::Children& kids, const std::string& log) {
   int done = 0;
   wire::take_each<swarm_wire_ProcessOrder>(dds_->reader.get(), 64, [&](const swarm_wire_ProcessOrder& o,
                                                                         const dds_sample_info_t& info) {
@@ -73,7 +73,7 @@ int ProcessOrders::serve(AgentFleet& fleet, Children& kids, const std::string& l
 
 std::uint64_t ProcessOrders::rejected() const { return dds_->from_world->rejected(); }
 
-void ProcessOrders::thaw_all(Children& kids) {
+void ProcessOrders::thaw_all(process::Children& kids) {
   for (const auto& [pid, robot] : stopped_) {
     if (kids.running(pid)) kids.signal(pid, SIGCONT);
   }

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "launcher/fleet.hpp"
-#include "launcher/process.hpp"
+#include "process/children.hpp"
 
 namespace swarm::launcher {
 
@@ -23,9 +23,9 @@ class ProcessOrders {
 
   /// Carries out the orders that arrived for robots of `fleet`; returns how many.
   /// A restart kills the robot's process if it still runs and starts a fresh one.
-  int serve(AgentFleet& fleet, Children& kids, const std::string& log);
+  int serve(AgentFleet& fleet, process::Children& kids, const std::string& log);
   /// Continues every agent this launcher stopped (before the run's agents are told to stop).
-  void thaw_all(Children& kids);
+  void thaw_all(process::Children& kids);
   int carried_out() const { return carried_out_; }
   /// Orders refused because they did not come from the run's world.
   std::uint64_t rejected() const;

@@ -24,7 +24,7 @@
 #include "launcher/fleet.hpp"
 #include "launcher/launch.hpp"
 #include "launcher/orders.hpp"
-#include "launcher/process.hpp"
+#include "process/children.hpp"
 #include "launcher/run_setup.hpp"
 #include "launcher/run_summary.hpp"
 #include "launcher/supervisor.hpp"
@@ -53,7 +53,7 @@ struct Live {
   RunPlan plan;
   fs::path dir;
   std::string launcher_log;
-  Children kids;
+  process::Children kids;
   AgentFleet fleet;
   // Process faults: the world orders, this launcher acts on the agents it started.
   std::optional<ProcessOrders> orders;
@@ -91,10 +91,10 @@ void carry_out(Live& r, const std::vector<Order>& orders) {
 double agents_cpu_now(const Live& r) {
   double cpu = r.agents_cpu_s;
   for (const pid_t p : r.fleet.pids()) {
-    if (r.kids.running(p)) cpu += cpu_s_so_far(p);
+    if (r.kids.running(p)) cpu += process::cpu_s_so_far(p);
   }
   // The fork server's own CPU (loading the libraries once, forking) is the agents' too.
-  if (r.kids.running(r.fleet.server_pid())) cpu += cpu_s_so_far(r.fleet.server_pid());
+  if (r.kids.running(r.fleet.server_pid())) cpu += process::cpu_s_so_far(r.fleet.server_pid());
   return cpu;
 }
 
@@ -137,7 +137,7 @@ void supervise(Live& r, const scenario::Scenario& s, bool quiet) {
   std::optional<RunProgress> progress;
   if (!quiet) progress.emplace(r.dir, s, isatty(STDERR_FILENO) != 0);
   while (!r.sup.done()) {
-    if (stop_signal() != 0) carry_out(r, r.sup.on_stop_signal(stop_signals(), r.now_s()));
+    if (process::stop_requested() != 0) carry_out(r, r.sup.on_stop_signal(process::stop_count(), r.now_s()));
     reap(r);
     sample_agents_cpu(r);
     std::optional<std::uintmax_t> size;
@@ -168,7 +168,7 @@ void start_run(Live& r, const DdsLayout& layout, const std::string& launcher_xml
   r.orders.emplace(layout.domain, launcher_xml);
   const double t0 = r.now_s();
   // In batches of 64, between which a stop signal is heard.
-  for (std::size_t at = 0; at < local_ids.size() && stop_signal() == 0; at += 64) {
+  for (std::size_t at = 0; at < local_ids.size() && process::stop_requested() == 0; at += 64) {
     r.fleet.start_all({local_ids.begin() + static_cast<std::ptrdiff_t>(at),
                        local_ids.begin() + static_cast<std::ptrdiff_t>(std::min(local_ids.size(), at + 64))});
   }
@@ -274,7 +274,7 @@ int run(const RunOptions& opt) {
   }
   if (opt.distributed) announce_distributed(opt, s, dir->path(), *dds, local_ids, plan.lease_s, run_id);
 
-  record_stop_signals();
+  process::record_stop_signals();
   const CpuLatencyHold cpu_latency(opt.cpu_latency == "auto");
   Live r(plan, dir->path());
   r.t_launch = t_launch;

@@ -31,7 +31,7 @@
 #include "launcher/agents.hpp"
 #include "launcher/hosts.hpp"
 #include "launcher/ids.hpp"
-#include "launcher/process.hpp"
+#include "process/children.hpp"
 #include "launcher/security.hpp"
 #include "launcher/run.hpp"
 #include "placement/slurm_nodes.hpp"
@@ -369,9 +369,9 @@ struct HostsRun {
     return child_code.has_value();
   }
   void forward_signals() {
-    while (forwarded < stop_signals()) {
+    while (forwarded < process::stop_count()) {
       ++forwarded;
-      if (!child_code) kill(child, stop_signal() == SIGHUP ? SIGTERM : stop_signal());
+      if (!child_code) kill(child, process::stop_requested() == SIGHUP ? SIGTERM : process::stop_requested());
     }
   }
   // Robots of a missing host: lost at step 0 (the world reads agent_exits at start-up).
@@ -464,7 +464,7 @@ void HostsRun::run_checks() {
       if (!ended && !checked(h)) all = false;
     }
     take_probes();
-    if (all || stop_signal() != 0 || since(t_launch) > kCheckTimeout) break;
+    if (all || process::stop_requested() != 0 || since(t_launch) > kCheckTimeout) break;
     progress("");
     // While a clock answer is due, poll closely: its arrival time is half of the offset's estimate.
     bool clock_due = false;
@@ -485,7 +485,7 @@ void HostsRun::run_checks() {
 
 /// Each host's verdict (and the check log); a stop, another build or (unless allowed) a missing host ends here.
 int HostsRun::judge_checks() {
-  if (stop_signal() != 0) {
+  if (process::stop_requested() != 0) {
     if (tty) std::fprintf(stderr, "\n");
     std::cerr << "swarm: interrupted while checking the hosts; nothing started\n";
     return 130;
@@ -650,7 +650,7 @@ void HostsRun::supervise() {
   auto last_print = Clock::now() - std::chrono::seconds(1);
   while (!reap_child()) {
     forward_signals();
-    if (stop_signal() != 0 && !stopping) {
+    if (process::stop_requested() != 0 && !stopping) {
       stopping = true;
       stop_remote();
     }
@@ -775,7 +775,7 @@ int run_placed(const RunOptions& opt, const Plan& plan, const Placement& placeme
   if (const int code = r.load(); code != kGoOn) return code;
   ::signal(SIGPIPE, SIG_IGN);
   setenv("SWARM_HOSTS_FILE", plan.source.c_str(), 1);  // the child run: the hosts are taken care of
-  record_stop_signals();
+  process::record_stop_signals();
   if (const int code = r.open_sessions(); code != kGoOn) return code;
   r.run_checks();
   if (const int code = r.judge_checks(); code != kGoOn) return code;

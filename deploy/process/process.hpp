@@ -1,7 +1,7 @@
 // Child processes, in one place for every tool that starts them: the launcher
-// (its world, monitor and agents: launcher/process.hpp's Children), `swarm
-// sweep` (its `swarm run`s: Pool), `swarm evolve` (through the launcher's
-// Children), the SSH and Slurm placements (their sessions, with pipes) and
+// (its world, monitor and agents: children.hpp's Children), `swarm
+// sweep` (its `swarm run`s: Pool), `swarm evolve` (Children
+// too), the SSH and Slurm placements (their sessions, with pipes) and
 // the Slurm array task. spawn() forks and execs with the few choices these
 // need; reap() and Pool wait for them; the stop signals (Ctrl-C, SIGTERM,
 // SIGHUP) are recorded here too.

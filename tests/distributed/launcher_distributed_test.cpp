@@ -247,7 +247,7 @@ TEST(fleetAgents, StartsEachRobotOnItsShardAndRestarts) {
               "echo \"$CYCLONEDDS_URI\" >> " << (dir / "out-").string() << "$id\n";
   }
   fs::permissions(dir / "robot_agent", fs::perms::owner_all);
-  Children kids;
+  swarm::process::Children kids;
   FleetConfig c;
   c.bin_dir = dir.string();
   c.scenario = (dir / "scenario.yaml").string();
@@ -290,7 +290,7 @@ TEST(fleetAgents, StartsAgentsWithSigtermBlocked) {
     script << "#!/bin/sh\ngrep '^SigBlk:' /proc/$$/status | cut -f2 > " << (dir / "mask").string() << "\n";
   }
   fs::permissions(dir / "robot_agent", fs::perms::owner_all);
-  Children kids;
+  swarm::process::Children kids;
   FleetConfig c;
   c.bin_dir = dir.string();
   c.scenario = (dir / "scenario.yaml").string();

@@ -1,6 +1,4 @@
-#include "launcher/process.hpp"
-
-#include "process/process.hpp"
+#include "process/children.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -17,12 +15,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace swarm::launcher {
-
-void on_stop_signals(void (*handler)(int)) { process::record_stop_signals(handler); }
-void record_stop_signals() { process::record_stop_signals(); }
-int stop_signal() { return process::stop_requested(); }
-int stop_signals() { return process::stop_count(); }
+namespace swarm::process {
 
 Children::~Children() {
   if (!running_.empty()) stop_all(0.5);
@@ -33,10 +26,10 @@ pid_t Children::spawn(const std::vector<std::string>& argv, const std::vector<st
   return spawn(prepare(argv, env, log, nice, hold_sigterm));
 }
 
-process::Spawn Children::prepare(const std::vector<std::string>& argv, const std::vector<std::string>& env,
+Spawn Children::prepare(const std::vector<std::string>& argv, const std::vector<std::string>& env,
                                  const std::string& log, int nice, bool hold_sigterm) const {
   // Die with the launcher, whatever kills it; keep Ctrl-C for the launcher to handle.
-  process::Spawn s;
+  Spawn s;
   s.argv = argv;
   s.env = env;
   s.log = log;
@@ -48,7 +41,7 @@ process::Spawn Children::prepare(const std::vector<std::string>& argv, const std
   return s;
 }
 
-pid_t Children::spawn(const process::Spawn& s) {
+pid_t Children::spawn(const Spawn& s) {
   const pid_t pid = process::spawn(s);
   if (group_ == 0) group_ = pid;
   running_[pid] = s.argv.at(0);
@@ -116,4 +109,4 @@ double cpu_s_so_far(pid_t pid) {
   return static_cast<double>(ns) / 1e9;
 }
 
-}  // namespace swarm::launcher
+}  // namespace swarm::process

@@ -1,6 +1,7 @@
-// Child processes of the launcher (started by deploy/process's spawn). Every
-// child dies with the launcher (PR_SET_PDEATHSIG), lives in the launcher's own
-// process group of children, and writes its output to a log file in the run folder.
+// The children of a run's launcher (its world, monitor and agents; also swarm
+// evolve's runs), started by spawn() of process.hpp. Every child dies with its
+// parent (PR_SET_PDEATHSIG), lives in one process group of these children, and
+// writes its output to a log file.
 #pragma once
 
 #include <sys/types.h>
@@ -11,18 +12,7 @@
 
 #include "process/process.hpp"
 
-namespace swarm::launcher {
-
-/// Calls `handler` on SIGINT, SIGTERM and SIGHUP (Ctrl-C, kill, a closed terminal).
-void on_stop_signals(void (*handler)(int));
-
-/// Records SIGINT, SIGTERM and SIGHUP from now on: stop_signal() is the last one
-/// received (0: none yet), stop_signals() how many (a second Ctrl-C means "now").
-void record_stop_signals();
-int stop_signal();
-int stop_signals();
-
-using process::Exit;
+namespace swarm::process {
 
 /// User + system CPU seconds a live (or not yet reaped) process has used so
 /// far, its live threads, from /proc/PID/task/*/schedstat (ns); 0 when it cannot be read.
@@ -42,10 +32,10 @@ class Children {
               const std::string& log, int nice = 0, bool hold_sigterm = false);
   /// How spawn() would start that child (its group, death signal, SIGINT ignored):
   /// for spawn(const Spawn&) with a change, or for a fork server's request.
-  process::Spawn prepare(const std::vector<std::string>& argv, const std::vector<std::string>& env,
+  Spawn prepare(const std::vector<std::string>& argv, const std::vector<std::string>& env,
                          const std::string& log, int nice = 0, bool hold_sigterm = false) const;
   /// Starts `s` (made by prepare()) as one of these children. Throws on failure.
-  pid_t spawn(const process::Spawn& s);
+  pid_t spawn(const Spawn& s);
   /// Counts `pid`, a child started by other means (a fork server's, orphaned
   /// to this child subreaper), as one of these children: reaped, signalled and
   /// stopped as the others.
@@ -67,4 +57,4 @@ class Children {
   pid_t group_ = 0;
 };
 
-}  // namespace swarm::launcher
+}  // namespace swarm::process
