@@ -84,6 +84,12 @@ target_include_directories(swarm_provenance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/c
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(swarm_provenance PUBLIC nlohmann_json::nlohmann_json PRIVATE swarm_warnings)
 
+# The run folder (common/run_folder.hpp): the name of every file, and the formats
+# of summary.json, progress and world_stats.json, for every process and tool.
+add_library(swarm_run_folder STATIC common/src/run_folder.cpp)
+target_include_directories(swarm_run_folder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(swarm_run_folder PUBLIC nlohmann_json::nlohmann_json PRIVATE swarm_warnings)
+
 # The run's secret and the HMAC tags that vouch for its writers (common/vouch.hpp).
 find_package(OpenSSL REQUIRED)
 add_library(swarm_vouch STATIC common/src/vouch.cpp)
@@ -94,4 +100,4 @@ target_link_libraries(swarm_vouch PRIVATE OpenSSL::Crypto swarm_warnings)
 idlc_generate(TARGET swarm_idl FILES swarm.idl)
 add_library(swarm_dds STATIC dds/dds.cpp)
 target_include_directories(swarm_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swarm_dds PUBLIC swarm_idl swarm_common swarm_vouch CycloneDDS::ddsc PRIVATE swarm_warnings)
+target_link_libraries(swarm_dds PUBLIC swarm_idl swarm_common swarm_vouch swarm_run_folder CycloneDDS::ddsc PRIVATE swarm_warnings)

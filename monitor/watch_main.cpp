@@ -16,6 +16,7 @@
 #include <iostream>
 #include <thread>
 
+#include "common/run_folder.hpp"
 #include "dds/ports.hpp"
 #include "monitor/dds/watch_node.hpp"
 
@@ -77,7 +78,7 @@ int main(int argc, char** argv) {
   const auto ports_until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   auto waiting = [&] {
     const auto now = std::chrono::steady_clock::now();
-    return now < ports_until && now < give_up && !fs::exists(fs::path(opt.run_dir) / "summary.json") &&
+    return now < ports_until && now < give_up && !fs::exists(swarm::run_folder::path(opt.run_dir, swarm::run_folder::File::kSummary)) &&
            !(swarm::wire::udp_port_bound(swarm::wire::discovery_port(opt.domain, 0)) &&
              swarm::wire::udp_port_bound(swarm::wire::discovery_port(opt.domain, 1)));
   };

@@ -41,6 +41,7 @@ add_dependencies(unit_tests
   agent_readings_test
   scenario_keys_test
   text_file_test
+  run_folder_test
 )
 add_dependencies(unit_tests provenance_test evolve_example_test)  # provenance; deploy/EVOLVE.yaml
 

@@ -1,4 +1,5 @@
 #include "evolve/evolve.hpp"
+#include "common/run_folder.hpp"
 #include "common/csv.hpp"
 #include "common/text_file.hpp"
 #include "scenario/yaml_text.hpp"
@@ -455,9 +456,9 @@ fs::path population_path(const fs::path& dir, int g) { return dir / ("population
 /// A finished run folder of this seed, or nothing.
 std::optional<double> reuse(const fs::path& run_dir, uint64_t seed, int window) {
   try {
-    const auto j = nlohmann::json::parse(read_text(run_dir / "summary.json"));
+    const auto j = nlohmann::json::parse(read_text(run_folder::path(run_dir, run_folder::File::kSummary)));
     if (j.value("status", "") != "completed" || j.value("seed", uint64_t{0}) != seed) return std::nullopt;
-    return run_fitness(read_text(run_dir / "metrics.csv"), window);
+    return run_fitness(read_text(run_folder::path(run_dir, run_folder::File::kMetrics)), window);
   } catch (const std::exception&) {
     return std::nullopt;
   }
@@ -523,7 +524,7 @@ int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& 
       const std::string genome = genome_text(pop[static_cast<std::size_t>(t.genome)].genome);
       const auto argv = run_command(c, opt.swarm_exe, t.dir.string(), t.seed, genome);
       try {
-        running[kids.spawn(argv, {}, (t.dir / "launcher.log").string())] = k;
+        running[kids.spawn(argv, {}, run_folder::path(t.dir, run_folder::File::kEvolveLog).string())] = k;
       } catch (const std::exception& e) {
         std::cerr << "swarm evolve: " << e.what() << "\n";
         kids.stop_all(30.0);
@@ -539,13 +540,13 @@ int evaluate(Population& pop, int g, const Config& c, int jobs, const fs::path& 
       if (g_stop != 0) continue;
       if (e.code == 0) {
         try {
-          result[k] = run_fitness(read_text(tasks[k].dir / "metrics.csv"), c.fitness_samples);
+          result[k] = run_fitness(read_text(run_folder::path(tasks[k].dir, run_folder::File::kMetrics)), c.fitness_samples);
         } catch (const std::exception& ex) {
           fail_run(k, ex.what());
         }
       } else if (e.code == exit_code::kBadInput) {
         std::cerr << "swarm evolve: " << tasks[k].dir.string() << ": " << program << " rejected its input (see "
-                  << (tasks[k].dir / "launcher.log").string() << ")\n";
+                  << run_folder::path(tasks[k].dir, run_folder::File::kEvolveLog).string() << ")\n";
         kids.stop_all(30.0);
         return exit_code::kBadInput;
       } else {

@@ -4,7 +4,7 @@
 find_package(OpenSSL REQUIRED)
 add_library(swarm_launcher_core STATIC cyclone_config.cpp ids.cpp fleet.cpp agents.cpp orders.cpp fault_cli.cpp security.cpp hosts.cpp)
 target_include_directories(swarm_launcher_core PUBLIC ${PROJECT_SOURCE_DIR}/deploy)
-target_link_libraries(swarm_launcher_core PUBLIC swarm_process swarm_scenario swarm_dds PRIVATE nlohmann_json::nlohmann_json yaml-cpp OpenSSL::Crypto ${CMAKE_DL_LIBS} swarm_warnings)
+target_link_libraries(swarm_launcher_core PUBLIC swarm_process swarm_scenario swarm_dds swarm_run_folder PRIVATE nlohmann_json::nlohmann_json yaml-cpp OpenSSL::Crypto ${CMAKE_DL_LIBS} swarm_warnings)
 
 # swarm run's supervision rules (pure: no processes, no clock; unit-tested in tests/unit/launcher).
 add_library(swarm_supervisor STATIC supervisor.cpp)

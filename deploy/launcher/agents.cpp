@@ -1,4 +1,5 @@
 #include "launcher/agents.hpp"
+#include "common/run_folder.hpp"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -145,21 +146,22 @@ struct Slice {
 /// Reads and checks the run folder and the options. Throws InputError.
 Slice read_slice(const AgentsOptions& opt, const fs::path& dir) {
   Slice sl;
-  sl.info = read_distributed((dir / "dds" / "distributed.json").string());
+  sl.info = read_distributed(run_folder::path(dir, run_folder::File::kDistributed).string());
   if (opt.world) {
     if (!is_ipv4(*opt.world)) throw InputError("--world: value '" + *opt.world + "': not an IPv4 address");
     sl.info.world = *opt.world;
   }
-  if (!fs::exists(dir / "scenario.yaml")) throw InputError((dir / "scenario.yaml").string() + ": no such file");
+  const fs::path scenario_path = run_folder::path(dir, run_folder::File::kScenario);
+  if (!fs::exists(scenario_path)) throw InputError(scenario_path.string() + ": no such file");
   try {
-    sl.s = scenario::load((dir / "scenario.yaml").string(), {});
-    check_agent_command(sl.s.agent_command, opt.bin_dir, (dir / "scenario.yaml").string());
+    sl.s = scenario::load(scenario_path.string(), {});
+    check_agent_command(sl.s.agent_command, opt.bin_dir, scenario_path.string());
     check_agent_spawn(opt.agent_spawn, sl.s.agent_command, opt.bin_dir);
   } catch (const scenario::ScenarioError& e) {
     throw InputError(e.what());
   }
   if (sl.s.robots != sl.info.robots) {
-    throw InputError((dir / "dds" / "distributed.json").string() + ": key 'robots': value '" +
+    throw InputError(run_folder::path(dir, run_folder::File::kDistributed).string() + ": key 'robots': value '" +
                      std::to_string(sl.info.robots) + "': scenario.yaml has " + std::to_string(sl.s.robots));
   }
   try {
@@ -242,15 +244,15 @@ int agents(const AgentsOptions& opt) {
   const std::string tag = "agents-" + hostname() + "-" + std::to_string(getpid());
   const fs::path cfg_dir = fs::absolute(dir / "dds" / tag);
   fs::create_directories(cfg_dir, ec);
-  fs::create_directories(dir / "logs", ec);
+  fs::create_directories(run_folder::path(dir, run_folder::File::kLogs), ec);
   FleetConfig fc;
   fc.bin_dir = opt.bin_dir;
   fc.agent_command = sl.s.agent_command;
-  fc.scenario = fs::absolute(dir / "scenario.yaml").string();
+  fc.scenario = fs::absolute(run_folder::path(dir, run_folder::File::kScenario)).string();
   fc.domain = info.domain;
   fc.shard_size = info.shard_size;
   fc.lease_s = info.lease_s;
-  fc.log = fs::absolute(dir / "logs" / (tag + ".log")).string();
+  fc.log = fs::absolute(run_folder::path(dir, run_folder::File::kLogs) / (tag + ".log")).string();
   fc.nice = opt.agent_nice;
   fc.spawn = opt.agent_spawn;
   const DdsLayout layout = distributed_layout(info, host);
@@ -263,7 +265,7 @@ int agents(const AgentsOptions& opt) {
   // This host's agents (and its order reader) know the run's world by its id
   // and the secret in the folder's copy (dds/secret, 0600, copied over SSH).
   if (!info.run_id.empty()) setenv("SWARM_RUN_ID", info.run_id.c_str(), 1);
-  if (const wire::RunKey key = wire::read_run_key((dir / "dds" / "secret").string()); !key.secret.empty()) {
+  if (const wire::RunKey key = wire::read_run_key(run_folder::path(dir, run_folder::File::kSecret).string()); !key.secret.empty()) {
     setenv("SWARM_RUN_ID", key.id.c_str(), 1);
     setenv("SWARM_RUN_SECRET", key.secret.c_str(), 1);
   }

@@ -1,4 +1,5 @@
 #include "launcher/fault_cli.hpp"
+#include "common/run_folder.hpp"
 
 #include <unistd.h>
 
@@ -43,26 +44,26 @@ int fault_command(const std::string& run_dir, const std::vector<std::string>& wo
   scenario::Scenario s;
   scenario::Fault f;
   try {
-    if (!fs::exists(dir / "scenario.yaml")) {
+    if (!fs::exists(run_folder::path(dir, run_folder::File::kScenario))) {
       throw scenario::ScenarioError("swarm fault: key 'RUN_DIR': value '" + run_dir + "': not a run folder (no scenario.yaml)");
     }
-    s = scenario::load((dir / "scenario.yaml").string(), {});
+    s = scenario::load(run_folder::path(dir, run_folder::File::kScenario).string(), {});
     f = scenario::parse_fault_words(words, "swarm fault", s.robots, 0);
   } catch (const scenario::ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return exit_code::kBadInput;
   }
-  if (fs::exists(dir / "summary.json")) {
+  if (fs::exists(run_folder::path(dir, run_folder::File::kSummary))) {
     std::cerr << "swarm fault: " << run_dir << ": the run has ended (summary.json is written)\n";
     return exit_code::kFailed;
   }
   const std::string domain_text = read_text(dir / "dds" / "domain");
   std::string config = read_text(dir / "dds" / "watch.xml");
-  if (fs::exists(dir / "dds" / "distributed.json")) {
+  if (fs::exists(run_folder::path(dir, run_folder::File::kDistributed))) {
     // A distributed run: from a host other than the world's (a copy of the run
     // folder), talk to the world from this host's own address.
     try {
-      const DistributedInfo info = read_distributed((dir / "dds" / "distributed.json").string());
+      const DistributedInfo info = read_distributed(run_folder::path(dir, run_folder::File::kDistributed).string());
       const std::string here = local_address_towards(info.world);
       if (!here.empty() && here != info.world) {
         config = cyclone_xml(distributed_layout(info, here), Role::kWatcher);
@@ -87,7 +88,7 @@ int fault_command(const std::string& run_dir, const std::vector<std::string>& wo
     wire::Entity t_fault = wire::make_topic(pp.get(), wire::TopicKind::kFault);
     wire::Entity t_reply = wire::make_topic(pp.get(), wire::TopicKind::kFaultReply);
     // The run's secret (dds/secret) vouches for this writer; replies count only from the run's world.
-    const wire::RunKey key = wire::read_run_key((dir / "dds" / "secret").string());
+    const wire::RunKey key = wire::read_run_key(run_folder::path(dir, run_folder::File::kSecret).string());
     wire::Entity writer =
         wire::make_writer(pp.get(), t_fault.get(), wire::TopicKind::kFault, "", wire::mark(key, wire::kFaultRole, pp.get()));
     wire::Entity reader = wire::make_reader(pp.get(), t_reply.get(), wire::TopicKind::kFaultReply, "");

@@ -1,4 +1,5 @@
 #include "launcher/hosts.hpp"
+#include "common/run_folder.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -362,7 +363,9 @@ std::string remote_run_dir(const Host& h, const std::string& local_run_dir) {
 
 std::vector<std::string> files_for(const std::vector<int>& ids, bool secured) {
   // dds/secret: the run's id and secret, without which the world refuses the host's agents (0600, over SSH).
-  std::vector<std::string> f = {"scenario.yaml", "dds/distributed.json", "dds/secret"};
+  using run_folder::File;
+  std::vector<std::string> f;
+  for (const File k : {File::kScenario, File::kDistributed, File::kSecret}) f.emplace_back(run_folder::name(k));
   if (!secured) return f;
   for (const char* c : {"security/ca.cert.pem", "security/governance.p7s", "security/launcher.cert.pem",
                         "security/launcher.key.pem", "security/launcher.perm.p7s"}) {

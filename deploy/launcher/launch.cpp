@@ -1,4 +1,5 @@
 #include "launcher/launch.hpp"
+#include "common/run_folder.hpp"
 
 #include <filesystem>
 
@@ -6,8 +7,8 @@ namespace swarm::launcher {
 
 namespace fs = std::filesystem;
 
-std::string RunPlan::scenario() const { return (fs::path(dir) / "scenario.yaml").string(); }
-std::string RunPlan::log(const std::string& name) const { return (fs::path(dir) / "logs" / name).string(); }
+std::string RunPlan::scenario() const { return file(run_folder::File::kScenario); }
+std::string RunPlan::file(run_folder::File f) const { return run_folder::path(dir, f).string(); }
 
 std::string RunPlan::uri(const std::string& name) const {
   return "CYCLONEDDS_URI=file://" + fs::absolute(fs::path(dir) / "dds" / name).string();
@@ -20,14 +21,14 @@ Command world_command(const RunPlan& p) {
            "--shard-size", std::to_string(p.shard_size), "--realtime-delivery", p.realtime_delivery, "--launch-epoch",
            std::to_string(p.launch_epoch), "--startup-timeout", std::to_string(p.startup_timeout_s)},
           {p.uri("world.xml")},
-          p.log("world.log"),
+          p.file(run_folder::File::kWorldLog),
           0};
 }
 
 Command monitor_command(const RunPlan& p, bool resume) {
   Command c{{p.bin + "/monitor", "--scenario", p.scenario(), "--run-dir", p.dir, "--domain", std::to_string(p.domain)},
             {p.uri("monitor.xml")},
-            p.log("monitor.log"),
+            p.file(run_folder::File::kMonitorLog),
             p.monitor_nice};
   if (resume) c.argv.push_back("--resume");
   return c;
@@ -37,7 +38,7 @@ Command add_event_command(const RunPlan& p, long long step, const std::string& k
   return {{p.bin + "/monitor", "--scenario", p.scenario(), "--run-dir", p.dir, "--add-event", kind, "--step",
            std::to_string(step), "--detail", detail},
           {},
-          p.log("monitor.log"),
+          p.file(run_folder::File::kMonitorLog),
           0};
 }
 
@@ -51,10 +52,10 @@ FleetConfig fleet_config(const RunPlan& p) {
   c.lease_s = p.lease_s;
   for (int k = 0; k < p.shards; ++k) {
     c.shard_configs.push_back(
-        fs::absolute(fs::path(p.dir) / "dds" / (k == 0 ? std::string("agent.xml") : "agent-" + std::to_string(k) + ".xml"))
+        fs::absolute(fs::path(p.file(run_folder::File::kDds)) / (k == 0 ? std::string("agent.xml") : "agent-" + std::to_string(k) + ".xml"))
             .string());
   }
-  c.log = p.log("agents.log");
+  c.log = p.file(run_folder::File::kAgentsLog);
   c.nice = p.agent_nice;
   c.spawn = p.agent_spawn;
   return c;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "launcher/fleet.hpp"
+#include "common/run_folder.hpp"
 #include "process/children.hpp"
 
 namespace swarm::launcher {
@@ -41,8 +42,8 @@ struct RunPlan {
 
   /// RUN_DIR/scenario.yaml, the resolved scenario every child reads.
   std::string scenario() const;
-  /// RUN_DIR/logs/name.
-  std::string log(const std::string& name) const;
+  /// RUN_DIR's file `f` (common/run_folder.hpp).
+  std::string file(run_folder::File f) const;
   /// CYCLONEDDS_URI for the Cyclone file `name` of RUN_DIR/dds.
   std::string uri(const std::string& name) const;
 };

@@ -3,6 +3,7 @@
 // supervision rules (supervisor.hpp) and carries out their orders, then merges
 // and prints the summary (run_summary.hpp).
 #include "launcher/run.hpp"
+#include "common/run_folder.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -46,9 +47,9 @@ struct Live {
   Live(const RunPlan& p, const fs::path& d)
       : plan(p),
         dir(d),
-        launcher_log((d / "logs" / "launcher.log").string()),
+        launcher_log(run_folder::path(d, run_folder::File::kLauncherLog).string()),
         fleet(kids, fleet_config(p)),
-        sup({}, p.log("world.log"), p.log("monitor.log")) {}
+        sup({}, p.file(run_folder::File::kWorldLog), p.file(run_folder::File::kMonitorLog)) {}
 
   RunPlan plan;
   fs::path dir;
@@ -100,9 +101,10 @@ double agents_cpu_now(const Live& r) {
 
 void sample_agents_cpu(Live& r) {
   if (r.fleet.pids().empty()) return;
-  if (!r.agents_at_first_step && fs::exists(r.dir / "progress")) {
+  if (!r.agents_at_first_step && fs::exists(run_folder::path(r.dir, run_folder::File::kProgress))) {
     r.agents_at_first_step = AgentCpu{agents_cpu_now(r), r.now_s()};
-  } else if (r.agents_at_first_step && !r.agents_at_last_step && fs::exists(r.dir / "world_stats.json")) {
+  } else if (r.agents_at_first_step && !r.agents_at_last_step &&
+             fs::exists(run_folder::path(r.dir, run_folder::File::kWorldStats))) {
     r.agents_at_last_step = AgentCpu{agents_cpu_now(r), r.now_s()};
   }
 }
@@ -143,7 +145,7 @@ void supervise(Live& r, const scenario::Scenario& s, bool quiet) {
     std::optional<std::uintmax_t> size;
     if (r.sup.wants_record_size()) {
       std::error_code ec;
-      const auto n = fs::file_size(r.dir / "metrics.csv", ec);
+      const auto n = fs::file_size(run_folder::path(r.dir, run_folder::File::kMetrics), ec);
       if (!ec) size = n;
     }
     carry_out(r, r.sup.tick(r.now_s(), size));
@@ -198,7 +200,7 @@ void record_run_failed(Live& r, long long step, const std::string& message) {
     why = e.what();
   }
   if (why.empty()) return;
-  const std::string line = "swarm: run_failed is not in the record (" + why + ", see " + r.plan.log("monitor.log") + ")";
+  const std::string line = "swarm: run_failed is not in the record (" + why + ", see " + r.plan.file(run_folder::File::kMonitorLog) + ")";
   std::ofstream(r.launcher_log, std::ios::app) << line << "\n";
   std::cerr << line << "\n";
 }
@@ -267,7 +269,7 @@ int run(const RunOptions& opt) {
   try {
     const std::string secret = vouch::new_secret();
     setenv("SWARM_RUN_SECRET", secret.c_str(), 1);
-    write_run_key(dir->path() / "dds" / "secret", run_id, secret);
+    write_run_key(run_folder::path(dir->path(), run_folder::File::kSecret), run_id, secret);
   } catch (const std::exception& e) {
     std::cerr << "swarm: " << e.what() << "\n";
     return exit_code::kFailed;
@@ -304,13 +306,13 @@ int run(const RunOptions& opt) {
   // (a failure already told better, such as agents that refused their input, is kept).
   if (f.outcome.status == "failed" && !full && f.outcome.message.rfind("world_server exited with code", 0) == 0) {
     if (const auto why = world_startup_failure(dir->path())) {
-      f.outcome.message = "world_server: " + *why + " (see " + plan.log("world.log") + ")";
+      f.outcome.message = "world_server: " + *why + " (see " + plan.file(run_folder::File::kWorldLog) + ")";
     }
   }
   // Agents that failed on their own: the program's first error line, here rather than in agents.log only.
   if (f.outcome.status == "failed" && r.sup.agents_exited_early() > 0) {
-    const std::string said = first_error_line(dir->path() / "logs" / "agents.log", f.robot_program);
-    f.outcome.message += said.empty() ? " (see " + plan.log("agents.log") + ")" : "; " + f.robot_program + " said: " + said;
+    const std::string said = first_error_line(plan.file(run_folder::File::kAgentsLog), f.robot_program);
+    f.outcome.message += said.empty() ? " (see " + plan.file(run_folder::File::kAgentsLog) + ")" : "; " + f.robot_program + " said: " + said;
   }
   f.wall_s = std::chrono::duration<double>(Clock::now() - t_launch).count();
   f.domain = dds->layout().domain;
@@ -333,7 +335,7 @@ int run(const RunOptions& opt) {
   merge_summary(j, dir->path(), f);
   provenance::stamp(j);
   try {
-    write_file(dir->path() / "summary.json", j.dump(2) + "\n");
+    run_folder::write_summary(dir->path(), j);
   } catch (const std::exception& e) {
     // The folder then has no summary: it is incomplete (run_folder_state), never half a summary.
     std::cerr << "swarm: " << e.what() << "; the run's record in " << dir->path().string() << " is incomplete\n";

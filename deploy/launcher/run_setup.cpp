@@ -38,7 +38,7 @@ std::string default_run_dir() {
 
 /// The exclusive flock on DIR/launcher.lock; returns the descriptor, or -1 with `why` set.
 int hold_run_dir(const fs::path& dir, std::string& why) {
-  const std::string p = (dir / "launcher.lock").string();
+  const std::string p = run_folder::path(dir, run_folder::File::kLauncherLock).string();
   const int fd = open(p.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) {
     why = "cannot create " + p;
@@ -63,14 +63,6 @@ int hold_run_dir(const fs::path& dir, std::string& why) {
 
 }  // namespace
 
-std::string error_text(int err) {
-  if (err == ENOSPC || err == EDQUOT) return "no space left on device";
-  if (err == 0) return "a write failed";
-  std::string t = std::strerror(err);
-  if (!t.empty()) t[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(t[0])));
-  return t;
-}
-
 bool file_system_full(const fs::path& dir) {
   struct statvfs st {};
   if (statvfs(dir.c_str(), &st) != 0) return false;
@@ -80,27 +72,6 @@ bool file_system_full(const fs::path& dir) {
 
 double epoch_now() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-void write_file(const fs::path& p, const std::string& text) {
-  // Whole or not at all: a reader (or a full disk, or a kill) never leaves half a file under the name.
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    errno = 0;
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    out.flush();
-    if (out) out.close();
-    if (!out) {
-      const int err = errno;  // the failed write's (ENOSPC on a full disk)
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + p.string() + ": " + error_text(err));
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, p, ec);
-  if (ec) throw std::runtime_error("cannot write " + p.string() + ": " + ec.message());
 }
 
 std::string new_run_id() {
@@ -143,16 +114,15 @@ std::vector<int> local_ids_of(const RunOptions& opt, int robots) {
 }
 
 std::string run_folder_state(const fs::path& dir) {
+  using run_folder::File;
   std::error_code ec;
-  const bool summary = fs::exists(dir / "summary.json", ec);
-  if (summary) {
+  if (fs::exists(run_folder::path(dir, File::kSummary), ec)) {
     // Finished only when the launcher's summary is whole: it names the run's status.
-    std::ifstream in(dir / "summary.json");
-    const auto j = nlohmann::json::parse(in, nullptr, false);
-    if (!j.is_discarded() && j.is_object() && j.contains("status")) return "a finished run (summary.json)";
+    const auto j = run_folder::read_summary(dir);
+    if (j && run_folder::finished(*j)) return "a finished run (summary.json)";
     return "an incomplete run (summary.json is not a finished summary)";
   }
-  if (fs::exists(dir / "metrics.csv", ec) || fs::exists(dir / "events.csv", ec)) {
+  if (fs::exists(run_folder::path(dir, File::kMetrics), ec) || fs::exists(run_folder::path(dir, File::kEvents), ec)) {
     return "an incomplete run (records without a summary.json: its launcher was killed or did not finish)";
   }
   return std::string();
@@ -177,15 +147,16 @@ RunDir::RunDir(const RunOptions& opt, const scenario::Scenario& s)
       throw InputError(bad + "holds " + state + "; give --force to overwrite it");
     }
   }
-  fs::create_directories(dir_ / "logs", ec);
-  fs::create_directories(dir_ / "dds", ec);
+  using run_folder::File;
+  fs::create_directories(run_folder::path(dir_, File::kLogs), ec);
+  fs::create_directories(run_folder::path(dir_, File::kDds), ec);
   if (ec) throw InputError(bad + "cannot create the folder");
-  write_file(dir_ / "scenario.yaml", scenario::to_yaml(s));
+  write_atomic(run_folder::path(dir_, File::kScenario), scenario::to_yaml(s));
   // monitor.state too: a monitor that never starts must not leave monitor
   // --add-event a previous run's record to carry on.
-  for (const fs::path& stale : {dir_ / "summary.json", dir_ / "progress", dir_ / "world_stats.json",
-                                dir_ / "agent_exits", dir_ / "dds" / "distributed.json", dir_ / "monitor.state"}) {
-    fs::remove(stale, ec);
+  for (const File stale : {File::kSummary, File::kProgress, File::kWorldStats, File::kAgentExits, File::kDistributed,
+                           File::kMonitorState}) {
+    fs::remove(run_folder::path(dir_, stale), ec);
   }
 }
 
@@ -208,17 +179,17 @@ RunDds::RunDds(const RunOptions& opt, const scenario::Scenario& s, const fs::pat
     return secure_ ? security::with_security(xml, security::security_section(pki, identity)) : xml;
   };
   const fs::path dds = dir / "dds";
-  write_file(dds / "world.xml", secured(cyclone_xml(layout_, Role::kWorld), security::kWorld));
-  write_file(dds / "monitor.xml", secured(cyclone_xml(layout_, Role::kMonitor), security::kMonitor));
-  write_file(dds / "watch.xml", secured(cyclone_xml(layout_, Role::kWatcher), security::kWatcher));  // swarm watch, swarm fault
+  write_atomic(dds / "world.xml", secured(cyclone_xml(layout_, Role::kWorld), security::kWorld));
+  write_atomic(dds / "monitor.xml", secured(cyclone_xml(layout_, Role::kMonitor), security::kMonitor));
+  write_atomic(dds / "watch.xml", secured(cyclone_xml(layout_, Role::kWatcher), security::kWatcher));  // swarm watch, swarm fault
   launcher_xml_ = secured(cyclone_xml(layout_, Role::kWatcher), security::kLauncher);  // process orders
   // One file per shard for all its agents: each agent's identity is robot-<id>, from its environment.
-  write_file(dds / "agent.xml", secured(cyclone_xml(layout_, Role::kAgent, 0), "${SWARM_IDENTITY}"));
+  write_atomic(dds / "agent.xml", secured(cyclone_xml(layout_, Role::kAgent, 0), "${SWARM_IDENTITY}"));
   for (int k = 1; k < layout_.shards; ++k) {
-    write_file(dds / ("agent-" + std::to_string(k) + ".xml"),
+    write_atomic(dds / ("agent-" + std::to_string(k) + ".xml"),
                secured(cyclone_xml(layout_, Role::kAgent, k), "${SWARM_IDENTITY}"));
   }
-  write_file(dds / "domain", std::to_string(layout_.domain) + "\n");
+  write_atomic(dds / "domain", std::to_string(layout_.domain) + "\n");
 }
 
 RunDds::~RunDds() {
@@ -237,7 +208,7 @@ void announce_distributed(const RunOptions& opt, const scenario::Scenario& s, co
   info.lease_s = lease_s;
   info.robots = s.robots;
   info.local_ids = local_ids;
-  write_file(dir / "dds" / "distributed.json", to_json_text(info));
+  write_atomic(run_folder::path(dir, run_folder::File::kDistributed), to_json_text(info));
   std::vector<int> remote;
   for (int i = 0, j = 0; i < s.robots; ++i) {
     if (j < static_cast<int>(local_ids.size()) && local_ids[static_cast<std::size_t>(j)] == i) ++j;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "common/run_folder.hpp"
+#include "common/text_file.hpp"
 #include "launcher/cyclone_config.hpp"
 #include "launcher/run.hpp"
 #include "scenario/scenario.hpp"
@@ -17,11 +19,8 @@ namespace fs = std::filesystem;
 
 /// Seconds since the epoch, now.
 double epoch_now();
-/// Writes `text` to `p` whole or not at all (a temporary file beside it, then
-/// renamed); throws std::runtime_error naming the file.
-void write_file(const fs::path& p, const std::string& text);
-/// An errno as an error line says it: "no space left on device" for ENOSPC and EDQUOT.
-std::string error_text(int err);
+/// Writes `text` to `p` whole or not at all (common/text_file.hpp).
+using text_file::write_atomic;
 /// True when the file system holding `dir` has (almost) no space left.
 bool file_system_full(const fs::path& dir);
 /// 128 random bits in hex: the run's id (SWARM_RUN_ID).

@@ -14,12 +14,6 @@
 namespace swarm::launcher {
 namespace {
 
-/// Reads the world's progress file: step, steps, alive.
-bool read_progress(const fs::path& p, long long& step, long long& steps, int& alive) {
-  std::ifstream in(p);
-  return static_cast<bool>(in >> step >> steps >> alive);
-}
-
 /// The last row of metrics.csv, by column name (empty without rows).
 std::map<std::string, double> read_last_metrics(const fs::path& p) {
   std::ifstream in(p);
@@ -52,17 +46,6 @@ std::uint64_t agents_rejected_frames(const fs::path& log) {
   return total;
 }
 
-/// world_stats.json (nullopt when there is none or it is unreadable).
-std::optional<nlohmann::json> read_world_stats(const fs::path& dir) {
-  std::ifstream in(dir / "world_stats.json");
-  nlohmann::json w;
-  try {
-    if (in >> w && w.is_object()) return w;
-  } catch (const std::exception&) {
-  }
-  return std::nullopt;
-}
-
 }  // namespace
 
 std::string robot_program_name(const scenario::Scenario& s) {
@@ -87,9 +70,9 @@ std::string first_error_line(const fs::path& agents_log, const std::string& prog
 }
 
 std::optional<std::string> world_startup_failure(const fs::path& dir) {
-  const auto w = read_world_stats(dir);
-  if (!w || !w->contains("startup_failure") || !(*w)["startup_failure"].is_string()) return std::nullopt;
-  return (*w)["startup_failure"].get<std::string>();
+  const auto w = run_folder::read_world_stats(dir);
+  if (!w || w->startup_failure.empty()) return std::nullopt;
+  return w->startup_failure;
 }
 
 std::string RunProgress::line(double elapsed_s, bool last) {
@@ -102,9 +85,9 @@ std::string RunProgress::line(double elapsed_s, bool last) {
   // stepping (the world's own figures, else what this line saw of it).
   std::optional<double> per_s = rate_.per_s();
   if (last) {
-    const auto w = read_world_stats(dir_);
-    const double wall = w ? w->value("stepping_wall_s", 0.0) : 0.0;
-    if (wall > 0) per_s = static_cast<double>(w->value("steps", 0LL)) / wall;
+    const auto w = run_folder::read_world_stats(dir_);
+    const double wall = w ? w->wall_s : 0.0;
+    if (wall > 0) per_s = static_cast<double>(w->steps) / wall;
     else if (first_ && elapsed_s - first_->first >= 0.5) {
       per_s = static_cast<double>(step_ - first_->second) / (elapsed_s - first_->first);
     }
@@ -119,13 +102,12 @@ std::string RunProgress::line(double elapsed_s, bool last) {
 }
 
 bool RunProgress::read() {
-  long long step = 0, steps = s_.steps;
-  int alive = s_.robots;
-  if (!read_progress(dir_ / "progress", step, steps, alive)) return false;
+  const auto p = run_folder::read_progress(dir_);
+  if (!p) return false;
   read_ = true;
-  step_ = step;
-  steps_ = steps;
-  alive_ = alive;
+  step_ = p->step;
+  steps_ = p->steps;
+  alive_ = p->alive;
   return true;
 }
 
@@ -148,18 +130,8 @@ void RunProgress::finish(double elapsed_s) {
 }
 
 nlohmann::json read_monitor_summary(const fs::path& dir, const scenario::Scenario& s) {
-  nlohmann::json j;
-  {
-    std::ifstream in(dir / "summary.json");
-    if (in) {
-      try {
-        in >> j;
-      } catch (const std::exception&) {
-        j = nlohmann::json::object();
-      }
-    }
-  }
-  if (j.is_null() || !j.is_object()) {
+  nlohmann::json j = run_folder::read_summary(dir).value_or(nlohmann::json());
+  if (!j.is_object()) {
     j = nlohmann::json::object();
     j["robots"] = s.robots;
     j["steps"] = s.steps;
@@ -169,7 +141,7 @@ nlohmann::json read_monitor_summary(const fs::path& dir, const scenario::Scenari
     j["successful"] = false;
     // The monitor was killed before it wrote its summary (a second stop signal, or
     // it hung): what it had committed to its record, from its last monitor.state.
-    std::ifstream in(dir / "monitor.state");
+    std::ifstream in(run_folder::path(dir, run_folder::File::kMonitorState));
     nlohmann::json st;
     try {
       if (in >> st && st.is_object()) {
@@ -188,9 +160,7 @@ nlohmann::json read_monitor_summary(const fs::path& dir, const scenario::Scenari
     }
   }
   // How far the world got (its progress file), beside what the record holds (steps_done).
-  long long step = 0, steps = s.steps;
-  int alive = s.robots;
-  if (read_progress(dir / "progress", step, steps, alive)) j["steps_reached"] = step;
+  if (const auto p = run_folder::read_progress(dir)) j["steps_reached"] = p->step;
   return j;
 }
 
@@ -209,7 +179,7 @@ void merge_summary(nlohmann::json& j, const fs::path& dir, const LauncherFacts& 
     j["host"] = f.host;
   }
   // The robots still alive at the last recorded sample.
-  const auto metrics = read_last_metrics(dir / "metrics.csv");
+  const auto metrics = read_last_metrics(run_folder::path(dir, run_folder::File::kMetrics));
   if (metrics.count("alive")) j["alive"] = static_cast<int>(metrics.at("alive"));
   j["agents_exited_early"] = f.agents_exited_early;
   j["cpu_latency_held"] = f.cpu_latency_held;
@@ -218,11 +188,11 @@ void merge_summary(nlohmann::json& j, const fs::path& dir, const LauncherFacts& 
   // Messages refused because they claimed what is not theirs, by topic: the
   // world's (commands, hellos), the monitor's (snapshots), this launcher's
   // (process orders) and the agents' (frames).
-  const auto w = read_world_stats(dir);
+  const auto w = run_folder::read_world_stats(dir);
   nlohmann::json r = j.value("rejected_messages", nlohmann::json::object());
-  if (w) r.update(w->value("rejected_messages", nlohmann::json::object()));
+  if (w) r.update(nlohmann::json(w->rejected));
   r["swarm_process"] = f.rejected_process_orders;
-  r["swarm_frame"] = agents_rejected_frames(dir / "logs" / "agents.log");
+  r["swarm_frame"] = agents_rejected_frames(run_folder::path(dir, run_folder::File::kAgentsLog));
   j["rejected_messages"] = r;
   // CPU seconds each part used over the whole run (start-up and shut-down included).
   j["cpu_s"] = {{"world", f.world_cpu_s}, {"monitor", f.monitor_cpu_s}, {"agents", f.agents_cpu_s}};
@@ -243,19 +213,17 @@ void merge_summary(nlohmann::json& j, const fs::path& dir, const LauncherFacts& 
   if (w) {
     // How many agents said hello; a start-up that failed: how long it was waited
     // for (the monitor never saw a first step, so it has no start-up time).
-    if (w->contains("agents_joined")) j["agents_joined"] = w->value("agents_joined", 0);
-    if (w->contains("startup_failure")) {
-      j["startup_s"] = w->value("startup_s", 0.0);
-      j["startup_failure"] = w->value("startup_failure", "");
+    j["agents_joined"] = w->agents_joined;
+    if (!w->startup_failure.empty()) {
+      j["startup_s"] = w->startup_s;
+      j["startup_failure"] = w->startup_failure;
     }
-    j["world_cpu_share"] = w->value("cpu_share", 0.0);
+    j["world_cpu_share"] = run_folder::to_json(*w)["cpu_share"];
     // Lockstep: the world's CPU per agent it woke (a frame out, an answer in).
-    const auto wakes = w->value("agent_wakes", 0.0);
+    const auto wakes = static_cast<double>(w->agent_wakes);
     j["agent_wakes"] = wakes;
-    if (wakes > 0 && j.value("mode", "") == "lockstep") {
-      j["world_cpu_per_wake_us"] = w->value("stepping_cpu_s", 0.0) / wakes * 1e6;
-    }
-    j["seed_determined"] = w->value("seed_determined", false);
+    if (wakes > 0 && j.value("mode", "") == "lockstep") j["world_cpu_per_wake_us"] = w->cpu_s / wakes * 1e6;
+    j["seed_determined"] = w->seed_determined;
   }
   if (!f.outcome.message.empty()) j["message"] = f.outcome.message;
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/progress.hpp"
+#include "common/run_folder.hpp"
 #include "launcher/supervisor.hpp"
 #include "scenario/scenario.hpp"
 

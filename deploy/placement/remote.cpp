@@ -1,4 +1,5 @@
 #include "placement/placement.hpp"
+#include "common/run_folder.hpp"
 
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -543,7 +544,7 @@ int HostsRun::judge_checks() {
 /// distributed.json (the child's code if it ended first).
 int HostsRun::start_world() {
   t_checked = since(t_launch);
-  const fs::path info_path = fs::path(dir) / "dds" / "distributed.json";
+  const fs::path info_path = run_folder::path(dir, run_folder::File::kDistributed);
   const auto spawned = fs::file_time_type::clock::now();
   // Dies (gracefully: it ends the run) with this launcher; Ctrl-C reaches it through this launcher only.
   process::Spawn sp;
@@ -584,7 +585,7 @@ int HostsRun::start_world() {
 /// Copy each host its files and start its agents, in its SSH session.
 void HostsRun::copy_and_start() {
   const bool secured = security::run_secured(dir);
-  auto log_path = fs::path(dir) / "logs" / "hosts.log";
+  auto log_path = run_folder::path(dir, run_folder::File::kHostsLog);
   hosts_log.open(log_path, std::ios::app);
   hosts_log << check_log.str() << "checks done at " << fmt(t_checked) << " s, the world's distributed.json at "
             << fmt(since(t_launch)) << " s\n";
@@ -659,21 +660,15 @@ void HostsRun::supervise() {
       kill(child, SIGTERM);
       stop_remote();
     }
-    if (!started) {
-      long long step = 0, steps = 0;
-      int alive = 0;
-      std::ifstream in(fs::path(dir) / "progress");
-      started = static_cast<bool>(in >> step >> steps >> alive);
-    }
+    if (!started) started = run_folder::read_progress(dir).has_value();
     for (auto& h : hs) {
       if (h.agents) supervise_host(h);
     }
     if (tty && Clock::now() - last_print > std::chrono::milliseconds(200)) {
       last_print = Clock::now();
-      long long step = 0, steps = s.steps;
-      int alive = s.robots;
-      std::ifstream in(fs::path(dir) / "progress");
-      if (in >> step >> steps >> alive) {
+      if (const auto pr = run_folder::read_progress(dir)) {
+        const long long step = pr->step, steps = pr->steps;
+        const int alive = pr->alive;
         progress("step " + std::to_string(step) + "/" + std::to_string(steps) + " (" +
                  fmt(100.0 * static_cast<double>(step) / static_cast<double>(std::max(1LL, steps)), "%.0f") +
                  "%)  alive " + std::to_string(alive) + "/" + std::to_string(s.robots));
@@ -699,7 +694,7 @@ void HostsRun::fetch_log(HostState& h, Clock::time_point t_end) {
             << " s (the run's end: " << fmt(std::chrono::duration<double>(t_end - t_launch).count()) << " s)\n";
   const std::string& out = h.agents->out;
   const auto at = out.find(h.marker + "\n");
-  const fs::path agents_log = fs::path(dir) / "logs" / ("agents-" + h.host.name + ".log");
+  const fs::path agents_log = run_folder::path(dir, run_folder::File::kLogs) / ("agents-" + h.host.name + ".log");
   {
     // What swarm agents said there, then its agents' log.
     std::ofstream log(agents_log);
@@ -745,10 +740,10 @@ void HostsRun::write_records() {
     if (h.exit_code) e["exit_code"] = *h.exit_code;
     j["hosts"].push_back(e);
   }
-  std::ofstream(fs::path(dir) / "hosts.json") << j.dump(2) << "\n";
+  std::ofstream(run_folder::path(dir, run_folder::File::kHosts)) << j.dump(2) << "\n";
   if (s.mode == scenario::Mode::kRealtime) {
     // A realtime run's world keeps time on its own clock; each host's offset from it, for the record.
-    std::ofstream ev(fs::path(dir) / "events.csv", std::ios::app);
+    std::ofstream ev(run_folder::path(dir, run_folder::File::kEvents), std::ios::app);
     for (const auto& h : hs) {
       if (!h.offset) continue;
       ev << "0,host_clock_offset,-1,\"host " << h.host.name << " (" << h.host.address << "): "

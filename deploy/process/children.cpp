@@ -27,7 +27,7 @@ pid_t Children::spawn(const std::vector<std::string>& argv, const std::vector<st
 }
 
 Spawn Children::prepare(const std::vector<std::string>& argv, const std::vector<std::string>& env,
-                                 const std::string& log, int nice, bool hold_sigterm) const {
+                        const std::string& log, int nice, bool hold_sigterm) const {
   // Die with the launcher, whatever kills it; keep Ctrl-C for the launcher to handle.
   Spawn s;
   s.argv = argv;

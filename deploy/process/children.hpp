@@ -33,7 +33,7 @@ class Children {
   /// How spawn() would start that child (its group, death signal, SIGINT ignored):
   /// for spawn(const Spawn&) with a change, or for a fork server's request.
   Spawn prepare(const std::vector<std::string>& argv, const std::vector<std::string>& env,
-                         const std::string& log, int nice = 0, bool hold_sigterm = false) const;
+                const std::string& log, int nice = 0, bool hold_sigterm = false) const;
   /// Starts `s` (made by prepare()) as one of these children. Throws on failure.
   pid_t spawn(const Spawn& s);
   /// Counts `pid`, a child started by other means (a fork server's, orphaned

@@ -7,5 +7,5 @@ target_link_libraries(swarm_sweep_core PUBLIC swarm_scenario PRIVATE swarm_monit
 
 add_library(swarm_sweep STATIC runner.cpp slurm_run.cpp store.cpp)
 target_include_directories(swarm_sweep PUBLIC ${PROJECT_SOURCE_DIR}/deploy)
-target_link_libraries(swarm_sweep PUBLIC swarm_sweep_core PRIVATE swarm_process swarm_provenance swarm_common swarm_scenario yaml-cpp SQLite::SQLite3 nlohmann_json::nlohmann_json
+target_link_libraries(swarm_sweep PUBLIC swarm_sweep_core swarm_run_folder PRIVATE swarm_process swarm_provenance swarm_common swarm_scenario yaml-cpp SQLite::SQLite3 nlohmann_json::nlohmann_json
                       CLI11::CLI11 swarm_warnings)

@@ -1,4 +1,5 @@
 #include "sweep/runner.hpp"
+#include "common/run_folder.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -166,7 +167,7 @@ int SweepRun::keep_finished(bool collect) {
       store = std::make_unique<Store>((dir / "sweep.sqlite").string(), s);
     }
     for (const auto& t : all_tasks()) {
-      const std::string summary = read_text(dir / t.rel / "summary.json");
+      const std::string summary = read_text(run_folder::path(dir / t.rel, run_folder::File::kSummary));
       const bool done = !summary.empty() && finished(summary, t.seed, s.steps);
       if (t.check) {
         checks.push_back(t);
@@ -212,7 +213,7 @@ void SweepRun::start_runs() {
       argv.push_back(o);
     }
     try {
-      running[pool.spawn(argv, (run / "sweep.log").string())] = t;
+      running[pool.spawn(argv, run_folder::path(run, run_folder::File::kSweepLog).string())] = t;
     } catch (const std::exception& e) {
       std::cerr << "\nswarm sweep: " << e.what() << "\n";
       code = exit_code::kFailed;
@@ -230,11 +231,11 @@ void SweepRun::reap_runs() {
     running.erase(it);
     if (process::stop_requested() != 0) break;  // in flight: redone on --resume
     const fs::path run = dir / t.rel;
-    const std::string summary = read_text(run / "summary.json");
+    const std::string summary = read_text(run_folder::path(run, run_folder::File::kSummary));
     if (t.check) {
       if (e.code != exit_code::kOk || !finished(summary, t.seed, s.steps)) {
         std::cerr << (tty ? "\n" : "") << "swarm sweep: " << run.string() << ": cross-check run exited with code "
-                  << e.code << " (see " << (run / "sweep.log").string() << ")\n";
+                  << e.code << " (see " << run_folder::path(run, run_folder::File::kSweepLog).string() << ")\n";
         code = exit_code::kFailed;
       }
       ++checks_done;
@@ -247,11 +248,11 @@ void SweepRun::reap_runs() {
       } else {
         if (e.code == exit_code::kBadInput) {
           std::cerr << "\nswarm sweep: " << run.string() << ": swarm run rejected its input (see "
-                    << (run / "sweep.log").string() << ")\n";
+                    << run_folder::path(run, run_folder::File::kSweepLog).string() << ")\n";
           code = exit_code::kBadInput;
         } else {
           std::cerr << (tty ? "\n" : "") << "swarm sweep: " << run.string() << ": swarm run exited with code " << e.code
-                    << " (see " << (run / "sweep.log").string() << ")\n";
+                    << " (see " << run_folder::path(run, run_folder::File::kSweepLog).string() << ")\n";
         }
         ++failures;
         std::ofstream(run / kExitFile) << e.code << "\n";
@@ -275,14 +276,14 @@ int SweepRun::cross_check() {
   for (const auto& t : checks) {
     const std::string run_rel = t.rel.substr(kCheckDir.size());
     const fs::path a = dir / run_rel, b = dir / t.rel;
-    const bool m = same_file(a / "metrics.csv", b / "metrics.csv");
-    const bool p = same_file(a / "poses.csv", b / "poses.csv");
+    const bool m = same_file(run_folder::path(a, run_folder::File::kMetrics), run_folder::path(b, run_folder::File::kMetrics));
+    const bool p = same_file(run_folder::path(a, run_folder::File::kPoses), run_folder::path(b, run_folder::File::kPoses));
     csv += cs[static_cast<std::size_t>(t.cell)].name + "," + std::to_string(t.seed) + "," + run_rel + "," + t.rel +
            "," + (m ? "1" : "0") + "," + (p ? "1" : "0") + "\n";
     if (!m || !p) {
       ++differ;
       std::cerr << "swarm sweep: cross-check: " << a.string() << ": the in-process "
-                << (!m ? "metrics.csv" : "poses.csv") << " differs from the multi-process run's in " << b.string() << "\n";
+                << run_folder::name(!m ? run_folder::File::kMetrics : run_folder::File::kPoses) << " differs from the multi-process run's in " << b.string() << "\n";
     }
   }
   write_atomic(dir / "check.csv", csv);

@@ -22,6 +22,7 @@
 #include <thread>
 
 #include "common/exit_codes.hpp"
+#include "common/run_folder.hpp"
 #include "common/provenance.hpp"
 #include "process/process.hpp"
 #include "sweep/runner.hpp"
@@ -117,7 +118,7 @@ struct Counts {
 Counts count_runs(const SweepRun& r) {
   Counts c;
   for (const auto& t : r.all_tasks()) {
-    const std::string summary = read_text(r.dir / t.rel / "summary.json");
+    const std::string summary = read_text(run_folder::path(r.dir / t.rel, run_folder::File::kSummary));
     if (!summary.empty() && finished(summary, t.seed, r.s.steps)) ++c.done;
     else if (fs::exists(r.dir / t.rel / detail::kExitFile)) ++c.failed;
     else ++c.left;
@@ -360,7 +361,7 @@ int slurm_submit(const Options& opt_in) {
     for (std::size_t k = 0; k < r.todo.size(); ++k) {
       if (seen[k]) continue;
       const Task& t = r.todo[k];
-      const std::string summary = read_text(r.dir / t.rel / "summary.json");
+      const std::string summary = read_text(run_folder::path(r.dir / t.rel, run_folder::File::kSummary));
       const bool done = !summary.empty() && finished(summary, t.seed, r.s.steps);
       const bool failed = !done && fs::exists(r.dir / t.rel / detail::kExitFile);
       if (!done && !failed) continue;
@@ -498,7 +499,7 @@ int slurm_task(const Options& opt) {
   // Shared and writable here: every run folder of the chunk.
   for (const auto& t : r.all_tasks()) {
     if (!mine.count(t.rel)) continue;
-    const std::string summary = read_text(dir / t.rel / "summary.json");
+    const std::string summary = read_text(run_folder::path(dir / t.rel, run_folder::File::kSummary));
     if (!summary.empty() && finished(summary, t.seed, r.s.steps)) {
       ++end.completed;
       continue;
@@ -541,7 +542,7 @@ int slurm_task(const Options& opt) {
   const std::size_t in_flight = r.running.size() + (r.todo.size() - r.next);
   if (process::stop_requested() != 0 || r.code != exit_code::kOk) r.pool.stop_all(30.0);
   for (const auto& t : r.todo) {
-    const std::string summary = read_text(dir / t.rel / "summary.json");
+    const std::string summary = read_text(run_folder::path(dir / t.rel, run_folder::File::kSummary));
     if (!summary.empty() && finished(summary, t.seed, r.s.steps)) ++end.completed;
   }
   end.failed = static_cast<int>(r.failures);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/exit_codes.hpp"
+#include "common/run_folder.hpp"
 #include "common/progress.hpp"
 #include "common/text_file.hpp"
 #include "process/process.hpp"
@@ -99,7 +100,7 @@ struct SweepRun {
   void record(const Task& t, RunResult r) {
     if (task_mode) return;
     const fs::path run = dir / t.rel;
-    const std::string metrics = r.status == "completed" ? read_text(run / "metrics.csv") : std::string();
+    const std::string metrics = r.status == "completed" ? read_text(run_folder::path(run, run_folder::File::kMetrics)) : std::string();
     if (!metrics.empty()) add_windows(s, metrics, r);
     results.push_back(r);
     store->add(t.run_id, cs[static_cast<std::size_t>(t.cell)], r, cell_values[static_cast<std::size_t>(t.cell)], metrics);

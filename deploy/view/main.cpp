@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "common/cli.hpp"
+#include "common/run_folder.hpp"
 #include "common/exit_codes.hpp"
 #include "view/host_check.hpp"
 #include "view/shown_paths.hpp"
@@ -30,6 +31,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+namespace run_folder = swarm::run_folder;
 
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
@@ -46,8 +48,8 @@ std::string newest_run() {
   fs::path best;
   fs::file_time_type best_t{};
   for (const auto& e : fs::directory_iterator("runs", ec)) {
-    if (!e.is_directory() || !fs::exists(e.path() / "scenario.yaml")) continue;
-    const auto t = fs::last_write_time(e.path() / "scenario.yaml", ec);
+    if (!e.is_directory() || !fs::exists(run_folder::path(e.path(), run_folder::File::kScenario))) continue;
+    const auto t = fs::last_write_time(run_folder::path(e.path(), run_folder::File::kScenario), ec);
     if (best.empty() || t > best_t) {
       best = e.path();
       best_t = t;
@@ -100,7 +102,7 @@ int main(int argc, char** argv) {
   }
   std::vector<std::unique_ptr<Run>> runs;
   for (const auto& d : dirs) {
-    if (!fs::is_directory(d) || !fs::exists(fs::path(d) / "scenario.yaml")) {
+    if (!fs::is_directory(d) || !fs::exists(run_folder::path(d, run_folder::File::kScenario))) {
       std::cerr << "swarm view: " << d << ": not a run folder (no scenario.yaml)\n";
       return swarm::exit_code::kBadInput;
     }

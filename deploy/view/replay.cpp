@@ -1,4 +1,5 @@
 #include "view/replay.hpp"
+#include "common/run_folder.hpp"
 
 #include <sqlite3.h>
 
@@ -43,7 +44,7 @@ nlohmann::json column_value(sqlite3_stmt* s, int i) {
 }  // namespace
 
 nlohmann::json scenario_json(const std::string& run_dir) {
-  const auto s = scenario::load(run_dir + "/scenario.yaml", {});
+  const auto s = scenario::load(run_folder::path(run_dir, run_folder::File::kScenario).string(), {});
   nlohmann::json obstacles = nlohmann::json::array();
   for (const auto& o : s.obstacles) {
     if (o.kind == scenario::Obstacle::Kind::kDisc) {
@@ -73,7 +74,7 @@ nlohmann::json scenario_json(const std::string& run_dir) {
 }
 
 bool finished(const std::string& run_dir) {
-  std::ifstream in(run_dir + "/summary.json");
+  std::ifstream in(run_folder::path(run_dir, run_folder::File::kSummary));
   if (!in) return false;
   try {
     const auto j = nlohmann::json::parse(in);
@@ -84,7 +85,7 @@ bool finished(const std::string& run_dir) {
 }
 
 nlohmann::json replay_json(const std::string& run_dir) {
-  const std::string path = run_dir + "/run.sqlite";
+  const std::string path = run_folder::path(run_dir, run_folder::File::kSqlite).string();
   if (!fs::exists(path)) throw std::runtime_error(path + ": no such file");
   sqlite3* raw = nullptr;
   if (sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {

@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "common/run_folder.hpp"
+
 namespace swarm::wire {
 
 struct AgentExit {
@@ -34,7 +36,9 @@ struct AgentExit {
   int code = 0;  ///< exit code, or 128 + signal
 };
 
-inline std::string agent_exits_path(const std::string& run_dir) { return run_dir + "/agent_exits"; }
+inline std::string agent_exits_path(const std::string& run_dir) {
+  return run_folder::path(run_dir, run_folder::File::kAgentExits).string();
+}
 
 /// Appends one exit (one write(): a reader never sees half a line).
 inline void report_agent_exit(const std::string& run_dir, const AgentExit& e) {

@@ -29,7 +29,8 @@ inline bool udp_port_bound(int port) {
       std::string sl, local;
       if (!(f >> sl >> local)) continue;
       const auto colon = local.rfind(':');
-      if (colon != std::string::npos && std::stoi(local.substr(colon + 1), nullptr, 16) == port) return true;
+      if (colon != std::string::npos && std::stoi(local.substr(colon + 1), nullptr, 16) == port)
+        return true;
     }
   }
   return false;

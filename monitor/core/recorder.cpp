@@ -1,4 +1,5 @@
 #include "monitor/core/recorder.hpp"
+#include "common/run_folder.hpp"
 
 #include <filesystem>
 #include <stdexcept>
@@ -69,8 +70,11 @@ std::string csv_field(const std::string& s) { return csv::field(s); }
 
 Recorder::Recorder(const Options& o) : dir_(o.dir), measures_(o.measures), columns_(metrics_columns(o.measures)) {
   for (const auto& c : columns_) header_ += (header_.empty() ? "" : ",") + c.name;
-  const std::string metrics = dir_ + "/metrics.csv", poses = dir_ + "/poses.csv", events = dir_ + "/events.csv";
-  const std::string db = dir_ + "/run.sqlite";
+  namespace rf = run_folder;
+  const std::string metrics = rf::path(dir_, rf::File::kMetrics).string(),
+                    poses = rf::path(dir_, rf::File::kPoses).string(),
+                    events = rf::path(dir_, rf::File::kEvents).string();
+  const std::string db = run_folder::path(dir_, run_folder::File::kSqlite).string();
   if (o.resume) restored_ = load_state(state_path(dir_));
   if (restored_) {
     const auto& st = *restored_;

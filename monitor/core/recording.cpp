@@ -1,5 +1,7 @@
 #include "monitor/core/recording.hpp"
 
+#include "common/run_folder.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -171,19 +173,8 @@ std::string Recording::summary(std::uint64_t rejected_snapshots) const {
 }
 
 void Recording::write_summary(std::uint64_t rejected_snapshots) const {
-  // Whole or absent: written beside, renamed only when every byte is out (a full disk leaves no summary).
-  const std::string path = opt_.run_dir + "/summary.json";
-  bool ok = false;
-  {
-    std::ofstream out(path + ".tmp", std::ios::trunc);
-    out << summary(rejected_snapshots);
-    out.flush();
-    ok = static_cast<bool>(out);
-  }
-  if (!ok || std::rename((path + ".tmp").c_str(), path.c_str()) != 0) {
-    std::remove((path + ".tmp").c_str());
-    throw std::runtime_error("cannot write " + path + " (is the disk full?)");
-  }
+  // Whole or absent (a full disk leaves no summary): the run folder's one writer of it.
+  run_folder::write_summary(opt_.run_dir, nlohmann::json::parse(summary(rejected_snapshots)));
 }
 
 void add_event(const scenario::Scenario& s, const std::string& run_dir, const EventRow& e) {

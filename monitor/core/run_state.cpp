@@ -1,5 +1,7 @@
 #include "monitor/core/run_state.hpp"
 
+#include "common/run_folder.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -123,7 +125,9 @@ MonitorState state_from_json(const std::string& text) {
   return s;
 }
 
-std::string state_path(const std::string& run_dir) { return run_dir + "/monitor.state"; }
+std::string state_path(const std::string& run_dir) {
+  return run_folder::path(run_dir, run_folder::File::kMonitorState).string();
+}
 
 void save_state(const std::string& path, const MonitorState& s) {
   const std::string tmp = path + ".tmp";

@@ -1,4 +1,5 @@
 #include "monitor/dds/watch_node.hpp"
+#include "common/run_folder.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -20,7 +21,7 @@ using wire::TopicKind;
 
 /// The launcher's final status of the run, once it has written it.
 std::optional<std::string> launcher_status(const std::string& run_dir) {
-  std::ifstream in(run_dir + "/summary.json");
+  std::ifstream in(run_folder::path(run_dir, run_folder::File::kSummary));
   if (!in) return std::nullopt;
   try {
     const auto j = nlohmann::json::parse(in);

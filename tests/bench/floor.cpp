@@ -16,6 +16,7 @@
 // recording, steps, robots). `swarm sweep --engine inprocess` runs it per run.
 #include <CLI/CLI.hpp>
 #include <common/cli.hpp>
+#include <common/run_folder.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -272,7 +273,7 @@ int main(int argc, char** argv) {
       throw scenario::ScenarioError("swarm_floor: key 'agent_command': only robot_agent (the floor steps the built-in controller)");
     }
     std::filesystem::create_directories(out);
-    write_text(std::filesystem::path(out) / "scenario.yaml", yaml);
+    write_text(run_folder::path(out, run_folder::File::kScenario), yaml);
   } catch (const scenario::ScenarioError& e) {
     std::cerr << "swarm_floor: " << e.what() << "\n";
     return 2;
@@ -284,7 +285,7 @@ int main(int argc, char** argv) {
     std::snprintf(buf, sizeof buf,
                   "{\"wall_s\": %.3f, \"stepping_wall_s\": %.3f, \"monitor_s\": %.3f, \"steps\": %lld, \"robots\": %d}\n",
                   wall, t.stepping_s, t.monitor_s, static_cast<long long>(s.steps), s.robots);
-    write_text(std::filesystem::path(out) / "floor.json", buf);
+    write_text(run_folder::path(out, run_folder::File::kFloor), buf);
     // summary.json: the monitor's, plus what the launcher would add that the floor
     // knows (swarm sweep --engine inprocess reads it as it reads a run's).
     auto j = nlohmann::json::parse(t.summary);
@@ -293,7 +294,7 @@ int main(int argc, char** argv) {
     j["engine"] = "inprocess";
     j["agent_processes"] = 0;
     j["seed_determined"] = true;  // one process, no wall clock in any decision
-    write_text(std::filesystem::path(out) / "summary.json", j.dump(2) + "\n");
+    run_folder::write_summary(out, j);
     std::printf("swarm_floor: %d robots x %lld steps: wall %.3f s (stepping %.3f s, of which recording %.3f s)\n", s.robots,
                 static_cast<long long>(s.steps), wall, t.stepping_s, t.monitor_s);
   } catch (const std::exception& e) {

@@ -1,8 +1,6 @@
 #include "world_server/dds/run_files.hpp"
 
-#include <cstdio>
 #include <ctime>
-#include <fstream>
 
 namespace swarm::world {
 
@@ -20,43 +18,8 @@ void Progress::maybe_write(std::int64_t step, std::int64_t steps, int alive, boo
   const auto now = std::chrono::steady_clock::now();
   if (!force && now - last_ < std::chrono::milliseconds(250)) return;
   last_ = now;
-  const std::string tmp = path_ + ".tmp";
-  bool ok = false;
-  {
-    std::ofstream out(tmp);
-    out << step << ' ' << steps << ' ' << alive << '\n';
-    out.close();
-    ok = static_cast<bool>(out);
-  }
   // A full disk leaves the last whole line, never an empty file under the name.
-  if (!ok || std::rename(tmp.c_str(), path_.c_str()) != 0) std::remove(tmp.c_str());
-}
-
-void write_world_stats(const std::string& run_dir, const WorldStats& st) {
-  // Whole or absent (the launcher reads it into summary.json): written beside, then renamed.
-  const std::string path = run_dir + "/world_stats.json", tmp = path + ".tmp";
-  std::ofstream out(tmp, std::ios::trunc);
-  out << "{\"steps\": " << st.steps << ", \"stepping_wall_s\": " << st.wall_s << ", \"stepping_cpu_s\": " << st.cpu_s
-      << ", \"cpu_share\": " << (st.wall_s > 0 ? st.cpu_s / st.wall_s : 0.0) << ", \"agent_wakes\": " << st.agent_wakes
-      << ", \"rejected_messages\": {";
-  const char* sep = "";
-  for (const auto& [topic, count] : st.rejected) {
-    out << sep << '"' << topic << "\": " << count;
-    sep = ", ";
-  }
-  out << "}, \"seed_determined\": " << (st.seed_determined ? "true" : "false") << ", \"startup_s\": " << st.startup_s
-      << ", \"agents_joined\": " << st.agents_joined;
-  if (!st.startup_failure.empty()) {
-    out << ", \"startup_failure\": \"";
-    for (const char c : st.startup_failure) {
-      if (c == '"' || c == '\\') out << '\\' << c;
-      else if (static_cast<unsigned char>(c) >= 0x20) out << c;
-    }
-    out << '"';
-  }
-  out << "}\n";
-  out.close();
-  if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) std::remove(tmp.c_str());
+  run_folder::write_progress(dir_, {step, steps, alive});
 }
 
 }  // namespace swarm::world

@@ -1,6 +1,7 @@
 // The files the world writes into its run folder besides the DDS traffic:
 // `progress` (for the launcher's progress line) and `world_stats.json` (the
-// world's own account of the stepping phase, for the summary).
+// world's own account of the stepping phase, for the summary), in the formats
+// of common/run_folder.hpp.
 #pragma once
 
 #include <chrono>
@@ -8,6 +9,7 @@
 #include <map>
 #include <string>
 
+#include "common/run_folder.hpp"
 #include "world_server/core/world.hpp"
 
 namespace swarm::world {
@@ -20,28 +22,15 @@ double epoch_now();
 /// RUN_DIR/progress: "step steps alive", replaced at most every 250 ms.
 class Progress {
  public:
-  explicit Progress(std::string dir) : path_(std::move(dir) + "/progress") {}
+  explicit Progress(std::string dir) : dir_(std::move(dir)) {}
   void maybe_write(std::int64_t step, std::int64_t steps, int alive, bool force = false);
 
  private:
-  std::string path_;
+  std::string dir_;
   std::chrono::steady_clock::time_point last_{};
 };
 
-/// The stepping phase's figures.
-struct WorldStats {
-  std::int64_t steps = 0;
-  double wall_s = 0.0;
-  double cpu_s = 0.0;
-  std::uint64_t agent_wakes = 0;
-  std::map<std::string, std::uint64_t> rejected;  ///< messages rejected, by topic
-  bool seed_determined = false;
-  double startup_s = 0.0;       ///< launch to the first step, or to the start-up's failure
-  int agents_joined = 0;        ///< robots that said hello
-  std::string startup_failure;  ///< why the start-up failed, one line ("" when it did not)
-};
-
-/// Writes RUN_DIR/world_stats.json.
-void write_world_stats(const std::string& run_dir, const WorldStats& st);
+/// The stepping phase's figures (RUN_DIR/world_stats.json: run_folder::write_world_stats).
+using run_folder::WorldStats;
 
 }  // namespace swarm::world

@@ -276,7 +276,7 @@ int Node::start_up() {
       stats.startup_s = opt_.launch_epoch_s > 0 ? epoch_now() - opt_.launch_epoch_s : now();
       stats.agents_joined = core_.present();
       stats.startup_failure = st.message;
-      write_world_stats(opt_.run_dir, stats);
+      run_folder::write_world_stats(opt_.run_dir, stats);
       return 3;
     }
     if (st.state == Stepper::Startup::kStarted) return -1;
@@ -374,8 +374,8 @@ void Node::finish(bool interrupted) {
   const double w = wall();
   auto rejected = core_.rejected();
   if (desk_.rejected() > 0) rejected["swarm_fault"] += desk_.rejected();
-  write_world_stats(opt_.run_dir, WorldStats{world_.step(), w, process_cpu_s() - cpu_at_start_, world_.wakes(), rejected,
-                                             core_.seed_determined() && !interrupted, startup_s_, core_.present(), ""});
+  run_folder::write_world_stats(opt_.run_dir, WorldStats{world_.step(), w, process_cpu_s() - cpu_at_start_, world_.wakes(), rejected,
+                                                         core_.seed_determined() && !interrupted, startup_s_, core_.present(), ""});
   dds_wait_for_acks(snap_writer_.get(), DDS_SECS(10));
   spdlog::info("world_server: {} at step {} after {:.2f} s wall", interrupted ? "interrupted" : "completed",
                world_.step(), wall());

@@ -30,3 +30,8 @@ gtest_discover_tests(text_file_test)
 add_executable(fork_request_test fork_request_test.cpp)
 target_link_libraries(fork_request_test PRIVATE swarm_process GTest::gtest_main swarm_warnings)
 gtest_discover_tests(fork_request_test)
+# common/run_folder.hpp: every file's name (and the README's table of them), summary.json, progress, world_stats.json.
+add_executable(run_folder_test run_folder_test.cpp)
+target_compile_definitions(run_folder_test PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(run_folder_test PRIVATE swarm_run_folder GTest::gtest_main swarm_warnings)
+gtest_discover_tests(run_folder_test)

@@ -43,7 +43,8 @@ TEST(TextFile, AMissingFileIsOneErrorNamingIt) {
     write_atomic(d / "no_such_folder" / "f", "x");
     ADD_FAILURE() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "cannot write " + (d / "no_such_folder" / "f.tmp").string());
+    EXPECT_EQ(std::string(e.what()), "cannot write " + (d / "no_such_folder" / "f").string() + ": no such file or directory");
+    EXPECT_FALSE(fs::exists(d / "no_such_folder" / "f.tmp"));
   }
   fs::remove_all(d);
 }
