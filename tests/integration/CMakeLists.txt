@@ -1,3 +1,28 @@
+# One integration test program: harness.cpp (harness.hpp: run the binaries, read
+# a run folder) and SOURCES, linked with LIBS, built after the run's four
+# binaries and DEPENDS. Its tests are ctest cases labelled `integration`, one at
+# a time (real processes over real DDS do not share the two cores well), each
+# within TIMEOUT seconds; PARALLEL lets them run beside others, NO_DISCOVER
+# leaves the ctest cases to the caller.
+function(swarm_integration_test name)
+  cmake_parse_arguments(T "PARALLEL;NO_DISCOVER" "TIMEOUT" "SOURCES;LIBS;DEPENDS" ${ARGN})
+  add_executable(${name} harness.cpp ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE swarm_common ${T_LIBS} GTest::gtest_main swarm_warnings)
+  target_compile_definitions(${name} PRIVATE
+    SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs"
+    SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
+  add_dependencies(${name} swarm world_server robot_agent monitor ${T_DEPENDS})
+  if(T_NO_DISCOVER)
+    return()
+  endif()
+  if(T_PARALLEL)
+    gtest_discover_tests(${name} PROPERTIES LABELS integration TIMEOUT ${T_TIMEOUT})
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT ${T_TIMEOUT})
+  endif()
+endfunction()
+
 add_executable(rogue_agent rogue_agent.cpp)
 target_link_libraries(rogue_agent PRIVATE swarm_dds)
 add_executable(forger forger.cpp)
@@ -6,25 +31,11 @@ target_link_libraries(forger PRIVATE swarm_dds)
 add_executable(intruder intruder.cpp)
 target_link_libraries(intruder PRIVATE swarm_dds)
 
-add_executable(integration_test harness.cpp run_test.cpp)
-target_link_libraries(integration_test PRIVATE swarm_scenario nlohmann_json::nlohmann_json GTest::gtest_main)
-target_include_directories(integration_test PRIVATE ${PROJECT_SOURCE_DIR}/deploy)
-target_compile_definitions(integration_test PRIVATE
-  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
-add_dependencies(integration_test swarm world_server robot_agent monitor rogue_agent forger)
-# Real processes over real DDS: one test at a time, so runs do not starve each other.
-gtest_discover_tests(integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+swarm_integration_test(integration_test SOURCES run_test.cpp LIBS swarm_scenario nlohmann_json::nlohmann_json DEPENDS rogue_agent forger TIMEOUT 300)
 
 # The monitor over real processes: resumption after SIGKILL, run.sqlite, swarm_watch.
 find_package(SQLite3 REQUIRED)
-add_executable(monitor_test harness.cpp monitor_test.cpp)
-target_link_libraries(monitor_test PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3 GTest::gtest_main swarm_warnings)
-target_compile_definitions(monitor_test PRIVATE
-  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
-add_dependencies(monitor_test swarm world_server robot_agent monitor swarm_watch)
-gtest_discover_tests(monitor_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 400)
+swarm_integration_test(monitor_test SOURCES monitor_test.cpp LIBS nlohmann_json::nlohmann_json SQLite::SQLite3 DEPENDS swarm_watch TIMEOUT 400)
 
 # swarm_report.py on real run folders; skipped (exit 77) without python3-matplotlib.
 find_program(SWARM_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -67,13 +78,7 @@ if(SWARM_SYSTEM_PYTHON3)
 endif()
 
 # The algorithm family over real processes (taxis, localisation, axis).
-add_executable(algorithms_integration_test harness.cpp algorithms_test.cpp)
-target_link_libraries(algorithms_integration_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
-target_compile_definitions(algorithms_integration_test PRIVATE
-  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs"
-  SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
-add_dependencies(algorithms_integration_test swarm world_server robot_agent monitor)
+swarm_integration_test(algorithms_integration_test SOURCES algorithms_test.cpp LIBS nlohmann_json::nlohmann_json NO_DISCOVER)
 gtest_discover_tests(algorithms_integration_test TEST_FILTER "-*Long*"
   PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
 # Thesis-length runs (minutes): ctest -L long.
@@ -81,88 +86,31 @@ gtest_discover_tests(algorithms_integration_test TEST_FILTER "*Long*"
   PROPERTIES LABELS long RUN_SERIAL TRUE TIMEOUT 900)
 
 # swarm evolve over real swarm runs: a tiny GA, and its resumption.
-add_executable(evolve_integration_test harness.cpp evolve_test.cpp)
-target_link_libraries(evolve_integration_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
-target_compile_definitions(evolve_integration_test PRIVATE
-  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs"
-  SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
-add_dependencies(evolve_integration_test swarm world_server robot_agent monitor)
-gtest_discover_tests(evolve_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+swarm_integration_test(evolve_integration_test SOURCES evolve_test.cpp LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
 
 # Faults on purpose over real processes: the timeline, process faults, swarm fault.
-add_executable(faults_integration_test harness.cpp faults_test.cpp)
-target_link_libraries(faults_integration_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
-target_compile_definitions(faults_integration_test PRIVATE
-  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
-add_dependencies(faults_integration_test swarm world_server robot_agent monitor)
-gtest_discover_tests(faults_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+swarm_integration_test(faults_integration_test SOURCES faults_test.cpp LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
 
 # The floor (tests/bench/floor.cpp): its records equal real lockstep runs' byte for byte.
-add_executable(floor_integration_test harness.cpp floor_test.cpp)
-target_link_libraries(floor_integration_test PRIVATE GTest::gtest_main swarm_warnings)
-target_compile_definitions(floor_integration_test PRIVATE
-  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs"
-  SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
-add_dependencies(floor_integration_test swarm world_server robot_agent monitor swarm_floor)
-gtest_discover_tests(floor_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+swarm_integration_test(floor_integration_test SOURCES floor_test.cpp DEPENDS swarm_floor TIMEOUT 300)
 # DDS Security over real processes: secured = unsecured records; intruders change nothing.
-add_executable(security_integration_test harness.cpp security_test.cpp)
-target_link_libraries(security_integration_test PRIVATE swarm_launcher_core nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
-target_compile_definitions(security_integration_test PRIVATE
-  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
-add_dependencies(security_integration_test swarm world_server robot_agent monitor intruder)
-gtest_discover_tests(security_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+swarm_integration_test(security_integration_test SOURCES security_test.cpp LIBS swarm_launcher_core nlohmann_json::nlohmann_json DEPENDS intruder TIMEOUT 300)
 # Isolation and supervision over real processes: run folders held by their
 # launcher, agents dead or hung at start-up, after a restart or in the lockstep
 # barrier, eight runs at once.
-add_executable(isolation_integration_test harness.cpp isolation_test.cpp)
-target_link_libraries(isolation_integration_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
-target_compile_definitions(isolation_integration_test PRIVATE
-  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
-add_dependencies(isolation_integration_test swarm world_server robot_agent monitor)
-gtest_discover_tests(isolation_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 400)
+swarm_integration_test(isolation_integration_test SOURCES isolation_test.cpp LIBS nlohmann_json::nlohmann_json TIMEOUT 400)
 # Pinned behaviour: every shipped scenario's metrics.csv and poses.csv digests at seed 3, 20,000 steps.
 find_package(OpenSSL REQUIRED)
-add_executable(golden_integration_test harness.cpp golden_test.cpp)
-target_link_libraries(golden_integration_test PRIVATE OpenSSL::Crypto GTest::gtest_main swarm_warnings)
-target_compile_definitions(golden_integration_test PRIVATE
-  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs"
-  SWARM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
-add_dependencies(golden_integration_test swarm world_server robot_agent monitor)
-gtest_discover_tests(golden_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+swarm_integration_test(golden_integration_test SOURCES golden_test.cpp LIBS OpenSSL::Crypto TIMEOUT 300)
 # swarm sweep over real swarm runs: the tables against the run folders, SIGINT and --resume, bad sweep files.
-add_executable(sweep_integration_test harness.cpp sweep_test.cpp)
-target_link_libraries(sweep_integration_test PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3 GTest::gtest_main swarm_warnings)
-target_compile_definitions(sweep_integration_test PRIVATE
-  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
-add_dependencies(sweep_integration_test swarm world_server robot_agent monitor swarm_floor)
-gtest_discover_tests(sweep_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 600)
+swarm_integration_test(sweep_integration_test SOURCES sweep_test.cpp LIBS nlohmann_json::nlohmann_json SQLite::SQLite3 DEPENDS swarm_floor TIMEOUT 600)
 
 # Your own robot program (robot_agent/sdk, agent_command) over real processes:
 # the example controller supervised, faulted and reproducible like robot_agent.
-add_executable(sdk_integration_test harness.cpp sdk_test.cpp)
-target_link_libraries(sdk_integration_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
-target_compile_definitions(sdk_integration_test PRIVATE
-  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
-add_dependencies(sdk_integration_test swarm world_server robot_agent monitor neighbour_keeper)
-gtest_discover_tests(sdk_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+swarm_integration_test(sdk_integration_test SOURCES sdk_test.cpp LIBS nlohmann_json::nlohmann_json DEPENDS neighbour_keeper TIMEOUT 300)
 
 # Every binary's --version, --help and one-line bad arguments (README "Exit codes").
-add_executable(cli_test harness.cpp cli_test.cpp)
-target_link_libraries(cli_test PRIVATE swarm_common GTest::gtest_main swarm_warnings)
-target_compile_definitions(cli_test PRIVATE
-  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
-add_dependencies(cli_test swarm world_server robot_agent monitor swarm_watch swarm_floor neighbour_keeper)
-gtest_discover_tests(cli_test PROPERTIES LABELS integration TIMEOUT 120)
+swarm_integration_test(cli_test SOURCES cli_test.cpp LIBS swarm_common DEPENDS swarm_watch swarm_floor neighbour_keeper TIMEOUT 120 PARALLEL)
 
 # The rules of swarm_report.py's pictures (bands within range, refusal of mixed scenarios, no beacon no taxis) and --movie.
 if(SWARM_SYSTEM_PYTHON3)
@@ -198,21 +146,9 @@ add_test(NAME sdk_package_test
                  ${CMAKE_BINARY_DIR}/test-runs/sdk_package)
 set_tests_properties(sdk_package_test PROPERTIES LABELS integration TIMEOUT 900)
 # Two users on one host (a second, unused uid through setpriv): domain locks of one's own; planted lock folders refused.
-add_executable(users_integration_test harness.cpp users_test.cpp)
-target_link_libraries(users_integration_test PRIVATE swarm_launcher_core nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
-target_compile_definitions(users_integration_test PRIVATE
-  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
-add_dependencies(users_integration_test swarm world_server robot_agent monitor)
-gtest_discover_tests(users_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+swarm_integration_test(users_integration_test SOURCES users_test.cpp LIBS swarm_launcher_core nlohmann_json::nlohmann_json TIMEOUT 300)
 
 # The agents' fork server (deploy/process/fork_server.hpp) over real processes:
 # forked and exec'd agents' records byte-identical, robots' own PIDs and
 # surroundings, one-line errors.
-add_executable(fork_server_integration_test harness.cpp fork_server_test.cpp)
-target_link_libraries(fork_server_integration_test PRIVATE swarm_process nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
-target_compile_definitions(fork_server_integration_test PRIVATE
-  SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")
-add_dependencies(fork_server_integration_test swarm world_server robot_agent monitor neighbour_keeper)
-gtest_discover_tests(fork_server_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
+swarm_integration_test(fork_server_integration_test SOURCES fork_server_test.cpp LIBS swarm_process nlohmann_json::nlohmann_json DEPENDS neighbour_keeper TIMEOUT 300)

@@ -1,5 +1,7 @@
 #include "harness.hpp"
 
+#include "common/csv.hpp"
+
 #include <dirent.h>
 #include <fcntl.h>
 #include <sched.h>
@@ -113,43 +115,13 @@ int Csv::column(const std::string& name) const {
   return -1;
 }
 
-namespace {
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cur += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cur += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-}  // namespace
-
 Csv read_csv(const std::string& path) {
   Csv csv;
   std::ifstream in(path);
   std::string line;
-  if (std::getline(in, line)) csv.header = split_csv_line(line);
+  if (std::getline(in, line)) csv.header = swarm::csv::split_row(line);
   while (std::getline(in, line)) {
-    if (!line.empty()) csv.rows.push_back(split_csv_line(line));
+    if (!line.empty()) csv.rows.push_back(swarm::csv::split_row(line));
   }
   return csv;
 }

@@ -120,7 +120,9 @@ TEST(Radio, RobotsBeyondRangeNeverCountEachOther) {
   const int robot = poses.column("robot"), degree = poses.column("degree");
   int heard01 = 0;
   for (const auto& row : poses.rows) {
-    if (row[static_cast<std::size_t>(robot)] == "2") EXPECT_EQ(row[static_cast<std::size_t>(degree)], "0");
+    if (row[static_cast<std::size_t>(robot)] == "2") {
+      EXPECT_EQ(row[static_cast<std::size_t>(degree)], "0");
+    }
     if (row[static_cast<std::size_t>(robot)] != "2" && row[static_cast<std::size_t>(degree)] == "1") ++heard01;
   }
   EXPECT_GT(heard01, 0) << "robots in range do hear each other";
