@@ -213,19 +213,9 @@ std::string random_token() {
   return s.str();
 }
 
-}  // namespace
-
-int slurm_submit(const Options& opt_in) {
-  Options opt = opt_in;
-  if (opt.out) opt.out = fs::absolute(*opt.out).lexically_normal().string();
-  else opt.out = fs::absolute(detail::default_dir()).lexically_normal().string();
-  opt.file = fs::absolute(opt.file).lexically_normal().string();
-  SweepRun r(opt);
-  if (!r.check()) return exit_code::kBadInput;
-  const int chunk = opt.chunk ? *opt.chunk : r.s.slurm_chunk ? *r.s.slurm_chunk : slurm::kDefaultChunk;
-  const std::optional<int> parallel = opt.array_parallel ? opt.array_parallel : r.s.slurm_parallel;
-  std::vector<std::string> sbatch_opts = r.s.slurm_options;
-  sbatch_opts.insert(sbatch_opts.end(), opt.slurm_opt.begin(), opt.slurm_opt.end());
+/// The sbatch options and Slurm's client commands, before anything is made:
+/// kOk, or a line said and the exit code.
+int check_slurm_tools(const Options& opt) {
   for (const auto& o : opt.slurm_opt) {
     if (o.rfind("-", 0) != 0) {
       std::cerr << "swarm: --slurm-opt: value '" << o << "': expected an sbatch option (starting with -); nothing submitted\n";
@@ -239,12 +229,11 @@ int slurm_submit(const Options& opt_in) {
       return exit_code::kBadInput;
     }
   }
-  if (opt.dry_run) {
-    r.print_plan();
-    return exit_code::kOk;
-  }
-  if (const int code = r.open_folder(); code != exit_code::kOk) return code;
-  // A job array of this folder still in the queue would run the same runs twice.
+  return exit_code::kOk;
+}
+
+/// A job array of this folder still in the queue would run the same runs twice.
+int check_not_queued(const SweepRun& r) {
   for (const auto& j : read_jobs(r.dir)) {
     const auto q = queued(j.id);
     if (!q) {
@@ -258,38 +247,30 @@ int slurm_submit(const Options& opt_in) {
       return exit_code::kBadInput;
     }
   }
-  const fs::path sdir = r.dir / "slurm";
-  std::error_code ec;
-  fs::create_directories(sdir, ec);
-  // The options, checked by sbatch itself without submitting anything.
-  slurm::Submit sub;
-  sub.options = sbatch_opts;
-  sub.parallel = parallel;
-  sub.log_pattern = (sdir / "task-%A_%a.log").string();
+  return exit_code::kOk;
+}
+
+/// The options, checked by sbatch itself without submitting anything.
+int check_sbatch_accepts(slurm::Submit sub) {
   sub.script = "/bin/true";
   sub.tasks = 1;
   sub.test_only = true;
-  {
-    auto argv = slurm::sbatch_argv(sub);
-    argv.back() = "--wrap=true";
-    const auto c = process::capture(argv, kCommandTimeout);
-    if (c.code != 0) {
-      const std::string why = last_line(c.err.empty() ? c.out : c.err);
-      std::cerr << "swarm: --slurm-opt: sbatch refuses the job (" << (why.empty() ? "exit " + std::to_string(c.code) : why)
-                << "); nothing submitted\n";
-      return exit_code::kBadInput;
-    }
+  auto argv = slurm::sbatch_argv(sub);
+  argv.back() = "--wrap=true";
+  const auto c = process::capture(argv, kCommandTimeout);
+  if (c.code != 0) {
+    const std::string why = last_line(c.err.empty() ? c.out : c.err);
+    std::cerr << "swarm: --slurm-opt: sbatch refuses the job (" << (why.empty() ? "exit " + std::to_string(c.code) : why)
+              << "); nothing submitted\n";
+    return exit_code::kBadInput;
   }
-  if (const int code = r.keep_finished(); code != exit_code::kOk) return code;
-  if (r.todo.empty()) {
-    std::cout << "sweep " << r.dir.string() << ": every run is done; nothing submitted\n";
-    collect(r);
-    return r.failures > 0 ? exit_code::kFailed : exit_code::kOk;
-  }
-  const auto parts = slurm::chunks(static_cast<int>(r.todo.size()), chunk);
-  const int submission = static_cast<int>(read_jobs(r.dir).size()) + 1;
-  const fs::path spec = sdir / ("submit-" + std::to_string(submission) + ".json");
-  const fs::path script = sdir / ("submit-" + std::to_string(submission) + ".sh");
+  return exit_code::kOk;
+}
+
+/// Submission `submission`'s task file (which runs each array task takes) and the
+/// script every task runs. Throws std::runtime_error (text_file::write_atomic).
+void write_submission(const SweepRun& r, const Options& opt, const std::vector<std::vector<int>>& parts,
+                      int submission, const fs::path& spec, const fs::path& script) {
   nlohmann::json j;
   j["sweep_file"] = opt.file;
   j["dir"] = r.dir.string();
@@ -308,45 +289,20 @@ int slurm_submit(const Options& opt_in) {
     for (int k : p) c.push_back(r.todo[static_cast<std::size_t>(k)].rel);
     j["chunks"].push_back(c);
   }
-  try {
-    write_atomic(spec, j.dump(1) + "\n");
-    write_atomic(script, "#!/bin/sh\n# swarm sweep --slurm: one array task of submission " + std::to_string(submission) +
-                             " of " + r.dir.string() + "\nexec " + sh_quote(opt.swarm_exe) + " sweep " + sh_quote(r.dir.string()) +
-                             " --slurm-task " + sh_quote(spec.string()) + "\n");
-    fs::permissions(script, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
-  } catch (const std::exception& e) {
-    std::cerr << "swarm: " << r.dir.string() << ": " << e.what() << "; nothing submitted\n";
-    return exit_code::kFailed;
-  }
-  sub.test_only = false;
-  sub.tasks = static_cast<int>(parts.size());
-  sub.script = script.string();
-  const auto c = process::capture(slurm::sbatch_argv(sub), kCommandTimeout);
-  const std::string job = slurm::parse_job_id(c.out);
-  if (c.code != 0 || job.empty()) {
-    std::cerr << "swarm: sbatch: " << last_line(c.err + "\n" + c.out) << " (exit " << c.code << "); nothing submitted\n";
-    return exit_code::kFailed;
-  }
-  {
-    const bool fresh = !fs::exists(sdir / "jobs.csv");
-    std::ofstream jobs(sdir / "jobs.csv", std::ios::app);
-    if (fresh) jobs << "job,submission,tasks,runs,submitted_at\n";
-    jobs << job << "," << submission << "," << parts.size() << "," << r.todo.size() << "," << std::time(nullptr) << "\n";
-  }
-  std::cout << "sweep " << r.dir.string() << ": job " << job << " submitted: " << parts.size() << " array tasks of up to "
-            << chunk << " runs (" << r.todo.size() << " runs" << (r.kept > 0 ? ", " + std::to_string(r.kept) + " kept" : "")
-            << "); logs " << (sdir / ("task-" + job + "_N.log")).string() << "\n"
-            << std::flush;
-  if (opt.no_wait) {
-    std::cout << job << "\n";
-    return exit_code::kOk;
-  }
+  write_atomic(spec, j.dump(1) + "\n");
+  write_atomic(script, "#!/bin/sh\n# swarm sweep --slurm: one array task of submission " + std::to_string(submission) +
+                           " of " + r.dir.string() + "\nexec " + sh_quote(opt.swarm_exe) + " sweep " + sh_quote(r.dir.string()) +
+                           " --slurm-task " + sh_quote(spec.string()) + "\n");
+  fs::permissions(script, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
+}
 
-  // The wait: the run folders as they fill (the tables rewritten as runs finish), squeue for the tasks.
+/// The wait for job `me`: the run folders as they fill (the tables rewritten as
+/// runs finish), squeue for its tasks; then the tables and the status.
+int wait_for_job(SweepRun& r, const Job& me) {
+  const std::string& job = me.id;
   process::record_stop_signals();
   r.tty = isatty(STDOUT_FILENO) != 0;
   r.t0 = Clock::now();
-  const Job me{job, submission, static_cast<int>(parts.size()), static_cast<int>(r.todo.size())};
   std::vector<bool> seen(r.todo.size(), false);
   std::map<int, std::string> q;
   int empty_polls = 0;
@@ -406,6 +362,77 @@ int slurm_submit(const Options& opt_in) {
   const int code = print_status(r, me, {}, true);
   if (cancelled) return exit_code::kInterrupted;
   return code;
+}
+
+
+}  // namespace
+
+int slurm_submit(const Options& opt_in) {
+  Options opt = opt_in;
+  if (opt.out) opt.out = fs::absolute(*opt.out).lexically_normal().string();
+  else opt.out = fs::absolute(detail::default_dir()).lexically_normal().string();
+  opt.file = fs::absolute(opt.file).lexically_normal().string();
+  SweepRun r(opt);
+  if (!r.check()) return exit_code::kBadInput;
+  const int chunk = opt.chunk ? *opt.chunk : r.s.slurm_chunk ? *r.s.slurm_chunk : slurm::kDefaultChunk;
+  const std::optional<int> parallel = opt.array_parallel ? opt.array_parallel : r.s.slurm_parallel;
+  std::vector<std::string> sbatch_opts = r.s.slurm_options;
+  sbatch_opts.insert(sbatch_opts.end(), opt.slurm_opt.begin(), opt.slurm_opt.end());
+  if (const int code = check_slurm_tools(opt); code != exit_code::kOk) return code;
+  if (opt.dry_run) {
+    r.print_plan();
+    return exit_code::kOk;
+  }
+  if (const int code = r.open_folder(); code != exit_code::kOk) return code;
+  if (const int code = check_not_queued(r); code != exit_code::kOk) return code;
+  const fs::path sdir = r.dir / "slurm";
+  std::error_code ec;
+  fs::create_directories(sdir, ec);
+  slurm::Submit sub;
+  sub.options = sbatch_opts;
+  sub.parallel = parallel;
+  sub.log_pattern = (sdir / "task-%A_%a.log").string();
+  if (const int code = check_sbatch_accepts(sub); code != exit_code::kOk) return code;
+  if (const int code = r.keep_finished(); code != exit_code::kOk) return code;
+  if (r.todo.empty()) {
+    std::cout << "sweep " << r.dir.string() << ": every run is done; nothing submitted\n";
+    collect(r);
+    return r.failures > 0 ? exit_code::kFailed : exit_code::kOk;
+  }
+  const auto parts = slurm::chunks(static_cast<int>(r.todo.size()), chunk);
+  const int submission = static_cast<int>(read_jobs(r.dir).size()) + 1;
+  const fs::path spec = sdir / ("submit-" + std::to_string(submission) + ".json");
+  const fs::path script = sdir / ("submit-" + std::to_string(submission) + ".sh");
+  try {
+    write_submission(r, opt, parts, submission, spec, script);
+  } catch (const std::exception& e) {
+    std::cerr << "swarm: " << r.dir.string() << ": " << e.what() << "; nothing submitted\n";
+    return exit_code::kFailed;
+  }
+  sub.test_only = false;
+  sub.tasks = static_cast<int>(parts.size());
+  sub.script = script.string();
+  const auto c = process::capture(slurm::sbatch_argv(sub), kCommandTimeout);
+  const std::string job = slurm::parse_job_id(c.out);
+  if (c.code != 0 || job.empty()) {
+    std::cerr << "swarm: sbatch: " << last_line(c.err + "\n" + c.out) << " (exit " << c.code << "); nothing submitted\n";
+    return exit_code::kFailed;
+  }
+  {
+    const bool fresh = !fs::exists(sdir / "jobs.csv");
+    std::ofstream jobs(sdir / "jobs.csv", std::ios::app);
+    if (fresh) jobs << "job,submission,tasks,runs,submitted_at\n";
+    jobs << job << "," << submission << "," << parts.size() << "," << r.todo.size() << "," << std::time(nullptr) << "\n";
+  }
+  std::cout << "sweep " << r.dir.string() << ": job " << job << " submitted: " << parts.size() << " array tasks of up to "
+            << chunk << " runs (" << r.todo.size() << " runs" << (r.kept > 0 ? ", " + std::to_string(r.kept) + " kept" : "")
+            << "); logs " << (sdir / ("task-" + job + "_N.log")).string() << "\n"
+            << std::flush;
+  if (opt.no_wait) {
+    std::cout << job << "\n";
+    return exit_code::kOk;
+  }
+  return wait_for_job(r, Job{job, submission, static_cast<int>(parts.size()), static_cast<int>(r.todo.size())});
 }
 
 int slurm_status(const Options& opt) {
