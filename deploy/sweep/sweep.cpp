@@ -365,6 +365,139 @@ const std::set<std::string>& metric_names() {
   return names;
 }
 
+/// `base`: the scenario file, beside the sweep file or in the working folder.
+void read_base(Reader& r, const YAML::Node& n, Sweep& s, const std::string& file_dir) {
+  const std::string base = r.text("base", n);
+  fs::path b(base);
+  if (b.is_relative()) {
+    const fs::path beside = fs::path(file_dir.empty() ? "." : file_dir) / b;
+    if (fs::exists(beside)) b = beside;
+  }
+  if (!fs::is_regular_file(b)) r.fail("base", base, "no such scenario file (beside the sweep file or in the working folder)");
+  s.base = fs::absolute(b).lexically_normal().string();
+}
+
+/// `set`: a map of scenario keys, or a list of key=value.
+void read_set(Reader& r, const YAML::Node& n, Sweep& s) {
+  if (n.IsMap()) {
+    flatten(r, "", n, s.set);
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string k = "set[" + std::to_string(i) + "]";
+      const std::string a = r.text(k, n[i]);
+      const auto eq = a.find('=');
+      if (eq == std::string::npos || eq == 0) r.fail(k, n[i], "expected key=value");
+      check_scenario_key(r, k, a.substr(0, eq), n[i]);
+      s.set.push_back(a);
+    }
+  } else if (!n.IsNull()) {
+    r.fail("set", n, "expected a map of scenario keys or a list of key=value");
+  }
+}
+
+/// `vary`: one axis per key, each with its list of values.
+void read_vary(Reader& r, const YAML::Node& n, Sweep& s) {
+  if (!n.IsMap()) r.fail("vary", n, "expected a map of keys to lists of values");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.Scalar();
+    check_scenario_key(r, "vary." + key, key, kv.second);
+    Axis a;
+    a.keys = {key};
+    for (auto& v : value_list(r, "vary." + key, kv.second)) a.values.push_back({v});
+    s.axes.push_back(std::move(a));
+  }
+}
+
+/// `measures`: columns of metrics.csv (or wall_s) for the tables.
+void read_measures(Reader& r, const YAML::Node& n, Sweep& s) {
+  if (!n.IsSequence()) r.fail("measures", n, "expected a list of metric names");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string key = "measures[" + std::to_string(i) + "]";
+    const std::string m = r.text(key, n[i]);
+    if (m != "wall_s" && !metric_names().count(m)) {
+      r.fail(key, n[i], "not a measure of a run (a column of metrics.csv, or wall_s)" + suggest::did_you_mean(m, metric_names()));
+    }
+    s.measures.push_back(m);
+  }
+}
+
+/// `windows`: per measure, one window or a list of them.
+void read_windows(Reader& r, const YAML::Node& n, Sweep& s) {
+  if (!n.IsMap()) r.fail("windows", n, "expected a map of measures to a window or a list of windows");
+  std::set<std::string> seen;
+  for (const auto& kv : n) {
+    const std::string m = kv.first.Scalar();
+    const std::string where = "windows." + m;
+    if (!metric_names().count(m)) {
+      r.fail(where, kv.second, "not a column of metrics.csv" + suggest::did_you_mean(m, metric_names()));
+    }
+    std::vector<std::string> texts;
+    if (kv.second.IsSequence()) {
+      for (std::size_t i = 0; i < kv.second.size(); ++i) texts.push_back(r.text(where + "[" + std::to_string(i) + "]", kv.second[i]));
+    } else {
+      texts.push_back(r.text(where, kv.second));
+    }
+    if (texts.empty()) r.fail(where, kv.second, "expected a window or a list of windows");
+    for (const auto& t : texts) {
+      Windowed w{m, {}};
+      try {
+        w.window = parse_window(t);
+      } catch (const std::invalid_argument& e) {
+        r.fail(where, t, e.what());
+      }
+      if (!seen.insert(w.column()).second) r.fail(where, t, "a window given twice");
+      s.windows.push_back(w);
+    }
+  }
+}
+
+/// `quick`: the seeds and steps of --quick.
+void read_quick(Reader& r, const YAML::Node& n, Sweep& s) {
+  if (!n.IsMap()) r.fail("quick", n, "expected {seeds: ..., steps: ...}");
+  for (const auto& kv : n) {
+    const std::string k = kv.first.Scalar();
+    if (k != "seeds" && k != "steps") r.fail("quick." + k, kv.second, "unknown key (expected seeds and steps)");
+  }
+  if (auto q = n["seeds"]) s.quick_seeds = r.seeds("quick.seeds", q);
+  if (auto q = n["steps"]) s.quick_steps = r.integer("quick.steps", q, 1, kMaxSteps);
+}
+
+/// `slurm`: sbatch options, chunk and parallel.
+void read_slurm(Reader& r, const YAML::Node& n, Sweep& s) {
+  if (!n.IsMap()) r.fail("slurm", n, "expected {options: [...], chunk: N, parallel: P}");
+  for (const auto& kv : n) {
+    const std::string k = kv.first.Scalar();
+    if (k != "options" && k != "chunk" && k != "parallel") {
+      r.fail("slurm." + k, kv.second, "unknown key (expected options, chunk and parallel)");
+    }
+  }
+  if (auto o = n["options"]) {
+    if (!o.IsSequence()) r.fail("slurm.options", o, "expected a list of sbatch options, e.g. [--partition=main, --time=2:00:00]");
+    for (std::size_t i = 0; i < o.size(); ++i) {
+      const std::string k = "slurm.options[" + std::to_string(i) + "]";
+      const std::string t = r.text(k, o[i]);
+      if (t.rfind("-", 0) != 0) r.fail(k, t, "expected an sbatch option (starting with -)");
+      s.slurm_options.push_back(t);
+    }
+  }
+  if (auto c = n["chunk"]) s.slurm_chunk = static_cast<int>(r.integer("slurm.chunk", c, 1, 100000));
+  if (auto c = n["parallel"]) s.slurm_parallel = static_cast<int>(r.integer("slurm.parallel", c, 1, 100000));
+}
+
+/// No key varied twice, nor both set and varied.
+void check_axes(Reader& r, const Sweep& s) {
+  std::set<std::string> seen;
+  for (const auto& a : s.axes) {
+    for (const auto& k : a.keys) {
+      if (!seen.insert(k).second) r.fail(k, k, "varied twice (in vary and zip, or in two zips)");
+    }
+  }
+  for (const auto& kv : s.set) {
+    const std::string k = kv.substr(0, kv.find('='));
+    if (seen.count(k)) r.fail("set." + k, kv.substr(kv.find('=') + 1), "also varied (vary or zip)");
+  }
+}
+
 }  // namespace
 
 Sweep parse(const std::string& yaml_text, const std::string& origin, const std::string& file_dir) {
@@ -381,43 +514,9 @@ Sweep parse(const std::string& yaml_text, const std::string& origin, const std::
   Sweep s;
   s.file = origin;
   if (auto n = root["title"]) s.title = r.text("title", n);
-  if (auto n = root["base"]) {
-    const std::string base = r.text("base", n);
-    fs::path b(base);
-    if (b.is_relative()) {
-      const fs::path beside = fs::path(file_dir.empty() ? "." : file_dir) / b;
-      if (fs::exists(beside)) b = beside;
-    }
-    if (!fs::is_regular_file(b)) r.fail("base", base, "no such scenario file (beside the sweep file or in the working folder)");
-    s.base = fs::absolute(b).lexically_normal().string();
-  }
-  if (auto n = root["set"]) {
-    if (n.IsMap()) {
-      flatten(r, "", n, s.set);
-    } else if (n.IsSequence()) {
-      for (std::size_t i = 0; i < n.size(); ++i) {
-        const std::string k = "set[" + std::to_string(i) + "]";
-        const std::string a = r.text(k, n[i]);
-        const auto eq = a.find('=');
-        if (eq == std::string::npos || eq == 0) r.fail(k, n[i], "expected key=value");
-        check_scenario_key(r, k, a.substr(0, eq), n[i]);
-        s.set.push_back(a);
-      }
-    } else if (!n.IsNull()) {
-      r.fail("set", n, "expected a map of scenario keys or a list of key=value");
-    }
-  }
-  if (auto n = root["vary"]) {
-    if (!n.IsMap()) r.fail("vary", n, "expected a map of keys to lists of values");
-    for (const auto& kv : n) {
-      const std::string key = kv.first.Scalar();
-      check_scenario_key(r, "vary." + key, key, kv.second);
-      Axis a;
-      a.keys = {key};
-      for (auto& v : value_list(r, "vary." + key, kv.second)) a.values.push_back({v});
-      s.axes.push_back(std::move(a));
-    }
-  }
+  if (auto n = root["base"]) read_base(r, n, s, file_dir);
+  if (auto n = root["set"]) read_set(r, n, s);
+  if (auto n = root["vary"]) read_vary(r, n, s);
   if (auto n = root["zip"]) {
     if (n.IsSequence()) {
       for (std::size_t i = 0; i < n.size(); ++i) s.axes.push_back(zip_axis(r, "zip[" + std::to_string(i) + "]", n[i]));
@@ -425,18 +524,7 @@ Sweep parse(const std::string& yaml_text, const std::string& origin, const std::
       s.axes.push_back(zip_axis(r, "zip", n));
     }
   }
-  {
-    std::set<std::string> seen;
-    for (const auto& a : s.axes) {
-      for (const auto& k : a.keys) {
-        if (!seen.insert(k).second) r.fail(k, k, "varied twice (in vary and zip, or in two zips)");
-      }
-    }
-    for (const auto& kv : s.set) {
-      const std::string k = kv.substr(0, kv.find('='));
-      if (seen.count(k)) r.fail("set." + k, kv.substr(kv.find('=') + 1), "also varied (vary or zip)");
-    }
-  }
+  check_axes(r, s);
   if (auto n = root["seeds"]) {
     s.seeds = r.seeds("seeds", n);
   } else {
@@ -447,74 +535,10 @@ Sweep parse(const std::string& yaml_text, const std::string& origin, const std::
     s.mode = r.text("mode", n);
     if (s.mode != "lockstep" && s.mode != "realtime") r.fail("mode", n, "expected lockstep or realtime");
   }
-  if (auto n = root["measures"]) {
-    if (!n.IsSequence()) r.fail("measures", n, "expected a list of metric names");
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      const std::string key = "measures[" + std::to_string(i) + "]";
-      const std::string m = r.text(key, n[i]);
-      if (m != "wall_s" && !metric_names().count(m)) {
-        r.fail(key, n[i], "not a measure of a run (a column of metrics.csv, or wall_s)" + suggest::did_you_mean(m, metric_names()));
-      }
-      s.measures.push_back(m);
-    }
-  }
-  if (auto n = root["windows"]) {
-    if (!n.IsMap()) r.fail("windows", n, "expected a map of measures to a window or a list of windows");
-    std::set<std::string> seen;
-    for (const auto& kv : n) {
-      const std::string m = kv.first.Scalar();
-      const std::string where = "windows." + m;
-      if (!metric_names().count(m)) {
-        r.fail(where, kv.second, "not a column of metrics.csv" + suggest::did_you_mean(m, metric_names()));
-      }
-      std::vector<std::string> texts;
-      if (kv.second.IsSequence()) {
-        for (std::size_t i = 0; i < kv.second.size(); ++i) texts.push_back(r.text(where + "[" + std::to_string(i) + "]", kv.second[i]));
-      } else {
-        texts.push_back(r.text(where, kv.second));
-      }
-      if (texts.empty()) r.fail(where, kv.second, "expected a window or a list of windows");
-      for (const auto& t : texts) {
-        Windowed w{m, {}};
-        try {
-          w.window = parse_window(t);
-        } catch (const std::invalid_argument& e) {
-          r.fail(where, t, e.what());
-        }
-        if (!seen.insert(w.column()).second) r.fail(where, t, "a window given twice");
-        s.windows.push_back(w);
-      }
-    }
-  }
-  if (auto n = root["quick"]) {
-    if (!n.IsMap()) r.fail("quick", n, "expected {seeds: ..., steps: ...}");
-    for (const auto& kv : n) {
-      const std::string k = kv.first.Scalar();
-      if (k != "seeds" && k != "steps") r.fail("quick." + k, kv.second, "unknown key (expected seeds and steps)");
-    }
-    if (auto q = n["seeds"]) s.quick_seeds = r.seeds("quick.seeds", q);
-    if (auto q = n["steps"]) s.quick_steps = r.integer("quick.steps", q, 1, kMaxSteps);
-  }
-  if (auto n = root["slurm"]) {
-    if (!n.IsMap()) r.fail("slurm", n, "expected {options: [...], chunk: N, parallel: P}");
-    for (const auto& kv : n) {
-      const std::string k = kv.first.Scalar();
-      if (k != "options" && k != "chunk" && k != "parallel") {
-        r.fail("slurm." + k, kv.second, "unknown key (expected options, chunk and parallel)");
-      }
-    }
-    if (auto o = n["options"]) {
-      if (!o.IsSequence()) r.fail("slurm.options", o, "expected a list of sbatch options, e.g. [--partition=main, --time=2:00:00]");
-      for (std::size_t i = 0; i < o.size(); ++i) {
-        const std::string k = "slurm.options[" + std::to_string(i) + "]";
-        const std::string t = r.text(k, o[i]);
-        if (t.rfind("-", 0) != 0) r.fail(k, t, "expected an sbatch option (starting with -)");
-        s.slurm_options.push_back(t);
-      }
-    }
-    if (auto c = n["chunk"]) s.slurm_chunk = static_cast<int>(r.integer("slurm.chunk", c, 1, 100000));
-    if (auto c = n["parallel"]) s.slurm_parallel = static_cast<int>(r.integer("slurm.parallel", c, 1, 100000));
-  }
+  if (auto n = root["measures"]) read_measures(r, n, s);
+  if (auto n = root["windows"]) read_windows(r, n, s);
+  if (auto n = root["quick"]) read_quick(r, n, s);
+  if (auto n = root["slurm"]) read_slurm(r, n, s);
   std::size_t total = s.seeds.size();
   for (const auto& a : s.axes) {
     total *= a.values.size();
