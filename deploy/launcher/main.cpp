@@ -23,13 +23,9 @@
 
 namespace {
 
-int swarm_main(int argc, char** argv) {
-  CLI::App app{"swarm: a DDS-based multi-process swarm emulator", "swarm"};
-  app.require_subcommand(1);
-  app.footer("Run `swarm COMMAND --help` for a command's options. Exit codes: 0 done, 1 a process or the command\n"
-             "failed, 2 bad input (one line says what; nothing started), 130 interrupted.");
-  swarm::cli::add_version(app, "swarm");
-  auto* run = app.add_subcommand("run", "run one swarm: a world, a monitor and one process per robot");
+/// `swarm run`'s command line: its options, and the named ones that are --set shorthands.
+struct RunArgs {
+  CLI::App* command = nullptr;
   swarm::launcher::RunOptions opt;
   std::string scenario;
   std::optional<int> robots;
@@ -37,54 +33,90 @@ int swarm_main(int argc, char** argv) {
   std::optional<long long> seed;
   std::optional<std::string> mode;
   std::string out;
-  run->add_option("scenario", scenario, "scenario YAML file (defaults when absent)");
-  run->add_option("--robots", robots, "number of robots");
-  run->add_option("--steps", steps, "number of steps");
-  run->add_option("--seed", seed, "random seed");
-  run->add_option("--mode", mode, "lockstep or realtime");
-  run->add_option("--set", opt.overrides, "set a scenario key: key=value (value read as YAML); repeatable");
-  auto* out_option = run->add_option("--out", out, "run folder (default runs/<time>-<pid>)");
-  run->add_flag("--force", opt.force, "with --out: overwrite a finished run's folder");
-  run->add_option("--lease", opt.lease_s,
+  CLI::Option* out_option = nullptr;
+  std::string security = "auto";
+  std::string hosts_file;
+  bool allow_missing = false;
+  bool slurm = false;
+};
+
+void add_run_command(CLI::App& app, RunArgs& a) {
+  auto* run = a.command = app.add_subcommand("run", "run one swarm: a world, a monitor and one process per robot");
+  run->add_option("scenario", a.scenario, "scenario YAML file (defaults when absent)");
+  run->add_option("--robots", a.robots, "number of robots");
+  run->add_option("--steps", a.steps, "number of steps");
+  run->add_option("--seed", a.seed, "random seed");
+  run->add_option("--mode", a.mode, "lockstep or realtime");
+  run->add_option("--set", a.opt.overrides, "set a scenario key: key=value (value read as YAML); repeatable");
+  a.out_option = run->add_option("--out", a.out, "run folder (default runs/<time>-<pid>)");
+  run->add_flag("--force", a.opt.force, "with --out: overwrite a finished run's folder");
+  run->add_option("--lease", a.opt.lease_s,
                   "agents' participant lease in seconds: how soon a dead agent is noticed (default 1, or robots/200 above 200)")
       ->check(swarm::cli::in_range(0.01, 600));
-  run->add_option("--shard-size", opt.shard_size, "agents per DDS domain (discovery cost grows with its square); default 32, more above 1,024 robots")
+  run->add_option("--shard-size", a.opt.shard_size, "agents per DDS domain (discovery cost grows with its square); default 32, more above 1,024 robots")
       ->check(swarm::cli::in_range(1, 5000));
-  run->add_option("--realtime-delivery", opt.realtime_delivery,
+  run->add_option("--realtime-delivery", a.opt.realtime_delivery,
                   "realtime radio: at-decision (deliveries handed over just before the receiver decides) or immediate")
       ->check(CLI::IsMember({"immediate", "at-decision"}));
-  run->add_option("--agent-nice", opt.agent_nice, "scheduling niceness of agents relative to the world")
+  run->add_option("--agent-nice", a.opt.agent_nice, "scheduling niceness of agents relative to the world")
       ->check(swarm::cli::in_range(-20, 19));
-  run->add_option("--agent-spawn", opt.agent_spawn,
+  run->add_option("--agent-spawn", a.opt.agent_spawn,
                   "how agents start: fork (a fork server loaded once forks each robot_agent), exec (one exec per "
                   "agent), or auto (default: fork for robot_agent, exec for any other agent_command)")
       ->check(CLI::IsMember({"auto", "fork", "exec"}));
-  run->add_option("--monitor-nice", opt.monitor_nice, "scheduling niceness of the monitor relative to the world")
+  run->add_option("--monitor-nice", a.opt.monitor_nice, "scheduling niceness of the monitor relative to the world")
       ->check(swarm::cli::in_range(-20, 19));
-  run->add_flag("--quiet", opt.quiet, "no progress line, and no summary when the run completes (failures are still told)");
-  run->add_option("--cpu-latency", opt.cpu_latency,
+  run->add_flag("--quiet", a.opt.quiet, "no progress line, and no summary when the run completes (failures are still told)");
+  run->add_option("--cpu-latency", a.opt.cpu_latency,
                   "auto: idle cores poll instead of sleeping while the run runs (/dev/cpu_dma_latency, root); off")
       ->check(CLI::IsMember({"auto", "off"}));
-  std::string security = "auto";
-  run->add_option("--security", security,
+  run->add_option("--security", a.security,
                   "DDS Security (authenticated, access-controlled, signed and encrypted traffic; RUN_DIR/security): "
                   "on, off, or auto (default: on with --distributed, off on one host)")
       ->check(CLI::IsMember({"on", "off", "auto"}));
-  run->add_flag("--distributed", opt.distributed,
+  run->add_flag("--distributed", a.opt.distributed,
                 "spread the run over hosts: world and monitor here, the agents on others (swarm agents)");
-  run->add_option("--host", opt.host, "with --distributed: this host's IPv4 address, the one the other hosts reach");
-  run->add_option("--local-ids", opt.local_ids, "with --distributed: ids of the agents run here too, e.g. 0-9,12 (default none)");
-  run->add_option("--startup-timeout", opt.startup_timeout_s,
+  run->add_option("--host", a.opt.host, "with --distributed: this host's IPv4 address, the one the other hosts reach");
+  run->add_option("--local-ids", a.opt.local_ids, "with --distributed: ids of the agents run here too, e.g. 0-9,12 (default none)");
+  run->add_option("--startup-timeout", a.opt.startup_timeout_s,
                   "seconds the world waits for every agent (default 60 + 0.1 N, distributed 600)")
       ->check(swarm::cli::in_range(0.1, 86400));
-  std::string hosts_file;
-  bool allow_missing = false;
-  run->add_option("--hosts", hosts_file, "HOSTS.yaml: spread the run over these hosts over SSH (world here)");
-  run->add_flag("--allow-missing", allow_missing, "with --hosts: a host that cannot be reached loses its robots at step 0");
-  bool slurm = false;
-  run->add_flag("--slurm", slurm,
+  run->add_option("--hosts", a.hosts_file, "HOSTS.yaml: spread the run over these hosts over SSH (world here)");
+  run->add_flag("--allow-missing", a.allow_missing, "with --hosts: a host that cannot be reached loses its robots at step 0");
+  run->add_flag("--slurm", a.slurm,
                 "inside a Slurm allocation (sbatch, salloc): world and monitor on its first node, the robots over all its "
                 "nodes, one swarm agents step (srun) per node");
+}
+
+/// `swarm run`, its arguments parsed: one host, several over SSH, or a Slurm allocation.
+int run_command(RunArgs& a) {
+  swarm::launcher::RunOptions& opt = a.opt;
+  if (!a.scenario.empty()) opt.scenario = a.scenario;
+  // The named options are --set shorthands, applied before the explicit ones.
+  std::vector<std::string> named;
+  if (a.robots) named.push_back("robots=" + std::to_string(*a.robots));
+  if (a.steps) named.push_back("steps=" + std::to_string(*a.steps));
+  if (a.seed) named.push_back("seed=" + std::to_string(*a.seed));
+  if (a.mode) named.push_back("mode=" + *a.mode);
+  opt.overrides.insert(opt.overrides.begin(), named.begin(), named.end());
+  // Given, even empty: an empty --out is refused (run_setup.cpp), never taken for the default.
+  if (a.out_option->count() > 0) opt.out = a.out;
+  if (a.security != "auto") opt.security = a.security == "on";
+  if (a.allow_missing && a.hosts_file.empty()) return std::cerr << "swarm: --allow-missing: only with --hosts\n", 2;
+  if (a.slurm && !a.hosts_file.empty()) return std::cerr << "swarm: --slurm: not with --hosts (the allocation says where everything runs)\n", 2;
+  if (a.slurm) return swarm::placement::run_with_slurm(opt);
+  if (!a.hosts_file.empty()) return swarm::placement::run_with_hosts(opt, a.hosts_file, a.allow_missing);
+  return swarm::launcher::run(opt);
+}
+
+int swarm_main(int argc, char** argv) {
+  CLI::App app{"swarm: a DDS-based multi-process swarm emulator", "swarm"};
+  app.require_subcommand(1);
+  app.footer("Run `swarm COMMAND --help` for a command's options. Exit codes: 0 done, 1 a process or the command\n"
+             "failed, 2 bad input (one line says what; nothing started), 130 interrupted.");
+  swarm::cli::add_version(app, "swarm");
+  RunArgs run_args;
+  add_run_command(app, run_args);
   auto* agents = app.add_subcommand("agents", "run a slice of a distributed run's agents on this host");
   swarm::launcher::AgentsOptions agents_opt;
   agents->add_option("run_dir", agents_opt.run_dir, "the run folder of `swarm run --distributed` (or a copy of it)")
@@ -186,22 +218,7 @@ int swarm_main(int argc, char** argv) {
     evo.swarm_exe = swarm::launcher::tool_dir() + "/swarm";
     return swarm::evolve::evolve(evo);
   }
-  if (!scenario.empty()) opt.scenario = scenario;
-  // The named options are --set shorthands, applied before the explicit ones.
-  std::vector<std::string> named;
-  if (robots) named.push_back("robots=" + std::to_string(*robots));
-  if (steps) named.push_back("steps=" + std::to_string(*steps));
-  if (seed) named.push_back("seed=" + std::to_string(*seed));
-  if (mode) named.push_back("mode=" + *mode);
-  opt.overrides.insert(opt.overrides.begin(), named.begin(), named.end());
-  // Given, even empty: an empty --out is refused (run_setup.cpp), never taken for the default.
-  if (out_option->count() > 0) opt.out = out;
-  if (security != "auto") opt.security = security == "on";
-  if (allow_missing && hosts_file.empty()) return std::cerr << "swarm: --allow-missing: only with --hosts\n", 2;
-  if (slurm && !hosts_file.empty()) return std::cerr << "swarm: --slurm: not with --hosts (the allocation says where everything runs)\n", 2;
-  if (*run && slurm) return swarm::placement::run_with_slurm(opt);
-  if (*run && !hosts_file.empty()) return swarm::placement::run_with_hosts(opt, hosts_file, allow_missing);
-  if (*run) return swarm::launcher::run(opt);
+  if (*run_args.command) return run_command(run_args);
   return swarm::exit_code::kBadInput;
 }
 
