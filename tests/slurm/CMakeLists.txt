@@ -7,10 +7,8 @@ add_test(NAME slurm_sweep_test
                  ${CMAKE_BINARY_DIR}/test-runs/slurm-sweep)
 set_tests_properties(slurm_sweep_test PROPERTIES
   LABELS "integration;slurm;netns" RUN_SERIAL TRUE TIMEOUT 600 SKIP_RETURN_CODE 77)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/run_slurm_test.sh)
-  add_test(NAME slurm_run_test
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_slurm_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
-                   ${CMAKE_BINARY_DIR}/test-runs/slurm-run)
-  set_tests_properties(slurm_run_test PROPERTIES
-    LABELS "integration;slurm;netns" RUN_SERIAL TRUE TIMEOUT 600 SKIP_RETURN_CODE 77)
-endif()
+add_test(NAME slurm_run_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_slurm_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 ${CMAKE_BINARY_DIR}/test-runs/slurm-run)
+set_tests_properties(slurm_run_test PROPERTIES
+  LABELS "integration;slurm;netns" RUN_SERIAL TRUE TIMEOUT 600 SKIP_RETURN_CODE 77)
