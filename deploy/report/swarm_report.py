@@ -46,6 +46,7 @@ _HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path[:0] = [_HERE, os.path.join(_HERE, "..", "python")]
 import figure_style  # noqa: E402
 import swarm_measures  # noqa: E402
+from report_cli import OneLineParser, version_line  # noqa: E402
 
 try:
     import yaml
@@ -708,23 +709,6 @@ def write_index(runs, out_dir, plots, snapshots, movie=None):
 
 
 # --------------------------------------------------------------------------
-
-def version_line():
-    """swarm_report VERSION (commit HASH), from swarm_version.txt beside this script (written by CMake)."""
-    try:
-        with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "swarm_version.txt")) as f:
-            version, commit = (f.read().split() + ["unknown", "unknown"])[:2]
-    except OSError:
-        version, commit = "unknown", "unknown"
-    return f"swarm_report {version} (commit {commit})"
-
-
-class OneLineParser(argparse.ArgumentParser):
-    """Bad arguments: one line on stderr and exit 2, as every swarm binary."""
-
-    def error(self, message):
-        self.exit(2, f"swarm_report: {message} (see swarm report --help)\n")
-
 
 def parse_args(argv=None):
     parser = OneLineParser(

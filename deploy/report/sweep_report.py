@@ -34,6 +34,7 @@ _HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path[:0] = [_HERE, os.path.join(_HERE, "..", "python")]
 import figure_style  # noqa: E402
 import swarm_measures  # noqa: E402
+from report_cli import OneLineParser, version_line  # noqa: E402
 
 DEFAULT_MEASURES = ["edge_connectivity", "vertex_connectivity", "area", "area_per_robot"]
 # Every figure the project draws: one size and resolution (figure_style.py).
@@ -370,8 +371,7 @@ table{{border-collapse:collapse;font-size:12px}} td,th{{border:1px solid #ccc;pa
 
 
 def main(argv=None):
-    # Bad arguments: one line and exit 2, --version: as swarm report's own (swarm_report.py beside this file).
-    from swarm_report import OneLineParser, version_line
+    # Bad arguments: one line and exit 2, --version: as swarm report's own (report_cli.py).
     parser = OneLineParser(prog="swarm report", description="Figures of a swarm sweep folder: measures against parameters.")
     parser.add_argument("sweep", metavar="SWEEP_DIR", help="a swarm sweep --out folder")
     parser.add_argument("--out", help="output folder (default SWEEP_DIR/report)")
