@@ -146,10 +146,12 @@ Entity make_writer(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const st
 }
 
 Entity make_writer(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const std::string& partition,
-                   const std::string& user_data) {
+                   const std::string& user_data, dds_duration_t max_blocking) {
   auto pq = partition_qos(partition);
   const dds_entity_t pub = check(dds_create_publisher(pp, pq.get(), nullptr), "dds_create_publisher");
   auto q = topic_qos(kind);
+  // Not part of reader-writer matching: the writer's own choice.
+  if (max_blocking >= 0) dds_qset_reliability(q.get(), DDS_RELIABILITY_RELIABLE, max_blocking);
   if (!user_data.empty()) dds_qset_userdata(q.get(), user_data.data(), user_data.size());
   return Entity(dds_create_writer(pub, topic, q.get(), nullptr), "dds_create_writer");
 }

@@ -77,8 +77,10 @@ Entity make_reader(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const st
 Entity make_writer(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const std::string& partition);
 
 /// A writer whose USER_DATA QoS holds `user_data` (readers see it at discovery).
+/// `max_blocking`: how long a write may wait for the history to drain before
+/// it fails with DDS_RETCODE_TIMEOUT (negative: the topic's, 10 s).
 Entity make_writer(dds_entity_t pp, dds_entity_t topic, TopicKind kind, const std::string& partition,
-                   const std::string& user_data);
+                   const std::string& user_data, dds_duration_t max_blocking = -1);
 
 /// What a run's processes know of their run: its id (SWARM_RUN_ID) and its
 /// secret (SWARM_RUN_SECRET, common/vouch.hpp); either may be empty (a

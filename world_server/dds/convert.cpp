@@ -38,7 +38,7 @@ Command command_from_wire(const swarm_wire_MotionCommand& m) {
   return c;
 }
 
-void write_frame(dds_entity_t writer, const Frame& f, bool answer, bool stop) {
+dds_return_t write_frame(dds_entity_t writer, const Frame& f, bool answer, bool stop) {
   std::vector<swarm_wire_Delivery> ds(f.deliveries.size());
   std::vector<std::vector<int32_t>> ids(f.deliveries.size());
   std::vector<std::vector<float>> tfs(f.deliveries.size());
@@ -66,7 +66,9 @@ void write_frame(dds_entity_t writer, const Frame& f, bool answer, bool stop) {
   m.answer = answer;
   m.stop = stop;
   wire::borrow(m.deliveries, ds);
-  wire::write(writer, m);
+  const dds_return_t rc = dds_write(writer, &m);
+  if (rc == DDS_RETCODE_TIMEOUT) return rc;
+  return wire::check(rc, "dds_write");
 }
 
 void robot_truth_to_wire(const RobotTruth& t, swarm_wire_RobotTruth& r) {

@@ -13,7 +13,9 @@ namespace swarm::world {
 Command command_from_wire(const swarm_wire_MotionCommand& m);
 
 /// Writes robot f.robot's frame; `answer`: lockstep, an answer is awaited; `stop`: the run is over.
-void write_frame(dds_entity_t writer, const Frame& f, bool answer, bool stop);
+/// Returns dds_write's code: DDS_RETCODE_TIMEOUT when the writer's history was too
+/// full for its max_blocking_time (the frame was not written); throws on other failures.
+dds_return_t write_frame(dds_entity_t writer, const Frame& f, bool answer, bool stop);
 
 /// One robot's ground truth on the wire, all but its odometry counts (steps_*);
 /// r.heard borrows t.heard, which must outlive the write.

@@ -31,7 +31,11 @@ std::vector<wire::Entity> make_frame_writers(const std::vector<Shard>& shards, i
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i / shard_size);
     const auto& sh = shards[k];
-    ws.push_back(wire::make_writer(sh.pp.get(), sh.t_frame.get(), TopicKind::kFrame, wire::robot_partition(i), marks[k]));
+    // A write never blocks (max_blocking_time 0): it may be made in a receive
+    // thread, which must stay free to take the acknowledgements it would wait
+    // for. World_node's send() waits for a full history itself, in the main thread.
+    ws.push_back(
+        wire::make_writer(sh.pp.get(), sh.t_frame.get(), TopicKind::kFrame, wire::robot_partition(i), marks[k], 0));
   }
   return ws;
 }

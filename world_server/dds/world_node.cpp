@@ -12,6 +12,8 @@
 #include <chrono>
 #include <memory>
 #include <csignal>
+#include <exception>
+#include <mutex>
 #include <optional>
 #include <thread>
 
@@ -87,7 +89,7 @@ class Node {
     return ws;
   }
 
-  enum Watched : dds_attach_t { kCommands = 0, kHellos = 1, kDesk = 2 };
+  enum Watched : dds_attach_t { kCommands = 0, kHellos = 1, kDesk = 2, kHandback = 3 };
   static dds_attach_t attach_arg(Watched w, std::size_t shard) { return static_cast<dds_attach_t>(shard) * 4 + w; }
   static Watched kind_of(dds_attach_t a) { return static_cast<Watched>(a % 4); }
   static std::size_t shard_of(dds_attach_t a) { return static_cast<std::size_t>(a / 4); }
@@ -106,8 +108,18 @@ class Node {
     ready_.resize(std::min(static_cast<std::size_t>(n), ready_.size()));
   }
 
+  /// False when the frame writer's history is full (a reader that does not
+  /// acknowledge: a killed agent not yet expired): the frame was not written.
+  bool try_send(const Frame& f, bool answer, bool stop = false) {
+    return write_frame(frame_writers_[static_cast<std::size_t>(f.robot)].get(), f, answer, stop) != DDS_RETCODE_TIMEOUT;
+  }
+  /// The main thread: waits (up to the topics' 10 s, as a blocking write would) while the history is full.
   void send(const Frame& f, bool answer, bool stop = false) {
-    write_frame(frame_writers_[static_cast<std::size_t>(f.robot)].get(), f, answer, stop);
+    const auto until = Clock::now() + std::chrono::seconds(10);
+    while (!try_send(f, answer, stop)) {
+      if (Clock::now() > until) throw wire::DdsError("dds_write (frame): Timeout");
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
   }
 
   void publish(const std::vector<ProcessOrder>& orders) {
@@ -150,6 +162,14 @@ class Node {
   void take_ready();
   int start_up();
   bool lockstep();
+  // The lockstep hand-over in Cyclone's receive threads (Node::lockstep).
+  static void on_commands(dds_entity_t, void* arg);
+  void serve();
+  void drain();
+  void drive();
+  bool send_frames(const Actions& a);
+  std::optional<Actions> park(std::unique_lock<std::mutex>& lk);
+  void listen_for_commands(bool on);
   void realtime_step();
   void between_ticks();
   void finish(bool interrupted);
@@ -176,6 +196,24 @@ class Node {
   Progress progress_;
   Stepper core_;
   std::vector<dds_attach_t> ready_;  ///< wait_ready's triggered conditions
+  // Lockstep: the Stepper and everything it reads are touched only under mu_,
+  // by whichever thread holds it (the main thread, or a receive thread whose
+  // listener took the answers). A listener never waits for mu_ (try_lock): it
+  // marks its shard pending, and whoever holds mu_ takes what is pending before
+  // letting go, so no receive thread is ever held up behind a blocking write.
+  struct ShardArg {
+    Node* node;
+    std::size_t shard;
+  };
+  std::mutex mu_;
+  std::vector<ShardArg> shard_args_;
+  std::unique_ptr<std::atomic<bool>[]> pending_;  ///< per shard: commands arrived, not yet taken
+  std::atomic<int> pending_count_{0};
+  bool parked_ = false;               ///< the main thread waits for answers: a listener may step on
+  std::optional<Actions> handback_;   ///< what a listener left for the main thread to carry out
+  std::exception_ptr listener_error_;  ///< what a listener threw (set with handback_guard_)
+  dds_entity_t handback_guard_ = 0;   ///< set when handback_ is
+  Entity park_ws_;                    ///< hello readers, the fault desk and handback_guard_
 };
 
 void Node::poll_hellos() {
@@ -292,16 +330,172 @@ void Node::take_ready() {
       case kCommands: take_commands(shard_of(a)); break;
       case kHellos: poll_hellos(shard_of(a)); break;
       case kDesk: take_faults(); break;
+      case kHandback: break;  // lockstep's park(): the listeners' guard
     }
+  }
+}
+
+/// Lockstep, a receive thread's listener: commands arrived on `shard`.
+void Node::on_commands(dds_entity_t, void* arg) {
+  auto* a = static_cast<ShardArg*>(arg);
+  if (!a->node->pending_[a->shard].exchange(true)) ++a->node->pending_count_;
+  a->node->serve();
+}
+
+/// Takes mu_ if it is free and does what is pending; never waits for it.
+void Node::serve() {
+  while (pending_count_.load() > 0 && mu_.try_lock()) {
+    try {
+      drain();
+    } catch (...) {
+      // Exceptions never cross the callback: the main thread rethrows it.
+      if (!listener_error_) listener_error_ = std::current_exception();
+      parked_ = false;
+      dds_set_guardcondition(handback_guard_, true);
+    }
+    mu_.unlock();
+  }
+}
+
+/// Under mu_: takes the commands of the shards marked pending and, while the
+/// main thread is parked, steps on as far as the receive thread may.
+void Node::drain() {
+  for (std::size_t k = 0; k < shards_.size(); ++k) {
+    if (pending_[k].exchange(false)) {
+      --pending_count_;
+      take_commands(k);
+    }
+  }
+  if (parked_) drive();
+}
+
+/// Under mu_, parked: the lockstep sequence (Tick) in the thread that holds
+/// mu_, while its Actions are frames only. Anything else (a snapshot, process
+/// orders, fault replies, the polls, restarts, the end) is handed back to the
+/// main thread: those writes may block waiting for acknowledgements, which the
+/// receive threads must stay free to process.
+void Node::drive() {
+  using Next = Actions::Next;
+  while (parked_) {
+    Actions a = core_.on(input::Tick{}, now());
+    const bool frames_only = a.orders.empty() && a.replies.empty() && !a.snapshot &&
+                             (a.next == Next::kAnswers || a.next == Next::kStepped || a.next == Next::kNone);
+    if (!frames_only) {
+      parked_ = false;
+      handback_ = std::move(a);
+      dds_set_guardcondition(handback_guard_, true);
+      return;
+    }
+    if (!send_frames(a)) return;           // handed back
+    if (a.next == Next::kAnswers) return;  // still parked: the next answers step on
+    if (a.next == Next::kStepped) {
+      view_.maybe_publish(world_.step(), world_);  // best effort, never blocks
+      progress_.maybe_write(world_.step(), s_.steps, world_.alive_count());
+    }
+  }
+}
+
+/// Under mu_, in drive(): a's frames, without waiting. A frame whose writer's
+/// history is full, and every frame after it, is handed back to the main
+/// thread (with what comes next), which waits for room. False when handed back.
+bool Node::send_frames(const Actions& a) {
+  std::vector<Frame> unsent;
+  auto one = [&](const Frame& f) {
+    if (!unsent.empty() || !try_send(f, true)) unsent.push_back(f);
+  };
+  for (const auto& f : a.frames) one(f);
+  for (int i : a.woken) one(core_.frame(i));
+  if (unsent.empty()) return true;
+  Actions rest;
+  rest.frames = std::move(unsent);
+  rest.next = a.next;
+  parked_ = false;
+  handback_ = std::move(rest);
+  dds_set_guardcondition(handback_guard_, true);
+  return false;
+}
+
+/// The main thread, holding mu_, waits for the answers: while it is parked
+/// the receive threads step on (drive). Returns what they handed back, or
+/// nothing when the main thread is to Tick itself (a timeout: hung robots,
+/// lapsed leases; hellos or live faults read; a stop).
+std::optional<Actions> Node::park(std::unique_lock<std::mutex>& lk) {
+  parked_ = true;
+  drain();  // answers that came while this thread held mu_
+  while (parked_) {
+    lk.unlock();
+    serve();  // marked while this thread let go
+    ready_.resize(shards_.size() + 2);
+    const dds_return_t n = wire::check(
+        dds_waitset_wait(park_ws_.get(), ready_.data(), ready_.size(), DDS_MSECS(100)), "dds_waitset_wait");
+    ready_.resize(std::min(static_cast<std::size_t>(n), ready_.size()));
+    lk.lock();
+    if (listener_error_) std::rethrow_exception(listener_error_);
+    drain();
+    if (!parked_) break;  // handed back
+    parked_ = false;
+    take_ready();  // hellos, live faults (the guard and commands are not in it)
+    return std::nullopt;
+  }
+  dds_set_guardcondition(handback_guard_, false);
+  std::optional<Actions> a = std::move(handback_);
+  handback_.reset();
+  return a;
+}
+
+/// Lockstep: the commands are read by listeners in Cyclone's receive threads.
+void Node::listen_for_commands(bool on) {
+  if (!on) {
+    // Waits for a callback under way (which never waits for mu_).
+    for (auto& sh : shards_) dds_set_listener(sh.cmd_reader.get(), nullptr);
+    return;
+  }
+  pending_ = std::make_unique<std::atomic<bool>[]>(shards_.size());
+  shard_args_.clear();
+  for (std::size_t k = 0; k < shards_.size(); ++k) shard_args_.push_back(ShardArg{this, k});
+  park_ws_ = Entity(dds_create_waitset(DDS_CYCLONEDDS_HANDLE), "dds_create_waitset");
+  handback_guard_ = wire::check(dds_create_guardcondition(DDS_CYCLONEDDS_HANDLE), "dds_create_guardcondition");
+  auto attach = [&](dds_entity_t cond, dds_attach_t arg) {
+    wire::check(dds_waitset_attach(park_ws_.get(), cond, arg), "dds_waitset_attach");
+  };
+  attach(handback_guard_, attach_arg(kHandback, 0));
+  for (std::size_t k = 0; k < shards_.size(); ++k) {
+    attach(wire::check(dds_create_readcondition(shards_[k].hello_reader.get(), DDS_ANY_STATE), "readcondition"),
+           attach_arg(kHellos, k));
+  }
+  attach(wire::check(dds_create_readcondition(desk_.reader(), DDS_ANY_STATE), "readcondition"), attach_arg(kDesk, 0));
+  for (std::size_t k = 0; k < shards_.size(); ++k) {
+    std::unique_ptr<dds_listener_t, decltype(&dds_delete_listener)> l(dds_create_listener(&shard_args_[k]),
+                                                                      &dds_delete_listener);
+    dds_lset_data_available(l.get(), &Node::on_commands);
+    wire::check(dds_set_listener(shards_[k].cmd_reader.get(), l.get()), "dds_set_listener");
+    // What arrived before the listener was set: taken by the first drain() (the caller holds mu_).
+    if (!pending_[k].exchange(true)) ++pending_count_;
   }
 }
 
 /// The lockstep run: the Stepper's sequence (Stepper::on(Tick)), this side
 /// reading and waiting as it asks. False when a stop interrupted it.
+///
+/// The hand-over: answers are taken in Cyclone's receive thread that got them
+/// (a listener on each shard's command reader), which steps the world on and
+/// writes the next frames itself while the main thread is parked waiting for
+/// answers (park, drive): a wake costs the world one thread wake-up (the
+/// receive thread's, by the agent's answer), as a ddsperf ping's round trip
+/// does, not two. The Stepper's sequence is the same, whichever thread runs it.
 bool Node::lockstep() {
   using Next = Actions::Next;
-  while (!stop_) {
-    const Actions a = core_.on(input::Tick{}, now());
+  struct Unlisten {
+    Node* node;
+    ~Unlisten() { node->listen_for_commands(false); }  // after lk lets go of mu_, also on an exception
+  } unlisten{this};
+  std::unique_lock<std::mutex> lk(mu_);
+  listen_for_commands(true);
+  std::optional<Actions> handed;
+  bool over = false;
+  while (!stop_ && !over) {
+    const Actions a = handed ? std::move(*handed) : core_.on(input::Tick{}, now());
+    handed.reset();
     carry_out(a);
     switch (a.next) {
       case Next::kNone: break;
@@ -316,22 +510,15 @@ bool Node::lockstep() {
         break;
       case Next::kReach: reach(a.reach); break;
       case Next::kWait: wait_for(DDS_MSECS(20)); break;
-      case Next::kAnswers:
-        // Only the readers that hold samples are taken from (a step that wakes
-        // nobody touches no reader; at 1,000 robots a wake no longer takes from
-        // 32 shards' command and hello readers each). What a reader holds is
-        // taken at the next wake, as before.
-        wait_ready(DDS_MSECS(100));
-        take_ready();
-        break;
+      case Next::kAnswers: handed = park(lk); break;
       case Next::kStepped:
         view_.maybe_publish(world_.step(), world_);
         progress_.maybe_write(world_.step(), s_.steps, world_.alive_count());
         break;
-      case Next::kOver: return true;
+      case Next::kOver: over = true; break;
     }
   }
-  return false;
+  return over;
 }
 
 void Node::realtime_step() {
