@@ -90,7 +90,7 @@ void robot_truth_to_wire(const RobotTruth& t, swarm_wire_RobotTruth& r) {
     wire::borrow(r.heard, heard);
 }
 
-void write_snapshot(dds_entity_t writer, const World& world, const std::vector<Event>& events, bool final,
+dds_return_t write_snapshot(dds_entity_t writer, const World& world, const std::vector<Event>& events, bool final,
                     double startup_s, double wall_s, std::uint64_t dropped) {
   const auto truth = world.truth();
   std::vector<swarm_wire_RobotTruth> rs(truth.size());
@@ -119,7 +119,9 @@ void write_snapshot(dds_entity_t writer, const World& world, const std::vector<E
   m.wakes = world.wakes();
   wire::borrow(m.robots, rs);
   wire::borrow(m.events, es);
-  wire::write(writer, m);
+  const dds_return_t rc = dds_write(writer, &m);
+  if (rc == DDS_RETCODE_TIMEOUT) return rc;
+  return wire::check(rc, "dds_write");
 }
 
 }  // namespace swarm::world

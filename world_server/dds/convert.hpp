@@ -22,7 +22,9 @@ dds_return_t write_frame(dds_entity_t writer, const Frame& f, bool answer, bool 
 void robot_truth_to_wire(const RobotTruth& t, swarm_wire_RobotTruth& r);
 
 /// Writes the world's ground truth at its current step with `events` to the monitor.
-void write_snapshot(dds_entity_t writer, const World& world, const std::vector<Event>& events, bool final,
-                    double startup_s, double wall_s, std::uint64_t dropped);
+/// Returns DDS_RETCODE_TIMEOUT when the writer's history was too full for its
+/// max_blocking_time (nothing was written); throws on other failures.
+dds_return_t write_snapshot(dds_entity_t writer, const World& world, const std::vector<Event>& events, bool final,
+                            double startup_s, double wall_s, std::uint64_t dropped);
 
 }  // namespace swarm::world

@@ -54,7 +54,8 @@ class Node {
         key_(wire::run_key_from_env()),
         mark_(wire::mark(key_, wire::kWorldRole, pp0())),
         t_snap_(wire::make_topic(pp0(), TopicKind::kSnapshot)),
-        snap_writer_(wire::make_writer(pp0(), t_snap_.get(), TopicKind::kSnapshot, "", mark_)),
+        // Never blocks (max_blocking_time 0, as the frame writers): snapshot() waits for room itself.
+        snap_writer_(wire::make_writer(pp0(), t_snap_.get(), TopicKind::kSnapshot, "", mark_, 0)),
         view_(pp0(), t_snap_.get(), s.view_pose_interval, mark_),  // swarm view's poses, only while one listens
         frame_writers_(make_frame_writers(shards_, n_, shard_size_, key_)),
         desk_(pp0(), key_),
@@ -115,10 +116,24 @@ class Node {
   }
   /// The main thread: waits (up to the topics' 10 s, as a blocking write would) while the history is full.
   void send(const Frame& f, bool answer, bool stop = false) {
+    until_written([&] { return try_send(f, answer, stop); }, "frame");
+  }
+  /// False when the snapshot writer's history is full (the monitor is behind): nothing was written.
+  bool try_snapshot(const std::vector<Event>& events, bool final = false) {
+    return write_snapshot(snap_writer_.get(), world_, events, final, startup_s_, wall(), core_.dropped()) !=
+           DDS_RETCODE_TIMEOUT;
+  }
+  /// The main thread: a snapshot, waiting for room as a blocking write would (KEEP_ALL: the
+  /// world does not outrun the monitor by more than the writer's history).
+  void snapshot(const std::vector<Event>& events, bool final = false) {
+    until_written([&] { return try_snapshot(events, final); }, "snapshot");
+  }
+  template <class F>
+  static void until_written(F&& attempt, const char* what) {
     const auto until = Clock::now() + std::chrono::seconds(10);
-    while (!try_send(f, answer, stop)) {
-      if (Clock::now() > until) throw wire::DdsError("dds_write (frame): Timeout");
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    while (!attempt()) {
+      if (Clock::now() > until) throw wire::DdsError(std::string("dds_write (") + what + "): Timeout");
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
   }
 
@@ -132,7 +147,7 @@ class Node {
     for (const auto& f : a.frames) send(f, true);
     for (int i : a.woken) send(core_.frame(i), true);
     for (const auto& r : a.replies) desk_.reply(r.seq, r.reply);
-    if (a.snapshot) write_snapshot(snap_writer_.get(), world_, *a.snapshot, false, startup_s_, wall(), core_.dropped());
+    if (a.snapshot) snapshot(*a.snapshot);
   }
   void feed(Input in) { carry_out(core_.on(std::move(in), now())); }
   void take_faults() {
@@ -167,6 +182,8 @@ class Node {
   void serve();
   void drain();
   void drive();
+  void hand_back(Actions a);
+  bool poll_finds_samples() const;
   bool send_frames(const Actions& a);
   std::optional<Actions> park(std::unique_lock<std::mutex>& lk);
   void listen_for_commands(bool on);
@@ -214,6 +231,7 @@ class Node {
   std::exception_ptr listener_error_;  ///< what a listener threw (set with handback_guard_)
   dds_entity_t handback_guard_ = 0;   ///< set when handback_ is
   Entity park_ws_;                    ///< hello readers, the fault desk and handback_guard_
+  std::vector<dds_entity_t> poll_conds_;  ///< read conditions of what Next::kPoll reads
 };
 
 void Node::poll_hellos() {
@@ -378,21 +396,36 @@ void Node::drive() {
   using Next = Actions::Next;
   while (parked_) {
     Actions a = core_.on(input::Tick{}, now());
-    const bool frames_only = a.orders.empty() && a.replies.empty() && !a.snapshot &&
-                             (a.next == Next::kAnswers || a.next == Next::kStepped || a.next == Next::kNone);
-    if (!frames_only) {
-      parked_ = false;
-      handback_ = std::move(a);
-      dds_set_guardcondition(handback_guard_, true);
-      return;
+    const bool empty = a.frames.empty() && a.woken.empty() && a.orders.empty() && a.replies.empty() && !a.snapshot;
+    if (a.next == Next::kPoll && empty && !poll_finds_samples()) continue;  // the poll would read nothing
+    const bool mine = a.orders.empty() && a.replies.empty() &&
+                      (a.next == Next::kAnswers || a.next == Next::kStepped || a.next == Next::kNone);
+    if (!mine) return hand_back(std::move(a));
+    if (!send_frames(a)) return;  // handed back
+    if (a.snapshot && !try_snapshot(*a.snapshot)) {
+      Actions rest;  // the monitor is behind: the main thread waits for room
+      rest.snapshot = std::move(a.snapshot);
+      rest.next = a.next;
+      return hand_back(std::move(rest));
     }
-    if (!send_frames(a)) return;           // handed back
     if (a.next == Next::kAnswers) return;  // still parked: the next answers step on
     if (a.next == Next::kStepped) {
       view_.maybe_publish(world_.step(), world_);  // best effort, never blocks
       progress_.maybe_write(world_.step(), s_.steps, world_.alive_count());
     }
   }
+}
+
+/// Under mu_: the main thread is to carry out `a` and do what comes next.
+void Node::hand_back(Actions a) {
+  parked_ = false;
+  handback_ = std::move(a);
+  dds_set_guardcondition(handback_guard_, true);
+}
+
+/// True when a reader that the lockstep poll (Next::kPoll) reads holds samples.
+bool Node::poll_finds_samples() const {
+  return std::any_of(poll_conds_.begin(), poll_conds_.end(), [](dds_entity_t c) { return dds_triggered(c) > 0; });
 }
 
 /// Under mu_, in drive(): a's frames, without waiting. A frame whose writer's
@@ -408,10 +441,9 @@ bool Node::send_frames(const Actions& a) {
   if (unsent.empty()) return true;
   Actions rest;
   rest.frames = std::move(unsent);
+  rest.snapshot = a.snapshot;
   rest.next = a.next;
-  parked_ = false;
-  handback_ = std::move(rest);
-  dds_set_guardcondition(handback_guard_, true);
+  hand_back(std::move(rest));
   return false;
 }
 
@@ -459,11 +491,17 @@ void Node::listen_for_commands(bool on) {
     wire::check(dds_waitset_attach(park_ws_.get(), cond, arg), "dds_waitset_attach");
   };
   attach(handback_guard_, attach_arg(kHandback, 0));
-  for (std::size_t k = 0; k < shards_.size(); ++k) {
-    attach(wire::check(dds_create_readcondition(shards_[k].hello_reader.get(), DDS_ANY_STATE), "readcondition"),
-           attach_arg(kHellos, k));
+  auto holds_samples = [&](dds_entity_t reader) {
+    poll_conds_.push_back(wire::check(dds_create_readcondition(reader, DDS_ANY_STATE), "readcondition"));
+    return poll_conds_.back();
+  };
+  poll_conds_.clear();
+  for (std::size_t k = 0; k < shards_.size(); ++k) attach(holds_samples(shards_[k].hello_reader.get()), attach_arg(kHellos, k));
+  attach(holds_samples(desk_.reader()), attach_arg(kDesk, 0));
+  // watch_publications() reads these only in a run with a key; without one they are never taken.
+  if (!key_.id.empty()) {
+    for (auto& sh : shards_) holds_samples(sh.publications.get());
   }
-  attach(wire::check(dds_create_readcondition(desk_.reader(), DDS_ANY_STATE), "readcondition"), attach_arg(kDesk, 0));
   for (std::size_t k = 0; k < shards_.size(); ++k) {
     std::unique_ptr<dds_listener_t, decltype(&dds_delete_listener)> l(dds_create_listener(&shard_args_[k]),
                                                                       &dds_delete_listener);
@@ -555,7 +593,7 @@ void Node::between_ticks() {
 
 void Node::finish(bool interrupted) {
   core_.end(interrupted);
-  write_snapshot(snap_writer_.get(), world_, core_.take_events(), true, startup_s_, wall(), core_.dropped());
+  snapshot(core_.take_events(), true);
   progress_.maybe_write(world_.step(), s_.steps, world_.alive_count(), true);
   for (const auto& f : core_.final_frames()) send(f, false, true);
   const double w = wall();
@@ -585,7 +623,7 @@ int Node::run() {
       }
       realtime_step();
       if (core_.snapshot_due()) {
-        write_snapshot(snap_writer_.get(), world_, core_.take_events(), false, startup_s_, wall(), core_.dropped());
+        snapshot(core_.take_events());
       }
       view_.maybe_publish(world_.step(), world_);
       progress_.maybe_write(world_.step(), s_.steps, world_.alive_count());
