@@ -388,10 +388,11 @@ void Node::drain() {
 }
 
 /// Under mu_, parked: the lockstep sequence (Tick) in the thread that holds
-/// mu_, while its Actions are frames only. Anything else (a snapshot, process
-/// orders, fault replies, the polls, restarts, the end) is handed back to the
-/// main thread: those writes may block waiting for acknowledgements, which the
-/// receive threads must stay free to process.
+/// mu_, while its Actions are frames and snapshots, written without waiting,
+/// and polls that would read nothing. Anything else (process orders, fault
+/// replies, polls with something to read, restarts, the end, a writer whose
+/// history is full) is handed back to the main thread: those may wait, and the
+/// receive threads must stay free to take the acknowledgements waited for.
 void Node::drive() {
   using Next = Actions::Next;
   while (parked_) {
