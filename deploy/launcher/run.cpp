@@ -133,9 +133,9 @@ void reap(Live& r) {
 }
 
 /// Until the world and the monitor have ended.
-void supervise(Live& r, const scenario::Scenario& s, bool quiet) {
+void supervise(Live& r, const scenario::Scenario& s, bool quiet, bool authenticated) {
   std::optional<RunProgress> progress;
-  if (!quiet) progress.emplace(r.dir, s, isatty(STDERR_FILENO) != 0);
+  if (!quiet) progress.emplace(r.dir, s, isatty(STDERR_FILENO) != 0, authenticated);
   while (!r.sup.done()) {
     if (stop_signal() != 0) carry_out(r, r.sup.on_stop_signal(stop_signals(), r.now_s()));
     reap(r);
@@ -285,7 +285,7 @@ int run(const RunOptions& opt) {
     r.kids.stop_all(2.0);
     return exit_code::kFailed;
   }
-  supervise(r, s, opt.quiet);
+  supervise(r, s, opt.quiet, dds->secure());
   r.orders->thaw_all(r.kids);
   // Agents got their stop frames; whatever still runs is told to stop, then killed.
   for (const auto& e : r.kids.stop_all(5.0)) r.agents_cpu_s += e.cpu_s;

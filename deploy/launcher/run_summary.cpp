@@ -95,7 +95,8 @@ std::optional<std::string> world_startup_failure(const fs::path& dir) {
 std::string RunProgress::line(double elapsed_s, bool last) {
   char buf[256];
   if (!read_) {
-    std::snprintf(buf, sizeof buf, "[swarm] starting %d agents...  %.1f s", s_.robots, elapsed_s);
+    std::snprintf(buf, sizeof buf, "[swarm] starting %d agents%s...  %.1f s", s_.robots,
+                  authenticated_ ? "" : " (unauthenticated: --security off)", elapsed_s);
     return buf;
   }
   // The rate: over the last seconds while the run runs; at the end, over the whole
@@ -204,6 +205,7 @@ void merge_summary(nlohmann::json& j, const fs::path& dir, const LauncherFacts& 
   if (!f.agent_spawn.empty()) j["agent_spawn"] = f.agent_spawn;
   j["distributed"] = f.distributed;
   j["security"] = f.secure ? "on" : "off";
+  j["authenticated"] = f.secure;  // false: any process on the host could have joined the run's DDS domain
   if (f.distributed) {
     j["local_ids"] = f.local_ids;
     j["host"] = f.host;
@@ -270,7 +272,8 @@ void print_summary(const fs::path& dir, const nlohmann::json& j) {
   const std::string reached = world > done && done >= 0 ? " recorded (the world reached " + std::to_string(world) + ")" : "";
   std::cout << "run " << dir.string() << ": " << j.value("status", "?") << ", " << num("steps_done") << " of "
             << num("steps") << " steps" << reached << ", " << num("robots") << " robots, " << drove << ", "
-            << j.value("mode", "?") << ", seed " << num("seed") << "\n";
+            << j.value("mode", "?") << ", seed " << num("seed")
+            << (j.value("authenticated", true) ? "" : ", unauthenticated (--security off)") << "\n";
   if (j.contains("coherent")) {
     std::cout << "  coherent: " << (j.value("coherent", false) ? "yes" : "no")
               << "   successful: " << (j.value("successful", false) ? "yes" : "no");

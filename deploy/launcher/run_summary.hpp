@@ -21,13 +21,14 @@ namespace swarm::launcher {
 namespace fs = std::filesystem;
 
 /// swarm run's progress on stderr, from the world's progress file: "[swarm] step
-/// k/n (p%)  alive a/N  r steps/s  ETA t  e s" (or "starting N agents..."),
+/// k/n (p%)  alive a/N  r steps/s  ETA t  e s" (or "starting N agents...", with
+/// "(unauthenticated: --security off)" in a run without DDS Security),
 /// rewritten in place every 200 ms on a terminal, a plain line every 5 s
 /// otherwise (a log), and a last line when the run has ended.
 class RunProgress {
  public:
-  RunProgress(fs::path dir, const scenario::Scenario& s, bool tty)
-      : dir_(std::move(dir)), s_(s), tty_(tty), due_(tty ? 0.2 : 5.0) {}
+  RunProgress(fs::path dir, const scenario::Scenario& s, bool tty, bool authenticated)
+      : dir_(std::move(dir)), s_(s), tty_(tty), authenticated_(authenticated), due_(tty ? 0.2 : 5.0) {}
   /// Called from the supervision loop; prints when a line is due.
   void tick(double elapsed_s);
   /// After the run: the last line (the mean rate over the stepping, no ETA).
@@ -39,6 +40,7 @@ class RunProgress {
   fs::path dir_;
   const scenario::Scenario& s_;
   bool tty_;
+  bool authenticated_;
   progress::RateMeter rate_;
   progress::Every due_;
   std::optional<std::pair<double, long long>> first_;  ///< the first reading that had stepped: wall s, step
