@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
   app.add_option("--lease", opt.lease_s, "participant lease, seconds")->check(swarm::cli::in_range(0.01, 600));
   app.add_option("--world-timeout", opt.world_timeout_s, "seconds to wait for the world")
       ->check(swarm::cli::in_range(0.1, 86400));
+  app.add_option("--after", opt.after,
+                 "join the DDS domain only once this file exists (at most 10 s): swarm run's RUN_DIR/dds/world_ready, "
+                 "so that the monitor finds a world that listens");
   app.add_flag("--resume", opt.resume,
                "carry on the record of --run-dir after a crash: cut it back to the last recorded snapshot, "
                "restore the measures' memory and skip the snapshots already recorded");

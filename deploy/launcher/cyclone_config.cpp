@@ -110,7 +110,13 @@ std::string domain_xml(const DdsLayout& l, const std::string& id, const std::str
         "      <Thread name=\"dq.user\"><StackSize>256 KiB</StackSize></Thread>\n"
         "    </Threads>\n";
   }
-  xml += "    <Tracing><Verbosity>warning</Verbosity><OutputFile>stderr</OutputFile></Tracing>\n  </Domain>\n";
+  // SWARM_DDS_TRACE=DIR (a diagnosis, README "DDS Security"): Cyclone's finest trace of every
+  // participant in DIR/INDEX-IDENTITY-DOMAIN.log (the handshakes' states, with timestamps).
+  const char* trace = std::getenv("SWARM_DDS_TRACE");
+  const std::string out = trace && *trace ? std::string(trace) + "/" + index + "-${SWARM_IDENTITY:-x}-" + id + ".log"
+                                          : std::string("stderr");
+  xml += std::string("    <Tracing><Verbosity>") + (trace && *trace ? "finest" : "warning") + "</Verbosity><OutputFile>" +
+         out + "</OutputFile></Tracing>\n  </Domain>\n";
   return xml;
 }
 
@@ -122,10 +128,12 @@ std::string cyclone_xml(const DdsLayout& l, Role role, int shard) {
   std::string body;
   switch (role) {
     case Role::kWorld:
-      // One domain per shard: the world is index 0 on each; on the first it peers with the monitor.
+      // One domain per shard: the world is index 0 on each. It looks for no one: every
+      // other participant (the monitor too) is made after the world listens, and finds
+      // it (run.cpp's start_run); each then learns of the world last, from the world's
+      // answer, and so sends the handshake request of a secured run (security.hpp).
       for (int k = 0; k < l.shards; ++k) {
-        body += domain_xml(l, std::to_string(l.domain + k), std::to_string(kWorldIndex),
-                           k == 0 ? peer(l.monitor_host, monitor_port) : std::string(), false);
+        body += domain_xml(l, std::to_string(l.domain + k), std::to_string(kWorldIndex), std::string(), false);
       }
       break;
     case Role::kMonitor:

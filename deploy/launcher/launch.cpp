@@ -29,7 +29,12 @@ Command monitor_command(const RunPlan& p, bool resume) {
             {p.uri("monitor.xml")},
             p.log("monitor.log"),
             p.monitor_nice};
-  if (resume) c.argv.push_back("--resume");
+  if (resume) {
+    c.argv.push_back("--resume");
+  } else {
+    // Its participant only once the world listens (run.cpp's start_run).
+    c.argv.insert(c.argv.end(), {"--after", (fs::path(p.dir) / "dds" / "world_ready").string()});
+  }
   return c;
 }
 

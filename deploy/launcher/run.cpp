@@ -160,11 +160,18 @@ void supervise(Live& r, const scenario::Scenario& s, bool quiet, bool authentica
 
 /// Starts the monitor, the world, the process orders' reader and this host's agents.
 void start_run(Live& r, const DdsLayout& layout, const std::string& launcher_xml, const std::vector<int>& local_ids) {
+  // The monitor makes its participant only once the world listens (--after), as
+  // this launcher and the agents do below: a participant made before the world
+  // listens is heard only when it resends its discovery message (after most of
+  // its lease: 8 s for the monitor's and this launcher's; the world looks for no
+  // one). Each of them then learns of the world last, from its answer, and so
+  // sends the handshake request of a secured run (security.hpp), which the
+  // world, that knows it already, does not drop.
+  std::error_code ec;
+  fs::remove(r.dir / "dds" / "world_ready", ec);  // an earlier run's (--force)
   r.monitor = start(r.kids, monitor_command(r.plan, false));
   r.world = start(r.kids, world_command(r.plan));
-  // Participants made before the world listens are heard only when they resend
-  // their discovery message (after most of their lease: 8 s for this launcher's).
-  wait_for_world_ports(layout, 10.0);
+  wait_for_world_ready(r.dir, r.world, 10.0);
   r.orders.emplace(layout.domain, launcher_xml);
   const double t0 = r.now_s();
   // In batches of 64, between which a stop signal is heard.

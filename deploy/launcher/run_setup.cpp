@@ -266,12 +266,24 @@ CpuLatencyHold::~CpuLatencyHold() {
   if (fd_ >= 0) close(fd_);  // the kernel drops the request with the descriptor
 }
 
-void wait_for_world_ports(const DdsLayout& l, double timeout_s) {
+namespace {
+
+/// True while process `pid` runs (not ended, not a zombie).
+bool process_running(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat;
+  if (!std::getline(in, stat)) return false;
+  const auto close = stat.rfind(')');
+  return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] != 'Z';
+}
+
+}  // namespace
+
+void wait_for_world_ready(const fs::path& run_dir, pid_t world, double timeout_s) {
   const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
-  for (int k = 0; k < l.shards; ++k) {
-    while (!udp_port_bound(discovery_port(l.domain + k, 0)) && Clock::now() < until) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
+  std::error_code ec;
+  while (Clock::now() < until && !fs::exists(run_dir / "dds" / "world_ready", ec) && process_running(world)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
 }
 

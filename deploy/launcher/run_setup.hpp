@@ -106,9 +106,10 @@ class CpuLatencyHold {
   int fd_ = -1;
 };
 
-/// Waits (at most `timeout_s`) until the world holds its discovery port on every
-/// shard's domain, so that the first discovery message of a participant made
-/// after this reaches it.
-void wait_for_world_ports(const DdsLayout& l, double timeout_s);
+/// Waits (at most `timeout_s`) until the world (process `world`) has made the
+/// participant of every shard's domain (RUN_DIR/dds/world_ready), or has ended,
+/// so that the first discovery message of a participant made after this
+/// reaches a world that listens.
+void wait_for_world_ready(const fs::path& run_dir, pid_t world, double timeout_s);
 
 }  // namespace swarm::launcher

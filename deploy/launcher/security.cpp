@@ -8,6 +8,7 @@
 #include <openssl/evp.h>
 #include <openssl/pem.h>
 #include <openssl/pkcs7.h>
+#include <openssl/sha.h>
 #include <openssl/x509.h>
 #include <openssl/x509v3.h>
 #include <sys/stat.h>
@@ -64,8 +65,37 @@ void add_ext(X509* cert, X509* issuer, int nid, const char* value) {
   X509_EXTENSION_free(ext);
 }
 
-/// A certificate for `key` with subject CN=cn,O=swarm run, signed by issuer (self-signed when null).
-Cert new_cert(EVP_PKEY* key, const std::string& cn, long serial, X509* issuer, EVP_PKEY* issuer_key) {
+struct NameFree {
+  void operator()(X509_NAME* n) const { X509_NAME_free(n); }
+};
+using Name = std::unique_ptr<X509_NAME, NameFree>;
+
+/// O=swarm run,CN=cn (and OU=handshake order K when order > 0).
+Name subject_name(const std::string& cn, long order) {
+  Name name(X509_NAME_new());
+  auto add = [&](const char* field, const std::string& value) {
+    if (!name || !X509_NAME_add_entry_by_txt(name.get(), field, MBSTRING_ASC,
+                                             reinterpret_cast<const unsigned char*>(value.c_str()), -1, -1, 0)) {
+      fail("the subject name of " + cn);
+    }
+  };
+  add("O", "swarm run");
+  if (order > 0) add("OU", "handshake order " + std::to_string(order));
+  add("CN", cn);
+  return name;
+}
+
+std::string der_of(X509_NAME* name) {
+  unsigned char* p = nullptr;
+  const int n = i2d_X509_NAME(name, &p);
+  if (n <= 0) fail("i2d_X509_NAME");
+  std::string der(reinterpret_cast<const char*>(p), static_cast<std::size_t>(n));
+  OPENSSL_free(p);
+  return der;
+}
+
+/// A certificate for `key` with subject `subject`, signed by issuer (self-signed when null).
+Cert new_cert(EVP_PKEY* key, X509_NAME* subject, long serial, X509* issuer, EVP_PKEY* issuer_key) {
   Cert x(X509_new());
   if (!x) fail("X509_new");
   X509_set_version(x.get(), 2);
@@ -74,9 +104,8 @@ Cert new_cert(EVP_PKEY* key, const std::string& cn, long serial, X509* issuer, E
   X509_gmtime_adj(X509_getm_notBefore(x.get()), -86400L);
   X509_gmtime_adj(X509_getm_notAfter(x.get()), 10L * 365 * 86400);
   X509_set_pubkey(x.get(), key);
+  X509_set_subject_name(x.get(), subject);
   X509_NAME* name = X509_get_subject_name(x.get());
-  X509_NAME_add_entry_by_txt(name, "O", MBSTRING_ASC, reinterpret_cast<const unsigned char*>("swarm run"), -1, -1, 0);
-  X509_NAME_add_entry_by_txt(name, "CN", MBSTRING_ASC, reinterpret_cast<const unsigned char*>(cn.c_str()), -1, -1, 0);
   X509_set_issuer_name(x.get(), issuer ? X509_get_subject_name(issuer) : name);
   X509* iss = issuer ? issuer : x.get();
   if (!issuer) {
@@ -87,7 +116,7 @@ Cert new_cert(EVP_PKEY* key, const std::string& cn, long serial, X509* issuer, E
     add_ext(x.get(), iss, NID_basic_constraints, "critical,CA:FALSE");
     add_ext(x.get(), iss, NID_key_usage, "critical,digitalSignature,keyAgreement");
   }
-  if (X509_sign(x.get(), issuer_key ? issuer_key : key, EVP_sha256()) <= 0) fail("signing the certificate of " + cn);
+  if (X509_sign(x.get(), issuer_key ? issuer_key : key, EVP_sha256()) <= 0) fail("signing a certificate");
   return x;
 }
 
@@ -163,6 +192,35 @@ std::string criteria(const char* verb, const std::vector<std::string>& topics, c
   for (const auto& t : topics) s += "<topic>" + t + "</topic>";
   s += "</topics>\n          <partitions><partition>" + partition + "</partition></partitions>\n        </" + verb + ">\n";
   return s;
+}
+
+}  // namespace
+
+std::array<unsigned char, 6> handshake_prefix(const std::string& subject_der) {
+  unsigned char high[SHA256_DIGEST_LENGTH];
+  SHA256(reinterpret_cast<const unsigned char*>(subject_der.data()), subject_der.size(), high);
+  std::array<unsigned char, 6> p{};
+  unsigned char hb = 0x80;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p[i] = static_cast<unsigned char>(hb | high[i] >> 1);
+    hb = static_cast<unsigned char>(high[i] << 7);
+  }
+  return p;
+}
+
+namespace {
+
+/// The smallest K >= 1 for which CN=cn with OU=handshake order K has a handshake
+/// prefix above `floor` (after enough tries, the best one seen: the order only saves time).
+long order_above(const std::string& cn, const std::array<unsigned char, 6>& floor) {
+  long best = 0;
+  std::array<unsigned char, 6> best_prefix{};
+  for (long k = 1; k <= (1L << 22); ++k) {
+    const auto p = handshake_prefix(der_of(subject_name(cn, k).get()));
+    if (p > floor) return k;
+    if (p > best_prefix) best = k, best_prefix = p;
+  }
+  return best;
 }
 
 }  // namespace
@@ -267,15 +325,30 @@ void make_run_pki(const std::string& dir_text, const Plan& plan) {
   if (ec || ::chmod(dir.c_str(), 0700) != 0) throw std::runtime_error("run PKI: cannot make " + dir.string());
   // The CA's key lives only in this process: nobody can issue more identities for this run.
   const Key ca_key = new_key();
-  const Cert ca = new_cert(ca_key.get(), "swarm run CA", 1, nullptr, nullptr);
+  const Cert ca = new_cert(ca_key.get(), subject_name("swarm run CA", 0).get(), 1, nullptr, nullptr);
   write_private(dir / "ca.cert.pem", cert_pem(ca.get()));
   write_private(dir / "governance.p7s", smime_sign(governance_xml(plan), ca.get(), ca_key.get()));
   std::vector<std::string> ids = {kWorld, kMonitor, kLauncher, kWatcher};
   for (int i = 0; i < plan.robots; ++i) ids.push_back(robot_identity(i));
-  long serial = 2;
+  // Who sends each handshake request (security.hpp): the world above all, the monitor above the launcher and watchers.
+  std::vector<Name> names;
+  std::array<unsigned char, 6> others{}, below_monitor{};
   for (const auto& id : ids) {
+    names.push_back(subject_name(id, 0));
+    const auto p = handshake_prefix(der_of(names.back().get()));
+    if (id != kWorld && id != kMonitor) others = std::max(others, p);
+    if (id == kLauncher || id == kWatcher) below_monitor = std::max(below_monitor, p);
+  }
+  if (!(handshake_prefix(der_of(names[1].get())) > below_monitor)) {
+    names[1] = subject_name(kMonitor, order_above(kMonitor, below_monitor));
+  }
+  others = std::max(others, handshake_prefix(der_of(names[1].get())));
+  if (!(handshake_prefix(der_of(names[0].get())) > others)) names[0] = subject_name(kWorld, order_above(kWorld, others));
+  long serial = 2;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const std::string& id = ids[i];
     const Key k = new_key();
-    const Cert c = new_cert(k.get(), id, serial++, ca.get(), ca_key.get());
+    const Cert c = new_cert(k.get(), names[i].get(), serial++, ca.get(), ca_key.get());
     write_private(dir / (id + ".key.pem"), key_pem(k.get()));
     write_private(dir / (id + ".cert.pem"), cert_pem(c.get()));
     write_private(dir / (id + ".perm.p7s"),

@@ -7,6 +7,7 @@
 // each role gets a <Security> section pointing there.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,23 @@ std::string governance_xml(const Plan& plan);
 /// The permissions document (unsigned XML) of `identity` with certificate subject `subject` (RFC 2253).
 std::string permissions_xml(const Plan& plan, const std::string& identity, const std::string& subject);
 
+/// The first 6 bytes of the GUID prefix that Cyclone's builtin authentication
+/// gives a participant whose certificate subject has this DER encoding
+/// (get_adjusted_participant_guid: SHA-256 of the subject, shifted right by one
+/// bit under a leading 1). Of two participants, the one whose prefix is lower
+/// sends the handshake request.
+std::array<unsigned char, 6> handshake_prefix(const std::string& subject_der);
+
 /// Makes dir (mode 0700) and writes ca.cert.pem, governance.p7s and, for every
 /// identity NAME of the plan, NAME.cert.pem, NAME.key.pem and NAME.perm.p7s (all 0600).
+/// Subjects are CN=NAME,O=swarm run; the world's and the monitor's may carry
+/// OU=handshake order K, the K chosen so that the world's handshake prefix is
+/// above every other identity's and the monitor's above the launcher's and the
+/// watcher's: then the participant that learns of the other last (an agent,
+/// the monitor, a launcher, a watcher: each finds the world through the
+/// world's answer to its own discovery message) sends the handshake request,
+/// which the other, that already knows it, cannot drop (Cyclone 0.10 resends
+/// a dropped handshake message only after 1 s).
 /// Throws std::runtime_error naming what failed.
 void make_run_pki(const std::string& dir, const Plan& plan);
 

@@ -5,7 +5,9 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <filesystem>
 #include <string>
+#include <thread>
 
 #include "dds/dds.hpp"
 #include "monitor/core/intake.hpp"
@@ -138,6 +140,12 @@ int run_monitor(const scenario::Scenario& s, const MonitorOptions& opt, const st
     spdlog::warn("monitor: --resume: {} has no monitor state, recording from the start", opt.run_dir);
   }
   const std::string yaml = scenario::to_yaml(s);
+  const auto t_wait = Clock::now();
+  std::error_code ec;
+  while (!opt.after.empty() && !stop && !std::filesystem::exists(opt.after, ec) &&
+         Clock::now() - t_wait < std::chrono::seconds(10)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   Wires w(opt);
   // Snapshots count only from the run's world (a second run on this domain by mistake is not it).
   wire::SenderCheck from_world(w.snaps.get(), wire::run_key_from_env(), wire::kWorldRole);

@@ -18,6 +18,10 @@ struct MonitorOptions {
   /// files back to the last committed snapshot, restore the measures' memory,
   /// skip the snapshots already recorded.
   bool resume = false;
+  /// When not empty: the participant is made only once this file exists (or
+  /// after 10 s): swarm run's RUN_DIR/dds/world_ready, written once the world
+  /// listens, so that the monitor's first discovery message reaches it.
+  std::string after;
 };
 
 /// Records one run until the world's final snapshot or `stop`. Returns the exit

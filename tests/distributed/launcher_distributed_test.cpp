@@ -122,9 +122,8 @@ TEST(cycloneDistributed, WorldAndMonitorBindTheWorldAddress) {
   EXPECT_EQ(count(world, "<NetworkInterface address=\"10.77.0.1\"/>"), 3);
   EXPECT_EQ(count(world, "<AllowMulticast>false</AllowMulticast>"), 3);
   EXPECT_EQ(count(world, "<ParticipantIndex>0</ParticipantIndex>"), 3);
-  // The world peers only with the monitor, on the first domain; agents find it.
-  EXPECT_EQ(count(world, "<Peer "), 1);
-  EXPECT_EQ(count(world, "<Peer address=\"10.77.0.1:" + std::to_string(discovery_port(40, 1)) + "\"/>"), 1);
+  // The world peers with no one: the monitor and the agents find it (and so send the handshake requests).
+  EXPECT_EQ(count(world, "<Peer "), 0);
   EXPECT_EQ(count(world, "127.0.0.1"), 0);
   const std::string monitor = cyclone_xml(l, Role::kMonitor);
   EXPECT_EQ(count(monitor, "<NetworkInterface address=\"10.77.0.1\"/>"), 1);

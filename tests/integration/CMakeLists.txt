@@ -110,7 +110,8 @@ add_dependencies(floor_integration_test swarm world_server robot_agent monitor s
 gtest_discover_tests(floor_integration_test PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300)
 # DDS Security over real processes: secured = unsecured records; intruders change nothing.
 add_executable(security_integration_test harness.cpp security_test.cpp)
-target_link_libraries(security_integration_test PRIVATE swarm_launcher_core nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
+find_package(OpenSSL REQUIRED)
+target_link_libraries(security_integration_test PRIVATE swarm_launcher_core OpenSSL::Crypto nlohmann_json::nlohmann_json GTest::gtest_main swarm_warnings)
 target_compile_definitions(security_integration_test PRIVATE
   SWARM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   SWARM_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs")

@@ -2,6 +2,8 @@
 // the same seed records without security; intruders without the run's
 // credentials, with another run's, or with one agent's, change nothing.
 #include <gtest/gtest.h>
+#include <openssl/pem.h>
+#include <openssl/x509.h>
 
 #include <iostream>
 #include <sys/stat.h>
@@ -114,6 +116,62 @@ std::string run_with_intruder(const std::string& name, Config&& config, int clai
   check(counts, summary(run));
   expect_same_record(run);
   return run;
+}
+
+/// The DER encoding of a certificate's subject (what Cyclone hashes into the participant's GUID).
+std::string subject_der(const std::string& pem_file) {
+  FILE* f = std::fopen(pem_file.c_str(), "r");
+  if (!f) return "";
+  X509* x = PEM_read_X509(f, nullptr, nullptr, nullptr);
+  std::fclose(f);
+  if (!x) return "";
+  unsigned char* p = nullptr;
+  const int n = i2d_X509_NAME(X509_get_subject_name(x), &p);
+  std::string der = n > 0 ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(n)) : "";
+  OPENSSL_free(p);
+  X509_free(x);
+  return der;
+}
+
+std::string hex(const std::array<unsigned char, 6>& p) {
+  std::string s;
+  char b[3];
+  for (unsigned char c : p) std::snprintf(b, sizeof b, "%02x", c), s += b;
+  return s;
+}
+
+TEST(Security, HandshakePrefixIsCyclonesAdjustedGuid) {
+  // Debian's libddsc 0.10.2 traced (SWARM_DDS_TRACE) the world's participant of a run before
+  // the handshake order as f7d8d0b3:338a....: its subject was O=swarm run,CN=world.
+  X509_NAME* name = X509_NAME_new();
+  X509_NAME_add_entry_by_txt(name, "O", MBSTRING_ASC, reinterpret_cast<const unsigned char*>("swarm run"), -1, -1, 0);
+  X509_NAME_add_entry_by_txt(name, "CN", MBSTRING_ASC, reinterpret_cast<const unsigned char*>("world"), -1, -1, 0);
+  unsigned char* p = nullptr;
+  const int n = i2d_X509_NAME(name, &p);
+  ASSERT_GT(n, 0);
+  EXPECT_EQ(hex(launcher::security::handshake_prefix(std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(n)))),
+            "f7d8d0b3338a");
+  OPENSSL_free(p);
+  X509_NAME_free(name);
+}
+
+TEST(Security, EveryParticipantSendsTheWorldItsHandshakeRequest) {
+  // The lower prefix sends the request: every identity's below the world's, the
+  // launcher's and the watcher's below the monitor's (launcher/security.hpp).
+  const std::string dir = fresh_dir("security-order") + "/pki";
+  launcher::security::make_run_pki(dir, {1, 10, 300, 32});
+  auto prefix = [&](const std::string& id) { return launcher::security::handshake_prefix(subject_der(dir + "/" + id + ".cert.pem")); };
+  const auto world = prefix("world"), monitor = prefix("monitor");
+  EXPECT_GT(world, monitor) << hex(world) << " " << hex(monitor);
+  for (const std::string id : {"launcher", "watcher"}) {
+    EXPECT_GT(world, prefix(id)) << id;
+    EXPECT_GT(monitor, prefix(id)) << id;
+  }
+  for (int i = 0; i < 300; ++i) EXPECT_GT(world, prefix(launcher::security::robot_identity(i))) << i;
+  // Without the order the world's prefix is f7d8d0b3338a, below some robots' (robot-? of 300).
+  int above = 0;
+  for (int i = 0; i < 300; ++i) above += hex(prefix(launcher::security::robot_identity(i))) > "f7d8d0b3338a";
+  EXPECT_GT(above, 0) << "the order was needed";
 }
 
 TEST(Security, SecuredLockstepRunRecordsWhatAnUnsecuredOneDoes) {

@@ -32,6 +32,11 @@ void Progress::maybe_write(std::int64_t step, std::int64_t steps, int alive, boo
   if (!ok || std::rename(tmp.c_str(), path_.c_str()) != 0) std::remove(tmp.c_str());
 }
 
+void write_world_ready(const std::string& run_dir) {
+  if (run_dir.empty()) return;
+  std::ofstream(run_dir + "/dds/world_ready");
+}
+
 void write_world_stats(const std::string& run_dir, const WorldStats& st) {
   // Whole or absent (the launcher reads it into summary.json): written beside, then renamed.
   const std::string path = run_dir + "/world_stats.json", tmp = path + ".tmp";

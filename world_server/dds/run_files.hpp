@@ -44,4 +44,11 @@ struct WorldStats {
 /// Writes RUN_DIR/world_stats.json.
 void write_world_stats(const std::string& run_dir, const WorldStats& st);
 
+/// Makes RUN_DIR/dds/world_ready (empty) once every participant of the world
+/// exists: the launcher starts the monitor and the agents only then, so that
+/// their first discovery message finds the world listening (one that comes
+/// before is dropped, and heard again only after most of its sender's lease).
+/// Nothing when run_dir is empty or has no dds folder.
+void write_world_ready(const std::string& run_dir);
+
 }  // namespace swarm::world

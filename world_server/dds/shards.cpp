@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "world_server/dds/run_files.hpp"
+
 namespace swarm::world {
 
 using wire::TopicKind;
@@ -20,6 +22,7 @@ std::vector<Shard> make_shards(const NodeOptions& opt, int n, int shard_size) {
     sh.publications = wire::Entity(dds_create_reader(sh.pp.get(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
                                    "dds_create_reader DCPSPublication");
   }
+  write_world_ready(opt.run_dir);
   return shards;
 }
 
