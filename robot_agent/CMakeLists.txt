@@ -2,8 +2,9 @@ add_library(swarm_agent_core STATIC core/controller.cpp core/traits.cpp core/evo
 target_include_directories(swarm_agent_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swarm_agent_core PUBLIC swarm_scenario swarm_common PRIVATE swarm_warnings)
 # The agent's DDS edge and main, shared by robot_agent and every SDK program.
-add_library(swarm_agent_edge STATIC dds/agent_node.cpp dds/agent_main.cpp)
-target_link_libraries(swarm_agent_edge PUBLIC swarm_agent_core swarm_scenario PRIVATE swarm_dds swarm_common swarm_process CLI11::CLI11 spdlog::spdlog swarm_warnings)
+add_library(swarm_agent_edge STATIC dds/agent_node.cpp dds/agent_main.cpp dds/security_warmup.cpp)
+find_package(OpenSSL REQUIRED)
+target_link_libraries(swarm_agent_edge PUBLIC swarm_agent_core swarm_scenario PRIVATE swarm_dds swarm_common swarm_process CLI11::CLI11 spdlog::spdlog OpenSSL::Crypto ${CMAKE_DL_LIBS} swarm_warnings)
 add_executable(robot_agent main.cpp)
 target_link_libraries(robot_agent PRIVATE swarm_agent_edge swarm_warnings)
 # The SDK: your own controller as one class (robot_agent/README.md).

@@ -95,8 +95,9 @@ process::ForkClient& AgentFleet::server() {
   const auto [mine, theirs] = process::fork_socket();
   // LD_BIND_NOW: every symbol bound once, in the server, not lazily in each robot
   // (a robot's environment is the request's: without it).
-  process::Spawn s =
-      kids_.prepare(server_argv(), {"LD_BIND_NOW=1", "SWARM_FORK_SERVER_SCENARIO=" + config_.scenario}, config_.log);
+  std::vector<std::string> env = {"LD_BIND_NOW=1", "SWARM_FORK_SERVER_SCENARIO=" + config_.scenario};
+  if (!config_.pki_dir.empty()) env.push_back("SWARM_FORK_SERVER_PKI=" + config_.pki_dir);
+  process::Spawn s = kids_.prepare(server_argv(), env, config_.log);
   s.pass_fd = theirs;
   pid_t pid = 0;
   try {

@@ -24,6 +24,7 @@ struct FleetConfig {
   /// come before the launcher's (--scenario, --id, --domain, --lease).
   std::vector<std::string> agent_command = {"robot_agent"};
   std::string scenario;                    ///< resolved scenario file
+  std::string pki_dir;                     ///< a secured run's RUN_DIR/security (the fork server warms up with it), else ""
   int domain = 0;                          ///< shard k runs on domain + k
   int shard_size = 128;                    ///< robots per shard: robot i is in shard i / shard_size
   double lease_s = 1.0;                    ///< agents' participant lease

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "launcher/security.hpp"
+
 namespace swarm::launcher {
 
 namespace fs = std::filesystem;
@@ -62,6 +64,7 @@ FleetConfig fleet_config(const RunPlan& p) {
   c.log = p.log("agents.log");
   c.nice = p.agent_nice;
   c.spawn = p.agent_spawn;
+  if (security::run_secured(p.dir)) c.pki_dir = fs::absolute(fs::path(security::pki_dir(p.dir))).string();
   return c;
 }
 

@@ -20,6 +20,7 @@
 
 #include "common/vouch.hpp"
 #include "process/fork_server.hpp"
+#include "robot_agent/dds/security_warmup.hpp"
 #include "scenario/yaml_input.hpp"
 
 namespace swarm::agent {
@@ -162,6 +163,8 @@ int agent_fork_server(int argc, char** argv, const ProgramInfo& info, const Brai
   // OpenSSL's first use (its configuration, providers, the HMAC that marks every
   // message: common/vouch.hpp) made once, here, rather than in every robot.
   (void)vouch::tag("fork server", {"warm-up"});
+  // A secured run's plugins and OpenSSL's first use of their algorithms, once here too.
+  if (const char* pki = std::getenv("SWARM_FORK_SERVER_PKI"); pki != nullptr && *pki != '\0') warm_up_security(pki);
   // The argv area, where each robot writes its own command line (/proc/PID/cmdline).
   char* title = argv[0];
   const std::size_t title_size = static_cast<std::size_t>(argv[argc - 1] + std::strlen(argv[argc - 1]) + 1 - argv[0]);
