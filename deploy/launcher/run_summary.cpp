@@ -95,8 +95,7 @@ std::optional<std::string> world_startup_failure(const fs::path& dir) {
 std::string RunProgress::line(double elapsed_s, bool last) {
   char buf[256];
   if (!read_) {
-    std::snprintf(buf, sizeof buf, "[swarm] starting %d agents%s...  %.1f s", s_.robots,
-                  authenticated_ ? "" : " (unauthenticated: --security off)", elapsed_s);
+    std::snprintf(buf, sizeof buf, "[swarm] starting %d agents...  %.1f s", s_.robots, elapsed_s);
     return buf;
   }
   // The rate: over the last seconds while the run runs; at the end, over the whole
@@ -134,6 +133,11 @@ void RunProgress::tick(double elapsed_s) {
   if (read() && step_ > 0) {
     if (!first_) first_ = std::make_pair(elapsed_s, step_);
     rate_.add(elapsed_s, static_cast<double>(step_));
+  }
+  if (!authenticated_ && !told_) {
+    // The run's first line, kept on a terminal too (the progress lines overwrite one another).
+    std::fprintf(stderr, "[swarm] unauthenticated (--security off): any process of this host may join the run's DDS domain\n");
+    told_ = true;
   }
   if (!due_.due(elapsed_s)) return;
   if (tty_) std::fprintf(stderr, "\r%s\033[K", line(elapsed_s, false).c_str());

@@ -21,8 +21,8 @@ namespace swarm::launcher {
 namespace fs = std::filesystem;
 
 /// swarm run's progress on stderr, from the world's progress file: "[swarm] step
-/// k/n (p%)  alive a/N  r steps/s  ETA t  e s" (or "starting N agents...", with
-/// "(unauthenticated: --security off)" in a run without DDS Security),
+/// k/n (p%)  alive a/N  r steps/s  ETA t  e s" (or "starting N agents..."), after
+/// a first line "[swarm] unauthenticated (--security off): ..." in a run without DDS Security,
 /// rewritten in place every 200 ms on a terminal, a plain line every 5 s
 /// otherwise (a log), and a last line when the run has ended.
 class RunProgress {
@@ -41,6 +41,7 @@ class RunProgress {
   const scenario::Scenario& s_;
   bool tty_;
   bool authenticated_;
+  bool told_ = false;  ///< the unauthenticated line printed
   progress::RateMeter rate_;
   progress::Every due_;
   std::optional<std::pair<double, long long>> first_;  ///< the first reading that had stepped: wall s, step

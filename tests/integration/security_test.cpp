@@ -180,10 +180,17 @@ TEST(Security, SecuredLockstepRunRecordsWhatAnUnsecuredOneDoes) {
   const auto r = run_swarm(with(kRun, {"--out", run}), 120.0);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(summary(run)["security"], "on");
-  // One host without --security: off (loopback only), and summary.json says so.
-  const auto plain = run_swarm({"run", "--robots", "2", "--steps", "10", "--quiet", "--out", dir + "/plain"}, 60.0);
+  EXPECT_EQ(summary(run)["authenticated"], true);
+  EXPECT_EQ(r.out.find("unauthenticated"), std::string::npos) << r.out;
+  // One host without --security: off (loopback only), and summary.json, the run's
+  // first line and the summary's first line say the run was unauthenticated.
+  const auto plain = run_swarm({"run", "--robots", "2", "--steps", "10", "--out", dir + "/plain"}, 60.0);
   ASSERT_EQ(plain.code, 0) << plain.err;
   EXPECT_EQ(summary(dir + "/plain")["security"], "off");
+  EXPECT_EQ(summary(dir + "/plain")["authenticated"], false);
+  EXPECT_EQ(plain.err.rfind("[swarm] unauthenticated (--security off)", 0), 0u) << plain.err;
+  const std::string first = plain.out.substr(0, plain.out.find('\n'));
+  EXPECT_NE(first.find(", unauthenticated (--security off)"), std::string::npos) << plain.out;
   EXPECT_FALSE(fs::exists(dir + "/plain/security"));
   EXPECT_EQ(summary(baseline())["security"], "off");
   EXPECT_FALSE(fs::exists(baseline() + "/security"));
