@@ -214,6 +214,27 @@ TEST(Security, SecuredLockstepRunRecordsWhatAnUnsecuredOneDoes) {
   EXPECT_NE(read_file(run + "/dds/world.xml").find("<Security>"), std::string::npos);
 }
 
+TEST(Security, SecuredStartUpsHoldBesideBusyLoops) {
+  // Issue 24: secured start-ups on a loaded machine once lost a robot at step 0.
+  // Both cores taken by busy loops, three secured start-ups in a row: every
+  // robot joins, none is lost, the run completes.
+  CpuLoad load(2);
+  for (int k = 0; k < 3; ++k) {
+    const auto dir = fresh_dir("security-busy-" + std::to_string(k));
+    const auto r = run_swarm({"run", "--robots", "20", "--steps", "300", "--seed", std::to_string(40 + k), "--security",
+                              "on", "--quiet", "--out", dir + "/run"},
+                             240.0);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto s = summary(dir + "/run");
+    EXPECT_EQ(s["status"], "completed") << k;
+    EXPECT_EQ(s["agents_joined"], 20) << k;
+    EXPECT_EQ(s["alive"], 20) << k;
+    EXPECT_EQ(read_file(dir + "/run/events.csv").find("robot_lost"), std::string::npos) << k;
+    EXPECT_EQ(read_file(dir + "/run/logs/world.log").find("handshake"), std::string::npos)
+        << "no handshake failed or timed out: " << read_file(dir + "/run/logs/world.log");
+  }
+}
+
 TEST(Security, IntruderWithoutCredentialsMatchesNothing) {
   run_with_intruder("security-no-credentials",
                     [](const std::string& run) { return strip_security(read_file(run + "/dds/watch.xml")); }, 5,
