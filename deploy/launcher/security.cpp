@@ -211,11 +211,13 @@ std::array<unsigned char, 6> handshake_prefix(const std::string& subject_der) {
 namespace {
 
 /// The smallest K >= 1 for which CN=cn with OU=handshake order K has a handshake
-/// prefix above `floor` (after enough tries, the best one seen: the order only saves time).
+/// prefix above `floor`: about as many tries as identities (5 us each), and
+/// after 2^18 tries (1.4 s; odds about N / 2^18 for N robots) the best one
+/// seen, as the order only saves time.
 long order_above(const std::string& cn, const std::array<unsigned char, 6>& floor) {
   long best = 0;
   std::array<unsigned char, 6> best_prefix{};
-  for (long k = 1; k <= (1L << 22); ++k) {
+  for (long k = 1; k <= (1L << 18); ++k) {
     const auto p = handshake_prefix(der_of(subject_name(cn, k).get()));
     if (p > floor) return k;
     if (p > best_prefix) best = k, best_prefix = p;
