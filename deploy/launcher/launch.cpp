@@ -3,6 +3,8 @@
 
 #include <filesystem>
 
+#include "launcher/security.hpp"
+
 namespace swarm::launcher {
 
 namespace fs = std::filesystem;
@@ -30,7 +32,12 @@ Command monitor_command(const RunPlan& p, bool resume) {
             {p.uri("monitor.xml")},
             p.file(run_folder::File::kMonitorLog),
             p.monitor_nice};
-  if (resume) c.argv.push_back("--resume");
+  if (resume) {
+    c.argv.push_back("--resume");
+  } else {
+    // Its participant only once the world listens (run.cpp's start_run).
+    c.argv.insert(c.argv.end(), {"--after", p.file(run_folder::File::kWorldReady)});
+  }
   return c;
 }
 
@@ -58,6 +65,7 @@ FleetConfig fleet_config(const RunPlan& p) {
   c.log = p.file(run_folder::File::kAgentsLog);
   c.nice = p.agent_nice;
   c.spawn = p.agent_spawn;
+  if (security::run_secured(p.dir)) c.pki_dir = fs::absolute(fs::path(security::pki_dir(p.dir))).string();
   return c;
 }
 

@@ -135,9 +135,9 @@ void reap(Live& r) {
 }
 
 /// Until the world and the monitor have ended.
-void supervise(Live& r, const scenario::Scenario& s, bool quiet) {
+void supervise(Live& r, const scenario::Scenario& s, bool quiet, bool authenticated) {
   std::optional<RunProgress> progress;
-  if (!quiet) progress.emplace(r.dir, s, isatty(STDERR_FILENO) != 0);
+  if (!quiet) progress.emplace(r.dir, s, isatty(STDERR_FILENO) != 0, authenticated);
   while (!r.sup.done()) {
     if (process::stop_requested() != 0) carry_out(r, r.sup.on_stop_signal(process::stop_count(), r.now_s()));
     reap(r);
@@ -162,11 +162,18 @@ void supervise(Live& r, const scenario::Scenario& s, bool quiet) {
 
 /// Starts the monitor, the world, the process orders' reader and this host's agents.
 void start_run(Live& r, const DdsLayout& layout, const std::string& launcher_xml, const std::vector<int>& local_ids) {
+  // The monitor makes its participant only once the world listens (--after), as
+  // this launcher and the agents do below: a participant made before the world
+  // listens is heard only when it resends its discovery message (after most of
+  // its lease: 8 s for the monitor's and this launcher's; the world looks for no
+  // one). Each of them then learns of the world last, from its answer, and so
+  // sends the handshake request of a secured run (security.hpp), which the
+  // world, that knows it already, does not drop.
+  std::error_code ec;
+  fs::remove(run_folder::path(r.dir, run_folder::File::kWorldReady), ec);  // an earlier run's (--force)
   r.monitor = start(r.kids, monitor_command(r.plan, false));
   r.world = start(r.kids, world_command(r.plan));
-  // Participants made before the world listens are heard only when they resend
-  // their discovery message (after most of their lease: 8 s for this launcher's).
-  wait_for_world_ports(layout, 10.0);
+  wait_for_world_ready(r.dir, r.world, 10.0);
   r.orders.emplace(layout.domain, launcher_xml);
   const double t0 = r.now_s();
   // In batches of 64, between which a stop signal is heard.
@@ -287,7 +294,7 @@ int run(const RunOptions& opt) {
     r.kids.stop_all(2.0);
     return exit_code::kFailed;
   }
-  supervise(r, s, opt.quiet);
+  supervise(r, s, opt.quiet, dds->secure());
   r.orders->thaw_all(r.kids);
   // Agents got their stop frames; whatever still runs is told to stop, then killed.
   for (const auto& e : r.kids.stop_all(5.0)) r.agents_cpu_s += e.cpu_s;

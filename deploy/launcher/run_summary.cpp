@@ -116,6 +116,11 @@ void RunProgress::tick(double elapsed_s) {
     if (!first_) first_ = std::make_pair(elapsed_s, step_);
     rate_.add(elapsed_s, static_cast<double>(step_));
   }
+  if (!authenticated_ && !told_) {
+    // The run's first line, kept on a terminal too (the progress lines overwrite one another).
+    std::fprintf(stderr, "[swarm] unauthenticated (--security off): any process of this host may join the run's DDS domain\n");
+    told_ = true;
+  }
   if (!due_.due(elapsed_s)) return;
   if (tty_) std::fprintf(stderr, "\r%s\033[K", line(elapsed_s, false).c_str());
   else std::fprintf(stderr, "%s\n", line(elapsed_s, false).c_str());
@@ -174,6 +179,7 @@ void merge_summary(nlohmann::json& j, const fs::path& dir, const LauncherFacts& 
   if (!f.agent_spawn.empty()) j["agent_spawn"] = f.agent_spawn;
   j["distributed"] = f.distributed;
   j["security"] = f.secure ? "on" : "off";
+  j["authenticated"] = f.secure;  // false: any process on the host could have joined the run's DDS domain
   if (f.distributed) {
     j["local_ids"] = f.local_ids;
     j["host"] = f.host;
@@ -238,7 +244,8 @@ void print_summary(const fs::path& dir, const nlohmann::json& j) {
   const std::string reached = world > done && done >= 0 ? " recorded (the world reached " + std::to_string(world) + ")" : "";
   std::cout << "run " << dir.string() << ": " << j.value("status", "?") << ", " << num("steps_done") << " of "
             << num("steps") << " steps" << reached << ", " << num("robots") << " robots, " << drove << ", "
-            << j.value("mode", "?") << ", seed " << num("seed") << "\n";
+            << j.value("mode", "?") << ", seed " << num("seed")
+            << (j.value("authenticated", true) ? "" : ", unauthenticated (--security off)") << "\n";
   if (j.contains("coherent")) {
     std::cout << "  coherent: " << (j.value("coherent", false) ? "yes" : "no")
               << "   successful: " << (j.value("successful", false) ? "yes" : "no");

@@ -94,7 +94,8 @@ swarm_integration_test(faults_integration_test SOURCES faults_test.cpp LIBS nloh
 # The floor (tests/bench/floor.cpp): its records equal real lockstep runs' byte for byte.
 swarm_integration_test(floor_integration_test SOURCES floor_test.cpp DEPENDS swarm_floor TIMEOUT 300)
 # DDS Security over real processes: secured = unsecured records; intruders change nothing.
-swarm_integration_test(security_integration_test SOURCES security_test.cpp LIBS swarm_launcher_core nlohmann_json::nlohmann_json DEPENDS intruder TIMEOUT 300)
+find_package(OpenSSL REQUIRED)
+swarm_integration_test(security_integration_test SOURCES security_test.cpp LIBS swarm_launcher_core OpenSSL::Crypto nlohmann_json::nlohmann_json DEPENDS intruder TIMEOUT 300)
 # Isolation and supervision over real processes: run folders held by their
 # launcher, agents dead or hung at start-up, after a restart or in the lockstep
 # barrier, eight runs at once.

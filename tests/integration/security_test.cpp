@@ -2,6 +2,8 @@
 // the same seed records without security; intruders without the run's
 // credentials, with another run's, or with one agent's, change nothing.
 #include <gtest/gtest.h>
+#include <openssl/pem.h>
+#include <openssl/x509.h>
 
 #include <iostream>
 #include <sys/stat.h>
@@ -116,16 +118,79 @@ std::string run_with_intruder(const std::string& name, Config&& config, int clai
   return run;
 }
 
+/// The DER encoding of a certificate's subject (what Cyclone hashes into the participant's GUID).
+std::string subject_der(const std::string& pem_file) {
+  FILE* f = std::fopen(pem_file.c_str(), "r");
+  if (!f) return "";
+  X509* x = PEM_read_X509(f, nullptr, nullptr, nullptr);
+  std::fclose(f);
+  if (!x) return "";
+  unsigned char* p = nullptr;
+  const int n = i2d_X509_NAME(X509_get_subject_name(x), &p);
+  std::string der = n > 0 ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(n)) : "";
+  OPENSSL_free(p);
+  X509_free(x);
+  return der;
+}
+
+std::string hex(const std::array<unsigned char, 6>& p) {
+  std::string s;
+  char b[3];
+  for (unsigned char c : p) std::snprintf(b, sizeof b, "%02x", c), s += b;
+  return s;
+}
+
+TEST(Security, HandshakePrefixIsCyclonesAdjustedGuid) {
+  // Debian's libddsc 0.10.2 traced (SWARM_DDS_TRACE) the world's participant of a run before
+  // the handshake order as f7d8d0b3:338a....: its subject was O=swarm run,CN=world.
+  X509_NAME* name = X509_NAME_new();
+  X509_NAME_add_entry_by_txt(name, "O", MBSTRING_ASC, reinterpret_cast<const unsigned char*>("swarm run"), -1, -1, 0);
+  X509_NAME_add_entry_by_txt(name, "CN", MBSTRING_ASC, reinterpret_cast<const unsigned char*>("world"), -1, -1, 0);
+  unsigned char* p = nullptr;
+  const int n = i2d_X509_NAME(name, &p);
+  ASSERT_GT(n, 0);
+  EXPECT_EQ(hex(launcher::security::handshake_prefix(std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(n)))),
+            "f7d8d0b3338a");
+  OPENSSL_free(p);
+  X509_NAME_free(name);
+}
+
+TEST(Security, EveryParticipantSendsTheWorldItsHandshakeRequest) {
+  // The lower prefix sends the request: every identity's below the world's, the
+  // launcher's and the watcher's below the monitor's (launcher/security.hpp).
+  const std::string dir = fresh_dir("security-order") + "/pki";
+  launcher::security::make_run_pki(dir, {1, 10, 300, 32});
+  auto prefix = [&](const std::string& id) { return launcher::security::handshake_prefix(subject_der(dir + "/" + id + ".cert.pem")); };
+  const auto world = prefix("world"), monitor = prefix("monitor");
+  EXPECT_GT(world, monitor) << hex(world) << " " << hex(monitor);
+  for (const std::string id : {"launcher", "watcher"}) {
+    EXPECT_GT(world, prefix(id)) << id;
+    EXPECT_GT(monitor, prefix(id)) << id;
+  }
+  for (int i = 0; i < 300; ++i) EXPECT_GT(world, prefix(launcher::security::robot_identity(i))) << i;
+  // Without the order the world's prefix is f7d8d0b3338a, below some robots' (robot-? of 300).
+  int above = 0;
+  for (int i = 0; i < 300; ++i) above += hex(prefix(launcher::security::robot_identity(i))) > "f7d8d0b3338a";
+  EXPECT_GT(above, 0) << "the order was needed";
+}
+
 TEST(Security, SecuredLockstepRunRecordsWhatAnUnsecuredOneDoes) {
   const auto dir = fresh_dir("security-on");
   const std::string run = dir + "/run";
   const auto r = run_swarm(with(kRun, {"--out", run}), 120.0);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(summary(run)["security"], "on");
-  // One host without --security: off (loopback only), and summary.json says so.
-  const auto plain = run_swarm({"run", "--robots", "2", "--steps", "10", "--quiet", "--out", dir + "/plain"}, 60.0);
+  EXPECT_EQ(summary(run)["authenticated"], true);
+  EXPECT_EQ(r.out.find("unauthenticated"), std::string::npos) << r.out;
+  // One host without --security: off (loopback only), and summary.json, the run's
+  // first line and the summary's first line say the run was unauthenticated.
+  const auto plain = run_swarm({"run", "--robots", "2", "--steps", "10", "--out", dir + "/plain"}, 60.0);
   ASSERT_EQ(plain.code, 0) << plain.err;
   EXPECT_EQ(summary(dir + "/plain")["security"], "off");
+  EXPECT_EQ(summary(dir + "/plain")["authenticated"], false);
+  EXPECT_EQ(plain.err.rfind("[swarm] unauthenticated (--security off)", 0), 0u) << plain.err;
+  const std::string first = plain.out.substr(0, plain.out.find('\n'));
+  EXPECT_NE(first.find(", unauthenticated (--security off)"), std::string::npos) << plain.out;
   EXPECT_FALSE(fs::exists(dir + "/plain/security"));
   EXPECT_EQ(summary(baseline())["security"], "off");
   EXPECT_FALSE(fs::exists(baseline() + "/security"));
@@ -147,6 +212,27 @@ TEST(Security, SecuredLockstepRunRecordsWhatAnUnsecuredOneDoes) {
   EXPECT_NE(perm.find("<partition>r3</partition>"), std::string::npos);
   EXPECT_NE(perm.find("pkcs7-signature"), std::string::npos) << "S/MIME, signed";
   EXPECT_NE(read_file(run + "/dds/world.xml").find("<Security>"), std::string::npos);
+}
+
+TEST(Security, SecuredStartUpsHoldBesideBusyLoops) {
+  // Issue 24: secured start-ups on a loaded machine once lost a robot at step 0.
+  // Both cores taken by busy loops, three secured start-ups in a row: every
+  // robot joins, none is lost, the run completes.
+  CpuLoad load(2);
+  for (int k = 0; k < 3; ++k) {
+    const auto dir = fresh_dir("security-busy-" + std::to_string(k));
+    const auto r = run_swarm({"run", "--robots", "20", "--steps", "300", "--seed", std::to_string(40 + k), "--security",
+                              "on", "--quiet", "--out", dir + "/run"},
+                             240.0);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto s = summary(dir + "/run");
+    EXPECT_EQ(s["status"], "completed") << k;
+    EXPECT_EQ(s["agents_joined"], 20) << k;
+    EXPECT_EQ(s["alive"], 20) << k;
+    EXPECT_EQ(read_file(dir + "/run/events.csv").find("robot_lost"), std::string::npos) << k;
+    EXPECT_EQ(read_file(dir + "/run/logs/world.log").find("handshake"), std::string::npos)
+        << "no handshake failed or timed out: " << read_file(dir + "/run/logs/world.log");
+  }
 }
 
 TEST(Security, IntruderWithoutCredentialsMatchesNothing) {

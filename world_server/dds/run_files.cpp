@@ -1,6 +1,7 @@
 #include "world_server/dds/run_files.hpp"
 
 #include <ctime>
+#include <fstream>
 
 namespace swarm::world {
 
@@ -20,6 +21,11 @@ void Progress::maybe_write(std::int64_t step, std::int64_t steps, int alive, boo
   last_ = now;
   // A full disk leaves the last whole line, never an empty file under the name.
   run_folder::write_progress(dir_, {step, steps, alive});
+}
+
+void write_world_ready(const std::string& run_dir) {
+  if (run_dir.empty()) return;
+  std::ofstream(run_folder::path(run_dir, run_folder::File::kWorldReady));
 }
 
 }  // namespace swarm::world

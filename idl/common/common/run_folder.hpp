@@ -46,6 +46,7 @@ namespace fs = std::filesystem;
   X(kDds, "dds", "launcher", "every process")                                                      \
   X(kDistributed, "dds/distributed.json", "launcher (--distributed)", "swarm agents, swarm fault") \
   X(kSecret, "dds/secret", "launcher", "swarm fault, swarm agents")                                \
+  X(kWorldReady, "dds/world_ready", "world (its participants exist)", "launcher, monitor (--after)") \
   X(kSecurity, "security", "launcher (DDS Security)", "every process")                             \
   X(kHosts, "hosts.json", "launcher (--hosts, --slurm)", "users")                                  \
   X(kFloor, "floor.json", "swarm_floor (the in-process engine)", "bench.sh")                       \
