@@ -300,8 +300,9 @@ TEST(Security, IntruderWithAnAgentsCredentialsCannotWriteWhatIsNotItsOwn) {
 // no forgery is obeyed and the record equals the undisturbed run's.
 
 /// Long enough for the copy and fault cases' intruder to find the world and forge while the run goes on
-/// (it forges for up to 6 s): on a quiet machine 400,000 steps took 4.8 s with forked agents, 5.9 s exec'd.
-const std::vector<std::string> kLongRun = {"run", "--robots", "10", "--steps", "800000", "--seed", "5", "--quiet"};
+/// (it forges for up to 6 s, after its discovery): since the lockstep hand-over moved into Cyclone's
+/// receive thread, 800,000 steps took 5.9 s (2026-12-24, load about 1), too short; 2,000,000 about 15 s.
+const std::vector<std::string> kLongRun = {"run", "--robots", "10", "--steps", "2000000", "--seed", "5", "--quiet"};
 
 const std::string& long_baseline() {
   static const std::string dir = [] {
