@@ -110,8 +110,16 @@ std::string cyclone_xml(const DdsLayout& l, Role role, int shard) {
       // other participant (the monitor too) is made after the world listens, and finds
       // it (run.cpp's start_run); each then learns of the world last, from the world's
       // answer, and so sends the handshake request of a secured run (security.hpp).
+      // At its end the world deletes its writers at once (WriterLingerDuration 0): the
+      // final snapshot is waited for explicitly (world_node.cpp finish), and the agents
+      // that read their stop frame exit without acknowledging it; lingering on those
+      // frames kept the world 0.13-0.17 s after its last step (4 interleaved pairs, 20 x
+      // 100,000). An agent whose stop frame was lost sees the world go, and the
+      // launcher stops what still runs.
       for (int k = 0; k < l.shards; ++k) {
-        body += domain_xml(l, std::to_string(l.domain + k), std::to_string(kWorldIndex), std::string(), false);
+        std::string d = domain_xml(l, std::to_string(l.domain + k), std::to_string(kWorldIndex), std::string(), false);
+        d.insert(d.rfind("    <Tracing>"), "    <Internal><WriterLingerDuration>0s</WriterLingerDuration></Internal>\n");
+        body += d;
       }
       break;
     case Role::kMonitor:
