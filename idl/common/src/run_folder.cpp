@@ -1,8 +1,6 @@
 #include "common/run_folder.hpp"
 
-#include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "common/text_file.hpp"
