@@ -58,8 +58,8 @@ int main(int argc, char** argv) {
   if (config.empty()) {
     // The watcher's own configuration peers with both the world and the monitor;
     // an older run folder only has the agents' one.
-    for (const char* name : {"watch.xml", "agent.xml"}) {
-      const fs::path p = fs::path(opt.run_dir) / "dds" / name;
+    for (const auto f : {swarm::run_folder::File::kWatchXml, swarm::run_folder::File::kAgentXml}) {
+      const fs::path p = swarm::run_folder::path(opt.run_dir, f);
       if (fs::exists(p)) {
         config = fs::absolute(p).string();
         break;

@@ -242,7 +242,7 @@ int agents(const AgentsOptions& opt) {
   const std::string& host = sl.host;
 
   const std::string tag = "agents-" + hostname() + "-" + std::to_string(getpid());
-  const fs::path cfg_dir = fs::absolute(dir / "dds" / tag);
+  const fs::path cfg_dir = fs::absolute(run_folder::path(dir, run_folder::File::kDds) / tag);
   fs::create_directories(cfg_dir, ec);
   fs::create_directories(run_folder::path(dir, run_folder::File::kLogs), ec);
   FleetConfig fc;

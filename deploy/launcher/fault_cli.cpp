@@ -57,8 +57,8 @@ int fault_command(const std::string& run_dir, const std::vector<std::string>& wo
     std::cerr << "swarm fault: " << run_dir << ": the run has ended (summary.json is written)\n";
     return exit_code::kFailed;
   }
-  const std::string domain_text = read_text(dir / "dds" / "domain");
-  std::string config = read_text(dir / "dds" / "watch.xml");
+  const std::string domain_text = read_text(run_folder::path(dir, run_folder::File::kDomain));
+  std::string config = read_text(run_folder::path(dir, run_folder::File::kWatchXml));
   if (fs::exists(run_folder::path(dir, run_folder::File::kDistributed))) {
     // A distributed run: from a host other than the world's (a copy of the run
     // folder), talk to the world from this host's own address.

@@ -12,8 +12,8 @@ namespace fs = std::filesystem;
 std::string RunPlan::scenario() const { return file(run_folder::File::kScenario); }
 std::string RunPlan::file(run_folder::File f) const { return run_folder::path(dir, f).string(); }
 
-std::string RunPlan::uri(const std::string& name) const {
-  return "CYCLONEDDS_URI=file://" + fs::absolute(fs::path(dir) / "dds" / name).string();
+std::string RunPlan::uri(run_folder::File f) const {
+  return "CYCLONEDDS_URI=file://" + fs::absolute(run_folder::path(dir, f)).string();
 }
 
 Command world_command(const RunPlan& p) {
@@ -22,14 +22,14 @@ Command world_command(const RunPlan& p) {
   return {{p.bin + "/world_server", "--scenario", p.scenario(), "--run-dir", p.dir, "--domain", std::to_string(p.domain),
            "--shard-size", std::to_string(p.shard_size), "--realtime-delivery", p.realtime_delivery, "--launch-epoch",
            std::to_string(p.launch_epoch), "--startup-timeout", std::to_string(p.startup_timeout_s)},
-          {p.uri("world.xml")},
+          {p.uri(run_folder::File::kWorldXml)},
           p.file(run_folder::File::kWorldLog),
           0};
 }
 
 Command monitor_command(const RunPlan& p, bool resume) {
   Command c{{p.bin + "/monitor", "--scenario", p.scenario(), "--run-dir", p.dir, "--domain", std::to_string(p.domain)},
-            {p.uri("monitor.xml")},
+            {p.uri(run_folder::File::kMonitorXml)},
             p.file(run_folder::File::kMonitorLog),
             p.monitor_nice};
   if (resume) {
@@ -59,8 +59,7 @@ FleetConfig fleet_config(const RunPlan& p) {
   c.lease_s = p.lease_s;
   for (int k = 0; k < p.shards; ++k) {
     c.shard_configs.push_back(
-        fs::absolute(fs::path(p.file(run_folder::File::kDds)) / (k == 0 ? std::string("agent.xml") : "agent-" + std::to_string(k) + ".xml"))
-            .string());
+        fs::absolute(run_folder::agent_xml(p.dir, k)).string());
   }
   c.log = p.file(run_folder::File::kAgentsLog);
   c.nice = p.agent_nice;

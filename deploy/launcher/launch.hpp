@@ -44,8 +44,8 @@ struct RunPlan {
   std::string scenario() const;
   /// RUN_DIR's file `f` (common/run_folder.hpp).
   std::string file(run_folder::File f) const;
-  /// CYCLONEDDS_URI for the Cyclone file `name` of RUN_DIR/dds.
-  std::string uri(const std::string& name) const;
+  /// CYCLONEDDS_URI for the run folder's Cyclone file `f`.
+  std::string uri(run_folder::File f) const;
 };
 
 Command world_command(const RunPlan& p);

@@ -178,18 +178,16 @@ RunDds::RunDds(const RunOptions& opt, const scenario::Scenario& s, const fs::pat
   auto secured = [&](const std::string& xml, const std::string& identity) {
     return secure_ ? security::with_security(xml, security::security_section(pki, identity)) : xml;
   };
-  const fs::path dds = dir / "dds";
-  write_atomic(dds / "world.xml", secured(cyclone_xml(layout_, Role::kWorld), security::kWorld));
-  write_atomic(dds / "monitor.xml", secured(cyclone_xml(layout_, Role::kMonitor), security::kMonitor));
-  write_atomic(dds / "watch.xml", secured(cyclone_xml(layout_, Role::kWatcher), security::kWatcher));  // swarm watch, swarm fault
+  using run_folder::File;
+  write_atomic(run_folder::path(dir, File::kWorldXml), secured(cyclone_xml(layout_, Role::kWorld), security::kWorld));
+  write_atomic(run_folder::path(dir, File::kMonitorXml), secured(cyclone_xml(layout_, Role::kMonitor), security::kMonitor));
+  write_atomic(run_folder::path(dir, File::kWatchXml), secured(cyclone_xml(layout_, Role::kWatcher), security::kWatcher));  // swarm watch, swarm fault
   launcher_xml_ = secured(cyclone_xml(layout_, Role::kWatcher), security::kLauncher);  // process orders
   // One file per shard for all its agents: each agent's identity is robot-<id>, from its environment.
-  write_atomic(dds / "agent.xml", secured(cyclone_xml(layout_, Role::kAgent, 0), "${SWARM_IDENTITY}"));
-  for (int k = 1; k < layout_.shards; ++k) {
-    write_atomic(dds / ("agent-" + std::to_string(k) + ".xml"),
-               secured(cyclone_xml(layout_, Role::kAgent, k), "${SWARM_IDENTITY}"));
+  for (int k = 0; k < layout_.shards; ++k) {
+    write_atomic(run_folder::agent_xml(dir, k), secured(cyclone_xml(layout_, Role::kAgent, k), "${SWARM_IDENTITY}"));
   }
-  write_atomic(dds / "domain", std::to_string(layout_.domain) + "\n");
+  write_atomic(run_folder::path(dir, File::kDomain), std::to_string(layout_.domain) + "\n");
 }
 
 RunDds::~RunDds() {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/run_folder.hpp"
 #include "common/text_file.hpp"
 #include "dds/dds.hpp"
 #include "monitor/core/metrics.hpp"
@@ -63,18 +64,19 @@ void LiveRun::loop() {
     status_ = "error";
   };
   // The launcher writes the domain and the watcher's configuration before it starts anything.
-  const fs::path dds_dir = fs::path(run_dir_) / "dds";
+  const fs::path domain_file = run_folder::path(run_dir_, run_folder::File::kDomain);
+  const fs::path watch_xml = run_folder::path(run_dir_, run_folder::File::kWatchXml);
   int domain = -1;
   while (!stop_) {
-    std::ifstream in(dds_dir / "domain");
-    if (in >> domain && fs::exists(dds_dir / "watch.xml")) break;
+    std::ifstream in(domain_file);
+    if (in >> domain && fs::exists(watch_xml)) break;
     domain = -1;
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   if (stop_) return;
   try {
     // A domain of its own configuration per run: several runs can be watched at once.
-    const std::string xml = read_text(dds_dir / "watch.xml");
+    const std::string xml = read_text(watch_xml);
     Entity dom(dds_create_domain(static_cast<dds_domainid_t>(domain), xml.c_str()), "dds_create_domain");
     Entity pp = wire::make_participant(static_cast<dds_domainid_t>(domain), 5.0);
     Entity t_info = wire::make_topic(pp.get(), TopicKind::kRunInfo);

@@ -74,14 +74,8 @@ nlohmann::json scenario_json(const std::string& run_dir) {
 }
 
 bool finished(const std::string& run_dir) {
-  std::ifstream in(run_folder::path(run_dir, run_folder::File::kSummary));
-  if (!in) return false;
-  try {
-    const auto j = nlohmann::json::parse(in);
-    return j.contains("status") && j["status"].is_string();
-  } catch (const std::exception&) {
-    return false;  // half-written: not yet
-  }
+  const auto j = run_folder::read_summary(run_dir);  // absent or half-written: not yet
+  return j && run_folder::finished(*j);
 }
 
 nlohmann::json replay_json(const std::string& run_dir) {

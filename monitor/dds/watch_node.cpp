@@ -21,15 +21,10 @@ using wire::TopicKind;
 
 /// The launcher's final status of the run, once it has written it.
 std::optional<std::string> launcher_status(const std::string& run_dir) {
-  std::ifstream in(run_folder::path(run_dir, run_folder::File::kSummary));
-  if (!in) return std::nullopt;
-  try {
-    const auto j = nlohmann::json::parse(in);
-    if (j.contains("status") && j["status"].is_string()) return j["status"].get<std::string>();
-  } catch (const std::exception&) {
-    // Half-written or not yet there: ask again later.
-  }
-  return std::nullopt;
+  // Half-written or not yet there: ask again later.
+  const auto j = run_folder::read_summary(run_dir);
+  if (!j || !run_folder::finished(*j)) return std::nullopt;
+  return (*j)["status"].get<std::string>();
 }
 
 }  // namespace

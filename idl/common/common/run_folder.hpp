@@ -44,6 +44,11 @@ namespace fs = std::filesystem;
   X(kHostsLog, "logs/hosts.log", "launcher (--hosts, --slurm)", "users")                           \
   X(kMcap, "run.mcap", "swarm export (record_mcap)", "Foxglove")                                   \
   X(kDds, "dds", "launcher", "every process")                                                      \
+  X(kDomain, "dds/domain", "launcher", "swarm fault, swarm view")                                  \
+  X(kWorldXml, "dds/world.xml", "launcher", "world (CYCLONEDDS_URI)")                              \
+  X(kMonitorXml, "dds/monitor.xml", "launcher", "monitor (CYCLONEDDS_URI)")                        \
+  X(kAgentXml, "dds/agent.xml", "launcher (shard k > 0: dds/agent-k.xml)", "agents")               \
+  X(kWatchXml, "dds/watch.xml", "launcher", "swarm watch, swarm fault, swarm view")                \
   X(kDistributed, "dds/distributed.json", "launcher (--distributed)", "swarm agents, swarm fault") \
   X(kSecret, "dds/secret", "launcher", "swarm fault, swarm agents")                                \
   X(kWorldReady, "dds/world_ready", "world (its participants exist)", "launcher, monitor (--after)") \
@@ -72,6 +77,8 @@ const std::vector<Entry>& entries();
 std::string_view name(File f);
 /// DIR/name(f).
 fs::path path(const fs::path& dir, File f);
+/// The Cyclone configuration of shard `shard`'s agents: DIR/dds/agent.xml, agent-1.xml, ...
+fs::path agent_xml(const fs::path& dir, int shard);
 
 // --- summary.json: the run's outcome -------------------------------------
 
@@ -82,7 +89,7 @@ fs::path path(const fs::path& dir, File f);
 void write_summary(const fs::path& dir, const nlohmann::json& j);
 /// DIR/summary.json when it is a JSON object, else nothing (absent, cut short).
 std::optional<nlohmann::json> read_summary(const fs::path& dir);
-/// A summary the launcher finished (it has the run's `status`).
+/// A summary the launcher finished (it has the run's `status`, a string).
 bool finished(const nlohmann::json& summary);
 
 // --- progress: how far the world got --------------------------------------

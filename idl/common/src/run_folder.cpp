@@ -20,6 +20,11 @@ std::string_view name(File f) { return entries().at(static_cast<std::size_t>(f))
 
 fs::path path(const fs::path& dir, File f) { return dir / std::string(name(f)); }
 
+fs::path agent_xml(const fs::path& dir, int shard) {
+  const fs::path first = path(dir, File::kAgentXml);
+  return shard == 0 ? first : first.parent_path() / ("agent-" + std::to_string(shard) + ".xml");
+}
+
 bool replace_file(const fs::path& p, const std::string& text) {
   try {
     text_file::write_atomic(p, text);
@@ -50,7 +55,7 @@ std::optional<nlohmann::json> read_summary(const fs::path& dir) {
 }
 
 bool finished(const nlohmann::json& summary) {
-  return summary.is_object() && summary.contains("status");
+  return summary.is_object() && summary.contains("status") && summary["status"].is_string();
 }
 
 std::string progress_text(const Progress& p) {
